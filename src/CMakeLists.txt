@@ -1,0 +1,22 @@
+# fdit_core: scenes, validity, planners, maths, traces. Nothing here draws.
+add_library(fdit_core STATIC
+  common/content_hash.cpp
+  common/input_error.cpp
+  common/output_file.cpp
+  common/rng.cpp
+  common/yaml_access.cpp
+  scene/generators.cpp
+  scene/scene_file.cpp
+  validity/box_world.cpp
+  validity/make_checker.cpp
+  validity/motion_checker.cpp
+  problem/ompl_problem.cpp
+  planners/baselines.cpp
+  planners/registry.cpp
+  run/plan_run.cpp
+)
+target_include_directories(fdit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fdit_core
+  PUBLIC fdit_ompl Eigen3::Eigen yaml-cpp
+  PRIVATE fdit_warnings)
+target_compile_definitions(fdit_core PUBLIC FDIT_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,147 @@
+#include <ompl/base/Planner.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <CLI/CLI.hpp>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "common/output_file.h"
+#include "common/usage_error.h"
+#include "planners/registry.h"
+#include "run/plan_run.h"
+#include "scene/scene_file.h"
+
+namespace fdit::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scene;
+  int instance = 0;
+  std::string planner = "aitstar";
+  double time = 0;  // 0: the scene's time limit
+  std::uint32_t seed = 1;
+  std::vector<std::string> sets;
+  std::string path_out;
+  bool json = false;
+  bool list_params = false;
+  bool verbose = false;
+};
+
+std::pair<std::string, std::string> splitSetting(const std::string& s) {
+  const auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw UsageError("--set expects name=value, got '" + s + "'");
+  }
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+
+nlohmann::json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+void printHuman(const Scene& scene, const RunResult& r, double time_limit) {
+  auto opt = [](const std::optional<double>& v, const char* unit) {
+    if (!v) return std::string("-");
+    std::ostringstream s;
+    s << std::setprecision(6) << *v << unit;
+    return s.str();
+  };
+  std::cout << "scene           " << (scene.name.empty() ? scene.source_path : scene.name) << " ("
+            << scene.dimension << "-D, " << scene.obstacles.size() << " boxes";
+  if (scene.instance) std::cout << ", instance " << scene.instance;
+  std::cout << ")\n"
+            << "planner         " << r.planner << "   seed " << r.seed << "   time limit "
+            << time_limit << " s\n"
+            << "solved          " << (r.solved ? "yes" : "no") << "\n"
+            << "t_init          " << opt(r.t_init, " s") << "\n"
+            << "c_init          " << opt(r.c_init, "") << "\n"
+            << "c_final         " << opt(r.c_final, "") << "\n"
+            << "states          " << r.states << "\n"
+            << "collision checks " << r.state_checks << " states in " << r.motion_checks
+            << " motion checks\n";
+  if (r.solved) std::cout << "path            " << r.path.size() << " waypoints\n";
+}
+
+void writePath(const std::string& file, const RunResult& r) {
+  OutputFile out(file);
+  out.stream() << std::setprecision(17);
+  for (const auto& q : r.path) {
+    for (std::size_t i = 0; i < q.size(); ++i) out.stream() << (i ? " " : "") << q[i];
+    out.stream() << "\n";
+  }
+  out.commit();
+}
+
+void runPlan(const PlanOptions& o) {
+  ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+  // Before any OMPL object exists: every RNG OMPL makes afterwards derives from this seed.
+  ompl::RNG::setSeed(o.seed);
+  auto scene = std::make_shared<const Scene>(loadSceneFile(o.scene, {o.instance}));
+  OmplProblem problem = makeOmplProblem(scene);
+  auto planner = makePlanner(o.planner, problem.si);
+  for (const auto& s : o.sets) {
+    const auto [name, value] = splitSetting(s);
+    setPlannerParameter(*planner, name, value);
+  }
+  if (o.list_params) {
+    for (const auto& [name, value] : plannerParameters(*planner)) {
+      std::cout << name << " = " << value << "\n";
+    }
+    return;
+  }
+  const double time_limit = o.time > 0 ? o.time : scene->time_limit;
+  RunResult r = runPlanner(problem, *planner, {time_limit});
+  r.planner = o.planner;
+  if (!o.path_out.empty()) {
+    if (!r.solved)
+      throw std::runtime_error("no exact solution, so no path for --path " + o.path_out);
+    writePath(o.path_out, r);
+  }
+  if (o.json) {
+    nlohmann::json j = {{"planner", r.planner},
+                        {"scene", scene->name},
+                        {"instance", scene->instance},
+                        {"seed", r.seed},
+                        {"time_limit", time_limit},
+                        {"solved", r.solved},
+                        {"t_init", optionalJson(r.t_init)},
+                        {"c_init", optionalJson(r.c_init)},
+                        {"c_final", optionalJson(r.c_final)},
+                        {"wall_time", r.wall_time},
+                        {"states", r.states},
+                        {"state_checks", r.state_checks},
+                        {"motion_checks", r.motion_checks}};
+    std::cout << j.dump() << "\n";
+  } else {
+    printHuman(*scene, r, time_limit);
+  }
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan on a scene with one planner and print the result");
+  cmd->add_option("--scene", o->scene, "Scene file (scenes/*.yaml)")->required();
+  cmd->add_option("--instance", o->instance, "Generator instance, 1..N (random_rectangles scenes)")
+      ->check(CLI::PositiveNumber);
+  std::string names;
+  for (const auto& p : plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
+  cmd->add_option("--planner", o->planner, "Planner, one of:" + names)->capture_default_str();
+  cmd->add_option("--time", o->time, "Time limit in seconds (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Random seed; same seed and inputs, same run")
+      ->capture_default_str();
+  cmd->add_option("--set", o->sets, "Planner parameter name=value (repeatable; see --list-params)");
+  cmd->add_option("--path", o->path_out, "Write the solution path, one waypoint per line");
+  cmd->add_flag("--json", o->json, "Print one JSON line instead of the table");
+  cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
+  cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");
+  cmd->callback([o] { runPlan(*o); });
+}
+
+}  // namespace fdit::cli

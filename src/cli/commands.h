@@ -1,0 +1,13 @@
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace fdit::cli {
+
+// Each subcommand registers its options and the work to do when it is chosen.
+void addPlanCommand(CLI::App& app);
+void addSceneCommand(CLI::App& app);
+
+}  // namespace fdit::cli

@@ -1,0 +1,29 @@
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "common/input_error.h"
+#include "common/usage_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"fdit: plan with FDIT* and its baselines, trace every decision, draw the traces"};
+  app.set_version_flag("--version", std::string("fdit ") + FDIT_VERSION);
+  app.require_subcommand(1);
+  fdit::cli::addPlanCommand(app);
+  fdit::cli::addSceneCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const fdit::InputError& e) {
+    std::cerr << "fdit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const fdit::UsageError& e) {
+    std::cerr << "fdit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fdit: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace fdit {
+
+// 64-bit FNV-1a of the bytes, as 16 lower-case hex digits. It identifies a scene file's
+// content in a trace header; it is not a cryptographic hash.
+std::string contentHash(std::string_view bytes);
+
+}  // namespace fdit

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ompl::base {
+class Planner;
+class SpaceInformation;
+}  // namespace ompl::base
+
+namespace fdit {
+
+struct PlannerInfo {
+  std::string name;     // what `fdit plan --planner` takes
+  std::string summary;  // one line for `fdit plan --help` and error messages
+};
+
+// Every planner this build offers, in the order `fdit` lists them.
+std::vector<PlannerInfo> plannerCatalogue();
+
+// A planner by name, with the paper's settings as defaults (200 samples a batch, rewire factor
+// 1.001, k-nearest, graph pruning, 5 % goal bias, exact solutions only). Unknown names throw
+// UsageError listing the known ones.
+std::shared_ptr<ompl::base::Planner> makePlanner(
+    const std::string& name, const std::shared_ptr<ompl::base::SpaceInformation>& si);
+
+// Sets one OMPL ParamSet parameter; an unknown name or a value OMPL refuses throws UsageError
+// that lists the planner's parameters.
+void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
+                         const std::string& value);
+
+// Every parameter of the planner with its current value, sorted by name.
+std::vector<std::pair<std::string, std::string>> plannerParameters(
+    const ompl::base::Planner& planner);
+
+}  // namespace fdit

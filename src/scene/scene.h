@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdit {
+
+// An axis-aligned box obstacle. Boxes are closed: a state on a face is in collision.
+struct Box {
+  std::vector<double> lower;
+  std::vector<double> upper;
+  std::string label;  // which generator or file entry made it, for figures and messages
+};
+
+struct RobotTask;  // a robot scene's model and world (robot/robot_task.h)
+
+// A planning problem: a box-bounded R^n, obstacles, start and goal. Generators in a scene file
+// are already expanded here, so a Scene is self-contained (and is what a trace embeds).
+struct Scene {
+  std::string name;
+  std::string description;
+  std::string source_path;  // the file it was loaded from; empty when built in code
+  std::string source_hash;  // contentHash() of that file's bytes
+
+  std::size_t dimension = 0;
+  std::vector<double> lower;  // bounds, one per axis
+  std::vector<double> upper;
+  std::vector<double> start;
+  std::vector<double> goal;
+  double goal_tolerance = 0.001;  // a state within this Euclidean distance of `goal` reaches it
+  double resolution = 0.001;      // motion checks test states this far apart (absolute length)
+  double time_limit = 1.0;        // default planning time in seconds (`fdit plan --time` overrides)
+
+  std::vector<Box> obstacles;
+  int instance = 0;        // the generator instance in use; 0 when the scene has none
+  int instance_count = 0;  // instances the scene offers (`--instance 1..instance_count`)
+
+  // Set for robot scenes: then the state space is the robot's joint space and `obstacles` is
+  // unused (the world lives in the task).
+  std::shared_ptr<const RobotTask> robot;
+};
+
+}  // namespace fdit

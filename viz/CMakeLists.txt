@@ -1,0 +1,1 @@
+# fdit_viz: everything that draws (added with the renderers).
