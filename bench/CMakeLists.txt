@@ -1,1 +1,1 @@
-
+# Benchmarks: programs that print ratios measured in one run (not timed tests).

@@ -1,1 +1,20 @@
+include(GoogleTest)
 
+# fdit_add_test(<name> SOURCES <files...> [LIBS <targets...>]): one GoogleTest executable whose
+# cases ctest discovers. Tests run from the source tree so they can read scenes/ and fixtures.
+function(fdit_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main fdit_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    FDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FDIT_BINARY="$<TARGET_FILE:fdit>")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)     # scenes, generators, validity, baselines, CLI
+add_subdirectory(nn)       # nearest-neighbour indices, force maths
+add_subdirectory(planner)  # EIT* core and FDIT*
+add_subdirectory(trace)    # trace round trips, truncation, determinism
+add_subdirectory(viz)      # what the 2D figures show
+add_subdirectory(robot)    # kinematics, collision, 3D view

@@ -1,0 +1,1 @@
+# Test suites of this area (see fdit_add_test in ../CMakeLists.txt).
