@@ -7,7 +7,9 @@ add_library(fdit_core STATIC
   common/yaml_access.cpp
   scene/generators.cpp
   scene/scene_file.cpp
+  validity/box_motion.cpp
   validity/box_world.cpp
+  validity/discrete_motion.cpp
   validity/make_checker.cpp
   validity/motion_checker.cpp
   problem/ompl_problem.cpp

@@ -1,6 +1,7 @@
 #include "planners/registry.h"
 
 #include <ompl/base/Planner.h>
+#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <functional>
@@ -69,7 +70,12 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
     throw UsageError("unknown parameter '" + name + "' for planner " + planner.getName() +
                      "; its parameters are: " + list);
   }
-  if (!planner.params().setParam(name, value)) {
+  // OMPL logs its own warning for a value it cannot parse; ours below says it better.
+  const auto level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const bool accepted = planner.params().setParam(name, value);
+  ompl::msg::setLogLevel(level);
+  if (!accepted) {
     throw UsageError("planner " + planner.getName() + " refused " + name + "=" + value +
                      " (see `fdit plan --planner ... --list-params` for the current values)");
   }

@@ -11,7 +11,6 @@
 #include <algorithm>
 
 #include "validity/make_checker.h"
-#include "validity/motion_checker.h"
 
 namespace ob = ompl::base;
 
@@ -43,24 +42,26 @@ class ValidityAdapter final : public ob::StateValidityChecker {
 class MotionAdapter final : public ob::MotionValidator {
  public:
   MotionAdapter(const ob::SpaceInformationPtr& si, std::shared_ptr<const StateChecker> checker,
-                double resolution, std::shared_ptr<CheckCounters> counters)
+                std::shared_ptr<const MotionChecker> motion,
+                std::shared_ptr<CheckCounters> counters)
       : ob::MotionValidator(si),
         checker_(std::move(checker)),
-        motion_(*checker_, resolution),
+        motion_(std::move(motion)),
         counters_(std::move(counters)) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     ++counters_->motion_checks;
-    const bool ok = motion_.isValid(values(s1), values(s2), &counters_->state_checks);
+    const bool ok = motion_->isValid(values(s1), values(s2), &counters_->state_checks);
     ok ? ++valid_ : ++invalid_;
     return ok;
   }
 
-  // Walks from s1 in resolution steps and reports the last valid state and its fraction.
+  // Walks from s1 in resolution steps and reports the last valid state and its fraction (OMPL's
+  // RRT-family planners use this to extend as far as they can; it is always discrete).
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
     ++counters_->motion_checks;
-    const std::uint64_t m = motion_.segments(values(s1), values(s2));
+    const std::uint64_t m = motion_->segments(values(s1), values(s2), si_->getStateDimension());
     ob::State* probe = si_->allocState();
     bool ok = true;
     std::uint64_t j = 1;
@@ -84,7 +85,7 @@ class MotionAdapter final : public ob::MotionValidator {
 
  private:
   std::shared_ptr<const StateChecker> checker_;
-  MotionChecker motion_;
+  std::shared_ptr<const MotionChecker> motion_;
   std::shared_ptr<CheckCounters> counters_;
 };
 
@@ -94,6 +95,7 @@ OmplProblem makeOmplProblem(std::shared_ptr<const Scene> scene) {
   OmplProblem p;
   p.scene = scene;
   p.checker = makeStateChecker(*scene);
+  p.motion = makeMotionChecker(*scene, *p.checker);
   p.counters = std::make_shared<CheckCounters>();
   const std::size_t n = scene->dimension;
 
@@ -110,8 +112,7 @@ OmplProblem makeOmplProblem(std::shared_ptr<const Scene> scene) {
 
   p.si = std::make_shared<ob::SpaceInformation>(space);
   p.si->setStateValidityChecker(std::make_shared<ValidityAdapter>(p.si, p.checker, p.counters));
-  p.si->setMotionValidator(
-      std::make_shared<MotionAdapter>(p.si, p.checker, scene->resolution, p.counters));
+  p.si->setMotionValidator(std::make_shared<MotionAdapter>(p.si, p.checker, p.motion, p.counters));
   p.si->setup();
 
   p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "validity/motion_checker.h"
 #include "validity/state_checker.h"
 
 namespace ompl::base {
@@ -25,6 +26,7 @@ struct CheckCounters {
 struct OmplProblem {
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const StateChecker> checker;
+  std::shared_ptr<const MotionChecker> motion;  // refers to *checker
   std::shared_ptr<ompl::base::SpaceInformation> si;
   std::shared_ptr<ompl::base::ProblemDefinition> pdef;
   std::shared_ptr<CheckCounters> counters;

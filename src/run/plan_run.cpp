@@ -51,7 +51,10 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
   if (r.solved) {
     const auto path = problem.pdef->getSolutionPath();
     r.c_final = path->cost(opt).value();
-    noteFirst(*r.c_final);  // a planner that reports neither way: first == final
+    if (!r.t_init) {  // a planner that reports neither way (RRT-Connect stops at its first)
+      r.t_init = r.wall_time;
+      r.c_init = r.c_final;
+    }
     auto* geometric = path->as<ompl::geometric::PathGeometric>();
     for (const ob::State* s : geometric->getStates()) {
       const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;

@@ -14,7 +14,15 @@ struct Box {
   std::string label;  // which generator or file entry made it, for figures and messages
 };
 
-struct RobotTask;  // a robot scene's model and world (robot/robot_task.h)
+struct RobotTask;
+
+// How straight motions are validated. Box worlds default to exact segment tests, so paths are
+// collision-free everywhere; `discrete` tests states `resolution` apart, as OMPL and PDT do, and
+// is what robot scenes use.
+enum class MotionCheck {
+  kExact,
+  kDiscrete
+};  // a robot scene's model and world (robot/robot_task.h)
 
 // A planning problem: a box-bounded R^n, obstacles, start and goal. Generators in a scene file
 // are already expanded here, so a Scene is self-contained (and is what a trace embeds).
@@ -30,8 +38,10 @@ struct Scene {
   std::vector<double> start;
   std::vector<double> goal;
   double goal_tolerance = 0.001;  // a state within this Euclidean distance of `goal` reaches it
-  double resolution = 0.001;      // motion checks test states this far apart (absolute length)
-  double time_limit = 1.0;        // default planning time in seconds (`fdit plan --time` overrides)
+  double resolution = 0.001;      // discrete motion checks test states this far apart; also
+                                  // the unit of EIT*'s effort heuristic (states per edge)
+  MotionCheck motion_check = MotionCheck::kExact;
+  double time_limit = 1.0;  // default planning time in seconds (`fdit plan --time` overrides)
 
   std::vector<Box> obstacles;
   int instance = 0;        // the generator instance in use; 0 when the scene has none

@@ -43,7 +43,7 @@ class SceneParser {
     y_.requireMap(root, "the scene");
     y_.checkKeys(root,
                  {"name", "description", "dimension", "bounds", "start", "goal", "resolution",
-                  "time_limit", "obstacles", "generators"},
+                  "motion_check", "time_limit", "obstacles", "generators"},
                  "the scene");
     Scene s;
     if (root["name"]) s.name = y_.text(root["name"], "name");
@@ -54,6 +54,17 @@ class SceneParser {
     s.dimension = static_cast<std::size_t>(n);
     parseBounds(y_.require(root, "bounds", "the scene"), s);
     if (root["resolution"]) s.resolution = y_.positive(root["resolution"], "resolution");
+    if (root["motion_check"]) {
+      const std::string m = y_.text(root["motion_check"], "motion_check");
+      if (m == "exact") {
+        s.motion_check = MotionCheck::kExact;
+      } else if (m == "discrete") {
+        s.motion_check = MotionCheck::kDiscrete;
+      } else {
+        y_.fail(root["motion_check"],
+                "expected motion_check to be exact or discrete, got '" + m + "'");
+      }
+    }
     if (root["time_limit"]) s.time_limit = y_.positive(root["time_limit"], "time_limit");
     if (root["obstacles"]) parseObstacles(root["obstacles"], s);
     if (root["generators"]) parseGenerators(root["generators"], root, s);
@@ -295,6 +306,8 @@ std::string sceneToYaml(const Scene& s) {
   out << YAML::Key << "tolerance" << YAML::Value << s.goal_tolerance;
   out << YAML::EndMap;
   out << YAML::Key << "resolution" << YAML::Value << s.resolution;
+  out << YAML::Key << "motion_check" << YAML::Value
+      << (s.motion_check == MotionCheck::kExact ? "exact" : "discrete");
   out << YAML::Key << "time_limit" << YAML::Value << s.time_limit;
   if (!s.obstacles.empty()) {
     out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;

@@ -1,6 +1,7 @@
 #include "validity/box_world.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace fdit {
 
@@ -41,6 +42,29 @@ int BoxWorld::boxContaining(const double* q) const {
     if (inside) return box_index_[b];
   }
   return -1;
+}
+
+bool BoxWorld::segmentIsFree(const double* a, const double* b) const {
+  const std::size_t count = box_start_.size() - 1;
+  for (std::size_t box = 0; box < count; ++box) {
+    // The segment's parameter range inside the box is the intersection of its ranges inside
+    // each constrained slab; the box is hit when that intersection is not empty.
+    double t0 = 0.0, t1 = 1.0;
+    for (std::uint32_t i = box_start_[box]; t0 <= t1 && i < box_start_[box + 1]; ++i) {
+      const Interval& iv = intervals_[i];
+      const double from = a[iv.axis], d = b[iv.axis] - from;
+      if (d == 0.0) {
+        if (from < iv.lo || from > iv.hi) t1 = -1.0;
+        continue;
+      }
+      double enter = (iv.lo - from) / d, leave = (iv.hi - from) / d;
+      if (enter > leave) std::swap(enter, leave);
+      if (enter > t0) t0 = enter;
+      if (leave < t1) t1 = leave;
+    }
+    if (t0 <= t1) return false;
+  }
+  return true;
 }
 
 bool BoxWorld::isValid(const double* q) const {

@@ -17,6 +17,8 @@ class BoxWorld final : public StateChecker {
 
   std::size_t dimension() const override { return lower_.size(); }
   bool isValid(const double* q) const override;
+  // True when no point of the closed segment a-b lies in a box (slab test; bounds not checked).
+  bool segmentIsFree(const double* a, const double* b) const;
   // Index (into the boxes given) of the first box containing q, or -1; bounds are not checked.
   int boxContaining(const double* q) const;
 

@@ -2,13 +2,24 @@
 
 #include <stdexcept>
 
+#include "validity/box_motion.h"
 #include "validity/box_world.h"
+#include "validity/discrete_motion.h"
 
 namespace fdit {
 
 std::unique_ptr<StateChecker> makeStateChecker(const Scene& scene) {
   if (scene.robot) throw std::logic_error("robot scenes are not supported by this build");
   return std::make_unique<BoxWorld>(scene);
+}
+
+std::unique_ptr<MotionChecker> makeMotionChecker(const Scene& scene, const StateChecker& states) {
+  if (scene.motion_check == MotionCheck::kExact) {
+    const auto* world = dynamic_cast<const BoxWorld*>(&states);
+    if (!world) throw std::logic_error("exact motion checks need a box world");
+    return std::make_unique<BoxMotionChecker>(*world, scene.resolution);
+  }
+  return std::make_unique<DiscreteMotionChecker>(states, scene.resolution);
 }
 
 }  // namespace fdit

@@ -3,11 +3,16 @@
 #include <memory>
 
 #include "scene/scene.h"
+#include "validity/motion_checker.h"
 #include "validity/state_checker.h"
 
 namespace fdit {
 
 // The checker a scene needs: its box world, or for a robot scene the robot's collision model.
 std::unique_ptr<StateChecker> makeStateChecker(const Scene& scene);
+
+// The motion checker the scene asks for (`motion_check`), over `states` (which it must outlive
+// and must be the checker makeStateChecker made for this scene).
+std::unique_ptr<MotionChecker> makeMotionChecker(const Scene& scene, const StateChecker& states);
 
 }  // namespace fdit

@@ -1,31 +1,26 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
-#include "validity/state_checker.h"
 
 namespace fdit {
 
-// Discrete motion validation at an absolute resolution: a straight segment a→b is valid when
-// b and every state at most `resolution` apart along it are valid. States are tested coarse to
-// fine (bisection order), so a blocked segment is usually rejected after a few checks.
+// Validation of straight motions a→b. `a` is assumed valid (it is already in a tree).
+// Every checker also measures a segment in `segments()` — the number of states a discrete check
+// at the scene's resolution tests — which is the unit of EIT*'s effort heuristic, whatever
+// method decides validity.
 class MotionChecker {
  public:
-  MotionChecker(const StateChecker& states, double resolution);
+  explicit MotionChecker(double resolution);
+  virtual ~MotionChecker() = default;
 
   double resolution() const { return resolution_; }
-  const StateChecker& states() const { return states_; }
+  std::uint64_t segments(const double* a, const double* b, std::size_t dimension) const;
 
-  // `a` is assumed valid (it is already in the tree). Adds the states tested to *checks.
-  bool isValid(const double* a, const double* b, std::uint64_t* checks) const;
-  // Number of segments a→b is cut into; the segment needs segments() state checks at most.
-  std::uint64_t segments(const double* a, const double* b) const;
+  // Adds the single-state validity tests it made to *state_checks (when not null).
+  virtual bool isValid(const double* a, const double* b, std::uint64_t* state_checks) const = 0;
 
  private:
-  const StateChecker& states_;
   double resolution_;
-  mutable std::vector<double> scratch_;
 };
 
 }  // namespace fdit

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+#include <ompl/base/Planner.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "planners/registry.h"
+#include "run/plan_run.h"
+#include "scene/scene_file.h"
+#include "support/path_check.h"
+
+namespace fdit {
+namespace {
+
+struct Case {
+  const char* planner;
+  const char* scene;
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.planner << " on " << c.scene;
+}
+
+class BaselineSolves : public ::testing::TestWithParam<Case> {};
+
+// Each baseline solves the scene within the scene's own time limit on fixed seeds, and the
+// path it returns is collision-free at ten times the scene's resolution.
+TEST_P(BaselineSolves, WithinTheScenesTimeLimitWithAValidPath) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(42);
+  const auto scene = std::make_shared<const Scene>(
+      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + GetParam().scene + ".yaml"));
+  int solved = 0;
+  constexpr int kRuns = 3;
+  for (int run = 0; run < kRuns; ++run) {
+    OmplProblem problem = makeOmplProblem(scene);
+    auto planner = makePlanner(GetParam().planner, problem.si);
+    const RunResult r = runPlanner(problem, *planner, {scene->time_limit});
+    if (!r.solved) continue;
+    ++solved;
+    EXPECT_TRUE(pathIsValid(*scene, *problem.checker, r.path));
+    EXPECT_NEAR(pathLength(r.path), *r.c_final, 1e-9);
+    EXPECT_LE(*r.c_final, *r.c_init + 1e-12);
+    EXPECT_LE(*r.t_init, r.wall_time);
+    EXPECT_GT(r.state_checks, 0u);
+  }
+  EXPECT_EQ(solved, kRuns);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Planners, BaselineSolves,
+    ::testing::Values(Case{"rrtconnect", "corridor-2d"}, Case{"rrtconnect", "dw-r4"},
+                      Case{"informed-rrtstar", "corridor-2d"}, Case{"informed-rrtstar", "dw-r4"},
+                      Case{"bitstar", "corridor-2d"}, Case{"bitstar", "dw-r4"},
+                      Case{"abitstar", "corridor-2d"}, Case{"abitstar", "dw-r4"},
+                      Case{"aitstar", "corridor-2d"}, Case{"aitstar", "dw-r4"}),
+    [](const auto& p) {
+      std::string name = std::string(p.param.planner) + "_" + p.param.scene;
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
+
+TEST(PlannerRegistry, UnknownNamesListTheKnownOnes) {
+  const auto scene = std::make_shared<const Scene>(
+      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml"));
+  OmplProblem problem = makeOmplProblem(scene);
+  try {
+    makePlanner("rrt-sharp", problem.si);
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("aitstar"), std::string::npos) << e.what();
+  }
+  auto planner = makePlanner("bitstar", problem.si);
+  try {
+    setPlannerParameter(*planner, "samples", "100");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("samples_per_batch"), std::string::npos) << e.what();
+  }
+  setPlannerParameter(*planner, "samples_per_batch", "123");
+  bool found = false;
+  for (const auto& [name, value] : plannerParameters(*planner)) {
+    if (name == "samples_per_batch") found = value == "123";
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(PlannerRegistry, PaperSettingsAreTheDefaults) {
+  const auto scene = std::make_shared<const Scene>(
+      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml"));
+  OmplProblem problem = makeOmplProblem(scene);
+  for (const char* name : {"bitstar", "abitstar", "aitstar"}) {
+    auto planner = makePlanner(name, problem.si);
+    std::map<std::string, std::string> p;
+    planner->params().getParams(p);
+    EXPECT_EQ(p["samples_per_batch"], "200") << name;
+    EXPECT_EQ(std::stod(p["rewire_factor"]), 1.001) << name;
+    EXPECT_EQ(p["use_k_nearest"], "1") << name;
+    EXPECT_EQ(p["use_graph_pruning"], "1") << name;
+  }
+  auto rrt = makePlanner("informed-rrtstar", problem.si);
+  std::map<std::string, std::string> p;
+  rrt->params().getParams(p);
+  EXPECT_EQ(std::stod(p["goal_bias"]), 0.05);
+}
+
+}  // namespace
+}  // namespace fdit

@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+
+namespace fdit {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fdit-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::size_t filesInDir() const {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, PlanPrintsASolvedResult) {
+  const auto r = runCommand(fditCommand("plan --scene scenes/dw-r4.yaml --planner aitstar"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("solved          yes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("c_init"), std::string::npos);
+}
+
+TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
+  const std::string path = (dir_ / "path.txt").string();
+  const auto r =
+      runCommand(fditCommand("plan --scene scenes/corridor-2d.yaml --planner rrtconnect "
+                             "--seed 3 --json --path " +
+                             path));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["planner"], "rrtconnect");
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_TRUE(j["solved"].get<bool>());
+  EXPECT_TRUE(j["t_init"].is_number());
+  EXPECT_TRUE(j["c_init"].is_number());
+  EXPECT_TRUE(j["c_final"].is_number());
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first.substr(0, 3), "0.1");  // the path starts at the start state
+}
+
+struct BadRun {
+  const char* name;
+  std::string args;
+  const char* expected;
+};
+
+void PrintTo(const BadRun& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<BadRun> {};
+
+// Bad input: one message naming what is wrong, exit code 2, and no output file left behind.
+TEST_P(CliBadInput, ExitsWithCode2AndLeavesNoFiles) {
+  const std::string bad_scene = write("bad.yaml",
+                                      "dimension: 2\nbounds: [0, 1]\nstart: [0.1, 0.1]\n"
+                                      "goal: {state: [0.9]}\n");
+  std::string args = GetParam().args;
+  const std::string out = (dir_ / "out.txt").string();
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"BAD", bad_scene}, {"OUT", out}}) {
+    for (auto at = args.find(key); at != std::string::npos; at = args.find(key))
+      args.replace(at, key.size(), value);
+  }
+  const std::size_t before = filesInDir();
+  const auto r = runCommand(fditCommand(args));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  EXPECT_EQ(filesInDir(), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(
+        BadRun{"missing_file", "plan --scene nothing-here.yaml --path OUT",
+               "nothing-here.yaml: cannot read"},
+        BadRun{"bad_scene", "plan --scene BAD --path OUT", "bad.yaml:4:"},
+        BadRun{"unknown_planner", "plan --scene scenes/dw-r4.yaml --planner rrt-sharp --path OUT",
+               "unknown planner 'rrt-sharp'"},
+        BadRun{"unknown_parameter",
+               "plan --scene scenes/dw-r4.yaml --planner bitstar --set colour=red --path OUT",
+               "unknown parameter 'colour'"},
+        BadRun{"bad_parameter_value",
+               "plan --scene scenes/dw-r4.yaml --planner bitstar --set samples_per_batch=many "
+               "--path OUT",
+               "refused samples_per_batch=many"},
+        BadRun{"malformed_set", "plan --scene scenes/dw-r4.yaml --set colour --path OUT",
+               "--set expects name=value"},
+        BadRun{"bad_instance", "plan --scene scenes/rr-r4.yaml --instance 12 --path OUT",
+               "outside this scene's instances 1..10"},
+        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST_F(Cli, SceneCheckSummarisesAScene) {
+  const auto r = runCommand(fditCommand("scene check scenes/rr-r16.yaml --instance 2"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("dimension      16"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("boxes          35"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("instance       2 of 10"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("free fraction"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fdit

@@ -1,0 +1,172 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "common/input_error.h"
+#include "scene/scene_file.h"
+#include "scene_text.h"
+
+namespace fdit {
+namespace {
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// Loads `text` expecting an InputError; returns it for the caller to inspect.
+InputError loadError(const std::string& text) {
+  try {
+    loadSceneText(text, "bad.yaml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return InputError({}, "");
+}
+
+TEST(SceneFile, ParsesAValidScene) {
+  const Scene s = loadSceneText(validSceneText(), "tiny.yaml");
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.dimension, 2u);
+  EXPECT_EQ(s.lower, (std::vector<double>{0, 0}));
+  EXPECT_EQ(s.upper, (std::vector<double>{1, 1}));
+  EXPECT_EQ(s.start, (std::vector<double>{0.1, 0.1}));
+  EXPECT_EQ(s.goal, (std::vector<double>{0.9, 0.9}));
+  EXPECT_DOUBLE_EQ(s.goal_tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(s.resolution, 0.01);
+  EXPECT_DOUBLE_EQ(s.time_limit, 0.5);
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_EQ(s.obstacles[0].upper, (std::vector<double>{0.6, 0.7}));
+  EXPECT_EQ(s.source_hash.size(), 16u);
+}
+
+TEST(SceneFile, SpanBoxesFillTheUnnamedAxes) {
+  const Scene s = loadSceneText(
+      "dimension: 4\nbounds: [0, 1]\nstart: [0.1, 0.1, 0.1, 0.1]\n"
+      "goal: {state: [0.9, 0.9, 0.9, 0.9]}\nobstacles:\n  - span: {1: [0.2, 0.3]}\n",
+      "span.yaml");
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_EQ(s.obstacles[0].lower, (std::vector<double>{0, 0.2, 0, 0}));
+  EXPECT_EQ(s.obstacles[0].upper, (std::vector<double>{1, 0.3, 1, 1}));
+}
+
+TEST(SceneFile, ExpandedYamlReadsBackExactly) {
+  for (const char* file : {"scenes/rr-r8.yaml", "scenes/dw-r16.yaml", "scenes/corridor-2d.yaml"}) {
+    const Scene a = loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/" + file, {});
+    const Scene b = loadSceneText(sceneToYaml(a), "expanded.yaml");
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.start, b.start);
+    EXPECT_EQ(a.goal, b.goal);
+    EXPECT_EQ(a.goal_tolerance, b.goal_tolerance);
+    EXPECT_EQ(a.resolution, b.resolution);
+    EXPECT_EQ(a.time_limit, b.time_limit);
+    ASSERT_EQ(a.obstacles.size(), b.obstacles.size()) << file;
+    for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+      EXPECT_EQ(a.obstacles[i].lower, b.obstacles[i].lower);
+      EXPECT_EQ(a.obstacles[i].upper, b.obstacles[i].upper);
+      EXPECT_EQ(a.obstacles[i].label, b.obstacles[i].label);
+    }
+  }
+}
+
+struct BadCase {
+  const char* name;
+  std::string text;
+  int line;              // expected 1-based line (0: the file as a whole; -1: any line)
+  const char* expected;  // a phrase the message must contain
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class SceneFileBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SceneFileBadInput, NamesFileLineAndWhatWasExpected) {
+  const BadCase& c = GetParam();
+  const InputError e = loadError(c.text);
+  EXPECT_EQ(e.where().file, "bad.yaml");
+  if (c.line >= 0) {
+    EXPECT_EQ(e.where().line, c.line) << e.what();
+  } else {
+    EXPECT_GT(e.where().line, 0) << e.what();
+  }
+  EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+}
+
+const std::string kValid = validSceneText();
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SceneFileBadInput,
+    ::testing::Values(
+        BadCase{"syntax", replaced(kValid, "bounds: [0, 1]", "bounds: [0, 1"), -1,
+                "YAML syntax error"},
+        BadCase{"unknown_key", kValid + "colour: red\n", 13, "unknown key 'colour'"},
+        BadCase{"missing_dimension", replaced(kValid, "dimension: 2\n", ""), 1,
+                "missing 'dimension'"},
+        BadCase{"missing_start", replaced(kValid, "start: [0.1, 0.1]\n", ""), 1, "missing 'start'"},
+        BadCase{"start_length", replaced(kValid, "start: [0.1, 0.1]", "start: [0.1, 0.1, 0.1]"), 4,
+                "list of 2 numbers"},
+        BadCase{"goal_length", replaced(kValid, "state: [0.9, 0.9]", "state: [0.9]"), 6,
+                "list of 2 numbers"},
+        BadCase{"start_out_of_bounds", replaced(kValid, "start: [0.1, 0.1]", "start: [1.5, 0.1]"),
+                4, "outside the bounds"},
+        BadCase{"start_in_collision", replaced(kValid, "start: [0.1, 0.1]", "start: [0.5, 0.5]"), 4,
+                "in collision"},
+        BadCase{"goal_in_collision", replaced(kValid, "state: [0.9, 0.9]", "state: [0.5, 0.2]"), 6,
+                "in collision"},
+        BadCase{"non_numeric", replaced(kValid, "resolution: 0.01", "resolution: fine"), 8,
+                "expected a finite number"},
+        BadCase{"negative_resolution", replaced(kValid, "resolution: 0.01", "resolution: -1"), 8,
+                "positive"},
+        BadCase{"negative_width", replaced(kValid, "upper: [0.6, 0.7]", "upper: [0.3, 0.7]"), 11,
+                "negative width"},
+        BadCase{"empty_bounds", replaced(kValid, "bounds: [0, 1]", "bounds: [1, 0]"), 3,
+                "lower must be below upper"},
+        BadCase{"unknown_generator", kValid + "generators:\n  - type: mountains\n", 14,
+                "unknown generator type"},
+        BadCase{"not_a_map", "just text\n", 1, "mapping"}, BadCase{"empty", "", 0, "empty"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(SceneFile, UnreadableFileIsAnInputError) {
+  try {
+    loadSceneFile("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "/nonexistent/scene.yaml");
+    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
+  }
+}
+
+TEST(SceneFile, InstanceOutsideTheScenesInstancesIsAnError) {
+  const std::string rr = std::string(FDIT_SOURCE_DIR) + "/scenes/rr-r4.yaml";
+  EXPECT_THROW(loadSceneFile(rr, {11}), InputError);
+  EXPECT_THROW(loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml", {2}), InputError);
+  EXPECT_EQ(loadSceneFile(rr, {10}).instance, 10);
+  EXPECT_EQ(loadSceneFile(rr).instance, 1);
+  EXPECT_EQ(loadSceneFile(rr).instance_count, 10);
+}
+
+TEST(SceneFile, EveryShippedSceneLoads) {
+  for (const char* f :
+       {"corridor-2d", "dw-r2", "dw-r4", "dw-r8", "dw-r16", "rr-r2", "rr-r4", "rr-r8", "rr-r16"}) {
+    EXPECT_NO_THROW(loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml")) << f;
+  }
+}
+
+TEST(SceneFile, ShippedScenesCarryThePapersTimeLimits) {
+  auto limit = [](const char* f) {
+    return loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml").time_limit;
+  };
+  EXPECT_DOUBLE_EQ(limit("dw-r4"), 0.3);
+  EXPECT_DOUBLE_EQ(limit("dw-r8"), 0.6);
+  EXPECT_DOUBLE_EQ(limit("dw-r16"), 1.0);
+  EXPECT_DOUBLE_EQ(limit("rr-r4"), 1.2);
+  EXPECT_DOUBLE_EQ(limit("rr-r8"), 3.0);
+  EXPECT_DOUBLE_EQ(limit("rr-r16"), 5.0);
+}
+
+}  // namespace
+}  // namespace fdit
