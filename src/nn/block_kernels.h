@@ -1,0 +1,154 @@
+#pragma once
+
+// Internal to PointIndex: the per-query distance kernels. Each computes, for the lanes of one
+// block, the very operations of Metric::squaredDistance in the same order (metric.cpp), so a
+// distance found here equals the reference bit for bit. Empty or removed lanes hold NaN
+// coordinates; their distances are NaN and fail every `<=` test, which keeps the hot loops
+// free of per-point checks.
+
+#include <cstddef>
+#include <limits>
+
+#include "nn/block_layout.h"
+#include "nn/metric.h"
+
+namespace fdit::nn {
+
+template <Metric::Kind K>
+class QueryKernel;
+
+template <>
+class QueryKernel<Metric::Kind::kEuclidean> {
+ public:
+  QueryKernel(const Metric&, const double* q, std::size_t n) : q_(q), n_(n) {}
+
+  void distances(const double* block, double* out) const {
+    double acc[kBlockLanes] = {};
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double qi = q_[i];
+      const double* x = block + i * kBlockLanes;
+      for (std::size_t j = 0; j < kBlockLanes; ++j) {
+        const double d = x[j] - qi;
+        acc[j] += d * d;
+      }
+    }
+    for (std::size_t j = 0; j < kBlockLanes; ++j) out[j] = acc[j];
+  }
+
+  // A lower bound on distances() for any point in the box [lo, hi]: the same sum with each
+  // axis's difference replaced by the gap to the box, never larger, and IEEE rounding is
+  // monotonic, so the bound holds for the computed values, not only the real ones.
+  double lowerBound(const double* lo, const double* hi) const {
+    double acc = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      double g = 0;
+      if (q_[i] < lo[i]) {
+        g = lo[i] - q_[i];
+      } else if (q_[i] > hi[i]) {
+        g = q_[i] - hi[i];
+      }
+      acc += g * g;
+    }
+    return acc;
+  }
+
+ private:
+  const double* q_;
+  std::size_t n_;
+};
+
+template <>
+class QueryKernel<Metric::Kind::kAxisWeighted> {
+ public:
+  QueryKernel(const Metric& m, const double* q, std::size_t n)
+      : q_(q), w_(m.inverseScales()), n_(n) {}
+
+  void distances(const double* block, double* out) const {
+    double acc[kBlockLanes] = {};
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double qi = q_[i];
+      const double wi = w_[i];
+      const double* x = block + i * kBlockLanes;
+      for (std::size_t j = 0; j < kBlockLanes; ++j) {
+        const double d = (x[j] - qi) * wi;
+        acc[j] += d * d;
+      }
+    }
+    for (std::size_t j = 0; j < kBlockLanes; ++j) out[j] = acc[j];
+  }
+
+  // Exact for this metric: the k-d tree prunes with the weighted gap, no bounding factor.
+  double lowerBound(const double* lo, const double* hi) const {
+    double acc = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      double g = 0;
+      if (q_[i] < lo[i]) {
+        g = (lo[i] - q_[i]) * w_[i];
+      } else if (q_[i] > hi[i]) {
+        g = (q_[i] - hi[i]) * w_[i];
+      }
+      acc += g * g;
+    }
+    return acc;
+  }
+
+ private:
+  const double* q_;
+  const double* w_;
+  std::size_t n_;
+};
+
+template <>
+class QueryKernel<Metric::Kind::kOriented> {
+ public:
+  QueryKernel(const Metric& m, const double* q, std::size_t n)
+      : euclidean_(m, q, n),
+        q_(q),
+        u_(m.direction()),
+        n_(n),
+        inverse_along_sq_(m.inverseAlongSquared()),
+        inverse_across_sq_(m.inverseAcrossSquared()) {
+    // The box bound is lowerFactor^2 * (Euclidean gap)^2. The computed spheroid distance can
+    // fall below its real value by a relative error of about n * eps * (upper/lower)^2 (the
+    // perpendicular part is a difference); shrink the bound by far more than that.
+    const double ratio = m.upperFactor() / m.lowerFactor();
+    const double slack =
+        16.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * ratio * ratio;
+    bound_factor_ = slack < 1 ? m.lowerFactor() * m.lowerFactor() * (1 - slack) : 0;
+  }
+
+  void distances(const double* block, double* out) const {
+    double sum_sq[kBlockLanes] = {};
+    double along[kBlockLanes] = {};
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double qi = q_[i];
+      const double ui = u_[i];
+      const double* x = block + i * kBlockLanes;
+      for (std::size_t j = 0; j < kBlockLanes; ++j) {
+        const double d = x[j] - qi;
+        sum_sq[j] += d * d;
+        along[j] += ui * d;
+      }
+    }
+    for (std::size_t j = 0; j < kBlockLanes; ++j) {
+      const double t2 = along[j] * along[j];
+      const double perpendicular = sum_sq[j] - t2;
+      out[j] =
+          t2 * inverse_along_sq_ + (perpendicular > 0 ? perpendicular : 0.0) * inverse_across_sq_;
+    }
+  }
+
+  double lowerBound(const double* lo, const double* hi) const {
+    return bound_factor_ * euclidean_.lowerBound(lo, hi);
+  }
+
+ private:
+  QueryKernel<Metric::Kind::kEuclidean> euclidean_;
+  const double* q_;
+  const double* u_;
+  std::size_t n_;
+  double inverse_along_sq_, inverse_across_sq_;
+  double bound_factor_ = 0;
+};
+
+}  // namespace fdit::nn

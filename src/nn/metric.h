@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace fdit::nn {
+
+// Largest dimension a Metric (and so a PointIndex) takes. The metric keeps its per-axis
+// numbers inline so that building one per query allocates nothing; the paper's problems go
+// up to R^16 and the robot has 8 joints.
+constexpr std::size_t kMaxDimension = 64;
+
+// The distance of one query, a small value type. Three families:
+// - euclidean:    d(x, y) = |x - y|.
+// - axisWeighted: d(x, y) = sqrt(sum_i ((x_i - y_i) / v_i)^2), v_i > 0 (the paper's
+//                 Definition 1); its unit ball is the ellipsoid with semi-axes v_i.
+// - oriented:     a spheroid with semi-axis `along` on the unit vector u and `across` in every
+//                 direction perpendicular to it:
+//                 d^2 = (u.w)^2 / along^2 + (|w|^2 - (u.w)^2) / across^2, w = x - y.
+// Every metric satisfies lowerFactor() * |x - y| <= d(x, y) <= upperFactor() * |x - y|.
+//
+// squaredDistance() is the definition the index is exact against: the index computes each
+// point's distance with the same operations in the same order, so its results and
+// distances equal a brute-force scan with this function bit for bit.
+class Metric {
+ public:
+  enum class Kind : std::uint8_t { kEuclidean, kAxisWeighted, kOriented };
+
+  // All three throw std::invalid_argument for a dimension outside [1, kMaxDimension] or a
+  // non-finite or non-positive scale. `direction` need not be unit length, only nonzero.
+  static Metric euclidean(std::size_t dimension);
+  static Metric axisWeighted(const double* v, std::size_t dimension);
+  static Metric oriented(const double* direction, std::size_t dimension, double along,
+                         double across);
+
+  Kind kind() const { return kind_; }
+  std::size_t dimension() const { return dimension_; }
+  double lowerFactor() const { return lower_factor_; }  // 1 / largest semi-axis
+  double upperFactor() const { return upper_factor_; }  // 1 / smallest semi-axis
+
+  double squaredDistance(const double* x, const double* y) const;
+  double distance(const double* x, const double* y) const;
+
+  // The numbers the index's kernels use. axisWeighted: 1 / v_i (1 for euclidean).
+  const double* inverseScales() const { return inverse_scale_; }
+  // oriented: the unit vector u, and 1 / along^2, 1 / across^2.
+  const double* direction() const { return direction_; }
+  double inverseAlongSquared() const { return inverse_along_sq_; }
+  double inverseAcrossSquared() const { return inverse_across_sq_; }
+
+ private:
+  Metric(Kind kind, std::size_t dimension);
+
+  Kind kind_;
+  std::uint32_t dimension_;
+  double lower_factor_ = 1, upper_factor_ = 1;
+  double inverse_along_sq_ = 1, inverse_across_sq_ = 1;
+  double inverse_scale_[kMaxDimension];
+  double direction_[kMaxDimension];
+};
+
+}  // namespace fdit::nn

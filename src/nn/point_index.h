@@ -1,0 +1,83 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "nn/kd_tree.h"
+#include "nn/metric.h"
+#include "nn/neighbour.h"
+#include "nn/point_blocks.h"
+
+namespace fdit::nn {
+
+// How a PointIndex answers queries. kAuto picks by dimension, from bench/knn_bench.cpp's
+// measurements on uniform points: a k-d tree up to kKdTreeMaxDimension, a linear scan above
+// it (in R^16 a k-d tree visits nearly every leaf and a plain scan is faster).
+enum class Structure : std::uint8_t { kAuto, kKdTree, kScan };
+constexpr std::size_t kKdTreeMaxDimension = 12;
+
+const char* structureName(Structure structure);
+
+// A dynamic set of points in R^n with stable ids and EXACT nearest-neighbour queries under a
+// per-query Metric. Results are sorted by (squared distance, id) and equal a brute-force scan
+// with Metric::squaredDistance, distances included, bit for bit.
+//
+// Built for the planner's rhythm: add a batch, query many times, prune. Points added since
+// the last (re)build are scanned linearly; a query rebuilds the k-d tree first when more than
+// kTailLimit points were added or more than an eighth of the tree's points were removed.
+// Queries reuse the caller's `out` vector and allocate nothing once it has grown. Queries are
+// not const (they may rebuild) and not thread-safe: one index per thread.
+class PointIndex {
+ public:
+  // Throws std::invalid_argument for a dimension outside [1, kMaxDimension].
+  explicit PointIndex(std::size_t dimension, Structure structure = Structure::kAuto);
+
+  std::size_t dimension() const { return store_.dimension(); }
+  std::size_t size() const { return store_.size(); }
+  bool contains(Id id) const { return store_.contains(id); }
+  // The structure in use (kAuto resolved).
+  Structure structure() const { return structure_; }
+
+  // Adds one point; `x` holds dimension() coordinates. Throws std::invalid_argument for
+  // id == kNoId, an id already present or a non-finite coordinate (and adds nothing).
+  void add(Id id, const double* x);
+  // Adds `count` points, coordinates row-major. All or nothing, errors as above.
+  void add(const Id* ids, const double* x, std::size_t count);
+  // Throws std::invalid_argument when the id is not present.
+  void remove(Id id);
+  // Writes the point's dimension() coordinates; throws when the id is not present.
+  void coordinates(Id id, double* out) const;
+  void reserve(std::size_t points) { store_.reserve(points); }
+
+  // The min(k, size) nearest points to q under `metric`, sorted by (squared distance, id);
+  // `exclude_id` is left out (pass the query vertex's own id). Replaces `out`'s contents.
+  void nearest(const double* q, std::size_t k, const Metric& metric, std::vector<Neighbour>& out,
+               Id exclude_id = kNoId);
+  // Every point with squared distance <= radius * radius, in the same order. radius >= 0;
+  // infinity returns every point.
+  void withinRadius(const double* q, double radius, const Metric& metric,
+                    std::vector<Neighbour>& out, Id exclude_id = kNoId);
+
+  // Builds the k-d tree now (no-op for kScan); queries do this themselves when due. Useful to
+  // take the rebuild out of a timed section.
+  void rebuild();
+
+  static constexpr std::size_t kTailLimit = 4 * kBlockLanes;
+
+ private:
+  void rebuildIfDue();
+  void checkQuery(const double* q, const Metric& metric) const;
+  template <class Result>
+  void search(const double* q, const Metric& metric, Result& result) const;
+
+  PointBlocks store_;
+  KdTree tree_;
+  Structure structure_;
+  // Rebuild scratch, kept to reuse its capacity.
+  std::vector<double> scratch_coords_;
+  std::vector<Id> scratch_ids_;
+  std::vector<std::uint32_t> scratch_order_;
+};
+
+}  // namespace fdit::nn
