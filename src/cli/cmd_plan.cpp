@@ -21,7 +21,8 @@ struct PlanOptions {
   std::string scene;
   int instance = 0;
   std::string planner = "aitstar";
-  double time = 0;  // 0: the scene's time limit
+  double time = 0;       // 0: the scene's time limit
+  unsigned batches = 0;  // 0: no batch limit
   std::uint32_t seed = 1;
   std::vector<std::string> sets;
   std::string path_out;
@@ -86,6 +87,12 @@ void runPlan(const PlanOptions& o) {
     const auto [name, value] = splitSetting(s);
     setPlannerParameter(*planner, name, value);
   }
+  if (o.batches > 0) {
+    if (!planner->params().hasParam("max_batches")) {
+      throw UsageError("planner " + o.planner + " has no batch limit; --batches needs eit or fdit");
+    }
+    setPlannerParameter(*planner, "max_batches", std::to_string(o.batches));
+  }
   if (o.list_params) {
     for (const auto& [name, value] : plannerParameters(*planner)) {
       std::cout << name << " = " << value << "\n";
@@ -114,6 +121,12 @@ void runPlan(const PlanOptions& o) {
                         {"states", r.states},
                         {"state_checks", r.state_checks},
                         {"motion_checks", r.motion_checks}};
+    // Whatever else the planner reports (batches, queries, ...), by OMPL progress property name.
+    nlohmann::json progress = nlohmann::json::object();
+    for (const auto& [name, property] : planner->getPlannerProgressProperties()) {
+      progress[name.substr(0, name.rfind(' '))] = property();
+    }
+    j["progress"] = progress;
     std::cout << j.dump() << "\n";
   } else {
     printHuman(*scene, r, time_limit);
@@ -133,6 +146,10 @@ void addPlanCommand(CLI::App& app) {
   for (const auto& p : plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
   cmd->add_option("--planner", o->planner, "Planner, one of:" + names)->capture_default_str();
   cmd->add_option("--time", o->time, "Time limit in seconds (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--batches", o->batches,
+                  "Stop after this many batches whatever the time (the reproducible mode; "
+                  "--time still bounds the run)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Random seed; same seed and inputs, same run")
       ->capture_default_str();

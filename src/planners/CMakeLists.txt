@@ -1,5 +1,11 @@
 # Sources of this folder, added to fdit_core.
 target_sources(fdit_core PRIVATE
   baselines.cpp
+  force_informed_trees.cpp
+  informed/forward_queue.cpp
+  informed/informed_search.cpp
+  informed/neighbour_finder.cpp
+  informed/reverse_queue.cpp
+  informed/search_graph.cpp
   registry.cpp
 )

@@ -9,6 +9,7 @@
 
 #include "common/usage_error.h"
 #include "planners/baselines.h"
+#include "planners/force_informed_trees.h"
 
 namespace fdit {
 namespace {
@@ -23,6 +24,10 @@ struct Entry {
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
+      {{"fdit", "FDIT*: the EIT* core with force-directed elliptical neighbours (traced)"},
+       [](const auto& si) { return std::make_shared<ForceInformedTrees>(si, true, "FDITstar"); }},
+      {{"eit", "EIT*: this project's EIT* core with plain k-nearest neighbours (traced)"},
+       [](const auto& si) { return std::make_shared<ForceInformedTrees>(si, false, "EITstar"); }},
       {{"rrtconnect", "OMPL RRT-Connect (bidirectional, not anytime)"}, makeRrtConnect},
       {{"informed-rrtstar", "OMPL Informed RRT* (5 % goal bias, k-nearest)"}, makeInformedRrtStar},
       {{"bitstar", "OMPL BIT* (200 samples a batch, k-nearest, pruning)"}, makeBitStar},
@@ -76,9 +81,18 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
   const bool accepted = planner.params().setParam(name, value);
   ompl::msg::setLogLevel(level);
   if (!accepted) {
+    const std::string range = planner.params()[name].getRangeSuggestion();
     throw UsageError("planner " + planner.getName() + " refused " + name + "=" + value +
+                     (range.empty() ? "" : " (expected one of " + range + ")") +
                      " (see `fdit plan --planner ... --list-params` for the current values)");
   }
+}
+
+bool attachObserver(ompl::base::Planner& planner, PlannerObserver* observer) {
+  auto* traced = dynamic_cast<ForceInformedTrees*>(&planner);
+  if (!traced) return false;
+  traced->setObserver(observer);
+  return true;
 }
 
 std::vector<std::pair<std::string, std::string>> plannerParameters(

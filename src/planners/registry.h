@@ -12,6 +12,8 @@ class SpaceInformation;
 
 namespace fdit {
 
+class PlannerObserver;
+
 struct PlannerInfo {
   std::string name;     // what `fdit plan --planner` takes
   std::string summary;  // one line for `fdit plan --help` and error messages
@@ -30,6 +32,10 @@ std::shared_ptr<ompl::base::Planner> makePlanner(
 // that lists the planner's parameters.
 void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
                          const std::string& value);
+
+// Attaches the instrumentation observer to a planner that records traces (eit, fdit) and
+// returns true; returns false for planners that cannot (the OMPL baselines).
+bool attachObserver(ompl::base::Planner& planner, PlannerObserver* observer);
 
 // Every parameter of the planner with its current value, sorted by name.
 std::vector<std::pair<std::string, std::string>> plannerParameters(

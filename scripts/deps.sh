@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libompl-dev libeigen3-dev libcairo2-dev libosmesa6-dev libimgui-dev libgtest-dev
+  libfcl-dev liburdfdom-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libzstd-dev
+  libnanoflann-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "fdit: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

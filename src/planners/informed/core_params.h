@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace fdit::planning {
+
+// The EIT* core's settings (OMPL ParamSet names in brackets). Defaults are the paper's.
+struct CoreParams {
+  std::uint32_t batch_size = 200;           // [samples_per_batch] valid samples a batch
+  double rewire_factor = 1.001;             // [rewire_factor] eta in k(q) and r(q)
+  bool use_k_nearest = true;                // [use_k_nearest] else r-nearest
+  bool pruning = true;                      // [use_graph_pruning]
+  std::uint32_t initial_sparse_checks = 1;  // [initial_sparse_checks] reverse-search states an edge
+  // [suboptimality_factor] the forward search's effort-first inflation before the first
+  // solution; it drops to 1 once a solution exists (EIT*'s rule). Infinity: effort first.
+  double suboptimality_factor = std::numeric_limits<double>::infinity();
+  std::uint32_t max_batches = 0;  // [max_batches] 0: no limit; else stop before batch N + 1
+};
+
+// How a vertex's neighbours are found. `knn` is EIT*'s plain (Euclidean) neighbour set;
+// `elliptical` is FDIT*'s force-directed search over valid and invalid samples
+// (DESIGN.md "FDIT*, as this project reads the paper").
+struct NeighbourParams {
+  bool elliptical = false;  // [neighbours] knn | elliptical
+  // [invalid_charges] keep in-collision samples as negative charges (FDIT*); when off the
+  // charge set holds only valid samples and Phi is always 0.
+  bool invalid_charges = true;
+  bool force = true;               // [force] off: every step uses the ball (v = 1)
+  std::string ellipse = "axis";    // [ellipse] axis (Definition 1) | oriented (spheroid on F)
+  double v_min = 0.1;              // [v_min] floor of the axis scales before volume normalisation
+  double phi_max = 0.1;            // [phi_max] refine while Phi >= phi_max
+  std::uint32_t max_steps = 8;     // [max_steps] refinement steps after the initial ball
+  std::string keep = "last";       // [keep] last (paper) | best (lowest Phi)
+  bool reverse_elliptical = true;  // [reverse_elliptical] the reverse search uses it too
+  // The authors' public implementation, as parameters of the same loop ([variant] sets all):
+  std::string phi_definition = "share";  // [phi_definition] share: invalid/k | ratio: invalid/valid
+  std::string stop_rule = "threshold";   // [stop_rule] threshold | rise (also stop when Phi rises)
+  double falloff = -1;                   // [falloff] p in 1/r^p; -1: n - 1 (Coulomb in R^n)
+  bool goal_pull = false;                // [goal_pull] add a unit pull toward the goal
+  bool normalise = false;                // [normalise] unit-length resultant
+  bool widen_final_query = false;        // [widen_final_query] final query with k^(log2 n) samples,
+                                         // intersected with the plain k-NN of valid samples
+};
+
+}  // namespace fdit::planning

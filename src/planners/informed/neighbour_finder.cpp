@@ -1,0 +1,250 @@
+#include "planners/informed/neighbour_finder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "force/charge_set.h"
+#include "force/coulomb.h"
+#include "force/search_shape.h"
+
+namespace fdit::planning {
+
+NeighbourFinder::NeighbourFinder(SearchGraph& graph, const NeighbourParams& params,
+                                 std::vector<double> goal)
+    : graph_(graph),
+      params_(params),
+      goal_(std::move(goal)),
+      n_(graph.dimension()),
+      falloff_(params.falloff < 0 ? static_cast<double>(graph.dimension()) - 1 : params.falloff),
+      ones_(graph.dimension(), 1.0),
+      v_(graph.dimension()),
+      direction_(graph.dimension()) {}
+
+void NeighbourFinder::setNeighbourhood(std::size_t k, double radius) {
+  k_ = k;
+  radius_ = radius;
+}
+
+void NeighbourFinder::gather(const double* x, VertexId exclude, const nn::Metric& metric,
+                             bool with_invalid, std::size_t k, std::vector<nn::Neighbour>& out) {
+  const bool by_radius = k == 0;
+  if (by_radius) {
+    graph_.validIndex().withinRadius(x, radius_, metric, out, exclude);
+  } else {
+    graph_.validIndex().nearest(x, k, metric, out, exclude);
+  }
+  if (!with_invalid || graph_.invalidIndex().size() == 0) return;
+  // The k nearest of the union are the k nearest of the two k-nearest lists, merged.
+  from_valid_.swap(out);
+  if (by_radius) {
+    graph_.invalidIndex().withinRadius(x, radius_, metric, from_invalid_, exclude);
+  } else {
+    graph_.invalidIndex().nearest(x, k, metric, from_invalid_, exclude);
+  }
+  out.resize(from_valid_.size() + from_invalid_.size());
+  std::merge(from_valid_.begin(), from_valid_.end(), from_invalid_.begin(), from_invalid_.end(),
+             out.begin(), nn::precedes);
+  if (!by_radius && out.size() > k) out.resize(k);
+}
+
+void NeighbourFinder::score(Step& step) const {
+  step.negatives = step.positives = 0;
+  for (const auto& m : step.members) {
+    graph_.isValidSample(m.id) ? ++step.positives : ++step.negatives;
+  }
+  const double total = static_cast<double>(step.members.size());
+  if (params_.phi_definition == "ratio") {
+    step.phi = step.positives ? step.negatives / static_cast<double>(step.positives)
+                              : (step.negatives ? std::numeric_limits<double>::infinity() : 0.0);
+  } else {
+    step.phi = total > 0 ? step.negatives / total : 0.0;
+  }
+}
+
+void NeighbourFinder::resultant(const double* x, const Step& step, std::vector<double>& force) {
+  const std::size_t m = step.members.size();
+  positions_.resize(m * n_);
+  signs_.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double* p = graph_.coordinates(step.members[i].id);
+    std::copy(p, p + n_, positions_.begin() + static_cast<std::ptrdiff_t>(i * n_));
+    signs_[i] = graph_.isValidSample(step.members[i].id) ? 1 : -1;
+  }
+  force::ForceOptions options;
+  options.falloff = falloff_;
+  options.goal = params_.goal_pull ? goal_.data() : nullptr;
+  options.normalise = params_.normalise;
+  force.resize(n_);
+  contributions_.resize(m * n_);
+  const force::ChargeSet charges{n_, m, positions_.data(), signs_.data()};
+  coherence_ =
+      force::coulombForce(x, charges, options, force.data(), contributions_.data()).coherence;
+}
+
+nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double coherence,
+                                  trace::Ellipsoid* out) {
+  if (params_.ellipse == "oriented") {
+    const auto s =
+        force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min, direction_.data());
+    if (out) {
+      out->model = "oriented";
+      out->v.clear();
+      out->axis_direction.assign(direction_.begin(), direction_.end());
+      out->along_scale = s.along;
+      out->across_scale = s.across;
+    }
+    return nn::Metric::oriented(direction_.data(), n_, s.along, s.across);
+  }
+  force::axisScales(direction.data(), n_, params_.v_min, v_.data());
+  if (out) {
+    out->model = "axis";
+    out->v.assign(v_.begin(), v_.end());
+    out->axis_direction.clear();
+    out->along_scale = out->across_scale = 1;
+  }
+  return nn::Metric::axisWeighted(v_.data(), n_);
+}
+
+void NeighbourFinder::record(const double* x, const Step& step,
+                             const std::vector<double>& direction,
+                             const trace::Ellipsoid& ellipsoid, bool with_charges,
+                             trace::RefinementStep& out) {
+  out.direction.assign(direction.begin(), direction.end());
+  out.ellipsoid = ellipsoid;
+  out.ellipsoid.radius = step.members.empty() ? 0.0 : step.members.back().distance();
+  out.negatives = step.negatives;
+  out.positives = step.positives;
+  out.phi = step.phi;
+  std::vector<double> f;
+  resultant(x, step, f);
+  out.resultant.assign(f.begin(), f.end());
+  out.charges.clear();
+  if (!with_charges) return;
+  out.charges.resize(step.members.size());
+  for (std::size_t i = 0; i < step.members.size(); ++i) {
+    trace::Charge& c = out.charges[i];
+    c.id = step.members[i].id;
+    c.sign = signs_[i];
+    c.distance = graph_.distanceTo(c.id, x);
+    c.metric_distance = step.members[i].distance();
+    c.force.assign(contributions_.begin() + static_cast<std::ptrdiff_t>(i * n_),
+                   contributions_.begin() + static_cast<std::ptrdiff_t>((i + 1) * n_));
+  }
+}
+
+void NeighbourFinder::keepValid(VertexId v, const std::vector<nn::Neighbour>& members,
+                                std::vector<VertexId>& out) {
+  const bool v_goal = graph_.vertex(v).goal;
+  for (const auto& m : members) {
+    if (!graph_.isValidSample(m.id)) continue;
+    if (v_goal && graph_.vertex(m.id).goal) continue;
+    if (graph_.edges().isBlacklisted(v, m.id)) continue;
+    out.push_back(m.id);
+  }
+}
+
+void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& out,
+                           trace::QueryEvent* rec, bool with_charges) {
+  out.clear();
+  const double* x = graph_.coordinates(v);
+  if (rec) {
+    rec->vertex = v;
+    rec->centre.assign(x, x + n_);
+    rec->k = static_cast<std::uint32_t>(k_);
+    rec->elliptical = elliptical;
+    rec->steps.clear();
+  }
+  if (steps_.size() < params_.max_steps + 2) {
+    steps_.resize(params_.max_steps + 2, Step{nn::Metric::euclidean(n_), {}, 0, 0, 0});
+  }
+
+  // Step 0: the ball (the paper's initial force direction of all ones).
+  const bool with_invalid = elliptical && params_.invalid_charges;
+  trace::Ellipsoid ellipsoid;
+  std::vector<double> direction = ones_;
+  Step* current = &steps_[0];
+  // The ball is the Euclidean metric itself, so that a search that never refines finds exactly
+  // what EIT*'s plain k-NN finds.
+  current->metric = nn::Metric::euclidean(n_);
+  ellipsoid.v = ones_;
+  gather(x, v, current->metric, with_invalid, k_, current->members);
+  score(*current);
+  if (rec) {
+    rec->steps.emplace_back();
+    rec->steps.back().step = 0;
+    record(x, *current, direction, ellipsoid, with_charges, rec->steps.back());
+  }
+
+  std::size_t chosen = 0;
+  std::size_t taken = 1;
+  if (elliptical && params_.force) {
+    while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
+      // The previous set's resultant shapes the next ellipsoid.
+      resultant(x, *current, force_);
+      direction = force_;
+      Step& next = steps_[taken];
+      next.metric = shape(direction, coherence_, rec ? &ellipsoid : nullptr);
+      gather(x, v, next.metric, with_invalid, k_, next.members);
+      score(next);
+      ++refinement_steps_;
+      if (rec) {
+        rec->steps.emplace_back();
+        rec->steps.back().step = static_cast<std::uint32_t>(taken);
+        record(x, next, direction, ellipsoid, with_charges, rec->steps.back());
+      }
+      const bool rose = next.phi > current->phi;
+      current = &next;
+      ++taken;
+      if (params_.stop_rule == "rise" && rose) break;  // keep the set before the rise
+      chosen = taken - 1;
+    }
+    if (params_.keep == "best") {
+      chosen = 0;
+      for (std::size_t s = 1; s < taken; ++s) {
+        if (steps_[s].phi < steps_[chosen].phi) chosen = s;
+      }
+    }
+  }
+  if (rec) rec->chosen_step = static_cast<std::uint32_t>(chosen);
+
+  if (elliptical && params_.widen_final_query && k_ > 0) {
+    // The authors' final query: far more samples under the kept metric, then only those
+    // that are also among the plain k nearest valid samples.
+    const double wide =
+        std::ceil(std::pow(static_cast<double>(k_), std::log2(static_cast<double>(n_))));
+    const std::size_t k_wide =
+        static_cast<std::size_t>(std::min(wide, static_cast<double>(graph_.sampleCount())));
+    Step& widened = steps_[params_.max_steps + 1];
+    widened.metric = steps_[chosen].metric;
+    gather(x, v, widened.metric, with_invalid, k_wide, widened.members);
+    score(widened);
+    gather(x, v, nn::Metric::euclidean(n_), false, k_, plain_neighbours_);
+    std::vector<VertexId> plain;
+    for (const auto& m : plain_neighbours_) plain.push_back(m.id);
+    std::sort(plain.begin(), plain.end());
+    auto& members = widened.members;
+    members.erase(std::remove_if(members.begin(), members.end(),
+                                 [&](const nn::Neighbour& m) {
+                                   return !std::binary_search(plain.begin(), plain.end(), m.id);
+                                 }),
+                  members.end());
+    keepValid(v, members, out);
+    if (rec) {
+      // Counts only: the widened set can hold every sample of the graph.
+      trace::RefinementStep s;
+      s.step = static_cast<std::uint32_t>(rec->steps.size());
+      s.direction = rec->steps[chosen].direction;
+      s.ellipsoid = rec->steps[chosen].ellipsoid;
+      s.negatives = widened.negatives;
+      s.positives = widened.positives;
+      s.phi = widened.phi;
+      rec->steps.push_back(std::move(s));
+    }
+  } else {
+    keepValid(v, steps_[chosen].members, out);
+  }
+  if (rec) rec->neighbours.assign(out.begin(), out.end());
+}
+
+}  // namespace fdit::planning

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "nn/metric.h"
+#include "nn/neighbour.h"
+#include "planners/informed/core_params.h"
+#include "planners/informed/search_graph.h"
+#include "trace/events.h"
+
+namespace fdit::planning {
+
+// A vertex's neighbours for one batch: EIT*'s plain k-nearest (or r-nearest) valid samples,
+// or FDIT*'s force-directed elliptical search (paper Alg. 1-4, DESIGN.md points 1-6): the k
+// nearest samples of either kind under an ellipsoidal metric are the charge set; while the
+// invalid share Phi of that set is at least phi_max, their resultant Coulomb force reshapes
+// the ellipsoid and the search runs again. The valid members of the kept set are the
+// neighbours. Fills a trace record of every step when asked.
+class NeighbourFinder {
+ public:
+  NeighbourFinder(SearchGraph& graph, const NeighbourParams& params, std::vector<double> goal);
+
+  // The batch's neighbourhood size: k (k-nearest) or radius (r-nearest, k = 0).
+  void setNeighbourhood(std::size_t k, double radius);
+  std::size_t k() const { return k_; }
+  double radius() const { return radius_; }
+
+  // Writes the neighbours of `v` to `out`: never v itself, never an edge known to be invalid,
+  // never goal to goal. `record` (may be null) receives the query's steps; charges are listed
+  // only when `with_charges`.
+  void find(VertexId v, bool elliptical, std::vector<VertexId>& out, trace::QueryEvent* record,
+            bool with_charges);
+
+  std::uint64_t refinementSteps() const { return refinement_steps_; }
+
+ private:
+  struct Step {
+    nn::Metric metric;
+    std::vector<nn::Neighbour> members;  // sorted by (metric distance, id)
+    std::uint32_t negatives = 0, positives = 0;
+    double phi = 0;
+  };
+
+  void gather(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
+              std::size_t k, std::vector<nn::Neighbour>& out);
+  void score(Step& step) const;
+  // Resultant force of the step's members on x; fills contributions_ and coherence_.
+  void resultant(const double* x, const Step& step, std::vector<double>& force);
+  nn::Metric shape(const std::vector<double>& direction, double coherence, trace::Ellipsoid* out);
+  void record(const double* x, const Step& step, const std::vector<double>& direction,
+              const trace::Ellipsoid& ellipsoid, bool with_charges, trace::RefinementStep& out);
+  void keepValid(VertexId v, const std::vector<nn::Neighbour>& members, std::vector<VertexId>& out);
+
+  SearchGraph& graph_;
+  NeighbourParams params_;
+  std::vector<double> goal_;
+  std::size_t n_;
+  double falloff_;
+  std::size_t k_ = 1;
+  double radius_ = 0;
+  std::uint64_t refinement_steps_ = 0;
+
+  // Scratch, reused across queries.
+  std::vector<Step> steps_;
+  std::vector<nn::Neighbour> from_valid_, from_invalid_, plain_neighbours_;
+  std::vector<double> positions_, contributions_, force_, ones_, v_, direction_;
+  std::vector<std::int8_t> signs_;
+  double coherence_ = 0;
+};
+
+}  // namespace fdit::planning

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/Console.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "planners/registry.h"
+#include "run/plan_run.h"
+#include "scene/scene_file.h"
+#include "support/recording_observer.h"
+
+namespace fdit {
+
+inline std::shared_ptr<const Scene> shippedScene(const std::string& name) {
+  return std::make_shared<const Scene>(
+      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
+}
+
+struct TracedRun {
+  RunResult result;
+  RecordingObserver observer;
+};
+
+// One run of a registered planner with parameters, observed.
+inline std::unique_ptr<TracedRun> tracedRun(const std::shared_ptr<const Scene>& scene,
+                                            const std::string& planner_name, double time,
+                                            const std::map<std::string, std::string>& params = {}) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  auto run = std::make_unique<TracedRun>();
+  OmplProblem problem = makeOmplProblem(scene);
+  auto planner = makePlanner(planner_name, problem.si);
+  for (const auto& [k, v] : params) setPlannerParameter(*planner, k, v);
+  attachObserver(*planner, &run->observer);
+  run->result = runPlanner(problem, *planner, {time});
+  return run;
+}
+
+}  // namespace fdit

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <set>
+
+#include "planner_run.h"
+#include "support/path_check.h"
+#include "validity/make_checker.h"
+
+namespace fdit {
+namespace {
+
+struct Case {
+  const char* planner;
+  const char* scene;
+};
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.planner << " on " << c.scene;
+}
+
+class PlannerSolves : public ::testing::TestWithParam<Case> {};
+
+// On fixed seeds each planner solves the scene within its time limit; the path is valid when
+// checked at a tenth of the scene's resolution, its length is the reported cost, and the
+// solution cost never increases during the run.
+TEST_P(PlannerSolves, WithAValidPathAndACostThatNeverIncreases) {
+  ompl::RNG::setSeed(11);
+  const auto scene = shippedScene(GetParam().scene);
+  const auto checker = makeStateChecker(*scene);
+  for (int run = 0; run < 3; ++run) {
+    const auto traced = tracedRun(scene, GetParam().planner, scene->time_limit);
+    const RunResult& r = traced->result;
+    ASSERT_TRUE(r.solved) << "run " << run;
+    EXPECT_TRUE(pathIsValid(*scene, *checker, r.path)) << "run " << run;
+    EXPECT_NEAR(pathLength(r.path), *r.c_final, 1e-9);
+    const auto& costs = traced->observer.solution_costs;
+    ASSERT_FALSE(costs.empty());
+    EXPECT_DOUBLE_EQ(costs.front(), *r.c_init);
+    EXPECT_DOUBLE_EQ(costs.back(), *r.c_final);
+    for (std::size_t i = 1; i < costs.size(); ++i) EXPECT_LT(costs[i], costs[i - 1]);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, PlannerSolves,
+                         ::testing::Values(Case{"eit", "corridor-2d"}, Case{"eit", "dw-r4"},
+                                           Case{"eit", "rr-r4"}, Case{"fdit", "corridor-2d"},
+                                           Case{"fdit", "dw-r4"}, Case{"fdit", "rr-r4"}),
+                         [](const auto& p) {
+                           return std::string(p.param.planner) + "_" +
+                                  (std::string(p.param.scene) == "corridor-2d" ? "corridor"
+                                   : std::string(p.param.scene) == "dw-r4"     ? "dw_r4"
+                                                                               : "rr_r4");
+                         });
+
+TEST(Planner, CostImprovesAsBatchesArrive) {
+  ompl::RNG::setSeed(3);
+  for (const char* planner : {"eit", "fdit"}) {
+    const auto traced = tracedRun(shippedScene("dw-r4"), planner, 30.0, {{"max_batches", "20"}});
+    ASSERT_TRUE(traced->result.solved) << planner;
+    EXPECT_LT(*traced->result.c_final, *traced->result.c_init) << planner;
+    EXPECT_GE(traced->observer.solution_costs.size(), 2u) << planner;
+  }
+}
+
+TEST(Planner, BatchLimitEndsTheRunAfterThatManyBatches) {
+  ompl::RNG::setSeed(5);
+  const auto traced = tracedRun(shippedScene("dw-r4"), "fdit", 30.0, {{"max_batches", "3"}});
+  const auto& lines = traced->observer.lines;
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back(), "end batch limit");
+  int batches = 0;
+  for (const auto& l : lines) batches += l.rfind("batch ", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(batches, 4);  // batch 0 (start and goal) and three sampled ones
+}
+
+TEST(Planner, QueriesEachVertexOncePerBatch) {
+  ompl::RNG::setSeed(9);
+  for (const char* planner : {"eit", "fdit"}) {
+    const auto traced = tracedRun(shippedScene("rr-r4"), planner, 30.0, {{"max_batches", "4"}});
+    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+    for (const auto& q : traced->observer.queries) {
+      EXPECT_TRUE(seen.insert({q.vertex, q.batch}).second)
+          << planner << ": vertex " << q.vertex << " queried twice in batch " << q.batch;
+    }
+    EXPECT_GT(seen.size(), 100u);
+  }
+}
+
+TEST(Planner, FditKeepsInvalidSamplesAsChargesAndRefines) {
+  ompl::RNG::setSeed(13);
+  const auto traced = tracedRun(shippedScene("corridor-2d"), "fdit", 30.0, {{"max_batches", "3"}});
+  std::size_t invalid = 0, refined = 0, lowered = 0;
+  for (const auto& l : traced->observer.lines) {
+    if (l.rfind("batch ", 0) == 0)
+      invalid += static_cast<std::size_t>(std::count(l.begin(), l.end(), 'i'));
+  }
+  for (const auto& q : traced->observer.queries) {
+    ASSERT_TRUE(q.elliptical);
+    ASSERT_FALSE(q.steps.empty());
+    EXPECT_NEAR(q.steps[0].phi, q.steps[0].negatives / double(q.k), 1e-12);
+    if (q.steps.size() > 1) {
+      ++refined;
+      EXPECT_GE(q.steps[q.steps.size() - 2].phi, 0.1);  // it only refines while Phi >= phi_max
+      if (q.steps.back().phi < q.steps.front().phi) ++lowered;
+    } else {
+      EXPECT_LT(q.steps[0].phi, 0.1);
+    }
+    EXPECT_LE(q.steps.size(), 9u);  // the ball and at most max_steps = 8 refinements
+  }
+  EXPECT_GT(invalid, 100u);
+  EXPECT_GT(refined, 10u);
+  EXPECT_GT(lowered, refined / 4);
+}
+
+}  // namespace
+}  // namespace fdit
