@@ -1,1 +1,31 @@
 # Sources of this folder, added to fdit_core.
+target_sources(fdit_core PRIVATE
+  binary_codec.cpp
+  byte_source.cpp
+  events.cpp
+  header.cpp
+  json_codec.cpp
+  replay.cpp
+  synthetic_trace.cpp
+  trace_index.cpp
+  trace_reader.cpp
+  trace_writer.cpp
+)
+find_package(ZLIB REQUIRED)  # crc32 for the binary encoding's frame checksums
+target_link_libraries(fdit_core PRIVATE zstd::libzstd_shared ZLIB::ZLIB nlohmann_json::nlohmann_json)
+
+# The commit this build was configured from, for trace headers; empty outside a git checkout
+# (a tarball build) or without git.
+set(FDIT_GIT_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE FDIT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE git_result ERROR_QUIET)
+  if(NOT git_result EQUAL 0)
+    set(FDIT_GIT_COMMIT "")
+  endif()
+endif()
+set_source_files_properties(header.cpp TARGET_DIRECTORY fdit_core PROPERTIES
+  COMPILE_DEFINITIONS "FDIT_GIT_COMMIT=\"${FDIT_GIT_COMMIT}\"")

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -138,6 +139,34 @@ struct EndEvent {
 
 using Event = std::variant<BatchEvent, QueryEvent, TreeEvent, SolutionEvent, EndEvent>;
 
+// The record types of a trace file, in the order of Event's alternatives after the header
+// (EventType(event.index() + 1)); the values are also the binary encoding's type bytes.
+enum class EventType : std::uint8_t { kHeader = 0, kBatch, kQuery, kTree, kSolution, kEnd };
+constexpr int kEventTypeCount = 6;
+
+// An event as stored: the writer numbers events 0, 1, 2, ... in planner order.
+struct Record {
+  std::uint64_t seq = 0;
+  Event event;
+};
+
+inline EventType typeOf(const Event& e) {
+  return static_cast<EventType>(e.index() + 1);
+}
+
+// The EventType of an event struct, at compile time: eventTypeOf<QueryEvent>() == kQuery.
+template <class E, std::size_t I = 0>
+constexpr EventType eventTypeOf() {
+  if constexpr (std::is_same_v<std::variant_alternative_t<I, Event>, E>) {
+    return static_cast<EventType>(I + 1);
+  } else {
+    return eventTypeOf<E, I + 1>();
+  }
+}
+
+// "header", "batch", "query", "tree", "solution", "end": the `type` field of a JSON record.
+const char* typeName(EventType type);
+// "add", "rewire", "prune", "invalid_edge": the `kind` field of a tree record.
 const char* kindName(TreeEvent::Kind kind);
 
 }  // namespace fdit::trace

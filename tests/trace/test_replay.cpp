@@ -1,0 +1,138 @@
+// ReplayState rebuilds what a renderer draws, and refuses events that contradict it.
+
+#include "trace/replay.h"
+#include "trace/trace_index.h"
+#include "trace_fixture.h"
+
+namespace fdit::trace {
+namespace {
+
+Record rec(std::uint64_t seq, Event e) {
+  return {seq, std::move(e)};
+}
+
+BatchEvent batch(std::uint32_t b, std::vector<SampleId> pruned, std::vector<Sample> added) {
+  BatchEvent e;
+  e.batch = b;
+  e.pruned = std::move(pruned);
+  e.added = std::move(added);
+  e.wall_time = 0.1 * b;
+  return e;
+}
+
+TreeEvent tree(TreeEvent::Kind kind, SampleId parent, SampleId child, double cost,
+               SampleId old_parent = kNoSample) {
+  TreeEvent t;
+  t.kind = kind;
+  t.parent = parent;
+  t.child = child;
+  t.old_parent = old_parent;
+  t.edge_cost = cost;
+  t.cost_to_come = cost;
+  return t;
+}
+
+TEST(Replay, KeepsSamplesTreeAndBestSolution) {
+  using K = TreeEvent::Kind;
+  ReplayState s;
+  s.apply(rec(
+      0,
+      batch(
+          0, {},
+          {{0, {0, 0}, true}, {1, {1, 1}, true}, {2, {0.5, 0.5}, false}, {3, {0.2, 0.8}, true}})));
+  EXPECT_EQ(s.samples().size(), 4u);
+  EXPECT_FALSE(s.sample(2)->valid);
+  s.apply(rec(1, tree(K::kAdd, 0, 3, 0.8)));
+  s.apply(rec(2, tree(K::kAdd, 3, 1, 0.8)));
+  EXPECT_EQ(s.treeSize(), 3u);
+  EXPECT_EQ(s.sample(1)->parent, 3u);
+  SolutionEvent sol{0, 0, 0.05, 1.6, true, {0, 3, 1}};
+  s.apply(rec(3, sol));
+  s.apply(rec(4, tree(K::kRewire, 0, 1, 1.4, 3)));
+  SolutionEvent better{0, 0, 0.07, 1.4, false, {0, 1}};
+  s.apply(rec(5, better));
+  SolutionEvent worse{0, 0, 0.08, 1.5, false, {0, 3, 1}};
+  s.apply(rec(6, worse));
+  EXPECT_EQ(s.sample(1)->parent, 0u);
+  EXPECT_DOUBLE_EQ(s.sample(1)->cost_to_come, 1.4);
+  ASSERT_TRUE(s.best());
+  EXPECT_DOUBLE_EQ(s.best()->cost, 1.4);
+  EXPECT_EQ(s.best()->path, (std::vector<SampleId>{0, 1}));
+  EXPECT_EQ(s.solutions().size(), 3u);
+  s.apply(rec(7, tree(K::kInvalidEdge, 3, 2, 0)));
+  EXPECT_EQ(s.invalidEdges().size(), 1u);
+  s.apply(rec(8, tree(K::kPrune, 0, 3, 0)));
+  EXPECT_FALSE(s.inTree(3));
+  EXPECT_EQ(s.treeEdges(), (std::vector<std::pair<SampleId, SampleId>>{{0, 1}}));
+  s.apply(rec(9, batch(1, {2, 3}, {{4, {0.9, 0.1}, true}})));
+  EXPECT_EQ(s.batch(), 1u);
+  EXPECT_FALSE(s.sample(3)->alive);
+  EXPECT_EQ(s.sample(3)->batch_pruned, 1u);
+  EXPECT_EQ(s.aliveCount(), 3u);
+  EXPECT_DOUBLE_EQ(s.wallTime(), 0.1);
+  EXPECT_EQ(s.records(), 10u);
+}
+
+TEST(Replay, RefusesEventsThatContradictTheState) {
+  using K = TreeEvent::Kind;
+  auto fresh = [] {
+    ReplayState s;
+    s.apply(rec(0, batch(0, {}, {{0, {0}, true}, {1, {1}, true}, {2, {0.5}, true}})));
+    s.apply(rec(1, tree(K::kAdd, 0, 2, 0.5)));
+    s.apply(rec(2, batch(1, {1}, {})));
+    return s;
+  };
+  const std::vector<std::pair<Event, std::string>> bad = {
+      {batch(2, {}, {{2, {0.1}, true}}), "added sample 2 was already added in batch 0"},
+      {batch(2, {7}, {}), "pruned sample 7 is a sample no batch added"},
+      {batch(2, {1}, {}), "pruned sample 1 was pruned in batch 1"},
+      {tree(K::kAdd, 0, 1, 1), "tree child 1 was pruned in batch 1"},
+      {tree(K::kAdd, 0, 2, 1), "add: child 2 is already in the tree (parent 0)"},
+      {tree(K::kRewire, 2, 0, 1, 1), "rewire: child 0 has parent none, not old_parent 1"},
+      {tree(K::kPrune, 0, 9, 1), "tree child 9 is a sample no batch added"},
+      {SolutionEvent{0, 1, 0, 1, true, {0, 5}}, "path vertex 5 is a sample no batch added"},
+  };
+  for (const auto& [event, message] : bad) {
+    ReplayState s = fresh();
+    try {
+      s.apply(rec(3, event));
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const ReplayError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  QueryEvent q;
+  q.vertex = 2;
+  q.neighbours = {1};
+  ReplayState s = fresh();
+  EXPECT_THROW(s.apply(rec(3, q)), ReplayError);
+}
+
+TEST_F(TraceTest, ReplayUntilStopsBeforeTheAskedRecord) {
+  auto spec = smallSpec();
+  spec.batches = 4;
+  writeSynthetic("t.fdtrace.zst", spec);
+  IndexedTrace trace(file("t.fdtrace.zst"));
+  trace.seekSeq(0);
+  ReplayState upTo2;
+  replayUntil(trace.reader(), upTo2, [](const RecordKey& k) { return k.batch >= 2; });
+  EXPECT_EQ(upTo2.batch(), 1u);
+  EXPECT_EQ(upTo2.queries(), 6u);  // the queries of batches 0 and 1
+  // The reader stands at the first record of batch 2.
+  Record r;
+  ASSERT_TRUE(trace.reader().next(r));
+  EXPECT_EQ(std::get<BatchEvent>(r.event).batch, 2u);
+
+  trace.seekSeq(0);
+  ReplayState all;
+  const auto n = replayUntil(
+      trace.reader(), all, [](const RecordKey&) { return false; }, true);
+  EXPECT_EQ(n, trace.index().records());
+  ASSERT_TRUE(all.end());
+  EXPECT_EQ(all.queries(), all.end()->queries);
+  ASSERT_TRUE(all.best());
+  EXPECT_DOUBLE_EQ(all.best()->cost, all.end()->best_cost);
+}
+
+}  // namespace
+}  // namespace fdit::trace

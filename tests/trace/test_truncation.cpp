@@ -1,0 +1,113 @@
+// A trace cut short (a crash, a kill, a full disk) reads up to its last whole record and says
+// it was cut: checked at every byte offset of a small trace, and with a writer killed by SIGKILL.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "common/input_error.h"
+#include "trace_fixture.h"
+
+namespace fdit::trace {
+namespace {
+
+class Truncation : public TraceTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(Truncation, EveryPrefixReadsItsWholeRecordsAndSaysItWasCut) {
+  auto spec = smallSpec();
+  spec.batches = 2;
+  spec.queries_per_batch = 2;
+  TraceWriterOptions options;
+  options.flush_bytes = 256;  // many zstd frames, so cuts land inside and between them
+  writeSynthetic("full" + GetParam(), spec, options);
+  const std::string bytes = slurp(file("full" + GetParam()));
+  const std::vector<Record> all = readAll(file("full" + GetParam()));
+  ASSERT_GT(all.size(), 8u);
+
+  std::size_t header_errors = 0, best = 0;
+  const std::string cut = file("cut" + GetParam());
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    spit(cut, bytes.substr(0, n));
+    try {
+      TraceReader reader(cut);
+      std::size_t k = 0;
+      Record r;
+      while (reader.next(r)) {
+        ASSERT_LT(k, all.size());
+        ASSERT_EQ(canonical(r), canonical(all[k])) << "cut at " << n;
+        ++k;
+      }
+      EXPECT_TRUE(reader.truncated()) << "cut at " << n;
+      if (GetParam().find(".zst") == std::string::npos) {
+        EXPECT_LE(reader.truncatedAt(), n);
+      }
+      best = std::max(best, k);
+    } catch (const InputError& e) {
+      // Only a cut inside the header (or the magic / the first zstd block) may fail to open.
+      EXPECT_EQ(best, 0u) << "cut at " << n << ": " << e.what();
+      ++header_errors;
+    }
+  }
+  EXPECT_GT(header_errors, 0u);
+  EXPECT_GE(best + 1, all.size());  // the longest prefix misses at most the end record
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, Truncation, ::testing::ValuesIn(allExtensions()),
+                         extensionName);
+
+TEST_F(TraceTest, CutJsonReportsTheOffsetOfTheCutRecord) {
+  writeSynthetic("full.jsonl", smallSpec());
+  const std::string bytes = slurp(file("full.jsonl"));
+  // Cut in the middle of the fourth line: three whole records (header + 2 events).
+  std::size_t line_start = 0;
+  for (int i = 0; i < 3; ++i) line_start = bytes.find('\n', line_start) + 1;
+  spit(file("cut.jsonl"), bytes.substr(0, line_start + 10));
+  TraceReader reader(file("cut.jsonl"));
+  Record r;
+  int n = 0;
+  while (reader.next(r)) ++n;
+  EXPECT_EQ(n, 2);
+  EXPECT_TRUE(reader.truncated());
+  EXPECT_EQ(reader.truncatedAt(), line_start);
+}
+
+TEST_F(TraceTest, AWholeTraceIsNotTruncated) {
+  for (const auto& ext : allExtensions()) {
+    writeSynthetic("t" + ext, smallSpec());
+    bool truncated = true;
+    readAll(file("t" + ext), &truncated);
+    EXPECT_FALSE(truncated) << ext;
+  }
+}
+
+// The child writes a batch (flushed), then queries (buffered, never flushed), then dies by
+// SIGKILL: the file must hold exactly the header and the batch.
+TEST_F(TraceTest, AWriterKilledBySigkillLeavesItsFlushedRecords) {
+  for (const auto& ext : allExtensions()) {
+    const std::string path = file("killed" + ext);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      auto spec = smallSpec();
+      TraceWriter w(path, syntheticHeader(spec));
+      Recorder rec;
+      emitSyntheticRun(spec, rec);
+      w.write(rec.records[0].event);  // the first batch: flushed
+      w.write(rec.records[1].event);  // a query: still in the buffer
+      w.write(rec.records[2].event);
+      kill(getpid(), SIGKILL);
+      _exit(3);  // not reached
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << ext;
+    bool truncated = false;
+    const auto got = readAll(path, &truncated);
+    ASSERT_EQ(got.size(), 1u) << ext;
+    EXPECT_TRUE(std::holds_alternative<BatchEvent>(got[0].event));
+    EXPECT_TRUE(truncated) << ext;
+  }
+}
+
+}  // namespace
+}  // namespace fdit::trace
