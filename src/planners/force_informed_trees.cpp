@@ -235,6 +235,13 @@ void ForceInformedTrees::declareParameters() {
       "reverse_elliptical", [this](bool v) { nbr_.reverse_elliptical = v; },
       [this] { return nbr_.reverse_elliptical; });
   p.declareParam<std::string>(
+      "neighbour_set",
+      [this](const std::string& v) {
+        parseChoice(v, {"charges", "valid_k"}, "neighbour_set");
+        nbr_.neighbour_set = v;
+      },
+      [this] { return nbr_.neighbour_set; });
+  p.declareParam<std::string>(
       "phi_definition",
       [this](const std::string& v) {
         parseChoice(v, {"share", "ratio"}, "phi_definition");
@@ -269,6 +276,7 @@ void ForceInformedTrees::declareParameters() {
   p["ellipse"].setRangeSuggestion("axis,oriented");
   p["keep"].setRangeSuggestion("last,best");
   p["phi_definition"].setRangeSuggestion("share,ratio");
+  p["neighbour_set"].setRangeSuggestion("charges,valid_k");
   p["stop_rule"].setRangeSuggestion("threshold,rise");
   p["variant"].setRangeSuggestion("paper,reference");
 }

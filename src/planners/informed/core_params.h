@@ -34,6 +34,10 @@ struct NeighbourParams {
   std::uint32_t max_steps = 8;     // [max_steps] refinement steps after the initial ball
   std::string keep = "last";       // [keep] last (paper) | best (lowest Phi)
   bool reverse_elliptical = true;  // [reverse_elliptical] the reverse search uses it too
+  // [neighbour_set] which samples become neighbours once the metric is chosen: `charges`, the
+  // valid members of the kept charge set (DESIGN point 4), or `valid_k`, the k nearest valid
+  // samples under the kept metric (Alg. 3's output read literally: as many as EIT* gets).
+  std::string neighbour_set = "charges";
   // The authors' public implementation, as parameters of the same loop ([variant] sets all):
   std::string phi_definition = "share";  // [phi_definition] share: invalid/k | ratio: invalid/valid
   std::string stop_rule = "threshold";   // [stop_rule] threshold | rise (also stop when Phi rises)

@@ -241,6 +241,9 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
       s.phi = widened.phi;
       rec->steps.push_back(std::move(s));
     }
+  } else if (elliptical && params_.neighbour_set == "valid_k") {
+    gather(x, v, steps_[chosen].metric, false, k_, plain_neighbours_);
+    keepValid(v, plain_neighbours_, out);
   } else {
     keepValid(v, steps_[chosen].members, out);
   }
