@@ -1,0 +1,179 @@
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli/commands.h"
+#include "common/output_file.h"
+#include "common/usage_error.h"
+#include "run/benchmark.h"
+#include "scene/scene_file.h"
+
+namespace fdit::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> scenes;
+  std::vector<std::string> planners{"eit", "fdit"};
+  int runs = 20;
+  int jobs = 2;
+  double time_scale = 1.0;
+  std::string out;
+  std::string table;
+};
+
+struct Job {
+  std::string problem;
+  PlannerSpec planner;
+  std::string scene_file;
+  int instance;
+  unsigned seed;
+  double time;
+};
+
+std::string selfPath() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find the fdit executable (/proc/self/exe)");
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Each run is its own `fdit plan` process: OMPL seeds its generators once per process, so
+// that is what makes a run's seed mean the same thing as on the command line.
+std::string runOne(const std::string& exe, const Job& j) {
+  std::string cmd = quote(exe) + " plan --json --scene " + quote(j.scene_file) + " --planner " +
+                    quote(j.planner.planner) + " --seed " + std::to_string(j.seed) + " --time " +
+                    std::to_string(j.time);
+  if (j.instance) cmd += " --instance " + std::to_string(j.instance);
+  for (const auto& [k, v] : j.planner.parameters) cmd += " --set " + quote(k + "=" + v);
+  cmd += " 2>&1 </dev/null";
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+    if (pclose(p) != 0) throw std::runtime_error("run failed: " + cmd + "\n" + out);
+  }
+  // The JSON line is the last line; OMPL may have warned before it.
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  const auto start = out.rfind('\n') + 1;  // npos + 1 == 0: a single line
+  if (out.compare(start, 1, "{") != 0) throw std::runtime_error("no result from: " + cmd + "\n" + out);
+  return out.substr(start);
+}
+
+std::optional<double> optional(const nlohmann::json& v) {
+  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
+}
+
+void runBench(const BenchOptions& o) {
+  if (o.scenes.empty()) throw UsageError("fdit bench needs at least one --scene (or --paper)");
+  std::vector<PlannerSpec> planners;
+  for (const auto& p : o.planners) planners.push_back(parsePlannerSpec(p));
+  std::vector<Job> jobs;
+  for (const auto& file : o.scenes) {
+    const Scene scene = loadSceneFile(file);  // bad scenes fail here, before any run
+    for (const auto& planner : planners) {
+      for (int r = 0; r < o.runs; ++r) {
+        const int instance = scene.instance_count ? r % scene.instance_count + 1 : 0;
+        jobs.push_back({scene.name, planner, file, instance, static_cast<unsigned>(r + 1),
+                        scene.time_limit * o.time_scale});
+      }
+    }
+  }
+  const std::string exe = selfPath();
+  std::vector<std::string> lines(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  std::map<std::pair<std::string, std::string>, int> left;
+  for (const Job& j : jobs) ++left[{j.problem, j.planner.label}];
+  std::string failure;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      std::string line;
+      try {
+        line = runOne(exe, jobs[i]);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(print);
+        failure = e.what();
+        next = jobs.size();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(print);
+      lines[i] = line;
+      if (--left[{jobs[i].problem, jobs[i].planner.label}] == 0) {
+        std::cerr << "fdit bench: " << jobs[i].problem << " / " << jobs[i].planner.label << ": "
+                  << o.runs << " runs done\n";
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, o.jobs); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (!failure.empty()) throw std::runtime_error(failure);
+
+  std::vector<BenchRun> runs;
+  std::unique_ptr<OutputFile> out;
+  if (!o.out.empty()) out = std::make_unique<OutputFile>(o.out);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    auto j = nlohmann::json::parse(lines[i]);
+    j["label"] = jobs[i].planner.label;
+    if (out) out->stream() << j.dump() << "\n";
+    runs.push_back({jobs[i].problem, jobs[i].planner.label, jobs[i].instance, jobs[i].seed,
+                    j["solved"].get<bool>(), optional(j["t_init"]), optional(j["c_init"]),
+                    optional(j["c_final"])});
+  }
+  const std::string table = benchTable(summarise(runs));
+  std::cout << table;
+  if (out) out->commit();
+  if (!o.table.empty()) {
+    OutputFile t(o.table);
+    t.stream() << table;
+    t.commit();
+  }
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Run planners many times on scenes and print the paper's Table I statistics");
+  cmd->add_option("--scene", o->scenes, "Scene file (repeatable)");
+  cmd->add_flag_callback(
+      "--paper",
+      [o] {
+        for (const char* s : {"rr-r4", "rr-r8", "rr-r16", "dw-r4", "dw-r8", "dw-r16"}) {
+          o->scenes.push_back(std::string("scenes/") + s + ".yaml");
+        }
+      },
+      "The paper's six problems (scenes/{rr,dw}-r{4,8,16}.yaml; run from the repository)");
+  cmd->add_option("--planner", o->planners,
+                  "Planner spec label=planner:param=value,... (repeatable; default eit, fdit)");
+  cmd->add_option("--runs", o->runs,
+                  "Runs per scene and planner (seeds 1..N; RR cycles its "
+                  "instances)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("-j,--jobs", o->jobs, "Runs at once")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--time-scale", o->time_scale, "Multiply every scene's time limit")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", o->out, "Write every run as a JSON line here");
+  cmd->add_option("--table", o->table, "Also write the Markdown table here");
+  cmd->callback([o] { runBench(*o); });
+}
+
+}  // namespace fdit::cli
