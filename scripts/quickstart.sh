@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 bash scripts/build.sh
 mkdir -p out
-./build/fdit plan --scene scenes/corridor-2d.yaml --planner aitstar --seed 1
+./build/fdit plan --scene scenes/corridor-2d.yaml --planner fdit --seed 1
