@@ -9,3 +9,8 @@ target_sources(fdit_core PRIVATE
   informed/search_graph.cpp
   registry.cpp
 )
+
+if(FDIT_HAVE_OMPL_EIT)
+  target_sources(fdit_core PRIVATE ompl_eit.cpp)
+  target_compile_definitions(fdit_core PRIVATE FDIT_HAVE_OMPL_EIT)
+endif()

@@ -33,6 +33,9 @@ const std::vector<Entry>& entries() {
       {{"bitstar", "OMPL BIT* (200 samples a batch, k-nearest, pruning)"}, makeBitStar},
       {{"abitstar", "OMPL ABIT* (200 samples a batch, k-nearest, pruning)"}, makeAbitStar},
       {{"aitstar", "OMPL AIT* (200 samples a batch, k-nearest, pruning)"}, makeAitStar},
+#ifdef FDIT_HAVE_OMPL_EIT
+      {{"ompl-eit", "OMPL's own EIT* (200 samples a batch, k-nearest, pruning)"}, makeOmplEitStar},
+#endif
   };
   return table;
 }
