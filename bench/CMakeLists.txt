@@ -1,1 +1,5 @@
 # Benchmarks: programs that print ratios measured in one run (not timed tests).
+
+# Time per 1200x1200 slice frame, PNG and SVG (viz/slice).
+add_executable(fdit_bench_render render_bench.cpp)
+target_link_libraries(fdit_bench_render PRIVATE fdit_viz_examples fdit_warnings)

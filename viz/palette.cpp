@@ -12,4 +12,9 @@ std::uint32_t Rgba::hex() const {
   return (byte(r) << 16) | (byte(g) << 8) | byte(b);
 }
 
+Rgba mix(const Rgba& a, const Rgba& b, double t) {
+  auto lerp = [t](double x, double y) { return (1 - t) * x + t * y; };
+  return {lerp(a.r, b.r), lerp(a.g, b.g), lerp(a.b, b.b), lerp(a.a, b.a)};
+}
+
 }  // namespace fdit::viz

@@ -1,1 +1,25 @@
-# Sources of this folder, added to fdit_viz.
+# Sources of this folder, added to fdit_viz: the 2D slice figure, its Canvas interface and the
+# Cairo backend (SVG, PNG through libpng).
+find_package(PNG REQUIRED)
+target_sources(fdit_viz PRIVATE
+  arrow_scale.cpp
+  cairo_canvas.cpp
+  cairo_output.cpp
+  canvas.cpp
+  dimension_bars.cpp
+  figure_annotations.cpp
+  figure_marks.cpp
+  figure_plan.cpp
+  plane_to_pixel.cpp
+  plot_layers.cpp
+  png_writer.cpp
+  circle_stamps.cpp
+  slice_figure.cpp
+  slice_frame.cpp
+  slice_geometry.cpp
+)
+target_link_libraries(fdit_viz PRIVATE PkgConfig::CAIRO PNG::PNG)
+
+# Hand-built frames for the tests, the benchmark and for looking at (not part of fdit_viz).
+add_library(fdit_viz_examples STATIC examples/example_frames.cpp)
+target_link_libraries(fdit_viz_examples PUBLIC fdit_viz PRIVATE fdit_warnings)

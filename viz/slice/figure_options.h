@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "slice/arrow_scale.h"
+#include "slice/cairo_output.h"
+#include "slice/slice_geometry.h"
+
+namespace fdit::viz {
+
+// Each layer of the slice figure can be switched off on its own.
+struct Layers {
+  bool obstacles = true;        // gray cross-sections of the boxes
+  bool valid_samples = true;    // blue
+  bool invalid_samples = true;  // red
+  bool tree = true;             // forward tree, thin black
+  bool path = true;             // current solution, magenta
+  bool informed_set = true;     // dashed gray ellipse
+  bool search_ellipse = true;   // the query step's ellipsoid, orange outline
+  bool charges = true;          // a thin arrow per charge, its force on the query vertex
+  bool resultant = true;        // the step's resultant force, green and thicker
+  bool start_goal = true;       // markers
+  bool axes = true;             // frame, ticks, axis names
+  bool legend = true;           // the strip of symbols below the plot
+  bool caption = true;          // k, negatives, positives, phi, step, batch
+  bool dimension_bars = true;   // for n > 2: per-axis bars of the ellipsoid and the force
+};
+
+// What happens to samples (and tree edges) off the slab.
+enum class OffSlab { kFade, kHide };
+// Which part of the plane the plot shows by default.
+enum class Zoom { kBounds, kQuery };
+
+struct FigureOptions {
+  PageSize page;                                            // px
+  std::optional<std::pair<std::size_t, std::size_t>> axes;  // default: defaultAxes()
+  std::optional<std::vector<double>> through;  // default: the query's vertex, else the start
+  // Default: 5 % of the mean extent of the bounds. Irrelevant in R^2.
+  std::optional<double> slab_half_width;
+  OffSlab off_slab = OffSlab::kFade;
+  Zoom zoom = Zoom::kBounds;
+  std::optional<PlaneBox> window;  // explicit plot window in plane coordinates (overrides zoom)
+  ArrowScaling arrow_scaling = ArrowScaling::kLogarithmic;
+  double arrow_decades = 3;
+  Layers layers;
+  double font_scale = 1;  // 1: text sized for the page to be shown at a column's width
+};
+
+}  // namespace fdit::viz

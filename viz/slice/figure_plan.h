@@ -1,0 +1,98 @@
+#pragma once
+
+// Internal to the slice figure: everything about a figure decided before anything is drawn
+// (the slice, the window, the layout, where each arrow goes), so the drawing code only paints
+// and the tests can ask where things are.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "slice/canvas.h"
+#include "slice/figure_options.h"
+#include "slice/plane_to_pixel.h"
+#include "slice/slice_frame.h"
+#include "slice/slice_geometry.h"
+
+namespace fdit::viz {
+
+// Line widths and mark sizes, px, all derived from the page and the plot.
+struct FigureSizes {
+  double font = 12;  // the base text size; every text is a fixed fraction of it
+  double sample_radius = 3;
+  double charge_radius = 4.5;
+  double tree_width = 1;
+  double path_width = 3;
+  double ellipse_width = 2.5;
+  double informed_width = 2;
+  double marker = 10;  // start and goal, half-size
+  ArrowStyle charge_arrow;
+  ArrowStyle resultant_arrow;
+};
+
+struct ArrowPlacement {
+  Vec2 tail, tip;
+  bool attracts = true;  // charge sign +1 (for the resultant: unused)
+};
+
+struct LegendItem {
+  enum class Symbol {
+    kValid,
+    kInvalid,
+    kResultant,
+    kCharges,
+    kSearchEllipse,
+    kInformedSet,
+    kTree,
+    kPath,
+    kStart,
+    kGoal
+  };
+  Symbol symbol;
+  std::string label;
+  Vec2 symbol_centre;  // px
+  Vec2 label_anchor;   // left end of the label's middle line
+};
+
+struct FigurePlan {
+  const SliceFrame* frame = nullptr;  // the frame must outlive the plan
+  FigureOptions options;
+  Slice slice;
+  PlaneToPixel transform;
+  FigureSizes sizes;
+
+  Rect page, plot, legend, caption, bars;  // a switched-off block has zero height
+
+  std::unordered_map<trace::SampleId, std::size_t> sample_index;  // id -> frame->samples
+  std::vector<char> on_slab;                                      // per frame->samples
+
+  const trace::RefinementStep* step = nullptr;  // the query's shown step, if any
+  std::optional<Ellipsoid> search;              // that step's ellipsoid
+  std::optional<PlaneEllipse> search_section;
+  std::optional<PlaneEllipse> informed_section;
+  std::vector<std::optional<ArrowPlacement>> charge_arrows;  // per step->charges
+  std::optional<ArrowPlacement> resultant;
+  std::string arrow_scale;  // ArrowScale::describe()
+
+  std::vector<LegendItem> legend_items;
+  double legend_font = 10;
+  std::vector<std::string> caption_lines;
+  double caption_font = 10;
+
+  const std::vector<double>& coordinates(trace::SampleId id) const;
+  Vec2 toPixel(const std::vector<double>& q) const { return transform(slice.project(q)); }
+  // The frame's name for an axis, or "x" and the index as subscript digits.
+  std::string axisName(std::size_t axis) const;
+  bool hasBars() const { return bars.height > 0; }
+};
+
+// Validates the frame and options (std::invalid_argument) and decides the figure.
+FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options);
+
+// An estimate of a text's width (DejaVu Sans averages well under 0.64 em a character), so the
+// layout does not depend on which backend measures.
+double estimateTextWidth(const std::string& utf8, double size);
+
+}  // namespace fdit::viz

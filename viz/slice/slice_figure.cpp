@@ -1,0 +1,72 @@
+#include "slice/slice_figure.h"
+
+#include "slice/cairo_output.h"
+#include "slice/figure_drawing.h"
+#include "slice/figure_plan.h"
+
+namespace fdit::viz {
+
+SliceFigure::SliceFigure(const SliceFrame& frame, const FigureOptions& options)
+    : plan_(std::make_unique<FigurePlan>(planFigure(frame, options))) {}
+
+SliceFigure::~SliceFigure() = default;
+SliceFigure::SliceFigure(SliceFigure&&) noexcept = default;
+SliceFigure& SliceFigure::operator=(SliceFigure&&) noexcept = default;
+
+void SliceFigure::draw(Canvas& canvas) const {
+  const FigurePlan& plan = *plan_;
+  const Layers& on = plan.options.layers;
+  drawPlot(canvas, plan);
+  if (on.axes) drawAxes(canvas, plan);
+  if (on.legend) drawLegend(canvas, plan);
+  if (on.caption) drawCaption(canvas, plan);
+  if (plan.hasBars()) drawDimensionBars(canvas, plan);
+}
+
+PageSize SliceFigure::page() const {
+  return plan_->options.page;
+}
+const Slice& SliceFigure::slice() const {
+  return plan_->slice;
+}
+const PlaneToPixel& SliceFigure::transform() const {
+  return plan_->transform;
+}
+Vec2 SliceFigure::toPixel(const std::vector<double>& point) const {
+  return plan_->toPixel(point);
+}
+const Rect& SliceFigure::plot() const {
+  return plan_->plot;
+}
+std::optional<PlaneEllipse> SliceFigure::searchSection() const {
+  return plan_->search_section;
+}
+std::optional<PlaneEllipse> SliceFigure::informedSection() const {
+  return plan_->informed_section;
+}
+
+std::vector<std::optional<SliceFigure::Arrow>> SliceFigure::chargeArrows() const {
+  std::vector<std::optional<Arrow>> arrows;
+  for (const auto& a : plan_->charge_arrows) {
+    arrows.push_back(a ? std::optional<Arrow>(Arrow{a->tail, a->tip}) : std::nullopt);
+  }
+  return arrows;
+}
+
+std::optional<SliceFigure::Arrow> SliceFigure::resultantArrow() const {
+  if (!plan_->resultant) return std::nullopt;
+  return Arrow{plan_->resultant->tail, plan_->resultant->tip};
+}
+
+void writeSliceSvg(const SliceFrame& frame, const FigureOptions& options, const std::string& path) {
+  const SliceFigure figure(frame, options);
+  writeSvgFile(path, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
+}
+
+void writeSlicePng(const SliceFrame& frame, const FigureOptions& options, const std::string& path,
+                   double dpi) {
+  const SliceFigure figure(frame, options);
+  writePngFile(path, figure.page(), dpi, [&figure](Canvas& c) { figure.draw(c); });
+}
+
+}  // namespace fdit::viz
