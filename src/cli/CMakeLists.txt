@@ -3,6 +3,7 @@ add_executable(fdit
   main.cpp
   cmd_plan.cpp
   cmd_scene.cpp
+  cmd_trace.cpp
 )
 target_link_libraries(fdit PRIVATE fdit_core CLI11::CLI11 nlohmann_json::nlohmann_json fdit_warnings)
 # CLI11 costs seconds per translation unit; compile it once.

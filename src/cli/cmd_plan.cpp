@@ -3,8 +3,10 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -13,6 +15,8 @@
 #include "planners/registry.h"
 #include "run/plan_run.h"
 #include "scene/scene_file.h"
+#include "trace/header.h"
+#include "trace/trace_writer.h"
 
 namespace fdit::cli {
 namespace {
@@ -29,6 +33,8 @@ struct PlanOptions {
   bool json = false;
   bool list_params = false;
   bool verbose = false;
+  std::string trace;  // empty: no trace
+  std::string trace_detail = "full";
 };
 
 std::pair<std::string, std::string> splitSetting(const std::string& s) {
@@ -76,6 +82,24 @@ void writePath(const std::string& file, const RunResult& r) {
   out.commit();
 }
 
+// Checks everything about --trace first, so a mistake leaves no file behind, then creates the
+// trace (its header written) and attaches it to the planner.
+std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const Scene& scene,
+                                              ompl::base::Planner& planner, double time_limit) {
+  trace::TraceWriterOptions options;
+  options.detail = trace::parseDetail(o.trace_detail);
+  trace::traceFormatForPath(o.trace);
+  if (!attachObserver(planner, nullptr)) {
+    throw UsageError("planner " + o.planner + " does not record traces; use eit or fdit");
+  }
+  const trace::RunSettings run{o.planner, plannerParameters(planner), o.seed, time_limit,
+                               o.batches};
+  auto writer =
+      std::make_unique<trace::TraceWriter>(o.trace, trace::makeHeader(scene, run), options);
+  attachObserver(planner, writer.get());
+  return writer;
+}
+
 void runPlan(const PlanOptions& o) {
   ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
   // Before any OMPL object exists: every RNG OMPL makes afterwards derives from this seed.
@@ -100,7 +124,22 @@ void runPlan(const PlanOptions& o) {
     return;
   }
   const double time_limit = o.time > 0 ? o.time : scene->time_limit;
-  RunResult r = runPlanner(problem, *planner, {time_limit});
+  std::unique_ptr<trace::TraceWriter> trace_writer;
+  if (!o.trace.empty()) trace_writer = openTrace(o, *scene, *planner, time_limit);
+  RunResult r;
+  try {
+    r = runPlanner(problem, *planner, {time_limit});
+  } catch (...) {
+    if (trace_writer) {  // a run that never ran leaves no trace behind
+      trace_writer.reset();
+      std::remove(o.trace.c_str());
+    }
+    throw;
+  }
+  if (trace_writer) {
+    attachObserver(*planner, nullptr);
+    trace_writer->close();
+  }
   r.planner = o.planner;
   if (!o.path_out.empty()) {
     if (!r.solved)
@@ -158,6 +197,13 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print one JSON line instead of the table");
   cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
   cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");
+  cmd->add_option("--trace", o->trace,
+                  "Record every decision into a trace file (.jsonl, .jsonl.zst, .fdtrace, "
+                  ".fdtrace.zst; eit and fdit only)");
+  cmd->add_option("--trace-detail", o->trace_detail,
+                  "full, or summary (no per-charge records)")
+      ->check(CLI::IsMember({"full", "summary"}))
+      ->capture_default_str();
   cmd->callback([o] { runPlan(*o); });
 }
 

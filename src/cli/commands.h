@@ -9,5 +9,6 @@ namespace fdit::cli {
 // Each subcommand registers its options and the work to do when it is chosen.
 void addPlanCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);
+void addTraceCommand(CLI::App& app);
 
 }  // namespace fdit::cli

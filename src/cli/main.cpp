@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   fdit::cli::addPlanCommand(app);
   fdit::cli::addSceneCommand(app);
+  fdit::cli::addTraceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

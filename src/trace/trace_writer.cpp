@@ -20,7 +20,7 @@ class TraceSink {
   TraceSink(const std::string& path, const TraceFormat& format, int level) : path_(path) {
     file_ = std::fopen(path.c_str(), "wb");
     if (!file_) {
-      throw std::runtime_error("cannot write trace " + path + ": " + std::strerror(errno));
+      throw UsageError("cannot write trace " + path + ": " + std::strerror(errno));
     }
     if (format.compressed) {
       cctx_ = ZSTD_createCCtx();

@@ -39,8 +39,8 @@ class TraceSink;
 class TraceWriter : public PlannerObserver {
  public:
   // Creates (or replaces) the file and writes the header; its `schema` and `detail` are set
-  // from this build and `options`. Throws UsageError for an unknown extension and
-  // std::runtime_error when the file cannot be written.
+  // from this build and `options`. Throws UsageError for an unknown extension or a file that
+  // cannot be created, std::runtime_error when writing fails later.
   TraceWriter(const std::string& path, Header header, const TraceWriterOptions& options = {});
   ~TraceWriter() override;  // flushes; errors there are dropped (call close() to see them)
   TraceWriter(const TraceWriter&) = delete;
