@@ -3,3 +3,7 @@
 # Time per 1200x1200 slice frame, PNG and SVG (viz/slice).
 add_executable(fdit_bench_render render_bench.cpp)
 target_link_libraries(fdit_bench_render PRIVATE fdit_viz_examples fdit_warnings)
+
+# Trace encode/decode throughput and size per 1000 queries in R^2/R^8/R^16 (src/trace).
+add_executable(fdit_bench_trace trace_bench.cpp)
+target_link_libraries(fdit_bench_trace PRIVATE fdit_core fdit_warnings)

@@ -51,18 +51,20 @@ class BinaryEmitter {
   void put(double x) {
     std::uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
-    for (int i = 0; i < 8; ++i) out_ += static_cast<char>((bits >> (8 * i)) & 0xFF);
+    char le[8];
+    for (int i = 0; i < 8; ++i) le[i] = static_cast<char>((bits >> (8 * i)) & 0xFF);
+    out_.append(le, 8);  // the compiler turns this into one store on little-endian machines
+  }
+  template <class T>
+  void put(const std::vector<T>& values) {
+    varint(values.size());
+    for (const auto& v : values) put(v);
   }
   void put(const std::string& s) {
     varint(s.size());
     out_ += s;
   }
   void put(const char* s) { put(std::string(s)); }
-  template <class T>
-  void put(const std::vector<T>& values) {
-    varint(values.size());
-    for (const auto& v : values) put(v);
-  }
   void put(const std::vector<std::pair<std::string, std::string>>& params) {
     varint(params.size());
     for (const auto& [name, value] : params) {
@@ -187,7 +189,10 @@ class BinaryCursor {
   void get(double& x) {
     if (s_.size() - pos_ < 8) fail("the record ends early");
     std::uint64_t bits = 0;
-    for (int i = 0; i < 8; ++i) bits |= std::uint64_t(byte()) << (8 * i);
+    for (int i = 0; i < 8; ++i) {
+      bits |= std::uint64_t(static_cast<unsigned char>(s_[pos_ + i])) << (8 * i);
+    }
+    pos_ += 8;
     std::memcpy(&x, &bits, sizeof x);
   }
   void get(std::string& s) {

@@ -31,7 +31,7 @@ TraceFormat traceFormatForPath(const std::string& path);
 struct TraceWriterOptions {
   TraceDetail detail = TraceDetail::kFull;
   std::size_t flush_bytes = std::size_t(1) << 20;
-  int zstd_level = 3;
+  int zstd_level = 1;  // random doubles compress little; level 1 writes fastest at ~ the same size
 };
 
 class TraceSink;
