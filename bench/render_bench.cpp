@@ -64,6 +64,12 @@ void writeExamples(const std::string& dir) {
   const SliceFrame walls = examples::dividingWallsFrame(8, r8);
   writeSlicePng(walls, {}, dir + "/dw-r8-query.png");
   writeSliceSvg(walls, {}, dir + "/dw-r8-query.svg");
+  examples::ExampleParams r16;
+  r16.samples = 3000;
+  SliceFrame high = examples::dividingWallsFrame(16, r16);
+  high.title = "dividing walls in R^16";
+  high.time = 0.042;
+  writeSlicePng(high, {}, dir + "/dw-r16-query.png");
   std::printf("wrote the example figures to %s\n", dir.c_str());
 }
 

@@ -80,6 +80,15 @@ TEST(ArrowScale, LogarithmicKeepsEveryDecadeVisible) {
   EXPECT_THROW(ArrowScale(ArrowScaling::kLogarithmic, {-1}), std::invalid_argument);
 }
 
+TEST(ArrowScale, SpansTheDecadesOfTheContributions) {
+  EXPECT_DOUBLE_EQ(ArrowScale::decadesSpanned({1, 0.5, 0.2}), 1);
+  EXPECT_DOUBLE_EQ(ArrowScale::decadesSpanned({1, 1e-3}), 3);
+  EXPECT_DOUBLE_EQ(ArrowScale::decadesSpanned({2e-6, 1, 0, 0.3}), 6);  // zero ignored
+  EXPECT_DOUBLE_EQ(ArrowScale::decadesSpanned({}), 1);
+  EXPECT_EQ(ArrowScale(ArrowScaling::kLogarithmic, {1}, 1).describe().find("decades"),
+            std::string::npos);  // "1 decade"
+}
+
 TEST(ArrowOutline, EndsAtTheTipAndIsSymmetric) {
   const ArrowStyle style{{0, 0, 0}, 2, 10, 8};
   const auto outline = arrowOutline({0, 0}, {100, 0}, style);

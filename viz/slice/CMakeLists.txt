@@ -6,6 +6,7 @@ target_sources(fdit_viz PRIVATE
   cairo_canvas.cpp
   cairo_output.cpp
   canvas.cpp
+  circle_stamps.cpp
   dimension_bars.cpp
   figure_annotations.cpp
   figure_marks.cpp
@@ -13,7 +14,6 @@ target_sources(fdit_viz PRIVATE
   plane_to_pixel.cpp
   plot_layers.cpp
   png_writer.cpp
-  circle_stamps.cpp
   slice_figure.cpp
   slice_frame.cpp
   slice_geometry.cpp

@@ -17,6 +17,17 @@ ArrowScale::ArrowScale(ArrowScaling scaling, const std::vector<double>& magnitud
   }
 }
 
+double ArrowScale::decadesSpanned(const std::vector<double>& magnitudes) {
+  double smallest = 0, largest = 0;
+  for (double m : magnitudes) {
+    if (!(m > 0) || !std::isfinite(m)) continue;
+    smallest = smallest == 0 ? m : std::min(smallest, m);
+    largest = std::max(largest, m);
+  }
+  if (largest == 0) return 1;
+  return std::max(1.0, std::ceil(std::log10(largest / smallest) - 1e-9));
+}
+
 double ArrowScale::fraction(double magnitude) const {
   if (!(magnitude > 0) || largest_ == 0) return 0;
   const double ratio = std::min(magnitude / largest_, 1.0);
@@ -26,12 +37,11 @@ double ArrowScale::fraction(double magnitude) const {
 }
 
 std::string ArrowScale::describe() const {
-  if (scaling_ == ArrowScaling::kNormalised) return "length \u221D |F|";
+  if (scaling_ == ArrowScaling::kNormalised) return "linear in |F|";
   const double rounded = std::round(decades_);
-  const std::string span = std::abs(decades_ - rounded) < 1e-9
-                               ? std::to_string(static_cast<int>(rounded))
-                               : std::to_string(decades_);
-  return "length \u221D log\u2081\u2080 |F|, " + span + " decades";
+  std::string span = std::to_string(decades_);
+  if (std::abs(decades_ - rounded) < 1e-9) span = std::to_string(static_cast<int>(rounded));
+  return "log\u2081\u2080 |F|, " + span + (span == "1" ? " decade" : " decades");
 }
 
 }  // namespace fdit::viz

@@ -178,7 +178,20 @@ void CairoCanvas::closeScope(Scope expected, const char* what) {
 
 void CairoCanvas::pushClip(const Rect& r) {
   cairo_save(cr_);
-  cairo_rectangle(cr_, r.x, r.y, r.width, r.height);
+  if (stamps_) {
+    // On a raster, a clip on whole device pixels is a plain box for Cairo; a fractional one
+    // makes it mask every later fill and stroke, which costs several times more.
+    double x0 = r.x, y0 = r.y, x1 = r.right(), y1 = r.bottom();
+    cairo_user_to_device(cr_, &x0, &y0);
+    cairo_user_to_device(cr_, &x1, &y1);
+    cairo_save(cr_);
+    cairo_identity_matrix(cr_);
+    cairo_rectangle(cr_, std::round(x0), std::round(y0), std::round(x1) - std::round(x0),
+                    std::round(y1) - std::round(y0));
+    cairo_restore(cr_);
+  } else {
+    cairo_rectangle(cr_, r.x, r.y, r.width, r.height);
+  }
   cairo_clip(cr_);
   scopes_.push_back(Scope::kClip);
 }

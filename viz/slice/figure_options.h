@@ -44,7 +44,9 @@ struct FigureOptions {
   Zoom zoom = Zoom::kBounds;
   std::optional<PlaneBox> window;  // explicit plot window in plane coordinates (overrides zoom)
   ArrowScaling arrow_scaling = ArrowScaling::kLogarithmic;
-  double arrow_decades = 3;
+  // The log scale's range; default: as many whole decades as the charges' contributions span
+  // (at least 1), so in R^16, where they span many, no arrow collapses to the floor.
+  std::optional<double> arrow_decades;
   Layers layers;
   double font_scale = 1;  // 1: text sized for the page to be shown at a column's width
 };

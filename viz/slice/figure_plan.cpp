@@ -1,8 +1,10 @@
 #include "slice/figure_plan.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
@@ -82,9 +84,10 @@ std::vector<std::string> captionLines(const FigurePlan& plan) {
   std::vector<std::string> lines;
   if (!f.title.empty()) lines.push_back(f.title);
   const std::string dot = " \u00B7 ";
+  const std::string when = f.time ? " (t = " + format("%.3g", *f.time) + " s)" : "";
   if (plan.step != nullptr) {
     const trace::QueryEvent& q = *f.query;
-    std::string where = "batch " + std::to_string(f.batch) + dot + "query " +
+    std::string where = "batch " + std::to_string(f.batch) + when + dot + "query " +
                         std::to_string(q.query) + " at vertex " + std::to_string(q.vertex) + dot +
                         "step " + std::to_string(f.step + 1) + " of " +
                         std::to_string(q.steps.size());
@@ -99,9 +102,9 @@ std::vector<std::string> captionLines(const FigurePlan& plan) {
   } else {
     const auto invalid = std::count_if(f.samples.begin(), f.samples.end(),
                                        [](const trace::Sample& s) { return !s.valid; });
-    lines.push_back("batch " + std::to_string(f.batch) + dot + std::to_string(f.samples.size()) +
-                    " samples (" + std::to_string(invalid) + " invalid)" + dot +
-                    std::to_string(f.tree.size()) + " tree edges");
+    lines.push_back("batch " + std::to_string(f.batch) + when + dot +
+                    std::to_string(f.samples.size()) + " samples (" + std::to_string(invalid) +
+                    " invalid)" + dot + std::to_string(f.tree.size()) + " tree edges");
     lines.push_back(std::isfinite(f.best_cost) ? "best cost " + format("%.4g", f.best_cost)
                                                : "no solution yet");
   }
@@ -144,8 +147,14 @@ std::vector<LegendItem> legendContents(const FigurePlan& plan) {
   add(on.informed_set && plan.informed_section.has_value(), Symbol::kInformedSet, "Informed Set");
   add(on.tree && !f.tree.empty(), Symbol::kTree, "Forward Tree");
   add(on.path && f.path.size() >= 2, Symbol::kPath, "Solution Path");
-  add(on.start_goal, Symbol::kStart, "Start");
-  add(on.start_goal, Symbol::kGoal, "Goal");
+  // A zoomed window may leave start or goal out; the legend lists what the plot shows.
+  const PlaneBox& w = plan.transform.window();
+  auto inWindow = [&](const std::vector<double>& q) {
+    const Vec2 p = plan.slice.project(q);
+    return p.x >= w.lower.x && p.x <= w.upper.x && p.y >= w.lower.y && p.y <= w.upper.y;
+  };
+  add(on.start_goal && inWindow(f.start), Symbol::kStart, "Start");
+  add(on.start_goal && inWindow(f.goal), Symbol::kGoal, "Goal");
   return items;
 }
 
@@ -178,6 +187,23 @@ int flowLegend(std::vector<LegendItem>& items, double left, double width, double
   return rows;
 }
 
+// The tip pulled back along the arrow so it stays `margin` inside `plot` (the head must show);
+// unchanged when the tail itself is outside.
+Vec2 keepInside(Vec2 tail, Vec2 tip, const Rect& plot, double margin) {
+  const Rect inner{plot.x + margin, plot.y + margin, plot.width - 2 * margin,
+                   plot.height - 2 * margin};
+  if (!inner.contains(tail)) return tip;
+  const Vec2 d = tip - tail;
+  double t = 1;
+  auto limit = [&t](double from, double delta, double lo, double hi) {
+    if (delta > 0 && from + t * delta > hi) t = (hi - from) / delta;
+    if (delta < 0 && from + t * delta < lo) t = (lo - from) / delta;
+  };
+  limit(tail.x, d.x, inner.x, inner.right());
+  limit(tail.y, d.y, inner.y, inner.bottom());
+  return tail + d * t;
+}
+
 void placeArrows(FigurePlan& plan) {
   if (plan.step == nullptr) return;
   const trace::RefinementStep& step = *plan.step;
@@ -191,29 +217,43 @@ void placeArrows(FigurePlan& plan) {
   const double font = plan.sizes.font;
   const double longest = std::clamp(0.75 * typical, 2.0 * font, 0.2 * plan.plot.width);
   const double resultant_length = std::clamp(1.1 * typical, 2.6 * font, 0.28 * plan.plot.width);
+  const double margin = plan.sizes.resultant_arrow.head_width;
 
-  // The shown arrow is the scaled n-D arrow projected onto the plane: a force mostly across
-  // the plane draws short.
-  auto pixelDirection = [&plan](const std::vector<double>& v) {
+  // An arrow is the scaled n-D arrow projected onto the plane (a force mostly across the plane
+  // draws short), in page directions (y down).
+  auto projected = [&plan](const std::vector<double>& v) {
     const Vec2 in_plane = plan.slice.project(v);
     return Vec2{in_plane.x, -in_plane.y} * (1 / norm(v));
   };
   std::vector<double> magnitudes;
-  for (const trace::Charge& c : step.charges)
+  for (const trace::Charge& c : step.charges) {
     magnitudes.push_back(c.force.empty() ? 0 : norm(c.force));
-  const ArrowScale scale(plan.options.arrow_scaling, magnitudes, plan.options.arrow_decades);
+  }
+  const double decades = plan.options.arrow_decades ? *plan.options.arrow_decades
+                                                    : ArrowScale::decadesSpanned(magnitudes);
+  const ArrowScale scale(plan.options.arrow_scaling, magnitudes, decades);
   plan.arrow_scale = scale.describe();
-  plan.charge_arrows.assign(step.charges.size(), std::nullopt);
+  std::vector<Vec2> arrows(step.charges.size());
+  double reach = 0;
   for (std::size_t i = 0; i < step.charges.size(); ++i) {
     const double fraction = scale.fraction(magnitudes[i]);
-    if (fraction <= 0) continue;
-    const Vec2 tip = tail + pixelDirection(step.charges[i].force) * (fraction * longest);
+    if (fraction > 0) arrows[i] = projected(step.charges[i].force) * fraction;
+    reach = std::max(reach, arrows[i].length());
+  }
+  // In R^n every arrow is shortened by its projection; one common factor makes the longest
+  // drawn arrow full length again and keeps their ratios (in R^2 it is 1).
+  plan.charge_arrows.assign(step.charges.size(), std::nullopt);
+  for (std::size_t i = 0; i < arrows.size() && reach > 0; ++i) {
+    const Vec2 tip = tail + arrows[i] * (longest / reach);
     if ((tip - tail).length() < 0.5) continue;  // (almost) perpendicular to the plane
-    plan.charge_arrows[i] = ArrowPlacement{tail, tip, step.charges[i].sign > 0};
+    plan.charge_arrows[i] =
+        ArrowPlacement{tail, keepInside(tail, tip, plan.plot, margin), step.charges[i].sign > 0};
   }
   if (!step.resultant.empty() && norm(step.resultant) > 0) {
-    const Vec2 tip = tail + pixelDirection(step.resultant) * resultant_length;
-    if ((tip - tail).length() >= 0.5) plan.resultant = ArrowPlacement{tail, tip, true};
+    const Vec2 tip = tail + projected(step.resultant) * resultant_length;
+    if ((tip - tail).length() >= 0.5) {
+      plan.resultant = ArrowPlacement{tail, keepInside(tail, tip, plan.plot, margin), true};
+    }
   }
 }
 
@@ -235,11 +275,29 @@ FigureSizes sizesFor(double font, const Rect& plot) {
 }  // namespace
 
 double estimateTextWidth(const std::string& utf8, double size) {
-  // Count code points: bytes that do not continue a UTF-8 sequence.
-  const auto points = std::count_if(utf8.begin(), utf8.end(), [](char c) {
-    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-  });
-  return 0.64 * size * static_cast<double>(points);
+  // Advance widths of DejaVu Sans in em, by kind of character, rounded up a little; anything
+  // outside ASCII (Greek, subscripts, symbols) counts as a wide letter.
+  double ems = 0;
+  for (char ch : utf8) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c & 0xC0) == 0x80) continue;  // continues a UTF-8 sequence
+    if (c >= 0x80) {
+      ems += 0.66;
+    } else if (c == ' ') {
+      ems += 0.32;
+    } else if (std::isdigit(c)) {
+      ems += 0.64;
+    } else if (std::isupper(c)) {
+      ems += 0.72;
+    } else if (std::strchr("ijlt.,:;'|!()[]f", c) != nullptr) {
+      ems += 0.36;
+    } else if (std::strchr("mw", c) != nullptr) {
+      ems += 0.94;
+    } else {
+      ems += 0.62;
+    }
+  }
+  return ems * size;
 }
 
 const std::vector<double>& FigurePlan::coordinates(trace::SampleId id) const {

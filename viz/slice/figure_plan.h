@@ -91,8 +91,8 @@ struct FigurePlan {
 // Validates the frame and options (std::invalid_argument) and decides the figure.
 FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options);
 
-// An estimate of a text's width (DejaVu Sans averages well under 0.64 em a character), so the
-// layout does not depend on which backend measures.
+// A text's width at `size` px, estimated from DejaVu Sans's advance widths (a little over), so
+// the layout does not depend on which backend measures.
 double estimateTextWidth(const std::string& utf8, double size);
 
 }  // namespace fdit::viz

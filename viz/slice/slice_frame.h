@@ -41,7 +41,8 @@ struct SliceFrame {
   std::optional<trace::QueryEvent> query;
   std::size_t step = 0;
 
-  std::string title;  // optional first line of the caption
+  std::string title;           // optional first line of the caption
+  std::optional<double> time;  // seconds since the run began, shown in the caption when set
 
   std::size_t dimension() const { return lower.size(); }
   // The shown refinement step, or nullptr without a query.

@@ -179,9 +179,10 @@ SliceFrame problemFrame(std::size_t n, std::vector<Box> obstacles, std::vector<d
   return f;
 }
 
-SliceFrame finish(SliceFrame f, const ExampleParams& p, double tree_radius, double resolution) {
+SliceFrame finish(SliceFrame f, const ExampleParams& p, std::uint64_t default_seed,
+                  double tree_radius, double resolution) {
   const BoxWorld world(f.lower, f.upper, f.obstacles);
-  addSamples(f, world, p.samples, p.seed);
+  addSamples(f, world, p.samples, p.seed != 0 ? p.seed : default_seed);
   if (p.tree) addTree(f, world, tree_radius, resolution);
   if (p.query) {
     f.query = refinedQuery(f, 2, p.k);
@@ -194,8 +195,8 @@ SliceFrame finish(SliceFrame f, const ExampleParams& p, double tree_radius, doub
 
 SliceFrame corridorFrame(const ExampleParams& p) {
   SliceFrame f = problemFrame(2, corridorWalls({0.35, 0.65, 0.5, 0.1}), {0.1, 0.15}, {0.9, 0.85},
-                              {0.31, 0.52});
-  return finish(std::move(f), p, 0.1, 0.002);
+                              p.vertex.empty() ? std::vector<double>{0.36, 0.5} : p.vertex);
+  return finish(std::move(f), p, 3, 0.1, 0.002);
 }
 
 SliceFrame dividingWallsFrame(std::size_t n, const ExampleParams& p) {
@@ -204,8 +205,9 @@ SliceFrame dividingWallsFrame(std::size_t n, const ExampleParams& p) {
   goal[0] = 0.9;
   vertex[0] = 0.2;
   vertex[1] = 4.0 / 7.0;
+  if (!p.vertex.empty()) vertex = p.vertex;
   SliceFrame f = problemFrame(n, dividingWalls(n), start, goal, vertex);
-  return finish(std::move(f), p, 0.35, 0.01);
+  return finish(std::move(f), p, 7, 0.35, 0.01);
 }
 
 }  // namespace fdit::viz::examples

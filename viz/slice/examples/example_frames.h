@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "slice/slice_frame.h"
 
@@ -17,16 +18,19 @@ struct ExampleParams {
   std::uint32_t k = 12;       // charge-set size of the query
   bool tree = false;          // shortest-path tree of the r-disc graph, its path, best cost
   bool query = true;          // a query at the vertex, with its refinement steps
-  std::uint64_t seed = 7;
+  std::uint64_t seed = 0;       // of the samples; 0: the frame's default
+  std::vector<double> vertex;  // where the query vertex (id 2) is; empty: the frame's default
 };
 
 // The paper's Fig. 3 setting: the 2D narrow corridor (walls 0.35-0.65, corridor 0.45-0.55),
-// the query vertex (id 2) at (0.31, 0.52) just before the corridor's mouth. `frame.step` is the
-// last step; set it to show another.
+// the query vertex (id 2) at (0.36, 0.5) just inside the corridor's mouth. With the default
+// parameters its query takes three steps, Phi 4/12 -> 3/12 -> 1/12. `frame.step` is the last
+// step; set it to show another.
 SliceFrame corridorFrame(const ExampleParams& params = {});
 
 // The dividing-walls problem in R^n with the query vertex (id 2) in front of the gap at
-// x1 = 4/7, all other coordinates 0.5.
+// x1 = 4/7, all other coordinates 0.5. In R^8 with 2000 samples its query takes two steps,
+// Phi 3/12 -> 1/12.
 SliceFrame dividingWallsFrame(std::size_t dimension, const ExampleParams& params);
 
 }  // namespace fdit::viz::examples
