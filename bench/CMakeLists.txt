@@ -4,6 +4,11 @@
 add_executable(fdit_bench_render render_bench.cpp)
 target_link_libraries(fdit_bench_render PRIVATE fdit_viz_examples fdit_warnings)
 
+# Exact k-NN: PointIndex (k-d tree, scan) vs OMPL's GNAT and nanoflann (src/nn).
+find_package(nanoflann REQUIRED)
+add_executable(fdit_bench_knn knn_bench.cpp)
+target_link_libraries(fdit_bench_knn PRIVATE fdit_core nanoflann::nanoflann fdit_warnings)
+
 # Trace encode/decode throughput and size per 1000 queries in R^2/R^8/R^16 (src/trace).
 add_executable(fdit_bench_trace trace_bench.cpp)
 target_link_libraries(fdit_bench_trace PRIVATE fdit_core fdit_warnings)

@@ -6,6 +6,7 @@
 // coordinates; their distances are NaN and fail every `<=` test, which keeps the hot loops
 // free of per-point checks.
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 
@@ -13,6 +14,18 @@
 #include "nn/metric.h"
 
 namespace fdit::nn {
+
+// Lanes a kernel sums at a time: few enough that the accumulators stay in registers while
+// the axis loop runs (summing all kBlockLanes at once spills them to the stack every axis).
+constexpr std::size_t kChunkLanes = 8;
+static_assert(kBlockLanes % kChunkLanes == 0);
+
+// Distance from q to [lo, hi] along one axis, without branches (which the CPU cannot predict
+// here: a search tests every axis of two boxes per node). At most one term is nonzero, so
+// the sum is exactly lo - q, q - hi or 0.
+inline double gap(double q, double lo, double hi) {
+  return std::max(lo - q, 0.0) + std::max(q - hi, 0.0);
+}
 
 template <Metric::Kind K>
 class QueryKernel;
@@ -23,16 +36,18 @@ class QueryKernel<Metric::Kind::kEuclidean> {
   QueryKernel(const Metric&, const double* q, std::size_t n) : q_(q), n_(n) {}
 
   void distances(const double* block, double* out) const {
-    double acc[kBlockLanes] = {};
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double qi = q_[i];
-      const double* x = block + i * kBlockLanes;
-      for (std::size_t j = 0; j < kBlockLanes; ++j) {
-        const double d = x[j] - qi;
-        acc[j] += d * d;
+    for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
+      double acc[kChunkLanes] = {};
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double qi = q_[i];
+        const double* x = block + i * kBlockLanes + chunk;
+        for (std::size_t j = 0; j < kChunkLanes; ++j) {
+          const double d = x[j] - qi;
+          acc[j] += d * d;
+        }
       }
+      for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = acc[j];
     }
-    for (std::size_t j = 0; j < kBlockLanes; ++j) out[j] = acc[j];
   }
 
   // A lower bound on distances() for any point in the box [lo, hi]: the same sum with each
@@ -41,12 +56,7 @@ class QueryKernel<Metric::Kind::kEuclidean> {
   double lowerBound(const double* lo, const double* hi) const {
     double acc = 0;
     for (std::size_t i = 0; i < n_; ++i) {
-      double g = 0;
-      if (q_[i] < lo[i]) {
-        g = lo[i] - q_[i];
-      } else if (q_[i] > hi[i]) {
-        g = q_[i] - hi[i];
-      }
+      const double g = gap(q_[i], lo[i], hi[i]);
       acc += g * g;
     }
     return acc;
@@ -64,29 +74,26 @@ class QueryKernel<Metric::Kind::kAxisWeighted> {
       : q_(q), w_(m.inverseScales()), n_(n) {}
 
   void distances(const double* block, double* out) const {
-    double acc[kBlockLanes] = {};
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double qi = q_[i];
-      const double wi = w_[i];
-      const double* x = block + i * kBlockLanes;
-      for (std::size_t j = 0; j < kBlockLanes; ++j) {
-        const double d = (x[j] - qi) * wi;
-        acc[j] += d * d;
+    for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
+      double acc[kChunkLanes] = {};
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double qi = q_[i];
+        const double wi = w_[i];
+        const double* x = block + i * kBlockLanes + chunk;
+        for (std::size_t j = 0; j < kChunkLanes; ++j) {
+          const double d = (x[j] - qi) * wi;
+          acc[j] += d * d;
+        }
       }
+      for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = acc[j];
     }
-    for (std::size_t j = 0; j < kBlockLanes; ++j) out[j] = acc[j];
   }
 
   // Exact for this metric: the k-d tree prunes with the weighted gap, no bounding factor.
   double lowerBound(const double* lo, const double* hi) const {
     double acc = 0;
     for (std::size_t i = 0; i < n_; ++i) {
-      double g = 0;
-      if (q_[i] < lo[i]) {
-        g = (lo[i] - q_[i]) * w_[i];
-      } else if (q_[i] > hi[i]) {
-        g = (q_[i] - hi[i]) * w_[i];
-      }
+      const double g = gap(q_[i], lo[i], hi[i]) * w_[i];
       acc += g * g;
     }
     return acc;
@@ -118,23 +125,25 @@ class QueryKernel<Metric::Kind::kOriented> {
   }
 
   void distances(const double* block, double* out) const {
-    double sum_sq[kBlockLanes] = {};
-    double along[kBlockLanes] = {};
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double qi = q_[i];
-      const double ui = u_[i];
-      const double* x = block + i * kBlockLanes;
-      for (std::size_t j = 0; j < kBlockLanes; ++j) {
-        const double d = x[j] - qi;
-        sum_sq[j] += d * d;
-        along[j] += ui * d;
+    for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
+      double sum_sq[kChunkLanes] = {};
+      double along[kChunkLanes] = {};
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double qi = q_[i];
+        const double ui = u_[i];
+        const double* x = block + i * kBlockLanes + chunk;
+        for (std::size_t j = 0; j < kChunkLanes; ++j) {
+          const double d = x[j] - qi;
+          sum_sq[j] += d * d;
+          along[j] += ui * d;
+        }
       }
-    }
-    for (std::size_t j = 0; j < kBlockLanes; ++j) {
-      const double t2 = along[j] * along[j];
-      const double perpendicular = sum_sq[j] - t2;
-      out[j] =
-          t2 * inverse_along_sq_ + (perpendicular > 0 ? perpendicular : 0.0) * inverse_across_sq_;
+      for (std::size_t j = 0; j < kChunkLanes; ++j) {
+        const double t2 = along[j] * along[j];
+        const double perpendicular = sum_sq[j] - t2;
+        out[chunk + j] =
+            t2 * inverse_along_sq_ + (perpendicular > 0 ? perpendicular : 0.0) * inverse_across_sq_;
+      }
     }
   }
 

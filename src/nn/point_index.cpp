@@ -178,12 +178,17 @@ void PointIndex::rebuild() {
   store_.gatherLive(scratch_coords_, scratch_ids_);
   tree_.build(scratch_coords_.data(), scratch_ids_.size(), dimension(), scratch_order_);
   store_.assignOrdered(scratch_coords_, scratch_ids_, scratch_order_);
+  tail_work_ = 0;
 }
 
 void PointIndex::rebuildIfDue() {
   if (structure_ != Structure::kKdTree) return;
-  const std::size_t ordered_live = store_.size() - store_.tailSize();
-  if (store_.tailSize() > kTailLimit || store_.deadLanes() > ordered_live / 8 + kBlockLanes) {
+  const double live = static_cast<double>(store_.size());
+  const double rebuild_cost =
+      kRebuildCostFactor * live * std::log2(2 + live / static_cast<double>(kBlockLanes));
+  const std::size_t ordered_lanes = store_.orderedBlocks() * kBlockLanes;
+  tail_work_ += static_cast<double>(store_.tailSize());
+  if (tail_work_ > rebuild_cost || store_.deadLanes() > ordered_lanes / 8 + kBlockLanes) {
     rebuild();
   }
 }

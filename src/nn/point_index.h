@@ -24,10 +24,13 @@ const char* structureName(Structure structure);
 // with Metric::squaredDistance, distances included, bit for bit.
 //
 // Built for the planner's rhythm: add a batch, query many times, prune. Points added since
-// the last (re)build are scanned linearly; a query rebuilds the k-d tree first when more than
-// kTailLimit points were added or more than an eighth of the tree's points were removed.
-// Queries reuse the caller's `out` vector and allocate nothing once it has grown. Queries are
-// not const (they may rebuild) and not thread-safe: one index per thread.
+// the last (re)build sit in a tail that every query scans linearly; removed points leave dead
+// lanes in the tree. A query first rebuilds the k-d tree when the tail scanning done since
+// the last rebuild has cost as much as a rebuild would (rent-or-buy: total work stays within
+// twice that of the best rebuild schedule in hindsight), or when more than an eighth of the
+// tree's lanes are dead. Queries reuse the caller's `out` vector and allocate nothing once it
+// has grown (a rebuild reuses its scratch). Queries are not const (they may rebuild) and not
+// thread-safe: one index per thread.
 class PointIndex {
  public:
   // Throws std::invalid_argument for a dimension outside [1, kMaxDimension].
@@ -63,7 +66,9 @@ class PointIndex {
   // take the rebuild out of a timed section.
   void rebuild();
 
-  static constexpr std::size_t kTailLimit = 4 * kBlockLanes;
+  // A rebuild of N points costs about this many times N * log2(N / kBlockLanes) point
+  // distances of a scan (bench/knn_bench.cpp, N = 1e5: 7 in R^16, 9 in R^8, 13 in R^4).
+  static constexpr double kRebuildCostFactor = 10;
 
  private:
   void rebuildIfDue();
@@ -74,6 +79,7 @@ class PointIndex {
   PointBlocks store_;
   KdTree tree_;
   Structure structure_;
+  double tail_work_ = 0;  // tail points scanned by queries since the last rebuild
   // Rebuild scratch, kept to reuse its capacity.
   std::vector<double> scratch_coords_;
   std::vector<Id> scratch_ids_;

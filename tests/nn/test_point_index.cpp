@@ -119,6 +119,9 @@ TEST_P(IndexAgreesWithBruteForce, UnderInterleavedAddsAndRemoves) {
   addBatch(300);
   for (int round = 0; round < 8; ++round) {
     addBatch(200);
+    // Every third round, a tree over this batch: the singles below then sit in the tail and
+    // the removals leave dead lanes in the tree, all three at once.
+    if (round % 3 == 1) index.rebuild();
     for (int single = 0; single < 3; ++single) {
       const std::vector<double> x = randomPoint(rng, n);
       index.add(next_id, x.data());
