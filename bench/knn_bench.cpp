@@ -97,7 +97,7 @@ struct Method {
 // the median over its slices, so a burst of load from elsewhere on the machine (which hits
 // a slice or two) does not decide a ratio.
 void runRoundRobin(std::vector<Method>& methods, std::size_t queries) {
-  constexpr std::size_t kRounds = 9, kWarmUp = 10;
+  constexpr std::size_t kRounds = 9, kWarmUp = 50;
   std::vector<std::vector<double>> per_query(methods.size());
   for (std::size_t r = 0; r < kRounds; ++r) {
     const std::size_t begin = queries * r / kRounds, end = queries * (r + 1) / kRounds;

@@ -7,6 +7,7 @@
 // free of per-point checks.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 
@@ -109,19 +110,20 @@ template <>
 class QueryKernel<Metric::Kind::kOriented> {
  public:
   QueryKernel(const Metric& m, const double* q, std::size_t n)
-      : euclidean_(m, q, n),
-        q_(q),
+      : q_(q),
         u_(m.direction()),
         n_(n),
         inverse_along_sq_(m.inverseAlongSquared()),
         inverse_across_sq_(m.inverseAcrossSquared()) {
-    // The box bound is lowerFactor^2 * (Euclidean gap)^2. The computed spheroid distance can
-    // fall below its real value by a relative error of about n * eps * (upper/lower)^2 (the
-    // perpendicular part is a difference); shrink the bound by far more than that.
+    // Rounding allowances for lowerBound(). The computed spheroid distance of a point can fall
+    // below its real value by a relative error of about n * eps * (upper/lower)^2 (the
+    // perpendicular part is a difference): `shrink` covers that many times over. The bound's
+    // own sums get an absolute allowance of `sum_error` times their magnitude.
+    const double eps = std::numeric_limits<double>::epsilon();
     const double ratio = m.upperFactor() / m.lowerFactor();
-    const double slack =
-        16.0 * static_cast<double>(n + 2) * std::numeric_limits<double>::epsilon() * ratio * ratio;
-    bound_factor_ = slack < 1 ? m.lowerFactor() * m.lowerFactor() * (1 - slack) : 0;
+    const double slack = 32.0 * static_cast<double>(n + 2) * eps * ratio * ratio;
+    shrink_ = slack < 1 ? 1 - slack : 0;
+    sum_error_ = 8.0 * static_cast<double>(n + 2) * eps;
   }
 
   void distances(const double* block, double* out) const {
@@ -147,17 +149,44 @@ class QueryKernel<Metric::Kind::kOriented> {
     }
   }
 
+  // With w = x - q ranging over the box, s = |w|^2 >= m (the Euclidean gap) and t = u.w lies
+  // in [t_lo, t_hi]. d^2 = s / across^2 + (1/along^2 - 1/across^2) t^2, so:
+  // - elongated (along > across): d^2 >= max(m / along^2, m / across^2 - beta * max t^2),
+  //   beta = 1/across^2 - 1/along^2; the second term is what prunes boxes off to the side;
+  // - flattened (along < across): d^2 >= m / across^2 + (1/along^2 - 1/across^2) * min t^2.
   double lowerBound(const double* lo, const double* hi) const {
-    return bound_factor_ * euclidean_.lowerBound(lo, hi);
+    double m = 0, t_lo = 0, t_hi = 0, t_size = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double g = gap(q_[i], lo[i], hi[i]);
+      m += g * g;
+      const double a = u_[i] * (lo[i] - q_[i]), b = u_[i] * (hi[i] - q_[i]);
+      t_lo += std::min(a, b);
+      t_hi += std::max(a, b);
+      t_size += std::max(std::abs(a), std::abs(b));
+    }
+    // Widen [t_lo, t_hi] by its sums' rounding, so that it surely holds every t of the box.
+    t_lo -= sum_error_ * t_size;
+    t_hi += sum_error_ * t_size;
+    double bound;
+    if (inverse_along_sq_ < inverse_across_sq_) {
+      const double beta = inverse_across_sq_ - inverse_along_sq_;
+      const double t_max_sq = std::max(t_lo * t_lo, t_hi * t_hi);
+      const double side = m * inverse_across_sq_ - beta * t_max_sq -
+                          sum_error_ * (m * inverse_across_sq_ + beta * t_max_sq);
+      bound = std::max(m * inverse_along_sq_, side);
+    } else {
+      const double t_min_sq = t_lo <= 0 && t_hi >= 0 ? 0 : std::min(t_lo * t_lo, t_hi * t_hi);
+      bound = m * inverse_across_sq_ + (inverse_along_sq_ - inverse_across_sq_) * t_min_sq;
+    }
+    return bound * shrink_;
   }
 
  private:
-  QueryKernel<Metric::Kind::kEuclidean> euclidean_;
   const double* q_;
   const double* u_;
   std::size_t n_;
   double inverse_along_sq_, inverse_across_sq_;
-  double bound_factor_ = 0;
+  double shrink_ = 0, sum_error_ = 0;
 };
 
 }  // namespace fdit::nn

@@ -207,6 +207,47 @@ TEST(PointIndex, DeepTreeAgreesWithBruteForce) {
   }
 }
 
+// Shapes far beyond what the planner builds, where rounding in the pruning bounds would show:
+// spheroids 1000 times longer (or flatter) than wide, axis scales spanning 1e-4..1e4.
+TEST(PointIndex, ExtremeShapesStayExact) {
+  for (const std::size_t n : {2u, 4u, 8u}) {
+    StableRng rng(300 + n);
+    PointIndex index(n, Structure::kKdTree);
+    BruteForce reference;
+    for (Id id = 0; id < 5000; ++id) {
+      const std::vector<double> x = randomPoint(rng, n);
+      index.add(id, x.data());
+      reference.add(id, x);
+    }
+    std::vector<Neighbour> out;
+    std::vector<double> shape(n);
+    for (int query = 0; query < 200; ++query) {
+      for (auto& c : shape) c = rng.uniform(-1, 1);
+      if (query % 4 == 0) shape.assign(n, 0.0), shape[query % n] = 1;  // on a lattice axis
+      Metric metric = Metric::euclidean(n);
+      switch (query % 3) {
+        case 0:
+          metric = Metric::oriented(shape.data(), n, 1000, 1);
+          break;
+        case 1:
+          metric = Metric::oriented(shape.data(), n, 1, 1000);
+          break;
+        default:
+          for (auto& c : shape) c = std::pow(10.0, rng.uniform(-4, 4));
+          metric = Metric::axisWeighted(shape.data(), n);
+      }
+      const std::vector<double> q = randomPoint(rng, n);
+      const std::size_t k = 1 + rng.next() % 30;
+      SCOPED_TRACE("R" + std::to_string(n) + " query " + std::to_string(query));
+      index.nearest(q.data(), k, metric, out);
+      ASSERT_TRUE(sameResults(out, reference.nearest(q.data(), k, metric)));
+      const double radius = out.back().distance();
+      index.withinRadius(q.data(), radius, metric, out);
+      ASSERT_TRUE(sameResults(out, reference.withinRadius(q.data(), radius, metric)));
+    }
+  }
+}
+
 TEST(PointIndex, CoincidentPointsAreOrderedById) {
   for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {
     PointIndex index(3, structure);
