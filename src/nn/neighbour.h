@@ -1,8 +1,11 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace fdit::nn {
 
@@ -25,6 +28,16 @@ struct Neighbour {
 inline bool precedes(const Neighbour& a, const Neighbour& b) {
   return a.squared_distance < b.squared_distance ||
          (a.squared_distance == b.squared_distance && a.id < b.id);
+}
+
+// The first k of two result lists merged, in the same order: the k nearest of the union of
+// two disjoint point sets (e.g. the valid and the invalid samples' indices, queried with the
+// same metric and k). `out` must not be `a` or `b`.
+inline void mergeNearest(const std::vector<Neighbour>& a, const std::vector<Neighbour>& b,
+                         std::size_t k, std::vector<Neighbour>& out) {
+  out.resize(a.size() + b.size());
+  std::merge(a.begin(), a.end(), b.begin(), b.end(), out.begin(), precedes);
+  if (out.size() > k) out.resize(k);
 }
 
 }  // namespace fdit::nn

@@ -248,6 +248,30 @@ TEST(PointIndex, ExtremeShapesStayExact) {
   }
 }
 
+// The planner keeps valid and invalid samples in two indices; the k nearest of all samples
+// are the merge of both answers.
+TEST(PointIndex, MergedAnswersOfTwoIndicesEqualOneIndex) {
+  StableRng rng(8);
+  PointIndex valid(4), invalid(4), all(4);
+  for (Id id = 0; id < 3000; ++id) {
+    const std::vector<double> x = randomPoint(rng, 4);
+    (rng.uniform01() < 0.3 ? invalid : valid).add(id, x.data());
+    all.add(id, x.data());
+  }
+  std::vector<Neighbour> a, b, merged, expected;
+  for (int query = 0; query < 200; ++query) {
+    std::string label;
+    const Metric metric = randomMetric(rng, 4, label);
+    const std::vector<double> q = randomPoint(rng, 4);
+    const std::size_t k = 1 + rng.next() % 40;
+    valid.nearest(q.data(), k, metric, a);
+    invalid.nearest(q.data(), k, metric, b);
+    mergeNearest(a, b, k, merged);
+    all.nearest(q.data(), k, metric, expected);
+    ASSERT_TRUE(sameResults(merged, expected)) << label;
+  }
+}
+
 TEST(PointIndex, CoincidentPointsAreOrderedById) {
   for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {
     PointIndex index(3, structure);
