@@ -78,6 +78,48 @@ void CairoCanvas::polyline(const std::vector<Vec2>& points, const Stroke& stroke
   cairo_stroke(cr_);
 }
 
+void CairoCanvas::segments(const std::vector<Vec2>& endpoints, const Stroke& stroke) {
+  if (!stamps_) {  // vector: one element for the lot
+    for (std::size_t i = 0; i + 1 < endpoints.size(); i += 2) {
+      cairo_move_to(cr_, endpoints[i].x, endpoints[i].y);
+      cairo_line_to(cr_, endpoints[i + 1].x, endpoints[i + 1].y);
+    }
+    applyStroke(stroke);
+    cairo_stroke(cr_);
+    return;
+  }
+  // Raster: Cairo fills many small paths faster than it strokes one long one. A hairline
+  // (up to 2 device px, solid) is filled as its outline, a rectangle reaching half the width
+  // past each end, where a round cap would be no wider than a pixel anyway; others are stroked
+  // one by one.
+  double dx = stroke.width, dy = 0;
+  cairo_user_to_device_distance(cr_, &dx, &dy);
+  if (std::hypot(dx, dy) > 2 || stroke.dash > 0) {
+    applyStroke(stroke);
+    for (std::size_t i = 0; i + 1 < endpoints.size(); i += 2) {
+      cairo_move_to(cr_, endpoints[i].x, endpoints[i].y);
+      cairo_line_to(cr_, endpoints[i + 1].x, endpoints[i + 1].y);
+      cairo_stroke(cr_);
+    }
+    return;
+  }
+  setColour(cr_, stroke.colour);
+  const double half = stroke.width / 2;
+  for (std::size_t i = 0; i + 1 < endpoints.size(); i += 2) {
+    const Vec2 a = endpoints[i], b = endpoints[i + 1];
+    const double length = (b - a).length();
+    if (length == 0) continue;
+    const Vec2 along = (b - a) * (half / length), side = along.perpendicular();
+    const Vec2 from = a - along, to = b + along;
+    cairo_move_to(cr_, from.x + side.x, from.y + side.y);
+    cairo_line_to(cr_, to.x + side.x, to.y + side.y);
+    cairo_line_to(cr_, to.x - side.x, to.y - side.y);
+    cairo_line_to(cr_, from.x - side.x, from.y - side.y);
+    cairo_close_path(cr_);
+    cairo_fill(cr_);
+  }
+}
+
 void CairoCanvas::polygon(const std::vector<Vec2>& points, const Style& style) {
   if (points.size() < 3) return;
   cairo_move_to(cr_, points[0].x, points[0].y);

@@ -13,8 +13,9 @@ class CircleStamps;
 
 // What a Cairo context draws onto. On a vector surface each primitive is one Cairo path and
 // one fill or stroke, so in SVG each is one element (Cairo 1.16 writes <path>, and has no
-// element ids or tags: groups only scope the drawing state). On a raster, small circles are
-// stamped from a cache (CircleStamps), which looks the same and is several times faster.
+// element ids or tags: groups only scope the drawing state), except `segments`, one element
+// for the lot. On a raster, small circles are stamped from a cache (CircleStamps) and segments
+// are stroked one by one: each looks the same and is several times faster.
 enum class CairoTarget { kVector, kRaster };
 
 // Canvas on a Cairo context: one backend for every Cairo surface (SVG, image).
@@ -26,6 +27,7 @@ class CairoCanvas final : public Canvas {
 
   void line(Vec2 a, Vec2 b, const Stroke& stroke) override;
   void polyline(const std::vector<Vec2>& points, const Stroke& stroke) override;
+  void segments(const std::vector<Vec2>& endpoints, const Stroke& stroke) override;
   void polygon(const std::vector<Vec2>& points, const Style& style) override;
   void rect(const Rect& r, const Style& style) override;
   void circle(Vec2 centre, double radius, const Style& style) override;

@@ -58,6 +58,9 @@ class Canvas {
 
   virtual void line(Vec2 a, Vec2 b, const Stroke& stroke) = 0;
   virtual void polyline(const std::vector<Vec2>& points, const Stroke& stroke) = 0;
+  // Separate segments (points 2i, 2i + 1) in one style: a whole layer of edges, which a
+  // backend may draw as one element.
+  virtual void segments(const std::vector<Vec2>& endpoints, const Stroke& stroke) = 0;
   virtual void polygon(const std::vector<Vec2>& points, const Style& style) = 0;
   virtual void rect(const Rect& r, const Style& style) = 0;
   virtual void circle(Vec2 centre, double radius, const Style& style) = 0;

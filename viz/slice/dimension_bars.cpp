@@ -24,14 +24,15 @@ void drawPanel(Canvas& canvas, const FigurePlan& plan, const Rect& panel, const 
   const double font = plan.sizes.font;
   const std::size_t n = bars.values.size();
   const Rgba ink = palette::kInk;
-  canvas.text({panel.x, panel.y}, bars.title, {0.55 * font, ink, HAlign::kLeft, VAlign::kTop});
+  canvas.text({panel.x, panel.y}, bars.title,
+              {plan.sizes.bar_title_text, ink, HAlign::kLeft, VAlign::kTop});
   const Rect area{panel.x, panel.y + 0.95 * font, panel.width, panel.height - 1.75 * font};
   const double slot = area.width / static_cast<double>(n);
   const double base = bars.signed_bars ? area.y + area.height / 2 : area.bottom();
   const double reach = bars.signed_bars ? area.height / 2 : area.height;
   canvas.line({area.x, base}, {area.right(), base}, {ink, std::max(1.0, font / 30)});
   // Labels must not collide: with narrow slots only every second (or fifth) axis is named.
-  const double label_font = 0.5 * font;
+  const double label_font = plan.sizes.bar_label_text;
   const std::size_t every = slot >= 1.6 * label_font ? 1 : slot >= 0.8 * label_font ? 2 : 5;
   for (std::size_t i = 0; i < n; ++i) {
     const bool in_slice = i == plan.slice.axis_x || i == plan.slice.axis_y;

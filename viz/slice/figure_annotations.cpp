@@ -4,16 +4,10 @@
 #include "slice/figure_drawing.h"
 
 namespace fdit::viz {
-namespace {
-
-constexpr double kTickText = 0.62, kAxisTitleText = 0.72;
-
-}  // namespace
-
 void drawAxes(Canvas& canvas, const FigurePlan& plan) {
   const Rect& p = plan.plot;
   const double font = plan.sizes.font;
-  const double tick = 0.3 * font, tick_font = kTickText * font;
+  const double tick = 0.3 * font, tick_font = plan.sizes.tick_text;
   const Stroke ink{palette::kInk, std::max(1.0, font / 24)};
   canvas.beginGroup("axes");
   canvas.rect(p, Style::outlined(ink));
@@ -42,7 +36,7 @@ void drawAxes(Canvas& canvas, const FigurePlan& plan) {
     canvas.text({p.x - tick - 0.2 * font, y}, text, label);
   }
 
-  TextStyle title{kAxisTitleText * font, palette::kInk, HAlign::kCentre, VAlign::kTop};
+  TextStyle title{plan.sizes.axis_title_text, palette::kInk, HAlign::kCentre, VAlign::kTop};
   title.italic = true;
   canvas.text({p.centre().x, p.bottom() + tick + 0.25 * font + 1.2 * tick_font},
               plan.axisName(plan.slice.axis_x), title);
@@ -55,7 +49,7 @@ void drawAxes(Canvas& canvas, const FigurePlan& plan) {
 
 void drawLegend(Canvas& canvas, const FigurePlan& plan) {
   using Symbol = LegendItem::Symbol;
-  const double f = plan.legend_font;
+  const double f = plan.sizes.legend_text;
   FigureSizes marks = plan.sizes;  // legend dots a little larger than the plot's, to be seen
   marks.sample_radius = std::max(marks.sample_radius * 1.5, 0.22 * f);
   marks.charge_radius = 1.5 * marks.sample_radius;
@@ -114,8 +108,8 @@ void drawCaption(Canvas& canvas, const FigurePlan& plan) {
   for (std::size_t i = 0; i < plan.caption_lines.size(); ++i) {
     const std::string& line = plan.caption_lines[i];
     // A line that would overflow the page is set smaller rather than cut.
-    const double fits = box.width / std::max(1.0, estimateTextWidth(line, plan.caption_font));
-    TextStyle style{plan.caption_font * std::min(1.0, fits), palette::kInk, HAlign::kCentre,
+    const double fits = box.width / std::max(1.0, estimateTextWidth(line, plan.sizes.caption_text));
+    TextStyle style{plan.sizes.caption_text * std::min(1.0, fits), palette::kInk, HAlign::kCentre,
                     VAlign::kMiddle};
     style.bold = i == 0 && !plan.frame->title.empty();
     canvas.text({box.centre().x, box.y + (static_cast<double>(i) + 0.5) * line_height}, line,

@@ -11,9 +11,6 @@
 namespace fdit::viz {
 namespace {
 
-// Text sizes as fractions of the base font.
-constexpr double kTickText = 0.62, kAxisTitleText = 0.72, kLegendText = 0.68, kCaptionText = 0.72;
-
 std::string format(const char* pattern, double value) {
   char text[64];
   std::snprintf(text, sizeof text, pattern, value);
@@ -260,6 +257,12 @@ void placeArrows(FigurePlan& plan) {
 FigureSizes sizesFor(double font, const Rect& plot) {
   FigureSizes s;
   s.font = font;
+  s.tick_text = 0.62 * font;
+  s.axis_title_text = 0.72 * font;
+  s.legend_text = 0.68 * font;
+  s.caption_text = 0.72 * font;
+  s.bar_title_text = 0.55 * font;
+  s.bar_label_text = 0.5 * font;
   s.sample_radius = std::clamp(plot.width / 190, 1.5, 0.2 * font);
   s.charge_radius = 1.5 * s.sample_radius;
   s.tree_width = std::max(0.8, font / 32);
@@ -340,8 +343,6 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   const double font = std::min(w, h) / 36 * options.font_scale;
   const double pad = 0.6 * font;
   plan.page = {0, 0, w, h};
-  plan.legend_font = kLegendText * font;
-  plan.caption_font = kCaptionText * font;
 
   // Arrow scale text is part of the legend, so arrows are placed (with a provisional plot)
   // before the legend is laid out, and again once the plot is final.
@@ -359,14 +360,15 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   }
   if (on.caption) {
     plan.caption_lines = captionLines(plan);
-    const double height = 1.35 * plan.caption_font * static_cast<double>(plan.caption_lines.size());
+    const double height =
+        1.35 * plan.sizes.caption_text * static_cast<double>(plan.caption_lines.size());
     plan.caption = {pad, bottom - height, w - 2 * pad, height};
     bottom -= height + 0.3 * font;
   }
   if (on.legend) {
     plan.legend_items = legendContents(plan);
-    const int rows = flowLegend(plan.legend_items, pad, w - 2 * pad, 0, plan.legend_font);
-    const double height = rows * 1.6 * plan.legend_font;
+    const int rows = flowLegend(plan.legend_items, pad, w - 2 * pad, 0, plan.sizes.legend_text);
+    const double height = rows * 1.6 * plan.sizes.legend_text;
     plan.legend = {pad, bottom - height, w - 2 * pad, height};
     for (LegendItem& item : plan.legend_items) {
       item.symbol_centre.y += plan.legend.y;
@@ -377,14 +379,14 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
 
   Rect area{pad, pad, w - 2 * pad, bottom - pad};
   if (on.axes) {
-    const double tick_font = kTickText * font;
+    const double tick_font = plan.sizes.tick_text, title_font = plan.sizes.axis_title_text;
     double label_width = 0;
     const auto ticks = niceTicks(window.lower.y, window.upper.y, 5);
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
     for (double t : ticks)
       label_width = std::max(label_width, estimateTextWidth(tickLabel(t, step), tick_font));
-    const double left = 1.5 * kAxisTitleText * font + label_width + 0.6 * font;
-    const double below = 0.3 * font + 1.3 * tick_font + 1.5 * kAxisTitleText * font;
+    const double left = 1.5 * title_font + label_width + 0.6 * font;
+    const double below = 0.3 * font + 1.3 * tick_font + 1.5 * title_font;
     area = {area.x + left, area.y + 0.5 * tick_font, area.width - left - 1.2 * tick_font,
             area.height - below - 0.5 * tick_font};
   }

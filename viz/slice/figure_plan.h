@@ -18,9 +18,11 @@
 
 namespace fdit::viz {
 
-// Line widths and mark sizes, px, all derived from the page and the plot.
+// Line widths, mark and text sizes, px, all derived from the page and the plot.
 struct FigureSizes {
-  double font = 12;  // the base text size; every text is a fixed fraction of it
+  double font = 12;  // the base text size; every text is a fixed fraction of it:
+  double tick_text = 7, axis_title_text = 9, legend_text = 8, caption_text = 9;
+  double bar_title_text = 7, bar_label_text = 6;
   double sample_radius = 3;
   double charge_radius = 4.5;
   double tree_width = 1;
@@ -77,9 +79,7 @@ struct FigurePlan {
   std::string arrow_scale;  // ArrowScale::describe()
 
   std::vector<LegendItem> legend_items;
-  double legend_font = 10;
   std::vector<std::string> caption_lines;
-  double caption_font = 10;
 
   const std::vector<double>& coordinates(trace::SampleId id) const;
   Vec2 toPixel(const std::vector<double>& q) const { return transform(slice.project(q)); }

@@ -56,13 +56,14 @@ void drawSamples(Canvas& canvas, const FigurePlan& plan, bool on_slab,
 void drawTree(Canvas& canvas, const FigurePlan& plan, bool on_slab) {
   canvas.beginGroup(on_slab ? "tree" : "tree.faded");
   const Rgba colour = on_slab ? palette::kTree : mix(palette::kTree, kWhite, kFade + 0.1);
-  const Stroke stroke{colour, plan.sizes.tree_width};
+  std::vector<Vec2> ends;
   for (const TreeEdge& e : plan.frame->tree) {
     const std::size_t a = plan.sample_index.at(e.parent), b = plan.sample_index.at(e.child);
     if ((plan.on_slab[a] != 0 && plan.on_slab[b] != 0) != on_slab) continue;
-    canvas.line(plan.toPixel(plan.frame->samples[a].x), plan.toPixel(plan.frame->samples[b].x),
-                stroke);
+    ends.push_back(plan.toPixel(plan.frame->samples[a].x));
+    ends.push_back(plan.toPixel(plan.frame->samples[b].x));
   }
+  canvas.segments(ends, {colour, plan.sizes.tree_width});
   canvas.endGroup();
 }
 
