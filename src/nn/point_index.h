@@ -11,9 +11,10 @@
 
 namespace fdit::nn {
 
-// How a PointIndex answers queries. kAuto picks by dimension, from bench/knn_bench.cpp's
-// measurements on uniform points: a k-d tree up to kKdTreeMaxDimension, a linear scan above
-// it (in R^16 a k-d tree visits nearly every leaf and a plain scan is faster).
+// How a PointIndex answers queries. kAuto picks by dimension, from measurements on uniform
+// points (k = 20): a k-d tree up to kKdTreeMaxDimension (in R^12 it is ~2.4x faster than the
+// scan at N = 1e5 and level at 1e4), a linear scan above it (the tree is level in R^14 and
+// slower in R^16, where it visits most leaves; bench/knn_bench.cpp shows R^16).
 enum class Structure : std::uint8_t { kAuto, kKdTree, kScan };
 constexpr std::size_t kKdTreeMaxDimension = 12;
 
@@ -26,8 +27,9 @@ const char* structureName(Structure structure);
 // Built for the planner's rhythm: add a batch, query many times, prune. Points added since
 // the last (re)build sit in a tail that every query scans linearly; removed points leave dead
 // lanes in the tree. A query first rebuilds the k-d tree when the tail scanning done since
-// the last rebuild has cost as much as a rebuild would (rent-or-buy: total work stays within
-// twice that of the best rebuild schedule in hindsight), or when more than an eighth of the
+// the last rebuild has cost about as much as a rebuild would (rent-or-buy: with the cost
+// model right, at most about twice the work of the best schedule in hindsight; cheap when
+// few queries follow a batch), or when more than an eighth of the
 // tree's lanes are dead. Queries reuse the caller's `out` vector and allocate nothing once it
 // has grown (a rebuild reuses its scratch). Queries are not const (they may rebuild) and not
 // thread-safe: one index per thread.
