@@ -8,6 +8,8 @@
 
 #include "common/content_hash.h"
 #include "common/yaml_access.h"
+#include "robot/robot_checker.h"
+#include "robot/robot_scene_file.h"
 #include "scene/generators.h"
 #include "validity/make_checker.h"
 
@@ -43,7 +45,7 @@ class SceneParser {
     y_.requireMap(root, "the scene");
     y_.checkKeys(root,
                  {"name", "description", "dimension", "bounds", "start", "goal", "resolution",
-                  "motion_check", "time_limit", "obstacles", "generators"},
+                  "motion_check", "time_limit", "obstacles", "generators", "robot"},
                  "the scene");
     Scene s;
     if (root["name"]) s.name = y_.text(root["name"], "name");
@@ -52,7 +54,8 @@ class SceneParser {
     const long n = y_.integer(dim, "dimension");
     if (n < 1 || n > 1024) y_.fail(dim, "expected a dimension between 1 and 1024");
     s.dimension = static_cast<std::size_t>(n);
-    parseBounds(y_.require(root, "bounds", "the scene"), s);
+    // A robot scene may leave out bounds: they default to its joint limits.
+    if (root["bounds"] || !root["robot"]) parseBounds(y_.require(root, "bounds", "the scene"), s);
     if (root["resolution"]) s.resolution = y_.positive(root["resolution"], "resolution");
     if (root["motion_check"]) {
       const std::string m = y_.text(root["motion_check"], "motion_check");
@@ -66,6 +69,7 @@ class SceneParser {
       }
     }
     if (root["time_limit"]) s.time_limit = y_.positive(root["time_limit"], "time_limit");
+    if (root["robot"]) robot::readRobotSection(y_, root, s);
     if (root["obstacles"]) parseObstacles(root["obstacles"], s);
     if (root["generators"]) parseGenerators(root["generators"], root, s);
     if (options_.instance != 0 && s.instance_count == 0) {
@@ -258,7 +262,8 @@ class SceneParser {
         }
       }
       if (!checker->isValid(q.data())) {
-        y_.fail(at, std::string(what) + " " + vecStr(q) + " is in collision");
+        y_.fail(at, std::string(what) + " " + vecStr(q) + " is in collision" +
+                          robot::describeContacts(*checker, q.data()));
       }
     };
     check(start, s.start, "start");
@@ -320,6 +325,7 @@ std::string sceneToYaml(const Scene& s) {
     }
     out << YAML::EndSeq;
   }
+  if (s.robot) robot::writeRobotSection(out, *s.robot);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "robot/robot_checker.h"
 #include "validity/box_motion.h"
 #include "validity/box_world.h"
 #include "validity/discrete_motion.h"
@@ -9,7 +10,7 @@
 namespace fdit {
 
 std::unique_ptr<StateChecker> makeStateChecker(const Scene& scene) {
-  if (scene.robot) throw std::logic_error("robot scenes are not supported by this build");
+  if (scene.robot) return std::make_unique<robot::RobotChecker>(scene);
   return std::make_unique<BoxWorld>(scene);
 }
 
