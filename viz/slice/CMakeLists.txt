@@ -2,6 +2,7 @@
 # Cairo backend (SVG, PNG through libpng).
 find_package(PNG REQUIRED)
 target_sources(fdit_viz PRIVATE
+  arrow_placement.cpp
   arrow_scale.cpp
   cairo_canvas.cpp
   cairo_output.cpp
@@ -11,6 +12,7 @@ target_sources(fdit_viz PRIVATE
   figure_annotations.cpp
   figure_marks.cpp
   figure_plan.cpp
+  figure_text.cpp
   plane_to_pixel.cpp
   plot_layers.cpp
   png_writer.cpp

@@ -91,6 +91,14 @@ struct FigurePlan {
 // Validates the frame and options (std::invalid_argument) and decides the figure.
 FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options);
 
+// Parts of planFigure. figure_text.cpp: the caption's lines, the legend's entries for what the
+// plot shows, and their places in rows of `width` from (left, top) (returns the row count).
+std::vector<std::string> captionLines(const FigurePlan& plan);
+std::vector<LegendItem> legendContents(const FigurePlan& plan);
+int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font);
+// arrow_placement.cpp: the step's charge and resultant arrows (and the scale's description).
+void placeArrows(FigurePlan& plan);
+
 // A text's width at `size` px, estimated from DejaVu Sans's advance widths (a little over), so
 // the layout does not depend on which backend measures.
 double estimateTextWidth(const std::string& utf8, double size);

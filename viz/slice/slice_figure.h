@@ -17,13 +17,13 @@
 
 #include "slice/canvas.h"
 #include "slice/figure_options.h"
+#include "slice/plane_to_pixel.h"
 #include "slice/slice_frame.h"
 #include "slice/slice_geometry.h"
 
 namespace fdit::viz {
 
 struct FigurePlan;
-class PlaneToPixel;
 
 class SliceFigure {
  public:
