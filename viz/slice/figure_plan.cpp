@@ -33,7 +33,6 @@ Slice resolveSlice(const SliceFrame& f, const FigureOptions& o, const Ellipsoid*
 
 // The plot window: the bounds, or a square around the query that holds its ellipse and
 // charges, moved inside the bounds where it fits.
-
 PlaneBox resolveWindow(const SliceFrame& f, const FigureOptions& o, const FigurePlan& plan) {
   if (o.window) return *o.window;
   const PlaneBox bounds{plan.slice.project(f.lower), plan.slice.project(f.upper)};
