@@ -29,10 +29,10 @@ const char* structureName(Structure structure);
 // lanes in the tree. A query first rebuilds the k-d tree when the tail scanning done since
 // the last rebuild has cost about as much as a rebuild would (rent-or-buy: with the cost
 // model right, at most about twice the work of the best schedule in hindsight; cheap when
-// few queries follow a batch), or when more than an eighth of the
-// tree's lanes are dead. Queries reuse the caller's `out` vector and allocate nothing once it
-// has grown (a rebuild reuses its scratch). Queries are not const (they may rebuild) and not
-// thread-safe: one index per thread.
+// few queries follow a batch), or when more than an eighth of the tree's lanes are dead.
+// Queries reuse the caller's `out` vector and allocate nothing once it has grown (a rebuild
+// reuses its scratch). Queries are not const (they may rebuild) and not thread-safe: one
+// index per thread.
 class PointIndex {
  public:
   // Throws std::invalid_argument for a dimension outside [1, kMaxDimension].
