@@ -37,22 +37,22 @@
       <material name="base_top"/>
     </visual>
     <visual>
-      <origin xyz="-0.24 -0.22 0.1" rpy="1.57079633 0 0"/>
+      <origin xyz="-0.24 -0.22 0.1" rpy="1.57079632679 0 0"/>
       <geometry><cylinder radius="0.1" length="0.08"/></geometry>
       <material name="rubber"/>
     </visual>
     <visual>
-      <origin xyz="-0.24 0.22 0.1" rpy="1.57079633 0 0"/>
+      <origin xyz="-0.24 0.22 0.1" rpy="1.57079632679 0 0"/>
       <geometry><cylinder radius="0.1" length="0.08"/></geometry>
       <material name="rubber"/>
     </visual>
     <visual>
-      <origin xyz="0.24 -0.22 0.1" rpy="1.57079633 0 0"/>
+      <origin xyz="0.24 -0.22 0.1" rpy="1.57079632679 0 0"/>
       <geometry><cylinder radius="0.1" length="0.08"/></geometry>
       <material name="rubber"/>
     </visual>
     <visual>
-      <origin xyz="0.24 0.22 0.1" rpy="1.57079633 0 0"/>
+      <origin xyz="0.24 0.22 0.1" rpy="1.57079632679 0 0"/>
       <geometry><cylinder radius="0.1" length="0.08"/></geometry>
       <material name="rubber"/>
     </visual>
@@ -68,7 +68,7 @@
   <joint name="arm_mount" type="fixed">
     <parent link="base_link"/>
     <child link="panda_link0"/>
-    <origin xyz="0 0.08 0.52" rpy="0 0 1.57079633"/>
+    <origin xyz="0 0.08 0.52" rpy="0 0 1.57079632679"/>
   </joint>
   <!-- Arm base. -->
   <link name="panda_link0">
@@ -122,7 +122,7 @@
   <joint name="panda_joint2" type="revolute">
     <parent link="panda_link1"/>
     <child link="panda_link2"/>
-    <origin xyz="0 0 0" rpy="-1.57079633 0 0"/>
+    <origin xyz="0 0 0" rpy="-1.57079632679 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.7628" upper="1.7628" effort="87" velocity="2.175"/>
   </joint>
@@ -134,7 +134,7 @@
       <material name="panda_white"/>
     </visual>
     <visual>
-      <origin xyz="0 -0.08 0" rpy="0 1.57079633 -1.57079633"/>
+      <origin xyz="0 -0.08 0" rpy="0 1.57079632679 -1.57079632679"/>
       <geometry><cylinder radius="0.065" length="0.16"/></geometry>
       <material name="panda_white"/>
     </visual>
@@ -153,7 +153,7 @@
       <geometry><cylinder radius="0.075" length="0.13"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.08 0" rpy="0 1.57079633 -1.57079633"/>
+      <origin xyz="0 -0.08 0" rpy="0 1.57079632679 -1.57079632679"/>
       <geometry><cylinder radius="0.065" length="0.16"/></geometry>
     </collision>
     <collision>
@@ -168,7 +168,7 @@
   <joint name="panda_joint3" type="revolute">
     <parent link="panda_link2"/>
     <child link="panda_link3"/>
-    <origin xyz="0 -0.316 0" rpy="1.57079633 0 0"/>
+    <origin xyz="0 -0.316 0" rpy="1.57079632679 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="87" velocity="2.175"/>
   </joint>
@@ -190,8 +190,8 @@
       <material name="panda_white"/>
     </visual>
     <visual>
-      <origin xyz="0.04125 0 -0.01" rpy="0 1.3329604 0"/>
-      <geometry><cylinder radius="0.055" length="0.0848896342"/></geometry>
+      <origin xyz="0.04125 0 -0.01" rpy="0 1.33296039934 0"/>
+      <geometry><cylinder radius="0.055" length="0.0848896342317"/></geometry>
       <material name="panda_white"/>
     </visual>
     <visual>
@@ -212,8 +212,8 @@
       <geometry><sphere radius="0.065"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.04125 0 -0.01" rpy="0 1.3329604 0"/>
-      <geometry><cylinder radius="0.055" length="0.0848896342"/></geometry>
+      <origin xyz="0.04125 0 -0.01" rpy="0 1.33296039934 0"/>
+      <geometry><cylinder radius="0.055" length="0.0848896342317"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0825 0 0" rpy="0 0 0"/>
@@ -223,7 +223,7 @@
   <joint name="panda_joint4" type="revolute">
     <parent link="panda_link3"/>
     <child link="panda_link4"/>
-    <origin xyz="0.0825 0 0" rpy="1.57079633 0 0"/>
+    <origin xyz="0.0825 0 0" rpy="1.57079632679 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.0718" upper="-0.0698" effort="87" velocity="2.175"/>
   </joint>
@@ -235,8 +235,8 @@
       <material name="panda_white"/>
     </visual>
     <visual>
-      <origin xyz="-0.04125 0.06 0" rpy="0 1.57079633 2.17308367"/>
-      <geometry><cylinder radius="0.06" length="0.145623659"/></geometry>
+      <origin xyz="-0.04125 0.06 0" rpy="0 1.57079632679 2.17308367293"/>
+      <geometry><cylinder radius="0.06" length="0.145623658792"/></geometry>
       <material name="panda_white"/>
     </visual>
     <visual>
@@ -249,8 +249,8 @@
       <geometry><cylinder radius="0.065" length="0.13"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.04125 0.06 0" rpy="0 1.57079633 2.17308367"/>
-      <geometry><cylinder radius="0.06" length="0.145623659"/></geometry>
+      <origin xyz="-0.04125 0.06 0" rpy="0 1.57079632679 2.17308367293"/>
+      <geometry><cylinder radius="0.06" length="0.145623658792"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -260,7 +260,7 @@
   <joint name="panda_joint5" type="revolute">
     <parent link="panda_link4"/>
     <child link="panda_link5"/>
-    <origin xyz="-0.0825 0.384 0" rpy="-1.57079633 0 0"/>
+    <origin xyz="-0.0825 0.384 0" rpy="-1.57079632679 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="87" velocity="2.175"/>
   </joint>
@@ -297,7 +297,7 @@
   <joint name="panda_joint6" type="revolute">
     <parent link="panda_link5"/>
     <child link="panda_link6"/>
-    <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+    <origin xyz="0 0 0" rpy="1.57079632679 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.0175" upper="3.7525" effort="87" velocity="2.175"/>
   </joint>
@@ -309,7 +309,7 @@
       <material name="panda_white"/>
     </visual>
     <visual>
-      <origin xyz="0.044 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0.044 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.055" length="0.088"/></geometry>
       <material name="panda_white"/>
     </visual>
@@ -323,7 +323,7 @@
       <geometry><cylinder radius="0.06" length="0.12"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.044 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0.044 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.055" length="0.088"/></geometry>
     </collision>
     <collision>
@@ -334,7 +334,7 @@
   <joint name="panda_joint7" type="revolute">
     <parent link="panda_link6"/>
     <child link="panda_link7"/>
-    <origin xyz="0.088 0 0" rpy="1.57079633 0 0"/>
+    <origin xyz="0.088 0 0" rpy="1.57079632679 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="87" velocity="2.175"/>
   </joint>
@@ -378,7 +378,7 @@
   <joint name="panda_hand_joint" type="fixed">
     <parent link="panda_link8"/>
     <child link="panda_hand"/>
-    <origin xyz="0 0 0" rpy="0 0 -0.785398163"/>
+    <origin xyz="0 0 0" rpy="0 0 -0.785398163397"/>
   </joint>
   <!-- Parallel gripper, fingers closed on the handle of the carried container. -->
   <link name="panda_hand">
