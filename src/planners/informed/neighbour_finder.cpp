@@ -42,10 +42,8 @@ void NeighbourFinder::gather(const double* x, VertexId exclude, const nn::Metric
   } else {
     graph_.invalidIndex().nearest(x, k, metric, from_invalid_, exclude);
   }
-  out.resize(from_valid_.size() + from_invalid_.size());
-  std::merge(from_valid_.begin(), from_valid_.end(), from_invalid_.begin(), from_invalid_.end(),
-             out.begin(), nn::precedes);
-  if (!by_radius && out.size() > k) out.resize(k);
+  nn::mergeNearest(from_valid_, from_invalid_,
+                   by_radius ? from_valid_.size() + from_invalid_.size() : k, out);
 }
 
 void NeighbourFinder::score(Step& step) const {
