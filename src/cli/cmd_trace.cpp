@@ -272,13 +272,10 @@ void runQuery(const QueryOptions& o) {
     throw UsageError(o.file + " has no query " + std::to_string(o.query) + " (it has " +
                      std::to_string(trace.index().queries()) + " queries)");
   }
-  trace.reader().seek(*at);
-  Record r;
-  trace.reader().next(r);
-  const auto& q = std::get<QueryEvent>(r.event);
+  const QueryEvent q = trace.readQuery(o.query);
   if (o.step < 0) {
     std::string line;
-    appendJson(line, r, {});
+    appendJson(line, at->seq, q, {});
     std::cout << line;
     return;
   }
@@ -287,7 +284,7 @@ void runQuery(const QueryOptions& o) {
                      " steps (0.." + std::to_string(static_cast<long>(q.steps.size()) - 1) +
                      "), so no step " + std::to_string(o.step));
   }
-  std::cout << stepJson(q, r.seq, static_cast<std::size_t>(o.step)) << "\n";
+  std::cout << stepJson(q, at->seq, static_cast<std::size_t>(o.step)) << "\n";
 }
 
 }  // namespace

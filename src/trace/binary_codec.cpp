@@ -149,10 +149,13 @@ class BinaryCursor {
     if (pos_ >= s_.size()) fail("the record ends early");
     return static_cast<unsigned char>(s_[pos_++]);
   }
-  // A list length, which cannot exceed the bytes left (every element takes one at least).
-  std::size_t count() {
+  // A list length, checked against the bytes left (each item takes `item_bytes` at least), so
+  // a damaged length cannot ask for more memory than the record could hold.
+  std::size_t count(std::size_t item_bytes = 1) {
     const std::uint64_t n = varint();
-    if (n > s_.size() - pos_) fail("a list of " + std::to_string(n) + " items in a shorter record");
+    if (n > (s_.size() - pos_) / item_bytes) {
+      fail("a list of " + std::to_string(n) + " items in a shorter record");
+    }
     return static_cast<std::size_t>(n);
   }
   void finish() const {
@@ -202,7 +205,7 @@ class BinaryCursor {
   }
   template <class T>
   void get(std::vector<T>& values) {
-    values.resize(count());
+    values.resize(count(std::is_same_v<T, double> ? 8 : 1));
     for (auto& v : values) get(v);
   }
   void get(std::vector<std::pair<std::string, std::string>>& params) {

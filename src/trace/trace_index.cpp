@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "common/input_error.h"
+
 namespace fdit::trace {
 
 TraceIndex TraceIndex::build(TraceReader& reader) {
@@ -90,7 +92,13 @@ void IndexedTrace::seekSeq(std::uint64_t seq) {
   }
   reader_.seek(*at);
   RecordKey key;
-  for (std::uint64_t s = at->seq; s < seq; ++s) reader_.advance(key);  // at most kStride - 1
+  for (std::uint64_t s = at->seq; s < seq; ++s) {  // at most kStride - 1 records
+    if (!reader_.advance(key)) changed();
+  }
+}
+
+void IndexedTrace::changed() const {
+  throw InputError({reader_.path()}, "the file changed after it was indexed");
 }
 
 void IndexedTrace::seekBatch(std::uint32_t batch) {
@@ -102,7 +110,7 @@ void IndexedTrace::seekBatch(std::uint32_t batch) {
 Record IndexedTrace::readSeq(std::uint64_t seq) {
   seekSeq(seq);
   Record r;
-  reader_.next(r);
+  if (!reader_.next(r)) changed();
   return r;
 }
 
@@ -114,7 +122,7 @@ QueryEvent IndexedTrace::readQuery(std::uint64_t query) {
   }
   reader_.seek(*at);
   Record r;
-  reader_.next(r);
+  if (!reader_.next(r) || !std::holds_alternative<QueryEvent>(r.event)) changed();
   return std::get<QueryEvent>(std::move(r.event));
 }
 

@@ -73,7 +73,8 @@ class IndexedTrace {
   const TraceIndex& index() const { return index_; }
   TraceReader& reader() { return reader_; }
 
-  // Throw std::out_of_range when the trace has no such record.
+  // Throw std::out_of_range when the trace has no such record (InputError if the file no
+  // longer matches its index).
   Record readSeq(std::uint64_t seq);
   QueryEvent readQuery(std::uint64_t query);
   RefinementStep readStep(std::uint64_t query, std::size_t step);
@@ -82,6 +83,8 @@ class IndexedTrace {
   void seekBatch(std::uint32_t batch);
 
  private:
+  [[noreturn]] void changed() const;
+
   TraceReader reader_;
   TraceIndex index_;
 };

@@ -3,9 +3,14 @@
 #include <zstd.h>
 
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "common/usage_error.h"
 #include "trace/binary_codec.h"
@@ -97,22 +102,154 @@ TraceFormat traceFormatForPath(const std::string& path) {
                    ".fdtrace.zst");
 }
 
+// Encodes records into a buffer and hands it to the sink at every flush: at the records that
+// ask for one and whenever the buffer passes flush_bytes. Used by one thread at a time.
+class RecordEncoder {
+ public:
+  RecordEncoder(const std::string& path, const TraceFormat& format,
+                const TraceWriterOptions& options, const Header& header)
+      : format_(format),
+        flush_bytes_(options.flush_bytes),
+        encode_{options.detail == TraceDetail::kFull},
+        sink_(path, format, options.zstd_level) {
+    if (format_.encoding == Encoding::kJsonLines) {
+      appendJson(buffer_, header);
+    } else {
+      buffer_.append(kBinaryMagic);
+      appendBinary(buffer_, header);
+    }
+    flush();
+  }
+
+  template <class E>
+  void add(std::uint64_t seq, const E& e, bool flush_now) {
+    if (format_.encoding == Encoding::kJsonLines) {
+      appendJson(buffer_, seq, e, encode_);
+    } else {
+      appendBinary(buffer_, seq, e, encode_);
+    }
+    if (flush_now || buffer_.size() >= flush_bytes_) flush();
+  }
+
+  void flush() {
+    if (buffer_.empty()) return;
+    sink_.write(buffer_);
+    buffer_.clear();
+  }
+
+  void close() {
+    flush();
+    sink_.close();
+  }
+
+ private:
+  TraceFormat format_;
+  std::size_t flush_bytes_;
+  EncodeOptions encode_;
+  TraceSink sink_;
+  std::string buffer_;
+};
+
+// Runs a RecordEncoder on its own thread: the planner's thread only copies each record into
+// a queue. A record that asks for a flush waits until it is written, so "after onBatch
+// returns, the batch is in the file" holds as without the thread, and the frames and bytes
+// are the same (flush decisions depend on the records alone). A write error is rethrown to
+// the planner's thread at its next call.
+class EncoderThread {
+ public:
+  explicit EncoderThread(RecordEncoder& encoder) : encoder_(encoder), thread_([this] { run(); }) {}
+  ~EncoderThread() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    has_work_.notify_one();
+    thread_.join();
+  }
+
+  void push(Record&& record, bool flush_now) {
+    std::unique_lock<std::mutex> lock(m_);
+    // Bounded: a planner faster than the encoder waits rather than filling memory.
+    progress_.wait(lock, [&] { return queue_.size() < kMaxPending || error_; });
+    rethrow();
+    queue_.push_back({std::move(record), flush_now});
+    has_work_.notify_one();
+    if (flush_now) waitIdle(lock);
+  }
+
+  // Returns once every record pushed so far has been encoded (and, if it asked, written).
+  void drain() {
+    std::unique_lock<std::mutex> lock(m_);
+    waitIdle(lock);
+  }
+
+ private:
+  static constexpr std::size_t kMaxPending = 256;
+
+  struct Item {
+    Record record;
+    bool flush;
+  };
+
+  void waitIdle(std::unique_lock<std::mutex>& lock) {
+    progress_.wait(lock, [&] { return (queue_.empty() && busy_ == 0) || error_; });
+    rethrow();
+  }
+
+  void rethrow() {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+  void run() {
+    std::vector<Item> work;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        has_work_.wait(lock, [&] { return !queue_.empty() || stop_; });
+        if (queue_.empty()) return;  // stopping, and nothing left
+        work.assign(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
+        queue_.clear();
+        busy_ = work.size();
+      }
+      progress_.notify_all();  // room in the queue again
+      std::exception_ptr failure;
+      try {
+        for (const Item& item : work) {
+          std::visit([&](const auto& e) { encoder_.add(item.record.seq, e, item.flush); },
+                     item.record.event);
+        }
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      work.clear();
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        busy_ = 0;
+        if (failure && !error_) error_ = failure;
+      }
+      progress_.notify_all();
+    }
+  }
+
+  RecordEncoder& encoder_;
+  std::mutex m_;
+  std::condition_variable has_work_, progress_;
+  std::deque<Item> queue_;
+  std::size_t busy_ = 0;  // records taken from the queue and not yet encoded
+  bool stop_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: started once everything above exists
+};
+
 TraceWriter::TraceWriter(const std::string& path, Header header, const TraceWriterOptions& options)
     : path_(path),
       header_(std::move(header)),
       options_(options),
-      format_(traceFormatForPath(path)),
-      encode_{options.detail == TraceDetail::kFull} {
+      format_(traceFormatForPath(path)) {
   header_.schema = kSchema;
   header_.detail = detailName(options_.detail);
-  sink_ = std::make_unique<TraceSink>(path, format_, options_.zstd_level);
-  if (format_.encoding == Encoding::kJsonLines) {
-    appendJson(buffer_, header_);
-  } else {
-    buffer_.append(kBinaryMagic);
-    appendBinary(buffer_, header_);
-  }
-  flush();
+  encoder_ = std::make_unique<RecordEncoder>(path, format_, options_, header_);
+  if (options_.background) worker_ = std::make_unique<EncoderThread>(*encoder_);
 }
 
 TraceWriter::~TraceWriter() {
@@ -125,13 +262,16 @@ TraceWriter::~TraceWriter() {
 
 template <class E>
 void TraceWriter::add(const E& e, bool flush_now) {
-  if (format_.encoding == Encoding::kJsonLines) {
-    appendJson(buffer_, seq_, e, encode_);
+  if (!encoder_) throw std::runtime_error("trace " + path_ + " is already closed");
+  const std::uint64_t seq = seq_++;
+  if (worker_) {
+    Record r;
+    r.seq = seq;
+    r.event.template emplace<E>(e);
+    worker_->push(std::move(r), flush_now);
   } else {
-    appendBinary(buffer_, seq_, e, encode_);
+    encoder_->add(seq, e, flush_now);
   }
-  ++seq_;
-  if (flush_now || buffer_.size() >= options_.flush_bytes) flush();
 }
 
 void TraceWriter::onBatch(const BatchEvent& e) {
@@ -151,24 +291,34 @@ void TraceWriter::onEnd(const EndEvent& e) {
 }
 
 void TraceWriter::write(const Event& e) {
-  std::visit(
-      [&](const auto& ev) {
-        add(ev, typeOf(e) == EventType::kBatch || typeOf(e) == EventType::kSolution ||
-                    typeOf(e) == EventType::kEnd);
-      },
-      e);
+  const EventType t = typeOf(e);
+  const bool flush_now =
+      t == EventType::kBatch || t == EventType::kSolution || t == EventType::kEnd;
+  std::visit([&](const auto& ev) { add(ev, flush_now); }, e);
 }
 
 void TraceWriter::flush() {
-  if (buffer_.empty()) return;
-  sink_->write(buffer_);
-  buffer_.clear();
+  if (!encoder_) return;
+  if (worker_) worker_->drain();
+  encoder_->flush();
 }
 
 void TraceWriter::close() {
-  if (!sink_) return;
-  flush();
-  sink_->close();
+  if (!encoder_) return;
+  std::exception_ptr failure;
+  try {
+    if (worker_) worker_->drain();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  worker_.reset();
+  try {
+    encoder_->close();
+  } catch (...) {
+    if (!failure) failure = std::current_exception();
+  }
+  encoder_.reset();
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace fdit::trace

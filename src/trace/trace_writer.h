@@ -5,7 +5,8 @@
 // binary), .fdtrace.zst. Records are buffered and handed to the operating system at every
 // batch, solution and end record and whenever the buffer passes `flush_bytes`, so a run killed
 // with SIGKILL leaves a file that reads up to its last flush. Compressed files end a zstd frame
-// at every flush, which is also where a reader can start decompressing.
+// at every flush, which is also where a reader can start decompressing. Optionally encoding,
+// compression and writing run on the writer's own thread, beside the planner.
 
 #include <cstdint>
 #include <memory>
@@ -31,10 +32,16 @@ TraceFormat traceFormatForPath(const std::string& path);
 struct TraceWriterOptions {
   TraceDetail detail = TraceDetail::kFull;
   std::size_t flush_bytes = std::size_t(1) << 20;
+  // Encode, compress and write on a thread of the writer's own, so the planner only copies
+  // each record; records that flush (batch, solution, end) still wait until they are written.
+  // Off by default: on a busy 2-core machine it measured slower than writing inline (the
+  // copy and the hand-off cost more than the overlap gains); try it where cores are free.
+  bool background = false;
   int zstd_level = 1;  // random doubles compress little; level 1 writes fastest at ~ the same size
 };
 
-class TraceSink;
+class RecordEncoder;
+class EncoderThread;
 
 class TraceWriter : public PlannerObserver {
  public:
@@ -57,7 +64,8 @@ class TraceWriter : public PlannerObserver {
 
   // Hands everything buffered to the operating system. Throws std::runtime_error on failure.
   void flush();
-  // flush() and close the file; later events throw.
+  // flush() and close the file; later events throw. Rethrows a write error of the encoder
+  // thread.
   void close();
 
   const Header& header() const { return header_; }
@@ -71,9 +79,8 @@ class TraceWriter : public PlannerObserver {
   Header header_;
   TraceWriterOptions options_;
   TraceFormat format_;
-  EncodeOptions encode_;
-  std::unique_ptr<TraceSink> sink_;
-  std::string buffer_;
+  std::unique_ptr<RecordEncoder> encoder_;
+  std::unique_ptr<EncoderThread> worker_;  // set when options.background
   std::uint64_t seq_ = 0;
 };
 

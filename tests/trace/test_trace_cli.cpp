@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/scene_file.h"
 #include "support/run_command.h"
 #include "trace/replay.h"
 #include "trace/trace_index.h"
@@ -158,6 +159,13 @@ TEST_F(TraceTest, APlannerRunsTraceHoldsWhatThePlannerReported) {
     EXPECT_EQ(trace.header().planner, planner);
     EXPECT_EQ(trace.header().seed, 4u);
     EXPECT_EQ(trace.header().batch_limit, 3u);
+    // The embedded scene stands in for the file: it loads and is the same problem.
+    const Scene embedded = loadSceneText(trace.header().scene_yaml, "embedded scene");
+    const Scene original = loadSceneFile(scene("corridor-2d.yaml"));
+    EXPECT_EQ(embedded.dimension, trace.header().dimension);
+    EXPECT_EQ(embedded.obstacles.size(), original.obstacles.size());
+    EXPECT_EQ(embedded.start, original.start);
+    EXPECT_EQ(trace.header().scene_hash, original.source_hash);
     ReplayState state;
     trace.seekSeq(0);
     replayUntil(trace.reader(), state, [](const RecordKey&) { return false; });

@@ -2,6 +2,7 @@
 // it was cut: checked at every byte offset of a small trace, and with a writer killed by SIGKILL.
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -107,6 +108,56 @@ TEST_F(TraceTest, AWriterKilledBySigkillLeavesItsFlushedRecords) {
     EXPECT_TRUE(std::holds_alternative<BatchEvent>(got[0].event));
     EXPECT_TRUE(truncated) << ext;
   }
+}
+
+}  // namespace
+}  // namespace fdit::trace
+
+namespace fdit::trace {
+namespace {
+
+TEST_F(TraceTest, TheWriterThreadWritesTheSameBytes) {
+  for (const auto& ext : allExtensions()) {
+    TraceWriterOptions threaded, inline_;
+    threaded.flush_bytes = inline_.flush_bytes = 2048;
+    inline_.background = false;
+    writeSynthetic("a" + ext, smallSpec(), threaded);
+    writeSynthetic("b" + ext, smallSpec(), inline_);
+    EXPECT_EQ(slurp(file("a" + ext)), slurp(file("b" + ext))) << ext;
+  }
+}
+
+// A write that fails on the writer's thread (here: past the file size limit) reaches the
+// caller as an exception naming the trace, not a silent loss or a crash.
+TEST_F(TraceTest, AWriteErrorOnTheWriterThreadReachesTheCaller) {
+  const std::string path = file("big.fdtrace");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    signal(SIGXFSZ, SIG_IGN);  // a write past the limit then fails with EFBIG
+    rlimit limit{16384, 16384};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    auto spec = smallSpec();
+    spec.queries_per_batch = 200;
+    TraceWriterOptions options;
+    options.flush_bytes = 1024;
+    options.background = true;
+    try {
+      TraceWriter w(path, syntheticHeader(spec), options);
+      emitSyntheticRun(spec, w);
+      w.close();
+    } catch (const std::runtime_error& e) {
+      _exit(std::string(e.what()).find("error writing trace " + path) != std::string::npos ? 0 : 4);
+    }
+    _exit(5);  // the error went unnoticed
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  bool truncated = false;
+  EXPECT_GT(readAll(path, &truncated).size(), 0u);  // what was written still reads
+  EXPECT_TRUE(truncated);
 }
 
 }  // namespace
