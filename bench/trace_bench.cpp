@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
     std::printf("     (R^%d full JSON: %.1f us of writing per query)\n", dim,
                 1e6 * json_full_write / 1000.0);
   }
+  std::printf(
+      "KB/1000 q: file size of the whole trace; MB/s: decoded (uncompressed) bytes per second;\n"
+      "index s: IndexedTrace's scan; jump ms/q: readQuery of a random query through the index\n");
   std::filesystem::remove_all(dir);
   return 0;
 }
