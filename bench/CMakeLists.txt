@@ -12,3 +12,7 @@ target_link_libraries(fdit_bench_knn PRIVATE fdit_core nanoflann::nanoflann fdit
 # Trace encode/decode throughput and size per 1000 queries in R^2/R^8/R^16 (src/trace).
 add_executable(fdit_bench_trace trace_bench.cpp)
 target_link_libraries(fdit_bench_trace PRIVATE fdit_core fdit_warnings)
+
+# The planner core on its own index vs on OMPL's GNAT, and the cost of tracing (src/planners).
+add_executable(fdit_bench_planner planner_bench.cpp)
+target_link_libraries(fdit_bench_planner PRIVATE fdit_core fdit_warnings)

@@ -4,6 +4,7 @@ set(FDIT_NN_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/metric.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/point_blocks.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/point_index.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gnat_index.cpp
 )
 target_sources(fdit_core PRIVATE ${FDIT_NN_SOURCES})
 # The index is exact against Metric::squaredDistance only if both evaluate the same

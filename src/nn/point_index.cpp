@@ -123,6 +123,8 @@ const char* structureName(Structure structure) {
       return "kd-tree";
     case Structure::kScan:
       return "scan";
+    case Structure::kGnat:
+      return "gnat";
   }
   return "?";
 }
@@ -136,6 +138,7 @@ PointIndex::PointIndex(std::size_t dimension, Structure structure)
   if (structure_ == Structure::kAuto) {
     structure_ = dimension <= kKdTreeMaxDimension ? Structure::kKdTree : Structure::kScan;
   }
+  if (structure_ == Structure::kGnat) gnat_ = std::make_unique<GnatIndex>(dimension);
 }
 
 void PointIndex::add(Id id, const double* x) {
@@ -160,12 +163,14 @@ void PointIndex::add(const Id* ids, const double* x, std::size_t count) {
       fail("id " + std::to_string(ids[p]) + " appears twice in one batch");
     }
     store_.append(ids[p], x + p * n);
+    if (gnat_) gnat_->add(ids[p], x + p * n);
   }
 }
 
 void PointIndex::remove(Id id) {
   if (!store_.contains(id)) fail("remove: id " + std::to_string(id) + " is not present");
   store_.remove(id);
+  if (gnat_) gnat_->remove(id);
 }
 
 void PointIndex::coordinates(Id id, double* out) const {
@@ -224,6 +229,7 @@ void PointIndex::nearest(const double* q, std::size_t k, const Metric& metric,
   checkQuery(q, metric);
   out.clear();
   if (k == 0) return;
+  if (gnat_) return gnat_->nearest(q, k, metric, out, exclude_id);
   rebuildIfDue();
   KnnResult result(out, k, exclude_id);
   search(q, metric, result);
@@ -233,6 +239,7 @@ void PointIndex::withinRadius(const double* q, double radius, const Metric& metr
                               std::vector<Neighbour>& out, Id exclude_id) {
   checkQuery(q, metric);
   if (!(radius >= 0)) fail("radius " + std::to_string(radius) + " is not >= 0");
+  if (gnat_) return gnat_->withinRadius(q, radius, metric, out, exclude_id);
   rebuildIfDue();
   RadiusResult result(out, radius * radius, exclude_id);
   search(q, metric, result);

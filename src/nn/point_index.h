@@ -2,8 +2,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "nn/gnat_index.h"
 #include "nn/kd_tree.h"
 #include "nn/metric.h"
 #include "nn/neighbour.h"
@@ -15,7 +17,8 @@ namespace fdit::nn {
 // points (k = 20): a k-d tree up to kKdTreeMaxDimension (in R^12 it is ~2.4x faster than the
 // scan at N = 1e5 and level at 1e4), a linear scan above it (the tree is level in R^14 and
 // slower in R^16, where it visits most leaves; bench/knn_bench.cpp shows R^16).
-enum class Structure : std::uint8_t { kAuto, kKdTree, kScan };
+// kGnat is OMPL's GNAT (what OMPL's EIT* uses), kept for comparisons, not for speed.
+enum class Structure : std::uint8_t { kAuto, kKdTree, kScan, kGnat };
 constexpr std::size_t kKdTreeMaxDimension = 12;
 
 const char* structureName(Structure structure);
@@ -80,6 +83,7 @@ class PointIndex {
 
   PointBlocks store_;
   KdTree tree_;
+  std::unique_ptr<GnatIndex> gnat_;  // answers the queries when structure_ is kGnat
   Structure structure_;
   double tail_work_ = 0;  // tail points scanned by queries since the last rebuild
   // Rebuild scratch, kept to reuse its capacity.

@@ -189,6 +189,13 @@ void ForceInformedTrees::declareParameters() {
       [this] { return core_.max_batches; });
 
   p.declareParam<std::string>(
+      "nn_index",
+      [this](const std::string& v) {
+        parseChoice(v, {"auto", "kdtree", "scan", "gnat"}, "nn_index");
+        core_.nn_index = v;
+      },
+      [this] { return core_.nn_index; });
+  p.declareParam<std::string>(
       "neighbours",
       [this](const std::string& v) {
         parseChoice(v, {"knn", "elliptical"}, "neighbours");
@@ -273,6 +280,7 @@ void ForceInformedTrees::declareParameters() {
   p.declareParam<std::string>(
       "variant", [this](const std::string& v) { setVariant(v); }, [this] { return variant_; });
   p["neighbours"].setRangeSuggestion("knn,elliptical");
+  p["nn_index"].setRangeSuggestion("auto,kdtree,scan,gnat");
   p["ellipse"].setRangeSuggestion("axis,oriented");
   p["keep"].setRangeSuggestion("last,best");
   p["phi_definition"].setRangeSuggestion("share,ratio");

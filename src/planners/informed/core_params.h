@@ -17,6 +17,9 @@ struct CoreParams {
   // solution; it drops to 1 once a solution exists (EIT*'s rule). Infinity: effort first.
   double suboptimality_factor = std::numeric_limits<double>::infinity();
   std::uint32_t max_batches = 0;  // [max_batches] 0: no limit; else stop before batch N + 1
+  // [nn_index] the nearest-neighbour structure: auto (k-d tree up to R^12, else a scan),
+  // kdtree, scan, or gnat (OMPL's, as OMPL's EIT* uses; for comparisons).
+  std::string nn_index = "auto";
 };
 
 // How a vertex's neighbours are found. `knn` is EIT*'s plain (Euclidean) neighbour set;

@@ -13,7 +13,10 @@ InformedSearch::InformedSearch(SearchContext& context, const CoreParams& core,
     : ctx_(context),
       core_(core),
       nbr_(neighbours),
-      graph_(dimension),
+      graph_(dimension, core.nn_index == "gnat"     ? nn::Structure::kGnat
+                        : core.nn_index == "kdtree" ? nn::Structure::kKdTree
+                        : core.nn_index == "scan"   ? nn::Structure::kScan
+                                                    : nn::Structure::kAuto),
       finder_(graph_, neighbours, std::move(goal_for_pull)),
       suboptimality_(core.suboptimality_factor),
       sparse_checks_(core.initial_sparse_checks),

@@ -19,7 +19,8 @@ NeighbourFinder::NeighbourFinder(SearchGraph& graph, const NeighbourParams& para
       falloff_(params.falloff < 0 ? static_cast<double>(graph.dimension()) - 1 : params.falloff),
       ones_(graph.dimension(), 1.0),
       v_(graph.dimension()),
-      direction_(graph.dimension()) {}
+      direction_(graph.dimension()),
+      shape_direction_(graph.dimension()) {}
 
 void NeighbourFinder::setNeighbourhood(std::size_t k, double radius) {
   k_ = k;
@@ -47,6 +48,7 @@ void NeighbourFinder::gather(const double* x, VertexId exclude, const nn::Metric
 }
 
 void NeighbourFinder::score(Step& step) const {
+  step.has_force = false;  // new members: any earlier resultant is stale
   step.negatives = step.positives = 0;
   for (const auto& m : step.members) {
     graph_.isValidSample(m.id) ? ++step.positives : ++step.negatives;
@@ -60,7 +62,8 @@ void NeighbourFinder::score(Step& step) const {
   }
 }
 
-void NeighbourFinder::resultant(const double* x, const Step& step, std::vector<double>& force) {
+void NeighbourFinder::resultant(const double* x, Step& step) {
+  if (step.has_force) return;
   const std::size_t m = step.members.size();
   positions_.resize(m * n_);
   signs_.resize(m);
@@ -73,26 +76,27 @@ void NeighbourFinder::resultant(const double* x, const Step& step, std::vector<d
   options.falloff = falloff_;
   options.goal = params_.goal_pull ? goal_.data() : nullptr;
   options.normalise = params_.normalise;
-  force.resize(n_);
+  step.force.resize(n_);
   contributions_.resize(m * n_);
   const force::ChargeSet charges{n_, m, positions_.data(), signs_.data()};
-  coherence_ =
-      force::coulombForce(x, charges, options, force.data(), contributions_.data()).coherence;
+  step.coherence =
+      force::coulombForce(x, charges, options, step.force.data(), contributions_.data()).coherence;
+  step.has_force = true;
 }
 
 nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double coherence,
                                   trace::Ellipsoid* out) {
   if (params_.ellipse == "oriented") {
-    const auto s =
-        force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min, direction_.data());
+    const auto s = force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min,
+                                           shape_direction_.data());
     if (out) {
       out->model = "oriented";
       out->v.clear();
-      out->axis_direction.assign(direction_.begin(), direction_.end());
+      out->axis_direction.assign(shape_direction_.begin(), shape_direction_.end());
       out->along_scale = s.along;
       out->across_scale = s.across;
     }
-    return nn::Metric::oriented(direction_.data(), n_, s.along, s.across);
+    return nn::Metric::oriented(shape_direction_.data(), n_, s.along, s.across);
   }
   force::axisScales(direction.data(), n_, params_.v_min, v_.data());
   if (out) {
@@ -104,8 +108,7 @@ nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double c
   return nn::Metric::axisWeighted(v_.data(), n_);
 }
 
-void NeighbourFinder::record(const double* x, const Step& step,
-                             const std::vector<double>& direction,
+void NeighbourFinder::record(const double* x, Step& step, const std::vector<double>& direction,
                              const trace::Ellipsoid& ellipsoid, bool with_charges,
                              trace::RefinementStep& out) {
   out.direction.assign(direction.begin(), direction.end());
@@ -114,9 +117,8 @@ void NeighbourFinder::record(const double* x, const Step& step,
   out.negatives = step.negatives;
   out.positives = step.positives;
   out.phi = step.phi;
-  std::vector<double> f;
-  resultant(x, step, f);
-  out.resultant.assign(f.begin(), f.end());
+  resultant(x, step);
+  out.resultant.assign(step.force.begin(), step.force.end());
   out.charges.clear();
   if (!with_charges) return;
   out.charges.resize(step.members.size());
@@ -151,46 +153,47 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
     rec->centre.assign(x, x + n_);
     rec->k = static_cast<std::uint32_t>(k_);
     rec->elliptical = elliptical;
-    rec->steps.clear();
   }
   if (steps_.size() < params_.max_steps + 2) {
-    steps_.resize(params_.max_steps + 2, Step{nn::Metric::euclidean(n_), {}, 0, 0, 0});
+    steps_.resize(params_.max_steps + 2,
+                  Step{nn::Metric::euclidean(n_), {}, 0, 0, 0, false, {}, 0});
   }
+  // Record steps are filled in place, so their vectors keep their capacity between queries.
+  std::size_t recorded = 0;
+  auto recordStep = [&](Step& step) {
+    if (rec->steps.size() <= recorded) rec->steps.emplace_back();
+    trace::RefinementStep& slot = rec->steps[recorded];
+    slot.step = static_cast<std::uint32_t>(recorded++);
+    record(x, step, direction_, ellipsoid_, with_charges, slot);
+  };
 
   // Step 0: the ball (the paper's initial force direction of all ones).
   const bool with_invalid = elliptical && params_.invalid_charges;
-  trace::Ellipsoid ellipsoid;
-  std::vector<double> direction = ones_;
+  direction_.assign(ones_.begin(), ones_.end());
   Step* current = &steps_[0];
   // The ball is the Euclidean metric itself, so that a search that never refines finds exactly
   // what EIT*'s plain k-NN finds.
   current->metric = nn::Metric::euclidean(n_);
-  ellipsoid.v = ones_;
+  ellipsoid_.model = "axis";
+  ellipsoid_.v.assign(ones_.begin(), ones_.end());
+  ellipsoid_.axis_direction.clear();
   gather(x, v, current->metric, with_invalid, k_, current->members);
   score(*current);
-  if (rec) {
-    rec->steps.emplace_back();
-    rec->steps.back().step = 0;
-    record(x, *current, direction, ellipsoid, with_charges, rec->steps.back());
-  }
+  if (rec) recordStep(*current);
 
   std::size_t chosen = 0;
   std::size_t taken = 1;
   if (elliptical && params_.force) {
     while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
       // The previous set's resultant shapes the next ellipsoid.
-      resultant(x, *current, force_);
-      direction = force_;
+      resultant(x, *current);
+      direction_.assign(current->force.begin(), current->force.end());
       Step& next = steps_[taken];
-      next.metric = shape(direction, coherence_, rec ? &ellipsoid : nullptr);
+      next.metric = shape(direction_, current->coherence, rec ? &ellipsoid_ : nullptr);
       gather(x, v, next.metric, with_invalid, k_, next.members);
       score(next);
       ++refinement_steps_;
-      if (rec) {
-        rec->steps.emplace_back();
-        rec->steps.back().step = static_cast<std::uint32_t>(taken);
-        record(x, next, direction, ellipsoid, with_charges, rec->steps.back());
-      }
+      if (rec) recordStep(next);
       const bool rose = next.phi > current->phi;
       current = &next;
       ++taken;
@@ -230,14 +233,16 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
     keepValid(v, members, out);
     if (rec) {
       // Counts only: the widened set can hold every sample of the graph.
-      trace::RefinementStep s;
-      s.step = static_cast<std::uint32_t>(rec->steps.size());
+      if (rec->steps.size() <= recorded) rec->steps.emplace_back();
+      trace::RefinementStep& s = rec->steps[recorded];
+      s.step = static_cast<std::uint32_t>(recorded++);
       s.direction = rec->steps[chosen].direction;
       s.ellipsoid = rec->steps[chosen].ellipsoid;
+      s.resultant.clear();
+      s.charges.clear();
       s.negatives = widened.negatives;
       s.positives = widened.positives;
       s.phi = widened.phi;
-      rec->steps.push_back(std::move(s));
     }
   } else if (elliptical && params_.neighbour_set == "valid_k") {
     gather(x, v, steps_[chosen].metric, false, k_, plain_neighbours_);
@@ -245,7 +250,10 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
   } else {
     keepValid(v, steps_[chosen].members, out);
   }
-  if (rec) rec->neighbours.assign(out.begin(), out.end());
+  if (rec) {
+    rec->steps.resize(recorded);
+    rec->neighbours.assign(out.begin(), out.end());
+  }
 }
 
 }  // namespace fdit::planning

@@ -40,15 +40,19 @@ class NeighbourFinder {
     std::vector<nn::Neighbour> members;  // sorted by (metric distance, id)
     std::uint32_t negatives = 0, positives = 0;
     double phi = 0;
+    // The members' resultant force, once computed (`has_force`), and its coherence.
+    bool has_force = false;
+    std::vector<double> force;
+    double coherence = 0;
   };
 
   void gather(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
               std::size_t k, std::vector<nn::Neighbour>& out);
   void score(Step& step) const;
-  // Resultant force of the step's members on x; fills contributions_ and coherence_.
-  void resultant(const double* x, const Step& step, std::vector<double>& force);
+  // Computes the step's resultant force on x (once) and fills contributions_ for it.
+  void resultant(const double* x, Step& step);
   nn::Metric shape(const std::vector<double>& direction, double coherence, trace::Ellipsoid* out);
-  void record(const double* x, const Step& step, const std::vector<double>& direction,
+  void record(const double* x, Step& step, const std::vector<double>& direction,
               const trace::Ellipsoid& ellipsoid, bool with_charges, trace::RefinementStep& out);
   void keepValid(VertexId v, const std::vector<nn::Neighbour>& members, std::vector<VertexId>& out);
 
@@ -64,9 +68,9 @@ class NeighbourFinder {
   // Scratch, reused across queries.
   std::vector<Step> steps_;
   std::vector<nn::Neighbour> from_valid_, from_invalid_, plain_neighbours_;
-  std::vector<double> positions_, contributions_, force_, ones_, v_, direction_;
+  std::vector<double> positions_, contributions_, ones_, v_, direction_, shape_direction_;
   std::vector<std::int8_t> signs_;
-  double coherence_ = 0;
+  trace::Ellipsoid ellipsoid_;
 };
 
 }  // namespace fdit::planning

@@ -5,8 +5,10 @@
 
 namespace fdit::planning {
 
-SearchGraph::SearchGraph(std::size_t dimension)
-    : dimension_(dimension), valid_index_(dimension), invalid_index_(dimension) {}
+SearchGraph::SearchGraph(std::size_t dimension, nn::Structure structure)
+    : dimension_(dimension),
+      valid_index_(dimension, structure),
+      invalid_index_(dimension, structure) {}
 
 VertexId SearchGraph::addSample(const double* x, bool valid, bool index_invalid) {
   const auto id = static_cast<VertexId>(valid_.size());

@@ -17,7 +17,7 @@ namespace fdit::planning {
 // is what invalidates cached neighbour sets).
 class SearchGraph {
  public:
-  explicit SearchGraph(std::size_t dimension);
+  explicit SearchGraph(std::size_t dimension, nn::Structure structure = nn::Structure::kAuto);
 
   std::size_t dimension() const { return dimension_; }
 
