@@ -6,3 +6,6 @@ target_link_libraries(fdit_viz PUBLIC fdit_core PRIVATE fdit_warnings)
 
 add_subdirectory(slice)  # 2D slices of traces (Cairo: SVG and PNG)
 add_subdirectory(arm3d)  # offscreen 3D view of robot scenes (OSMesa)
+add_subdirectory(replay)   # trace -> SliceFrame at a moment; query pick rules
+add_subdirectory(render)   # `fdit render` requests: options as text, trace to image files
+add_subdirectory(gallery)  # `fdit gallery`: recipes, cached runs, parallel jobs, index.html

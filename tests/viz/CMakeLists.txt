@@ -11,3 +11,15 @@ fdit_add_test(fdit_test_viz_slice
     test_slice_png.cpp
     test_slice_svg.cpp
   LIBS fdit_viz fdit_viz_examples PkgConfig::CAIRO)
+
+# Trace -> frame -> image: moments, `fdit render`'s requests and option text.
+fdit_add_test(fdit_test_viz_render
+  SOURCES
+    known_frames.cpp
+    known_trace.cpp
+    png_pixels.cpp
+    svg_scan.cpp
+    test_option_text.cpp
+    test_render_trace.cpp
+    test_trace_frames.cpp
+  LIBS fdit_viz PkgConfig::CAIRO)

@@ -13,6 +13,7 @@ target_sources(fdit_viz PRIVATE
   figure_marks.cpp
   figure_plan.cpp
   figure_text.cpp
+  measures.cpp
   plane_to_pixel.cpp
   plot_layers.cpp
   png_writer.cpp

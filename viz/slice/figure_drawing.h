@@ -15,6 +15,8 @@ void drawLegend(Canvas& canvas, const FigurePlan& plan);
 void drawCaption(Canvas& canvas, const FigurePlan& plan);
 // For n > 2: the ellipsoid's extent and the resultant's components, one bar per axis.
 void drawDimensionBars(Canvas& canvas, const FigurePlan& plan);
+// Start and goal coordinates, wall thicknesses and gap widths, over the plot.
+void drawMeasures(Canvas& canvas, const FigurePlan& plan);
 
 // Marks shared by the plot and the legend, so a legend symbol is the mark it explains.
 void drawSampleDot(Canvas& canvas, Vec2 at, bool valid, bool faded, const FigureSizes& sizes);

@@ -27,12 +27,15 @@ struct Layers {
   bool legend = true;           // the strip of symbols below the plot
   bool caption = true;          // k, negatives, positives, phi, step, batch
   bool dimension_bars = true;   // for n > 2: per-axis bars of the ellipsoid and the force
+  bool measures = false;        // start and goal coordinates, wall thicknesses, gap widths
 };
 
 // What happens to samples (and tree edges) off the slab.
 enum class OffSlab { kFade, kHide };
-// Which part of the plane the plot shows by default.
-enum class Zoom { kBounds, kQuery };
+// Which part of the plane the plot shows by default: the bounds, a square around the query
+// holding the shown step's ellipse and charges, or one holding those of all its steps (the
+// same window for every step, so a progression's panels line up).
+enum class Zoom { kBounds, kQuery, kSteps };
 
 struct FigureOptions {
   PageSize page;                                            // px

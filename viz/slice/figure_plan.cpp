@@ -32,18 +32,24 @@ Slice resolveSlice(const SliceFrame& f, const FigureOptions& o, const Ellipsoid*
 }
 
 // The plot window: the bounds, or a square around the query that holds its ellipse and
-// charges, moved inside the bounds where it fits.
+// charges (of the shown step or of every step), moved inside the bounds where it fits.
 PlaneBox resolveWindow(const SliceFrame& f, const FigureOptions& o, const FigurePlan& plan) {
   if (o.window) return *o.window;
   const PlaneBox bounds{plan.slice.project(f.lower), plan.slice.project(f.upper)};
   if (o.zoom == Zoom::kBounds || !f.query) return bounds;
   const Vec2 c = plan.slice.project(f.query->centre);
   double reach = 0;
-  if (plan.search_section) {
-    reach = (plan.search_section->centre - c).length() + plan.search_section->semi_major;
-  }
-  for (const trace::Charge& charge : plan.step->charges) {
-    reach = std::max(reach, (plan.slice.project(plan.coordinates(charge.id)) - c).length());
+  auto reachOf = [&](const trace::RefinementStep& step) {
+    const auto section = ellipsoidOf(f.query->centre, step.ellipsoid).section(plan.slice);
+    if (section) reach = std::max(reach, (section->centre - c).length() + section->semi_major);
+    for (const trace::Charge& charge : step.charges) {
+      reach = std::max(reach, (plan.slice.project(plan.coordinates(charge.id)) - c).length());
+    }
+  };
+  if (o.zoom == Zoom::kSteps) {
+    for (const trace::RefinementStep& step : f.query->steps) reachOf(step);
+  } else {
+    reachOf(*plan.step);
   }
   if (!(reach > 0)) reach = 0.1 * meanExtent(f);
   const double half = 1.25 * reach;

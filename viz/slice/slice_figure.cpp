@@ -17,6 +17,7 @@ void SliceFigure::draw(Canvas& canvas) const {
   const FigurePlan& plan = *plan_;
   const Layers& on = plan.options.layers;
   drawPlot(canvas, plan);
+  if (on.measures) drawMeasures(canvas, plan);
   if (on.axes) drawAxes(canvas, plan);
   if (on.legend) drawLegend(canvas, plan);
   if (on.caption) drawCaption(canvas, plan);

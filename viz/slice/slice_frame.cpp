@@ -81,15 +81,20 @@ void validateFrame(const SliceFrame& f) {
     fail("step " + std::to_string(f.step) + " is past the query's " +
          std::to_string(q.steps.size()) + " refinement steps");
   }
-  const trace::RefinementStep& step = q.steps[f.step];
-  if (!step.resultant.empty()) requirePoint(step.resultant, n, "the step's resultant");
-  for (std::size_t c = 0; c < step.charges.size(); ++c) {
-    const trace::Charge& charge = step.charges[c];
-    const std::string what = "charge " + std::to_string(c);
-    requireId(charge.id, what);
-    if (!charge.force.empty()) requirePoint(charge.force, n, what + "'s force");
-    if (charge.sign != 1 && charge.sign != -1)
-      fail(what + " has sign " + std::to_string(charge.sign) + ", expected +1 or -1");
+  // Every step, not only the shown one: a window may be fitted to all of them.
+  for (std::size_t k = 0; k < q.steps.size(); ++k) {
+    const trace::RefinementStep& step = q.steps[k];
+    const std::string where =
+        q.steps.size() > 1 ? "step " + std::to_string(k) + "'s " : "the step's ";
+    if (!step.resultant.empty()) requirePoint(step.resultant, n, where + "resultant");
+    for (std::size_t c = 0; c < step.charges.size(); ++c) {
+      const trace::Charge& charge = step.charges[c];
+      const std::string what = where + "charge " + std::to_string(c);
+      requireId(charge.id, what);
+      if (!charge.force.empty()) requirePoint(charge.force, n, what + "'s force");
+      if (charge.sign != 1 && charge.sign != -1)
+        fail(what + " has sign " + std::to_string(charge.sign) + ", expected +1 or -1");
+    }
   }
 }
 

@@ -1,0 +1,138 @@
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <stdexcept>
+
+#include "cli/commands.h"
+#include "common/usage_error.h"
+#include "render/option_text.h"
+#include "render/render_request.h"
+
+namespace fdit::cli {
+namespace {
+
+using namespace fdit::viz;
+
+// The option values as typed; turned into a RenderRequest once CLI11 has them all.
+struct RenderOptions {
+  std::string trace, out;
+  std::optional<std::uint64_t> query;
+  std::optional<std::size_t> step;
+  std::optional<std::uint32_t> batch;
+  std::optional<double> time;
+  bool final = false, all_steps = false;
+  std::string pick, dims, through, off_slab, zoom, window, arrows, layers, size, title;
+  std::optional<double> slab, arrow_decades, font_scale, dpi;
+};
+
+// A parser's std::invalid_argument becomes a usage error naming the option.
+template <class F>
+auto parsed(const char* option, const std::string& text, F parse) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(option) + " " + text + ": " + e.what());
+  }
+}
+
+RenderRequest requestOf(const RenderOptions& o) {
+  RenderRequest r;
+  r.trace = o.trace;
+  r.out = o.out;
+  if (o.batch) {
+    r.moment = Moment::Kind::kBatch;
+    r.batch = *o.batch;
+  } else if (o.time) {
+    r.moment = Moment::Kind::kTime;
+    r.time = *o.time;
+  } else if (o.query || !o.pick.empty() || o.step || o.all_steps) {
+    r.moment = Moment::Kind::kQuery;
+  }
+  r.query = o.query;
+  if (!o.pick.empty()) r.pick = parsed("--pick", o.pick, parsePickRule);
+  r.step = o.step;
+  r.all_steps = o.all_steps;
+
+  FigureOptions& f = r.figure;
+  if (!o.dims.empty()) f.axes = parsed("--dims", o.dims, parseAxes);
+  if (!o.through.empty()) f.through = parsed("--through", o.through, parseNumbers);
+  f.slab_half_width = o.slab;
+  if (!o.off_slab.empty()) f.off_slab = parsed("--off-slab", o.off_slab, parseOffSlab);
+  if (!o.zoom.empty()) f.zoom = parsed("--zoom", o.zoom, parseZoom);
+  if (!o.window.empty()) f.window = parsed("--window", o.window, parseWindow);
+  if (!o.arrows.empty()) f.arrow_scaling = parsed("--arrows", o.arrows, parseArrowScaling);
+  f.arrow_decades = o.arrow_decades;
+  if (!o.layers.empty()) {
+    f.layers = parsed("--layers", o.layers, [](const std::string& t) { return parseLayers(t); });
+  }
+  if (!o.size.empty()) f.page = parsed("--size", o.size, parsePageSize);
+  if (o.font_scale) f.font_scale = *o.font_scale;
+  if (o.dpi) r.dpi = *o.dpi;
+  r.title = o.title;
+  return r;
+}
+
+void runRender(const RenderOptions& o) {
+  const RenderResult result = renderTrace(requestOf(o));
+  for (const std::string& w : result.warnings) std::cerr << "fdit: warning: " << w << "\n";
+  for (const std::string& file : result.files) std::cout << file << "\n";
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Draw one moment of a trace on a 2D slice: a query step, a batch, a time, the end");
+  cmd->add_option("trace", o->trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
+      ->required();
+  cmd->add_option("--out", o->out, "Image to write: FILE.png or FILE.svg")->required();
+
+  auto* moments = cmd->add_option_group("moment", "Which moment (default: --final)");
+  auto* query = moments->add_option("--query", o->query, "Query N, with one of its steps");
+  auto* pick =
+      moments->add_option("--pick", o->pick, "Find the query by a rule: " + pickRuleNames());
+  moments->add_option("--step", o->step,
+                      "Refinement step S of the query, 0-based (default: "
+                      "the chosen step, whose charges became the neighbours)");
+  moments->add_flag("--all-steps", o->all_steps,
+                    "One image per step of the query: FILE-step0.png, FILE-step1.png, ...");
+  auto* batch = moments->add_option("--batch", o->batch, "The state once batch B is done");
+  auto* time =
+      moments->add_option("--time", o->time, "The state at T seconds (batch and solution times)");
+  auto* final = moments->add_flag("--final", o->final, "The state at the end of the trace");
+  query->excludes(pick);
+  for (CLI::Option* a : {query, pick}) a->excludes(batch)->excludes(time)->excludes(final);
+  batch->excludes(time)->excludes(final);
+  time->excludes(final);
+
+  auto* look = cmd->add_option_group("figure", "What the figure shows and how");
+  look->add_option("--dims", o->dims,
+                   "The slice's two axes, i,j (default: where the ellipse "
+                   "reaches furthest)");
+  look->add_option("--through", o->through,
+                   "The slice's point, n comma-separated numbers (default: the query vertex, "
+                   "else the start)");
+  look->add_option("--slab", o->slab,
+                   "Half-width of the slab drawn in full (default: 5 % of "
+                   "the mean extent)");
+  look->add_option("--off-slab", o->off_slab, "fade or hide samples off the slab");
+  look->add_option("--zoom", o->zoom,
+                   "bounds (default), query (the step's ellipse and charges) or steps (those of "
+                   "every step: one window for a progression)");
+  look->add_option("--window", o->window, "Plot window x0,y0,x1,y1 in plane coordinates");
+  look->add_option("--arrows", o->arrows, "Charge arrow lengths: log (default) or linear");
+  look->add_option("--arrow-decades", o->arrow_decades, "Decades the log arrow scale spans");
+  std::string names;
+  for (const std::string& n : layerNames()) names += (names.empty() ? "" : ", ") + n;
+  look->add_option("--layers", o->layers,
+                   "-name,+name switch layers off/on; names alone switch on exactly those. "
+                   "Layers: " +
+                       names + " (measures is off by default)");
+  look->add_option("--size", o->size, "Page WIDTHxHEIGHT in px (default 1200x1200)");
+  look->add_option("--font-scale", o->font_scale, "Text size factor (default 1)");
+  look->add_option("--dpi", o->dpi, "PNG resolution: 96 is one pixel a px (default)");
+  look->add_option("--title", o->title, "A first caption line");
+  cmd->callback([o] { runRender(*o); });
+}
+
+}  // namespace fdit::cli

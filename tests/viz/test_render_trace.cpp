@@ -1,0 +1,177 @@
+// What `fdit render` draws from a trace (renderTrace, the function behind the command): the
+// pixels where the trace says a wall, a valid and an invalid sample, the start and the
+// resultant's tip are; in SVG one circle per drawn sample, one arrow per charge and the step's
+// ellipse; and one file per step with --all-steps.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/usage_error.h"
+#include "known_frames.h"
+#include "known_trace.h"
+#include "png_pixels.h"
+#include "render/render_request.h"
+#include "replay/trace_frames.h"
+#include "slice/slice_figure.h"
+#include "svg_scan.h"
+
+namespace fdit::viz {
+namespace {
+
+using test::countFilled;
+using test::isCurveLoop;
+
+const Rgba kWhite{1, 1, 1};
+
+::testing::AssertionResult shows(const test::PngPixels& image, Vec2 where, const Rgba& colour) {
+  const Rgba seen = image.at(where);
+  if (test::near(seen, colour)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "at (" << where.x << ", " << where.y << "): " << test::describe(seen) << ", expected "
+         << test::describe(colour);
+}
+
+bool isArrow(const test::SvgPath& p) {
+  return test::isPolygon(p, 7);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class RenderTrace : public ::testing::Test {
+ protected:
+  void SetUp() override { test::writeKnownTrace(trace_); }
+
+  RenderRequest queryRequest(const std::string& out) const {
+    RenderRequest r;
+    r.trace = trace_;
+    r.out = out;
+    r.moment = Moment::Kind::kQuery;
+    r.query = test::kKnownQuery;
+    return r;
+  }
+  // Where the figure of `r` puts things: laid out from the same frame renderTrace draws.
+  SliceFigure figureOf(const RenderRequest& r, SliceFrame& keep) {
+    TraceFrames frames(trace_);
+    keep = requestedFrame(frames, r);
+    return SliceFigure(keep, r.figure);
+  }
+
+  std::string trace_ = test::outputPath("render-known.fdtrace");
+};
+
+TEST_F(RenderTrace, APngShowsWhatTheTraceSaysWhereItSaysIt) {
+  const RenderRequest r = queryRequest(test::outputPath("render-query5.png"));
+  const RenderResult result = renderTrace(r);
+  ASSERT_EQ(result.files, std::vector<std::string>{r.out});
+  EXPECT_EQ(result.query, test::kKnownQuery);
+  EXPECT_TRUE(result.warnings.empty());
+  SliceFrame frame;
+  const SliceFigure figure = figureOf(r, frame);
+  const test::PngPixels image(r.out);
+  ASSERT_EQ(image.width(), 1200);
+  EXPECT_TRUE(shows(image, figure.toPixel({0.5, 0.2}), palette::kObstacle));       // lower wall
+  EXPECT_TRUE(shows(image, figure.toPixel({0.8, 0.12}), kWhite));                  // free space
+  EXPECT_TRUE(shows(image, figure.toPixel({0.15, 0.8}), palette::kValidSample));   // sample 20
+  EXPECT_TRUE(shows(image, figure.toPixel({0.5, 0.9}), palette::kInvalidSample));  // sample 21
+  EXPECT_TRUE(shows(image, figure.toPixel(frame.start), palette::kStart));
+  const auto resultant = figure.resultantArrow();
+  ASSERT_TRUE(resultant);
+  const Vec2 along = resultant->tip - resultant->tail;
+  EXPECT_TRUE(
+      shows(image, resultant->tip - along * (6.0 / along.length()), palette::kResultantForce));
+}
+
+TEST_F(RenderTrace, AnSvgHasOneCirclePerSampleOneArrowPerChargeAndTheStepsEllipse) {
+  RenderRequest r = queryRequest(test::outputPath("render-query5.svg"));
+  r.figure.layers = {};
+  r.figure.layers.legend = r.figure.layers.caption = r.figure.layers.axes = false;
+  renderTrace(r);
+  SliceFrame frame;
+  const SliceFigure figure = figureOf(r, frame);
+  const test::SvgDocument doc = test::scanSvg(slurp(r.out));
+  std::size_t valid = 0;
+  for (const auto& s : frame.samples) valid += s.valid ? 1 : 0;
+  EXPECT_EQ(countFilled(doc, palette::kValidSample, isCurveLoop), valid);
+  EXPECT_EQ(countFilled(doc, palette::kInvalidSample, isCurveLoop), frame.samples.size() - valid);
+  EXPECT_EQ(countFilled(doc, palette::kAttraction, isArrow), test::kValidCharges);
+  EXPECT_EQ(countFilled(doc, palette::kRepulsion, isArrow), test::kInvalidCharges);
+  EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 1u);
+  const test::SvgPath* outline = nullptr;
+  for (const auto& p : doc.paths) {
+    if (p.stroke && !p.fill && test::sameColour(*p.stroke, palette::kSearchEllipse)) outline = &p;
+  }
+  ASSERT_NE(outline, nullptr);
+  const auto e = test::fitEllipse(outline->on_curve);
+  const double scale = figure.transform().pixelsPerUnit();
+  EXPECT_NEAR(e.semi_major, 0.13 * 1.5 * scale, 0.3);  // radius * v, from the trace
+  EXPECT_NEAR(e.semi_minor, 0.13 / 1.5 * scale, 0.3);
+}
+
+TEST_F(RenderTrace, AllStepsWritesOneFilePerStepAndPickFindsTheQuery) {
+  RenderRequest r;
+  r.trace = trace_;
+  r.out = test::outputPath("render-steps.png");
+  r.moment = Moment::Kind::kQuery;
+  r.pick = PickRule::kMostSteps;
+  r.all_steps = true;
+  const RenderResult result = renderTrace(r);
+  EXPECT_EQ(result.query, test::kLaterQuery);
+  ASSERT_EQ(result.files.size(), 2u);
+  for (std::size_t s = 0; s < 2; ++s) {
+    EXPECT_EQ(result.files[s], stepFileName(r.out, s));
+    EXPECT_TRUE(std::filesystem::is_regular_file(result.files[s]));
+  }
+}
+
+TEST_F(RenderTrace, TheMeasuresLayerBracketsTheCorridorsGap) {
+  RenderRequest r;
+  r.trace = trace_;
+  r.moment = Moment::Kind::kBatch;
+  r.batch = 0;
+  r.figure.layers.legend = r.figure.layers.caption = r.figure.layers.axes = false;
+  auto inkLines = [&](bool measures) {
+    r.figure.layers.measures = measures;
+    r.out = test::outputPath(measures ? "render-measures.svg" : "render-plain.svg");
+    renderTrace(r);
+    std::size_t n = 0;
+    for (const auto& p : test::scanSvg(slurp(r.out)).paths) {
+      n += p.stroke && !p.fill && test::sameColour(*p.stroke, palette::kInk) && p.commands == "ML";
+    }
+    return n;
+  };
+  // One gap (the corridor) between the two walls of one column: a bracket of three lines.
+  EXPECT_EQ(inkLines(true) - inkLines(false), 3u);
+}
+
+TEST_F(RenderTrace, RequestsTheTraceCannotMeetAreUsageErrors) {
+  auto message = [](const RenderRequest& r) {
+    try {
+      renderTrace(r);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(drawn)");
+  };
+  RenderRequest r = queryRequest(test::outputPath("render-bad.png"));
+  r.figure.axes = std::make_pair(std::size_t{0}, std::size_t{2});
+  EXPECT_NE(message(r).find("--dims 0,2 does not fit the run: it is 2-D, so the axes are 0..1"),
+            std::string::npos)
+      << message(r);
+  r.figure.axes.reset();
+  r.step = 1;
+  EXPECT_NE(message(r).find("1 refinement steps (0..0), so no step 1"), std::string::npos)
+      << message(r);
+  r.out = test::outputPath("render-bad.jpg");
+  EXPECT_NE(message(r).find("must end in .png or .svg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fdit::viz

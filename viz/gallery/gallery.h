@@ -1,0 +1,37 @@
+#pragma once
+
+// `fdit gallery`: plans every run the recipes need (or reuses its cached trace), draws every
+// panel with the command the recipe implies, side by side, and writes DIR/index.html. Each run
+// and each command is a child process of `executable`, so the command printed under a figure
+// is the one that made it.
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace fdit::viz::gallery {
+
+struct GalleryOptions {
+  std::string recipes = "gallery";  // a recipe file or a folder of them
+  std::string out = "out/gallery";
+  std::vector<std::string> only;  // figure names; empty: every recipe
+  unsigned jobs = 2;              // processes at once
+  bool replan = false;            // plan again even when a cached trace exists
+  std::string executable;         // the fdit binary to run
+  std::string program = "fdit";   // how the printed commands name it
+};
+
+struct GalleryReport {
+  std::vector<std::string> files;  // every image written, in recipe order
+  std::size_t failed = 0;          // panels (and runs) that failed
+  std::size_t planned = 0, reused = 0;
+  std::string index;  // the page
+  double seconds = 0;
+};
+
+// One progress line per run and per panel goes to `progress`. Recipe mistakes are InputError
+// before anything runs; a run or panel that fails is reported, the rest still made.
+GalleryReport runGallery(const GalleryOptions& options, std::ostream& progress);
+
+}  // namespace fdit::viz::gallery

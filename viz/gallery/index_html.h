@@ -1,0 +1,32 @@
+#pragma once
+
+// DIR/index.html: one self-contained page listing every figure the gallery made, its panels
+// (relative links to the PNG/SVG files), their captions and the exact commands that remake
+// each file.
+
+#include <string>
+#include <vector>
+
+namespace fdit::viz::gallery {
+
+struct IndexPanel {
+  std::string stem;
+  std::vector<std::string> files;     // names relative to the page
+  std::string caption;                // placeholders filled
+  std::vector<std::string> commands;  // shell lines, run from the gallery's working directory
+  std::string error;                  // non-empty: the panel failed, and why
+};
+
+struct IndexFigure {
+  std::string figure, title, caption, recipe;
+  std::vector<IndexPanel> panels;
+};
+
+// Writes the page (OutputFile: it appears only complete). `footer` says how it was made.
+void writeIndexHtml(const std::string& path, const std::vector<IndexFigure>& figures,
+                    const std::string& footer);
+
+// `args` as one POSIX shell line: words quoted only where the shell needs it.
+std::string shellLine(const std::vector<std::string>& args);
+
+}  // namespace fdit::viz::gallery

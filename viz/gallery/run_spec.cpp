@@ -1,0 +1,52 @@
+#include "gallery/run_spec.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/content_hash.h"
+#include "common/input_error.h"
+#include "render/option_text.h"
+
+namespace fdit::viz::gallery {
+namespace {
+
+std::string sceneBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path}, "cannot read the scene file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::string cacheKey(const RunSpec& r) {
+  // Every field that changes the run; the version too, since the planner may change with it.
+  std::string text = "fdit " FDIT_VERSION "\nscene " + contentHash(sceneBytes(r.scene)) +
+                     "\ninstance " + std::to_string(r.instance) + "\nplanner " + r.planner +
+                     "\nseed " + std::to_string(r.seed) + "\nbatches " + std::to_string(r.batches) +
+                     "\ntime " + formatNumber(r.time) + "\ndetail " + r.detail + "\n";
+  for (const auto& [name, value] : r.sets) text += "set " + name + "=" + value + "\n";
+  return contentHash(text);
+}
+
+std::string traceFileName(const RunSpec& r) {
+  const std::string stem = std::filesystem::path(r.scene).stem().string();
+  return stem + (r.instance ? "-i" + std::to_string(r.instance) : "") + "-" + r.planner + "-s" +
+         std::to_string(r.seed) + "-b" + std::to_string(r.batches) + "-" +
+         cacheKey(r).substr(0, 8) + ".fdtrace";
+}
+
+std::vector<std::string> planArguments(const RunSpec& r, const std::string& trace) {
+  std::vector<std::string> a{"plan", "--scene", r.scene};
+  if (r.instance) a.insert(a.end(), {"--instance", std::to_string(r.instance)});
+  a.insert(a.end(), {"--planner", r.planner, "--seed", std::to_string(r.seed), "--batches",
+                     std::to_string(r.batches), "--time", formatNumber(r.time)});
+  for (const auto& [name, value] : r.sets) a.insert(a.end(), {"--set", name + "=" + value});
+  a.insert(a.end(), {"--trace", trace});
+  if (r.detail != "full") a.insert(a.end(), {"--trace-detail", r.detail});
+  return a;
+}
+
+}  // namespace fdit::viz::gallery

@@ -1,0 +1,163 @@
+#include "render/render_request.h"
+
+#include "common/usage_error.h"
+#include "render/option_text.h"
+#include "replay/trace_frames.h"
+#include "slice/slice_figure.h"
+
+namespace fdit::viz {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Axes and the slice point must fit the run; said in the command line's words.
+void checkFits(const FigureOptions& o, std::size_t n) {
+  if (o.axes && (o.axes->first >= n || o.axes->second >= n)) {
+    throw UsageError("--dims " + std::to_string(o.axes->first) + "," +
+                     std::to_string(o.axes->second) + " does not fit the run: it is " +
+                     std::to_string(n) + "-D, so the axes are 0.." + std::to_string(n - 1));
+  }
+  if (o.through && o.through->size() != n) {
+    throw UsageError("--through has " + std::to_string(o.through->size()) +
+                     " coordinates; the run is " + std::to_string(n) + "-D");
+  }
+}
+
+void write(const SliceFrame& frame, const RenderRequest& r, const std::string& path) {
+  try {
+    if (imageFormatOf(path) == ImageFormat::kPng) {
+      writeSlicePng(frame, r.figure, path, r.dpi);
+    } else {
+      writeSliceSvg(frame, r.figure, path);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("cannot draw ") + path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+ImageFormat imageFormatOf(const std::string& path) {
+  if (endsWith(path, ".png")) return ImageFormat::kPng;
+  if (endsWith(path, ".svg")) return ImageFormat::kSvg;
+  throw UsageError("the output " + (path.empty() ? std::string("(none given)") : path) +
+                   " must end in .png or .svg");
+}
+
+std::string stepFileName(const std::string& out, std::size_t step) {
+  const auto dot = out.rfind('.');
+  return out.substr(0, dot) + "-step" + std::to_string(step) + out.substr(dot);
+}
+
+SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
+  if (r.moment != Moment::Kind::kQuery && (r.pick || r.query || r.step || r.all_steps)) {
+    throw UsageError("--step, --all-steps and --pick belong to a query moment, not to --" +
+                     std::string(r.moment == Moment::Kind::kBatch  ? "batch"
+                                 : r.moment == Moment::Kind::kTime ? "time"
+                                                                   : "final"));
+  }
+  if (r.all_steps && r.step) throw UsageError("--all-steps draws every step; drop --step");
+  checkFits(r.figure, frames.scene().dimension);
+  Moment moment;
+  moment.kind = r.moment;
+  moment.batch = r.batch;
+  moment.time = r.time;
+  if (r.moment == Moment::Kind::kQuery) {
+    if (r.pick) {
+      const auto picked = pickQuery(frames.trace(), *r.pick);
+      if (!picked) {
+        throw UsageError(r.trace + " has no query that --pick " + pickRuleName(*r.pick) +
+                         " accepts (none was refined past its first step)");
+      }
+      moment.query = *picked;
+    } else if (r.query) {
+      moment.query = *r.query;
+    } else {
+      throw UsageError("a query moment needs --query N or --pick RULE");
+    }
+    moment.step = r.step.value_or(0);
+  }
+  SliceFrame frame = frames.frame(moment);
+  frame.title = r.title;
+  if (frame.query && !r.step) frame.step = frame.query->chosen_step;
+  return frame;
+}
+
+RenderResult renderTrace(const RenderRequest& r) {
+  imageFormatOf(r.out);  // before the trace is read
+  TraceFrames frames(r.trace);
+  SliceFrame frame = requestedFrame(frames, r);
+  RenderResult result;
+  if (frame.query) result.query = frame.query->query;
+  if (r.all_steps) {
+    for (std::size_t s = 0; s < frame.query->steps.size(); ++s) {
+      frame.step = s;
+      result.files.push_back(stepFileName(r.out, s));
+      write(frame, r, result.files.back());
+    }
+  } else {
+    result.files.push_back(r.out);
+    write(frame, r, r.out);
+  }
+  result.warnings = frames.warnings();
+  return result;
+}
+
+std::vector<std::string> renderArguments(const RenderRequest& r) {
+  std::vector<std::string> a{r.trace};
+  // A value that starts with '-' (-tree, -0.5) would read as an option: join it to its flag.
+  auto add = [&a](const char* flag, const std::string& value) {
+    if (!value.empty() && value[0] == '-') {
+      a.push_back(std::string(flag) + "=" + value);
+    } else {
+      a.push_back(flag);
+      a.push_back(value);
+    }
+  };
+  switch (r.moment) {
+    case Moment::Kind::kFinal:
+      break;
+    case Moment::Kind::kBatch:
+      add("--batch", std::to_string(r.batch));
+      break;
+    case Moment::Kind::kTime:
+      add("--time", formatNumber(r.time));
+      break;
+    case Moment::Kind::kQuery:
+      if (r.pick) {
+        add("--pick", pickRuleName(*r.pick));
+      } else if (r.query) {
+        add("--query", std::to_string(*r.query));
+      }
+      if (r.step) add("--step", std::to_string(*r.step));
+      if (r.all_steps) a.push_back("--all-steps");
+      break;
+  }
+  const FigureOptions& o = r.figure;
+  const FigureOptions defaults;
+  if (o.axes) add("--dims", std::to_string(o.axes->first) + "," + std::to_string(o.axes->second));
+  if (o.through) add("--through", formatNumbers(*o.through));
+  if (o.slab_half_width) add("--slab", formatNumber(*o.slab_half_width));
+  if (o.off_slab != defaults.off_slab) add("--off-slab", offSlabName(o.off_slab));
+  if (o.zoom != defaults.zoom) add("--zoom", zoomName(o.zoom));
+  if (o.window) {
+    add("--window", formatNumbers({o.window->lower.x, o.window->lower.y, o.window->upper.x,
+                                   o.window->upper.y}));
+  }
+  if (o.arrow_scaling != defaults.arrow_scaling) add("--arrows", arrowScalingName(o.arrow_scaling));
+  if (o.arrow_decades) add("--arrow-decades", formatNumber(*o.arrow_decades));
+  const std::string layers = formatLayers(o.layers);
+  if (!layers.empty()) add("--layers", layers);
+  if (o.page.width != defaults.page.width || o.page.height != defaults.page.height) {
+    add("--size", formatNumber(o.page.width) + "x" + formatNumber(o.page.height));
+  }
+  if (o.font_scale != defaults.font_scale) add("--font-scale", formatNumber(o.font_scale));
+  if (r.dpi != 96) add("--dpi", formatNumber(r.dpi));
+  if (!r.title.empty()) add("--title", r.title);
+  add("--out", r.out);
+  return a;
+}
+
+}  // namespace fdit::viz

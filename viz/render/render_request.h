@@ -1,0 +1,66 @@
+#pragma once
+
+// What `fdit render` draws, as one value: which trace, which moment (or a rule that picks the
+// query), the figure's options and the output file. The command line and the gallery's recipes
+// both fill it; renderArguments() writes it back as the command line that asks for it, so a
+// gallery can print the exact command behind every figure.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "replay/moment.h"
+#include "replay/query_pick.h"
+#include "slice/figure_options.h"
+#include "slice/slice_frame.h"
+
+namespace fdit::viz {
+
+struct RenderRequest {
+  std::string trace;
+  std::string out;  // FILE.png or FILE.svg; with all_steps, FILE-stepS.png for each step S
+
+  Moment::Kind moment = Moment::Kind::kFinal;
+  std::uint32_t batch = 0;             // kBatch
+  double time = 0;                     // kTime
+  std::optional<std::uint64_t> query;  // kQuery: the number, or
+  std::optional<PickRule> pick;        // kQuery: a rule that finds it
+  std::optional<std::size_t> step;     // kQuery: default the chosen step
+  bool all_steps = false;              // kQuery: one file per refinement step
+
+  FigureOptions figure;
+  double dpi = 96;    // PNG only: pixels = px * dpi / 96
+  std::string title;  // first caption line
+};
+
+// Output formats by the file's extension.
+enum class ImageFormat { kPng, kSvg };
+// UsageError unless `path` ends in .png or .svg.
+ImageFormat imageFormatOf(const std::string& path);
+// FILE.png -> FILE-step2.png.
+std::string stepFileName(const std::string& out, std::size_t step);
+
+struct RenderResult {
+  std::vector<std::string> files;      // written, in order
+  std::vector<std::string> warnings;   // truncated trace, parts left out, ...
+  std::optional<std::uint64_t> query;  // the query drawn (picked or given)
+};
+
+class TraceFrames;
+
+// The frame the request names: its query found by the pick rule when it has one, the step
+// the chosen one when none is given, the title set. Errors as renderTrace's.
+SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& request);
+
+// Draws what the request asks for. UsageError for a request the trace cannot satisfy (no such
+// query, step or batch; axes or a slice point that do not fit its dimension), InputError for a
+// bad trace; a truncated trace draws what it holds and warns.
+RenderResult renderTrace(const RenderRequest& request);
+
+// The arguments after `fdit render` that make the same request, options left at their
+// defaults omitted, in a fixed order.
+std::vector<std::string> renderArguments(const RenderRequest& request);
+
+}  // namespace fdit::viz
