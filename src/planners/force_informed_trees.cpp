@@ -214,6 +214,13 @@ void ForceInformedTrees::declareParameters() {
         nbr_.ellipse = v;
       },
       [this] { return nbr_.ellipse; });
+  p.declareParam<std::string>(
+      "stretch",
+      [this](const std::string& v) {
+        parseChoice(v, {"along", "across"}, "stretch");
+        nbr_.stretch = v;
+      },
+      [this] { return nbr_.stretch; });
   p.declareParam<double>(
       "v_min",
       [this](double v) {
@@ -282,6 +289,7 @@ void ForceInformedTrees::declareParameters() {
   p["neighbours"].setRangeSuggestion("knn,elliptical");
   p["nn_index"].setRangeSuggestion("auto,kdtree,scan,gnat");
   p["ellipse"].setRangeSuggestion("axis,oriented");
+  p["stretch"].setRangeSuggestion("along,across");
   p["keep"].setRangeSuggestion("last,best");
   p["phi_definition"].setRangeSuggestion("share,ratio");
   p["neighbour_set"].setRangeSuggestion("charges,valid_k");

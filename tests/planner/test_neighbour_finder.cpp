@@ -82,10 +82,24 @@ TEST(NeighbourFinder, WhenPhiRisesTheStopRuleAndKeepRuleDecide) {
     finder.setNeighbourhood(12, 0);
     trace::QueryEvent rec;
     finder.find(m.query, true, out, &rec, false);
-    EXPECT_EQ(rec.steps.size(), 9u);  // Phi never drops below 0.1: all 8 refinements
+    // Phi never drops below 0.1; the third refinement finds the second's set again, a fixed
+    // point (the same set gives the same force), which ends the loop.
+    ASSERT_EQ(rec.steps.size(), 4u);
     EXPECT_GT(rec.steps[1].phi, rec.steps[0].phi);
-    EXPECT_EQ(rec.chosen_step, 8u);
+    EXPECT_EQ(rec.steps[3].phi, rec.steps[2].phi);
+    EXPECT_EQ(rec.steps[3].ellipsoid.v, rec.steps[2].ellipsoid.v);
+    EXPECT_EQ(rec.chosen_step, 3u);
     EXPECT_TRUE(rec.steps[3].charges.empty());  // not asked for
+  }
+  {
+    NeighbourParams p = fdit();
+    p.max_steps = 1;
+    NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+    finder.setNeighbourhood(12, 0);
+    trace::QueryEvent rec;
+    finder.find(m.query, true, out, &rec, false);
+    EXPECT_EQ(rec.steps.size(), 2u);  // the ball and max_steps refinements at most
+    EXPECT_EQ(rec.chosen_step, 1u);
   }
   {
     NeighbourParams p = fdit();
@@ -105,9 +119,25 @@ TEST(NeighbourFinder, WhenPhiRisesTheStopRuleAndKeepRuleDecide) {
     finder.setNeighbourhood(12, 0);
     trace::QueryEvent rec;
     finder.find(m.query, true, out, &rec, false);
-    EXPECT_EQ(rec.steps.size(), 9u);
+    EXPECT_EQ(rec.steps.size(), 4u);
     EXPECT_EQ(rec.chosen_step, 0u);
   }
+}
+
+// The reciprocal shape (short along the force) runs beside the nearer wall instead of into it.
+TEST(NeighbourFinder, StretchingAcrossTheForceLowersPhiWhereAlongRaisesIt) {
+  Mouth m(0.005);
+  NeighbourParams p = fdit();
+  p.stretch = "across";
+  NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+  finder.setNeighbourhood(12, 0);
+  std::vector<VertexId> out;
+  trace::QueryEvent rec;
+  finder.find(m.query, true, out, &rec, false);
+  ASSERT_GE(rec.steps.size(), 2u);
+  EXPECT_LT(rec.steps.back().phi, rec.steps[0].phi);
+  // Short along the force (mostly +y, away from the near wall), long across it (x).
+  EXPECT_GT(rec.steps.back().ellipsoid.v[0], rec.steps.back().ellipsoid.v[1]);
 }
 
 TEST(NeighbourFinder, PlainKnnIgnoresInvalidSamplesAndNeverRefines) {

@@ -30,8 +30,12 @@ struct NeighbourParams {
   // [invalid_charges] keep in-collision samples as negative charges (FDIT*); when off the
   // charge set holds only valid samples and Phi is always 0.
   bool invalid_charges = true;
-  bool force = true;               // [force] off: every step uses the ball (v = 1)
-  std::string ellipse = "axis";    // [ellipse] axis (Definition 1) | oriented (spheroid on F)
+  bool force = true;             // [force] off: every step uses the ball (v = 1)
+  std::string ellipse = "axis";  // [ellipse] axis (Definition 1) | oriented (spheroid on F)
+  // [stretch] along: long where the force is strong (the paper); across: the reciprocal shape,
+  // short along the force (an ablation: near a wall the force is the wall's push, so `along`
+  // reaches into the wall and `across` runs beside it).
+  std::string stretch = "along";
   double v_min = 0.1;              // [v_min] floor of the axis scales before volume normalisation
   double phi_max = 0.1;            // [phi_max] refine while Phi >= phi_max
   std::uint32_t max_steps = 8;     // [max_steps] refinement steps after the initial ball

@@ -47,6 +47,14 @@ void NeighbourFinder::gather(const double* x, VertexId exclude, const nn::Metric
                    by_radius ? from_valid_.size() + from_invalid_.size() : k, out);
 }
 
+bool NeighbourFinder::sameMembers(const Step& a, const Step& b) {
+  if (a.members.size() != b.members.size()) return false;
+  for (std::size_t i = 0; i < a.members.size(); ++i) {
+    if (a.members[i].id != b.members[i].id) return false;
+  }
+  return true;
+}
+
 void NeighbourFinder::score(Step& step) const {
   step.has_force = false;  // new members: any earlier resultant is stale
   step.negatives = step.positives = 0;
@@ -87,8 +95,12 @@ void NeighbourFinder::resultant(const double* x, Step& step) {
 nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double coherence,
                                   trace::Ellipsoid* out) {
   if (params_.ellipse == "oriented") {
-    const auto s = force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min,
-                                           shape_direction_.data());
+    auto s = force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min,
+                                     shape_direction_.data());
+    if (params_.stretch == "across") {  // oblate: the same volume, short along the force
+      s.along = 1 / s.along;
+      s.across = 1 / s.across;
+    }
     if (out) {
       out->model = "oriented";
       out->v.clear();
@@ -99,6 +111,9 @@ nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double c
     return nn::Metric::oriented(shape_direction_.data(), n_, s.along, s.across);
   }
   force::axisScales(direction.data(), n_, params_.v_min, v_.data());
+  if (params_.stretch == "across") {  // prod v = 1 still holds for the reciprocals
+    for (double& vi : v_) vi = 1 / vi;
+  }
   if (out) {
     out->model = "axis";
     out->v.assign(v_.begin(), v_.end());
@@ -195,10 +210,14 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
       ++refinement_steps_;
       if (rec) recordStep(next);
       const bool rose = next.phi > current->phi;
+      // The same members in the same order give the same force to the last bit, so every
+      // further step would repeat this one: a fixed point ends the loop.
+      const bool repeated = sameMembers(next, *current);
       current = &next;
       ++taken;
       if (params_.stop_rule == "rise" && rose) break;  // keep the set before the rise
       chosen = taken - 1;
+      if (repeated) break;
     }
     if (params_.keep == "best") {
       chosen = 0;

@@ -49,6 +49,7 @@ class NeighbourFinder {
   void gather(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
               std::size_t k, std::vector<nn::Neighbour>& out);
   void score(Step& step) const;
+  static bool sameMembers(const Step& a, const Step& b);
   // Computes the step's resultant force on x (once) and fills contributions_ for it.
   void resultant(const double* x, Step& step);
   nn::Metric shape(const std::vector<double>& direction, double coherence, trace::Ellipsoid* out);
