@@ -54,4 +54,4 @@ robot:
     - {label: container board 3, size: [0.40, 0.30, 0.28], xyz: [-0.30, 0.80, 1.39], color: [0.16, 0.42, 0.72]}
     # A Euro pallet beside the shelf, and a container stack on it next to the pick place.
     - {label: pallet, size: [0.80, 1.20, 0.144], xyz: [-1.25, 0.0, 0.072], color: [0.72, 0.55, 0.32]}
-    - {label: pallet container stack, size: [0.40, 0.30, 0.42], xyz: [-1.40, -0.40, 0.354], color: [0.16, 0.42, 0.72]}
+    - {label: pallet container stack, size: [0.40, 0.30, 0.42], xyz: [-1.40, 0.35, 0.354], color: [0.16, 0.42, 0.72]}

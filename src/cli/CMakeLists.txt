@@ -3,6 +3,7 @@ add_executable(fdit
   main.cpp
   cmd_gallery.cpp
   cmd_plan.cpp
+  cmd_render3d.cpp
   cmd_render.cpp
   cmd_scene.cpp
   cmd_trace.cpp

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fdit ") + FDIT_VERSION);
   app.require_subcommand(1);
   fdit::cli::addPlanCommand(app);
+  fdit::cli::addRender3dCommand(app);
   fdit::cli::addRenderCommand(app);
   fdit::cli::addGalleryCommand(app);
   fdit::cli::addSceneCommand(app);

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+
+#include "arm3d/camera.h"
+#include "arm3d/draw_list.h"
+#include "arm3d/rgb_image.h"
+
+namespace fdit::viz {
+
+struct ViewSize {
+  int width = 1024;
+  int height = 768;
+  int supersample = 2;  // renders width*s x height*s and averages s x s blocks (anti-aliasing)
+};
+
+// Rasterises draw lists with OSMesa (Mesa's software OpenGL, no display or GPU needed):
+// shaded, lit primitives, a grid on z = 0, translucent ghosts each drawn as one layer. The
+// context is made on the first render and reused. One view per thread.
+class OffscreenView {
+ public:
+  OffscreenView();
+  ~OffscreenView();
+  OffscreenView(const OffscreenView&) = delete;
+  OffscreenView& operator=(const OffscreenView&) = delete;
+
+  // Throws std::runtime_error when OpenGL cannot be set up or the size is beyond its limits.
+  RgbImage render(const DrawList& drawing, const Camera& camera, const ViewSize& size);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fdit::viz
