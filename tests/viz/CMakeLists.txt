@@ -23,3 +23,13 @@ fdit_add_test(fdit_test_viz_render
     test_render_trace.cpp
     test_trace_frames.cpp
   LIBS fdit_viz PkgConfig::CAIRO)
+
+# `fdit render` and `fdit gallery` run as a user runs them.
+fdit_add_test(fdit_test_viz_cli
+  SOURCES
+    known_frames.cpp
+    known_trace.cpp
+    png_pixels.cpp
+    test_gallery_cli.cpp
+    test_render_cli.cpp
+  LIBS fdit_viz PkgConfig::CAIRO)

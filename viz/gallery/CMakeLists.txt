@@ -5,6 +5,7 @@ target_sources(fdit_viz PRIVATE
   index_html.cpp
   job_pool.cpp
   panel_kinds.cpp
+  read_file.cpp
   recipe.cpp
   run_spec.cpp
   slice_panel.cpp

@@ -8,8 +8,10 @@
 #include <optional>
 #include <sstream>
 
+#include "common/content_hash.h"
 #include "gallery/index_html.h"
 #include "gallery/job_pool.h"
+#include "gallery/read_file.h"
 #include "gallery/recipe.h"
 #include "trace/trace_index.h"
 
@@ -19,10 +21,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A cached trace is reused only when it is whole: a killed gallery leaves a cut one.
-bool usableTrace(const std::string& path) {
+// Which build planned a trace: the content hash of the fdit binary, kept beside the trace in
+// "<trace>.build". A rebuilt planner plans again; the recipe's spec alone cannot tell.
+std::string buildStamp(const std::string& trace) {
+  return trace + ".build";
+}
+
+// A cached trace is reused only when this very build made it and it is whole (a killed gallery
+// leaves a cut one).
+bool usableTrace(const std::string& path, const std::string& build) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
+  if (!fs::is_regular_file(buildStamp(path), ec)) return false;
+  if (readFile(buildStamp(path), "the build stamp") != build) return false;
   try {
     trace::IndexedTrace t(path);
     return !t.index().truncated() && t.index().count(trace::EventType::kEnd) == 1;
@@ -92,30 +103,25 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   fs::create_directories(traces);
   fs::create_directories(logs);
   GalleryReport report;
+  const std::string build = contentHash(readFile(o.executable, "the fdit program"));
 
-  // Runs the chosen recipes use, planned unless a whole trace of the same spec exists.
+  // The runs, each planned unless this build already made a whole trace of it.
   std::vector<std::string> trace_of(all.runs.size());
   std::vector<std::optional<std::size_t>> plan_job(all.runs.size());
-  std::vector<char> used(all.runs.size(), 0);
-  for (const Recipe& r : all.recipes) {
-    for (const RecipePanel& p : r.panels) {
-      if (p.run) used[*p.run] = 1;
-    }
-  }
   std::vector<Job> jobs;
   std::vector<std::string> job_label;
   std::map<std::size_t, std::size_t> run_of_job;
   for (std::size_t i = 0; i < all.runs.size(); ++i) {
-    if (!used[i]) continue;
     trace_of[i] = (traces / traceFileName(all.runs[i])).string();
     const std::string what = all.runs[i].scene + " " + all.runs[i].planner + " seed " +
                              std::to_string(all.runs[i].seed) + ", " +
                              std::to_string(all.runs[i].batches) + " batches";
-    if (!o.replan && usableTrace(trace_of[i])) {
+    if (!o.replan && usableTrace(trace_of[i], build)) {
       ++report.reused;
       progress << "run   " << what << ": reusing " << trace_of[i] << "\n";
       continue;
     }
+    fs::remove(buildStamp(trace_of[i]));  // until this build has planned it
     plan_job[i] = jobs.size();
     run_of_job[jobs.size()] = i;
     jobs.push_back({planArguments(all.runs[i], trace_of[i]),
@@ -155,6 +161,7 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
         return;
       }
       ++report.planned;
+      std::ofstream(buildStamp(trace_of[i])) << build;
       const std::string reason = endReason(trace_of[i]);
       progress << "run   " << job_label[j] << ": planned in " << seconds(outcome.seconds) << " -> "
                << trace_of[i] << "\n";

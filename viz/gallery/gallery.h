@@ -3,7 +3,8 @@
 // `fdit gallery`: plans every run the recipes need (or reuses its cached trace), draws every
 // panel with the command the recipe implies, side by side, and writes DIR/index.html. Each run
 // and each command is a child process of `executable`, so the command printed under a figure
-// is the one that made it.
+// is the one that made it. A cached trace (DIR/traces) is reused only if it is whole and the
+// same fdit binary (by content) planned it.
 
 #include <cstddef>
 #include <ostream>

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "common/usage_error.h"
+#include "gallery/read_file.h"
 #include "render/option_text.h"
 #include "scene/scene_file.h"
 
@@ -20,14 +19,6 @@ bool isName(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
   });
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path}, "cannot read the recipe");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // The scene's path as the commands will name it: relative to the working directory when it
@@ -115,7 +106,7 @@ class RecipeLoader {
 
   Recipe load(const std::string& file) {
     const YamlAccess y(file);
-    const YAML::Node root = y.parse(readFile(file));
+    const YAML::Node root = y.parse(readFile(file, "the recipe"));
     if (!root || root.IsNull()) throw InputError({file}, "the recipe is empty");
     y.requireMap(root, "the recipe");
     y.checkKeys(root, {"figure", "title", "caption", "run", "defaults", "panels"}, "the recipe");
@@ -272,12 +263,24 @@ Recipes loadRecipes(const std::string& path, const std::vector<std::string>& onl
       throw UsageError("--only " + name + ": no recipe makes that figure; they make " + names);
     }
   }
+  // Keep the figures asked for, and of the runs only those their panels use.
+  Recipes kept;
+  std::vector<std::optional<std::size_t>> renumbered(all.runs.size());
   for (Recipe& r : loaded) {
-    if (only.empty() || std::find(only.begin(), only.end(), r.figure) != only.end()) {
-      all.recipes.push_back(std::move(r));
+    if (!only.empty() && std::find(only.begin(), only.end(), r.figure) == only.end()) continue;
+    for (RecipePanel& p : r.panels) {
+      if (!p.run) continue;
+      std::optional<std::size_t>& to = renumbered[*p.run];
+      if (!to) {
+        to = kept.runs.size();
+        kept.runs.push_back(all.runs[*p.run]);
+        kept.run_keys.push_back(all.run_keys[*p.run]);
+      }
+      p.run = to;
     }
+    kept.recipes.push_back(std::move(r));
   }
-  return all;
+  return kept;
 }
 
 }  // namespace fdit::viz::gallery

@@ -30,7 +30,7 @@ struct Recipe {
   std::vector<RecipePanel> panels;
 };
 
-// Every recipe, and the runs they need, each distinct run once (by its cache key).
+// The recipes, and the runs their panels need, each distinct run once (by its cache key).
 struct Recipes {
   std::vector<RunSpec> runs;
   std::vector<std::string> run_keys;  // cacheKey of each run

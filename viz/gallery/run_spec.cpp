@@ -1,32 +1,20 @@
 #include "gallery/run_spec.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "common/content_hash.h"
-#include "common/input_error.h"
+#include "gallery/read_file.h"
 #include "render/option_text.h"
 
 namespace fdit::viz::gallery {
-namespace {
-
-std::string sceneBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path}, "cannot read the scene file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 std::string cacheKey(const RunSpec& r) {
   // Every field that changes the run; the version too, since the planner may change with it.
-  std::string text = "fdit " FDIT_VERSION "\nscene " + contentHash(sceneBytes(r.scene)) +
-                     "\ninstance " + std::to_string(r.instance) + "\nplanner " + r.planner +
-                     "\nseed " + std::to_string(r.seed) + "\nbatches " + std::to_string(r.batches) +
-                     "\ntime " + formatNumber(r.time) + "\ndetail " + r.detail + "\n";
+  std::string text = "fdit " FDIT_VERSION "\nscene " +
+                     contentHash(readFile(r.scene, "the scene file")) + "\ninstance " +
+                     std::to_string(r.instance) + "\nplanner " + r.planner + "\nseed " +
+                     std::to_string(r.seed) + "\nbatches " + std::to_string(r.batches) + "\ntime " +
+                     formatNumber(r.time) + "\ndetail " + r.detail + "\n";
   for (const auto& [name, value] : r.sets) text += "set " + name + "=" + value + "\n";
   return contentHash(text);
 }

@@ -80,7 +80,7 @@ class SlicePanel final : public Panel {
       v["negatives"] = std::to_string(step->negatives);
       v["positives"] = std::to_string(step->positives);
       v["phi"] = format("%.2f", step->phi);
-      v["step"] = std::to_string(f.step);
+      v["step"] = std::to_string(f.step + 1);  // as the figure counts: "step 2 of 3"
       v["steps"] = std::to_string(f.query->steps.size());
     }
     return v;
