@@ -16,3 +16,8 @@ target_link_libraries(fdit_bench_trace PRIVATE fdit_core fdit_warnings)
 # The planner core on its own index vs on OMPL's GNAT, and the cost of tracing (src/planners).
 add_executable(fdit_bench_planner planner_bench.cpp)
 target_link_libraries(fdit_bench_planner PRIVATE fdit_core fdit_warnings)
+
+# The robot scene: FCL collision checks per second, the 3D frame and a 20-ghost path image
+# (src/robot, viz/arm3d).
+add_executable(fdit_bench_robot robot_bench.cpp)
+target_link_libraries(fdit_bench_robot PRIVATE fdit_viz fdit_warnings)

@@ -16,7 +16,10 @@ dimension: 8
 # x = -0.45 next to the pallet. Goal: the container entering the slot, its back face 10 mm
 # past the large containers' front faces, 5 mm from each, 30 mm above the board. Both were
 # found by damped least-squares IK for the tool centre point (TCP pointing down); the tests
-# check the container poses and clearances they produce.
+# check the container poses and clearances they produce. Why entering and not deeper: with the
+# goal 20 mm into the slot, AIT* and BIT* found no path in 1 s in 10 of 10 seeds here (5 mm
+# lets them); every straight joint-space edge out of the slot must keep the container within
+# 5 mm while it leaves, and that cone of directions narrows with the depth.
 start: [-0.45, 1.757202469, 1.271028998, -0.022815714, -1.712388277, 0.137471559, 2.981862025,
         0.829322684]
 goal:

@@ -10,7 +10,7 @@ namespace {
 constexpr double kGhostAlpha = 0.25;
 constexpr double kGhostTint = 0.55;  // how much of the start-to-goal tint a ghost takes
 constexpr double kTrailRadius = 0.006;
-constexpr double kTrailStep = 0.02;  // joint-space length between trail points
+constexpr double kTrailStep = 0.05;  // joint-space length between trail points
 const Rgba kCarriedDefault{0.55, 0.56, 0.58};
 const Rgba kGround{0.90, 0.90, 0.88};
 
@@ -161,13 +161,8 @@ class FigureBuilder {
       }
     }
     points.push_back(endEffector(checker_, spec_.path.back().data()));
-    robot::Primitive joint;
-    joint.kind = robot::Primitive::Kind::kSphere;
-    joint.size = Eigen::Vector3d::Constant(kTrailRadius);
+    // Tubes only: at this radius the gaps at the bends are below a pixel.
     for (std::size_t i = 0; i < points.size(); ++i) {
-      Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
-      at.translation() = points[i];
-      figure_.drawing.add(joint, at, palette::kPath);  // rounds the bends
       if (i > 0) figure_.drawing.addSegment(points[i - 1], points[i], kTrailRadius, palette::kPath);
       figure_.focus.extend(points[i]);
     }
