@@ -3,59 +3,88 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 
 namespace fdit::viz::test {
 namespace {
 
-std::optional<Rgba> colourIn(const std::string& style, const std::string& property) {
-  const std::regex pattern(property + R"(:rgb\(([-0-9.]+)%,([-0-9.]+)%,([-0-9.]+)%\))");
-  std::smatch m;
-  if (!std::regex_search(style, m, pattern)) return std::nullopt;
-  return Rgba{std::stod(m[1]) / 100, std::stod(m[2]) / 100, std::stod(m[3]) / 100};
+std::optional<Rgba> colourOf(const std::string& value) {
+  if (value.size() != 7 || value[0] != '#') return std::nullopt;
+  auto channel = [&value](int i) {
+    return std::stoi(value.substr(1 + 2 * i, 2), nullptr, 16) / 255.0;
+  };
+  return Rgba{channel(0), channel(1), channel(2)};
 }
 
-Vec2 bezier(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double t) {
-  const double u = 1 - t;
-  return a * (u * u * u) + b * (3 * u * u * t) + c * (3 * u * t * t) + d * (t * t * t);
+std::vector<std::pair<std::string, std::string>> attributesOf(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const std::regex pattern(R"re(([A-Za-z][-A-Za-z0-9]*)="([^"]*)")re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern);
+       it != std::sregex_iterator(); ++it) {
+    out.emplace_back((*it)[1], (*it)[2]);
+  }
+  return out;
 }
 
-void parsePathData(const std::string& d, SvgPath& path) {
+std::string get(const std::vector<std::pair<std::string, std::string>>& attributes,
+                const std::string& name) {
+  for (const auto& [n, v] : attributes) {
+    if (n == name) return v;
+  }
+  return "";
+}
+
+double number(const std::vector<std::pair<std::string, std::string>>& attributes,
+              const std::string& name) {
+  const std::string v = get(attributes, name);
+  return v.empty() ? 0.0 : std::stod(v);
+}
+
+std::vector<Vec2> pointList(const std::string& text) {
+  std::vector<Vec2> out;
+  std::istringstream in(text);
+  std::string pair;
+  while (in >> pair) {
+    const auto comma = pair.find(',');
+    out.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
+  }
+  return out;
+}
+
+// "M1 2L3 4M5 6L7 8": the letters and the points.
+void pathData(const std::string& d, SvgPath& p) {
   std::size_t i = 0;
-  Vec2 current;
-  auto number = [&]() {
-    while (i < d.size() && (d[i] == ' ' || d[i] == ',')) ++i;
-    std::size_t used = 0;
-    const double v = std::stod(d.substr(i), &used);
-    i += used;
-    return v;
-  };
-  auto point = [&]() {
-    const double x = number();
-    return Vec2{x, number()};
-  };
   while (i < d.size()) {
-    const char c = d[i];
-    if (c == ' ') {
-      ++i;
-      continue;
-    }
-    ++i;
-    path.commands += c;
-    if (c == 'M' || c == 'L') {
-      current = point();
-      path.points.push_back(current);
-      path.on_curve.push_back(current);
-    } else if (c == 'C') {
-      const Vec2 b = point(), cc = point(), e = point();
-      path.points.insert(path.points.end(), {b, cc, e});
-      for (double t : {0.25, 0.5, 0.75}) path.on_curve.push_back(bezier(current, b, cc, e, t));
-      path.on_curve.push_back(e);
-      current = e;
-    } else if (c != 'Z') {
-      throw std::runtime_error(std::string("unexpected path command ") + c);
+    const char c = d[i++];
+    if (c == ' ') continue;
+    p.commands += c;
+    if (c == 'Z') continue;
+    std::size_t used = 0;
+    const double x = std::stod(d.substr(i), &used);
+    i += used;
+    const double y = std::stod(d.substr(i), &used);
+    i += used;
+    p.points.push_back({x, y});
+  }
+}
+
+// The rotation in a transform="rotate(deg cx cy)", in radians.
+double rotation(const std::string& transform) {
+  std::smatch m;
+  if (!std::regex_search(transform, m, std::regex(R"(rotate\(([-0-9.]+))"))) return 0;
+  return std::stod(m[1]) * M_PI / 180;
+}
+
+std::string unescapeXml(std::string s) {
+  const std::pair<const char*, const char*> entities[] = {
+      {"&#160;", " "}, {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}};
+  for (const auto& [from, to] : entities) {
+    for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + 1)) {
+      s.replace(at, std::string(from).size(), to);
     }
   }
+  return s;
 }
 
 }  // namespace
@@ -68,24 +97,56 @@ SvgDocument scanSvg(const std::string& text) {
     doc.width = m[1];
     doc.height = m[2];
   }
-  // The body is what follows the last </defs> (glyph symbols and clip paths are inside defs).
-  const std::size_t defs_end = text.rfind("</defs>");
-  const std::string body = defs_end == std::string::npos ? text : text.substr(defs_end);
-  const std::regex element(R"re(<path style="([^"]*)" d="([^"]*)"[^>]*/>)re");
+  // Clip rectangles live in <defs>: they are not drawn.
+  const std::string body = std::regex_replace(text, std::regex("<defs>.*?</defs>"), "");
+  const std::regex element(
+      R"re(<(circle|ellipse|polygon|polyline|line|path|rect|text|g)\b([^>]*?)(/?)>(?:([^<]*)</text>)?)re");
   for (auto it = std::sregex_iterator(body.begin(), body.end(), element);
        it != std::sregex_iterator(); ++it) {
-    SvgPath path;
-    const std::string style = (*it)[1];
-    if (style.find("fill:none") == std::string::npos) path.fill = colourIn(style, "fill");
-    if (style.find("stroke:none") == std::string::npos) {
-      path.stroke = colourIn(style, "stroke");
-      std::smatch w;
-      if (std::regex_search(style, w, std::regex(R"(stroke-width:([0-9.]+))"))) {
-        path.stroke_width = std::stod(w[1]);
-      }
+    const std::string name = (*it)[1];
+    const auto a = attributesOf((*it)[2]);
+    if (name == "g") {
+      if (!get(a, "class").empty()) doc.groups.push_back(get(a, "class"));
+      continue;
     }
-    parsePathData((*it)[2], path);
-    doc.paths.push_back(std::move(path));
+    if (name == "text") {
+      doc.texts.push_back({unescapeXml((*it)[4]),
+                           {number(a, "x"), number(a, "y")},
+                           number(a, "font-size"),
+                           colourOf(get(a, "fill"))});
+      continue;
+    }
+    if (name == "rect" && get(a, "width") == "100%") continue;  // the page's backdrop
+    SvgPath p;
+    p.element = name;
+    p.fill = colourOf(get(a, "fill"));
+    p.stroke = colourOf(get(a, "stroke"));
+    p.stroke_width = number(a, "stroke-width");
+    if (name == "circle" || name == "ellipse") {
+      p.centre = {number(a, "cx"), number(a, "cy")};
+      p.rx = name == "circle" ? number(a, "r") : number(a, "rx");
+      p.ry = name == "circle" ? number(a, "r") : number(a, "ry");
+      p.angle = rotation(get(a, "transform"));
+      for (int k = 0; k < 36; ++k) {
+        const double t = k * M_PI / 18, x = p.rx * std::cos(t), y = p.ry * std::sin(t);
+        p.on_curve.push_back({p.centre.x + x * std::cos(p.angle) - y * std::sin(p.angle),
+                              p.centre.y + x * std::sin(p.angle) + y * std::cos(p.angle)});
+      }
+    } else if (name == "polygon" || name == "polyline") {
+      p.points = pointList(get(a, "points"));
+      p.commands = "M" + std::string(p.points.size() - 1, 'L') + (name == "polygon" ? "Z" : "");
+    } else if (name == "line") {
+      p.points = {{number(a, "x1"), number(a, "y1")}, {number(a, "x2"), number(a, "y2")}};
+      p.commands = "ML";
+    } else if (name == "path") {
+      pathData(get(a, "d"), p);
+    } else {  // rect
+      const double x = number(a, "x"), y = number(a, "y");
+      const double w = number(a, "width"), h = number(a, "height");
+      p.points = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
+      p.commands = "MLLLZ";
+    }
+    doc.paths.push_back(std::move(p));
   }
   return doc;
 }
@@ -95,29 +156,12 @@ bool sameColour(const Rgba& a, const Rgba& b, double tolerance) {
          std::abs(a.b - b.b) <= tolerance;
 }
 
-namespace {
-
-// Cairo closes a path with "Z" and a move back to its start: "M C ... C Z M".
-std::string withoutClose(const std::string& commands) {
-  std::string c = commands;
-  if (c.size() >= 2 && c.compare(c.size() - 2, 2, "ZM") == 0) c.resize(c.size() - 2);
-  if (!c.empty() && c.back() == 'Z') c.pop_back();
-  return c;
-}
-
-}  // namespace
-
-bool isCurveLoop(const SvgPath& p) {
-  const std::string c = withoutClose(p.commands);
-  if (c.size() < 3 || c[0] != 'M' || c.find_first_not_of('C', 1) != std::string::npos) return false;
-  const std::size_t curves = c.size() - 1;  // the last curve ends at point 3 * curves
-  return (p.points.front() - p.points[3 * curves]).length() < 1e-3;
+bool isRound(const SvgPath& p) {
+  return p.element == "circle" || p.element == "ellipse";
 }
 
 bool isPolygon(const SvgPath& p, std::size_t corners) {
-  // M, then corners - 1 times L, then the close.
-  const std::string c = withoutClose(p.commands);
-  return c.size() == corners && c[0] == 'M' && c.find_first_not_of('L', 1) == std::string::npos;
+  return p.element == "polygon" && p.points.size() == corners;
 }
 
 std::size_t countFilled(const SvgDocument& doc, const Rgba& colour, bool (*shape)(const SvgPath&)) {

@@ -1,9 +1,9 @@
 #pragma once
 
-// Reads back what Cairo 1.16's SVG surface writes: every drawn primitive is one <path
-// style="..." d="..."/> in the document body (glyphs and clip paths live in <defs>), with its
-// colours as rgb(r%,g%,b%) in the style. Enough to count marks and measure shapes; not a
-// general SVG parser.
+// Reads back what SvgCanvas writes: one element per drawn primitive (<circle>, <ellipse>,
+// <polygon>, <polyline>, <line>, <path>, <rect>) with its colours as attributes, <text>
+// elements, and layers as <g class="...">. Enough to count marks, measure shapes and read
+// captions; not a general SVG parser.
 
 #include <optional>
 #include <string>
@@ -15,23 +15,36 @@
 namespace fdit::viz::test {
 
 struct SvgPath {
+  std::string element;  // "circle", "ellipse", "polygon", "polyline", "line", "path", "rect"
   std::optional<Rgba> fill, stroke;
   double stroke_width = 0;
-  std::string commands;        // the command letters in order, e.g. "MCCZ"
-  std::vector<Vec2> points;    // every coordinate pair, in order (control points included)
-  std::vector<Vec2> on_curve;  // the end point of each segment, with bezier midpoints added
+  std::string commands;        // as path letters: a polygon "MLL...Z", a line "ML", a rect "MLLLZ"
+  std::vector<Vec2> points;    // the vertices, in order
+  std::vector<Vec2> on_curve;  // circle and ellipse: points along the outline
+  Vec2 centre;                 // circle and ellipse
+  double rx = 0, ry = 0;       // (a circle: both its radius)
+  double angle = 0;            // ellipse: radians, clockwise on the page
+};
+
+struct SvgText {
+  std::string text;  // unescaped
+  Vec2 at;
+  double size = 0;
+  std::optional<Rgba> fill;
 };
 
 struct SvgDocument {
   std::string width, height;   // attributes of <svg>, e.g. "1200px"
-  std::vector<SvgPath> paths;  // body paths, in drawing order
+  std::vector<SvgPath> paths;  // drawn elements in order (the page's white backdrop left out)
+  std::vector<SvgText> texts;
+  std::vector<std::string> groups;  // class names of the <g> layers, in order
 };
 
 SvgDocument scanSvg(const std::string& text);
 
 bool sameColour(const Rgba& a, const Rgba& b, double tolerance = 0.004);
-// A closed path of cubic curves only: how Cairo writes a circle or an ellipse.
-bool isCurveLoop(const SvgPath& p);
+// A circle or an ellipse.
+bool isRound(const SvgPath& p);
 // A closed polygon of `corners` straight edges (an arrow is 7).
 bool isPolygon(const SvgPath& p, std::size_t corners);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "slice/cairo_output.h"
+#include "slice/svg_canvas.h"
 #include "slice/examples/example_frames.h"
 #include "slice/slice_figure.h"
 #include "svg_scan.h"
@@ -61,8 +62,8 @@ TEST(ExampleFrames, RenderWithOneCirclePerSample) {
   const auto doc = test::scanSvg(svg.str());
   std::size_t valid = 0;
   for (const auto& s : f.samples) valid += s.valid ? 1 : 0;
-  EXPECT_EQ(test::countFilled(doc, palette::kValidSample, test::isCurveLoop), valid);
-  EXPECT_EQ(test::countFilled(doc, palette::kInvalidSample, test::isCurveLoop),
+  EXPECT_EQ(test::countFilled(doc, palette::kValidSample, test::isRound), valid);
+  EXPECT_EQ(test::countFilled(doc, palette::kInvalidSample, test::isRound),
             f.samples.size() - valid);
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,7 +23,7 @@ namespace fdit::viz {
 namespace {
 
 using test::countFilled;
-using test::isCurveLoop;
+using test::isRound;
 
 const Rgba kWhite{1, 1, 1};
 
@@ -99,8 +100,8 @@ TEST_F(RenderTrace, AnSvgHasOneCirclePerSampleOneArrowPerChargeAndTheStepsEllips
   const test::SvgDocument doc = test::scanSvg(slurp(r.out));
   std::size_t valid = 0;
   for (const auto& s : frame.samples) valid += s.valid ? 1 : 0;
-  EXPECT_EQ(countFilled(doc, palette::kValidSample, isCurveLoop), valid);
-  EXPECT_EQ(countFilled(doc, palette::kInvalidSample, isCurveLoop), frame.samples.size() - valid);
+  EXPECT_EQ(countFilled(doc, palette::kValidSample, isRound), valid);
+  EXPECT_EQ(countFilled(doc, palette::kInvalidSample, isRound), frame.samples.size() - valid);
   EXPECT_EQ(countFilled(doc, palette::kAttraction, isArrow), test::kValidCharges);
   EXPECT_EQ(countFilled(doc, palette::kRepulsion, isArrow), test::kInvalidCharges);
   EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 1u);
@@ -113,6 +114,25 @@ TEST_F(RenderTrace, AnSvgHasOneCirclePerSampleOneArrowPerChargeAndTheStepsEllips
   const double scale = figure.transform().pixelsPerUnit();
   EXPECT_NEAR(e.semi_major, 0.13 * 1.5 * scale, 0.3);  // radius * v, from the trace
   EXPECT_NEAR(e.semi_minor, 0.13 / 1.5 * scale, 0.3);
+}
+
+TEST_F(RenderTrace, AnSvgNamesItsLayersAndKeepsItsCaptionAsText) {
+  const RenderRequest r = queryRequest(test::outputPath("render-caption.svg"));
+  renderTrace(r);
+  const test::SvgDocument doc = test::scanSvg(slurp(r.out));
+  for (const char* layer : {"obstacles", "samples", "charges", "charge_forces", "resultant",
+                            "start_goal", "axes", "legend", "caption"}) {
+    EXPECT_NE(std::find(doc.groups.begin(), doc.groups.end(), layer), doc.groups.end()) << layer;
+  }
+  auto hasText = [&doc](const std::string& text) {
+    return std::any_of(doc.texts.begin(), doc.texts.end(), [&](const test::SvgText& t) {
+      return t.text.find(text) != std::string::npos;
+    });
+  };
+  // The counts as the trace has them, the spaces between them kept.
+  EXPECT_TRUE(hasText("k = 7    negatives = 2    positives = 5"));
+  EXPECT_TRUE(hasText("query 5 at vertex 2"));
+  EXPECT_TRUE(hasText("Invalid Samples (Negative)"));
 }
 
 TEST_F(RenderTrace, AllStepsWritesOneFilePerStepAndPickFindsTheQuery) {

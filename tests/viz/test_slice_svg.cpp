@@ -8,6 +8,7 @@
 
 #include "known_frames.h"
 #include "slice/cairo_output.h"
+#include "slice/svg_canvas.h"
 #include "slice/plane_to_pixel.h"
 #include "slice/slice_figure.h"
 #include "svg_scan.h"
@@ -16,7 +17,7 @@ namespace fdit::viz {
 namespace {
 
 using test::countFilled;
-using test::isCurveLoop;
+using test::isRound;
 using test::SvgDocument;
 
 bool isArrow(const test::SvgPath& p) {
@@ -57,8 +58,8 @@ TEST(SliceSvg, HasOneCirclePerSampleAndOneArrowPerCharge) {
   const SliceFrame frame = test::knownCorridor();
   const SvgDocument doc = test::scanSvg(svgOf(frame, plotOnly()));
   const std::size_t valid = validSamples(frame), invalid = frame.samples.size() - valid;
-  EXPECT_EQ(countFilled(doc, palette::kValidSample, isCurveLoop), valid);
-  EXPECT_EQ(countFilled(doc, palette::kInvalidSample, isCurveLoop), invalid);
+  EXPECT_EQ(countFilled(doc, palette::kValidSample, isRound), valid);
+  EXPECT_EQ(countFilled(doc, palette::kInvalidSample, isRound), invalid);
   EXPECT_EQ(countFilled(doc, palette::kAttraction, isArrow), test::kValidCharges);
   EXPECT_EQ(countFilled(doc, palette::kRepulsion, isArrow), test::kInvalidCharges);
   EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 1u);
@@ -68,8 +69,8 @@ TEST(SliceSvg, HasOneCirclePerSampleAndOneArrowPerCharge) {
   fewer.layers.charges = false;
   fewer.layers.invalid_samples = false;
   const SvgDocument less = test::scanSvg(svgOf(frame, fewer));
-  EXPECT_EQ(countFilled(less, palette::kValidSample, isCurveLoop), valid);
-  EXPECT_EQ(countFilled(less, palette::kInvalidSample, isCurveLoop), 0u);
+  EXPECT_EQ(countFilled(less, palette::kValidSample, isRound), valid);
+  EXPECT_EQ(countFilled(less, palette::kInvalidSample, isRound), 0u);
   EXPECT_EQ(countFilled(less, palette::kAttraction, isArrow), 0u);
   EXPECT_EQ(countFilled(less, palette::kResultantForce, isArrow), 1u);
 }
@@ -77,7 +78,7 @@ TEST(SliceSvg, HasOneCirclePerSampleAndOneArrowPerCharge) {
 TEST(SliceSvg, TheLegendAddsOneSymbolPerKind) {
   const SliceFrame frame = test::knownCorridor();
   const SvgDocument doc = test::scanSvg(svgOf(frame, FigureOptions{}));
-  EXPECT_EQ(countFilled(doc, palette::kValidSample, isCurveLoop), validSamples(frame) + 1);
+  EXPECT_EQ(countFilled(doc, palette::kValidSample, isRound), validSamples(frame) + 1);
   EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 2u);
   EXPECT_EQ(countFilled(doc, palette::kAttraction, isArrow), test::kValidCharges + 1);
   EXPECT_EQ(countFilled(doc, palette::kRepulsion, isArrow), test::kInvalidCharges + 1);
@@ -89,13 +90,13 @@ TEST(SliceSvg, SamplesOutsideAZoomedWindowAreNotDrawn) {
   options.window = PlaneBox{{0.0, 0.6}, {0.3, 0.9}};  // holds only sample 20 (0.15, 0.8)
   options.layers.start_goal = false;
   const SvgDocument doc = test::scanSvg(svgOf(frame, options));
-  EXPECT_EQ(countFilled(doc, palette::kValidSample, isCurveLoop), 1u);
+  EXPECT_EQ(countFilled(doc, palette::kValidSample, isRound), 1u);
 }
 
 const test::SvgPath* strokedWith(const SvgDocument& doc, const Rgba& colour) {
   const test::SvgPath* found = nullptr;
   for (const auto& p : doc.paths) {
-    if (p.stroke && !p.fill && test::sameColour(*p.stroke, colour) && isCurveLoop(p)) {
+    if (p.stroke && !p.fill && test::sameColour(*p.stroke, colour) && isRound(p)) {
       EXPECT_EQ(found, nullptr) << "more than one such outline";
       found = &p;
     }

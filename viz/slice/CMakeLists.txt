@@ -1,5 +1,5 @@
-# Sources of this folder, added to fdit_viz: the 2D slice figure, its Canvas interface and the
-# Cairo backend (SVG, PNG through libpng).
+# Sources of this folder, added to fdit_viz: the 2D slice figure, its Canvas interface and its
+# backends: Cairo for PNG (through libpng), SVG written directly.
 find_package(PNG REQUIRED)
 target_sources(fdit_viz PRIVATE
   arrow_placement.cpp
@@ -20,6 +20,7 @@ target_sources(fdit_viz PRIVATE
   slice_figure.cpp
   slice_frame.cpp
   slice_geometry.cpp
+  svg_canvas.cpp
 )
 target_link_libraries(fdit_viz PRIVATE PkgConfig::CAIRO PNG::PNG)
 

@@ -24,9 +24,7 @@ void setColour(cairo_t* cr, const Rgba& c) {
 
 }  // namespace
 
-CairoCanvas::CairoCanvas(cairo_t* cr, CairoTarget target)
-    : cr_(cr),
-      stamps_(target == CairoTarget::kRaster ? std::make_unique<CircleStamps>() : nullptr) {
+CairoCanvas::CairoCanvas(cairo_t* cr) : cr_(cr), stamps_(std::make_unique<CircleStamps>()) {
   if (cr_ == nullptr) throw std::invalid_argument("CairoCanvas needs a Cairo context");
   cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
@@ -79,16 +77,7 @@ void CairoCanvas::polyline(const std::vector<Vec2>& points, const Stroke& stroke
 }
 
 void CairoCanvas::segments(const std::vector<Vec2>& endpoints, const Stroke& stroke) {
-  if (!stamps_) {  // vector: one element for the lot
-    for (std::size_t i = 0; i + 1 < endpoints.size(); i += 2) {
-      cairo_move_to(cr_, endpoints[i].x, endpoints[i].y);
-      cairo_line_to(cr_, endpoints[i + 1].x, endpoints[i + 1].y);
-    }
-    applyStroke(stroke);
-    cairo_stroke(cr_);
-    return;
-  }
-  // Raster: Cairo fills many small paths faster than it strokes one long one. A hairline
+  // Cairo fills many small paths faster than it strokes one long one. A hairline
   // (up to 2 device px, solid) is filled as its outline, a rectangle reaching half the width
   // past each end, where a round cap would be no wider than a pixel anyway; others are stroked
   // one by one.
@@ -134,7 +123,7 @@ void CairoCanvas::rect(const Rect& r, const Style& style) {
 }
 
 void CairoCanvas::circle(Vec2 centre, double radius, const Style& style) {
-  if (stamps_ && stamps_->draw(cr_, centre, radius, style)) return;
+  if (stamps_->draw(cr_, centre, radius, style)) return;
   cairo_new_sub_path(cr_);
   cairo_arc(cr_, centre.x, centre.y, radius, 0, 2 * M_PI);
   cairo_close_path(cr_);
@@ -220,20 +209,16 @@ void CairoCanvas::closeScope(Scope expected, const char* what) {
 
 void CairoCanvas::pushClip(const Rect& r) {
   cairo_save(cr_);
-  if (stamps_) {
-    // On a raster, a clip on whole device pixels is a plain box for Cairo; a fractional one
-    // makes it mask every later fill and stroke, which costs several times more.
-    double x0 = r.x, y0 = r.y, x1 = r.right(), y1 = r.bottom();
-    cairo_user_to_device(cr_, &x0, &y0);
-    cairo_user_to_device(cr_, &x1, &y1);
-    cairo_save(cr_);
-    cairo_identity_matrix(cr_);
-    cairo_rectangle(cr_, std::round(x0), std::round(y0), std::round(x1) - std::round(x0),
-                    std::round(y1) - std::round(y0));
-    cairo_restore(cr_);
-  } else {
-    cairo_rectangle(cr_, r.x, r.y, r.width, r.height);
-  }
+  // A clip on whole device pixels is a plain box for Cairo; a fractional one makes it mask
+  // every later fill and stroke, which costs several times more.
+  double x0 = r.x, y0 = r.y, x1 = r.right(), y1 = r.bottom();
+  cairo_user_to_device(cr_, &x0, &y0);
+  cairo_user_to_device(cr_, &x1, &y1);
+  cairo_save(cr_);
+  cairo_identity_matrix(cr_);
+  cairo_rectangle(cr_, std::round(x0), std::round(y0), std::round(x1) - std::round(x0),
+                  std::round(y1) - std::round(y0));
+  cairo_restore(cr_);
   cairo_clip(cr_);
   scopes_.push_back(Scope::kClip);
 }
@@ -242,8 +227,8 @@ void CairoCanvas::popClip() {
   closeScope(Scope::kClip, "popClip");
 }
 
-// Cairo 1.16 cannot label SVG elements, and a real Cairo group (push_group) would cost a
-// full-size intermediate surface per layer, so a group here only scopes the drawing state.
+// A real Cairo group (push_group) would cost a full-size intermediate surface per layer, so a
+// group here only scopes the drawing state.
 void CairoCanvas::beginGroup(std::string_view /*name*/) {
   cairo_save(cr_);
   scopes_.push_back(Scope::kGroup);

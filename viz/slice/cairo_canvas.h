@@ -11,18 +11,13 @@ namespace fdit::viz {
 
 class CircleStamps;
 
-// What a Cairo context draws onto. On a vector surface each primitive is one Cairo path and
-// one fill or stroke, so in SVG each is one element (Cairo 1.16 writes <path>, and has no
-// element ids or tags: groups only scope the drawing state), except `segments`, one element
-// for the lot. On a raster, small circles are stamped from a cache (CircleStamps) and segments
-// are stroked one by one: each looks the same and is several times faster.
-enum class CairoTarget { kVector, kRaster };
-
-// Canvas on a Cairo context: one backend for every Cairo surface (SVG, image).
+// Canvas on a Cairo image surface (the PNG backend; SVG has its own, svg_canvas.h). Small
+// circles are stamped from a cache (CircleStamps) and a layer of hairline segments is filled
+// as thin rectangles: each looks the same as a path and is several times faster.
 class CairoCanvas final : public Canvas {
  public:
   // Does not take ownership; `cr` must outlive the canvas.
-  CairoCanvas(cairo_t* cr, CairoTarget target);
+  explicit CairoCanvas(cairo_t* cr);
   ~CairoCanvas() override;
 
   void line(Vec2 a, Vec2 b, const Stroke& stroke) override;
@@ -49,7 +44,7 @@ class CairoCanvas final : public Canvas {
   void closeScope(Scope expected, const char* what);
 
   cairo_t* cr_;
-  std::unique_ptr<CircleStamps> stamps_;  // raster targets only
+  std::unique_ptr<CircleStamps> stamps_;
   std::vector<Scope> scopes_;
 };
 

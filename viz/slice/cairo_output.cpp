@@ -1,6 +1,5 @@
 #include "slice/cairo_output.h"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <cmath>
@@ -17,59 +16,28 @@ namespace {
 using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
-void checkPage(PageSize page) {
-  if (!(page.width >= 1) || !(page.height >= 1) || page.width > 1e5 || page.height > 1e5) {
-    throw std::invalid_argument("page size must be between 1 and 100000 px, got " +
-                                std::to_string(page.width) + " x " + std::to_string(page.height));
-  }
-}
-
 void checkStatus(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(std::string(what) + ": " + cairo_status_to_string(status));
   }
 }
 
-cairo_status_t writeToStream(void* closure, const unsigned char* data, unsigned int length) {
-  auto* out = static_cast<std::ostream*>(closure);
-  out->write(reinterpret_cast<const char*>(data), length);
-  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
 // Runs `draw` on a fresh context of `surface`, after painting the page white.
-void drawOn(cairo_surface_t* surface, CairoTarget target, double scale, const DrawFunction& draw) {
+void drawOn(cairo_surface_t* surface, double scale, const DrawFunction& draw) {
   ContextPtr cr(cairo_create(surface), &cairo_destroy);
   checkStatus(cairo_status(cr.get()), "cannot draw");
   cairo_scale(cr.get(), scale, scale);
   cairo_set_source_rgb(cr.get(), 1, 1, 1);
   cairo_paint(cr.get());
-  CairoCanvas canvas(cr.get(), target);
+  CairoCanvas canvas(cr.get());
   draw(canvas);
   checkStatus(cairo_status(cr.get()), "drawing failed");
 }
 
 }  // namespace
 
-void writeSvg(std::ostream& out, PageSize page, const DrawFunction& draw) {
-  checkPage(page);
-  SurfacePtr surface(
-      cairo_svg_surface_create_for_stream(writeToStream, &out, page.width, page.height),
-      &cairo_surface_destroy);
-  checkStatus(cairo_surface_status(surface.get()), "cannot create an SVG surface");
-  cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-  drawOn(surface.get(), CairoTarget::kVector, 1.0, draw);
-  cairo_surface_finish(surface.get());  // writes the document
-  checkStatus(cairo_surface_status(surface.get()), "cannot write the SVG");
-}
-
-void writeSvgFile(const std::string& path, PageSize page, const DrawFunction& draw) {
-  OutputFile file(path);
-  writeSvg(file.stream(), page, draw);
-  file.commit();
-}
-
 RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw) {
-  checkPage(page);
+  checkPageSize(page);
   if (!(dpi >= 10) || dpi > 2400) {
     throw std::invalid_argument("DPI must be between 10 and 2400, got " + std::to_string(dpi));
   }
@@ -81,7 +49,7 @@ RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw) {
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height),
                      &cairo_surface_destroy);
   checkStatus(cairo_surface_status(surface.get()), "cannot create an image surface");
-  drawOn(surface.get(), CairoTarget::kRaster, scale, draw);
+  drawOn(surface.get(), scale, draw);
   cairo_surface_flush(surface.get());
 
   // RGB24 keeps each pixel as a native-endian 0x00RRGGBB word.

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -9,20 +8,6 @@
 #include "slice/canvas.h"
 
 namespace fdit::viz {
-
-// Draws a picture of a given size in px onto a canvas. The same function feeds every output.
-using DrawFunction = std::function<void(Canvas&)>;
-
-// The page: width and height in CSS px (1/96 in). A PNG has width * dpi / 96 pixels across,
-// so `dpi` sharpens a raster without changing the layout; SVG is resolution-free.
-struct PageSize {
-  double width = 1200;
-  double height = 1200;
-};
-
-// SVG with px as its document unit (Cairo's default is pt).
-void writeSvg(std::ostream& out, PageSize page, const DrawFunction& draw);
-void writeSvgFile(const std::string& path, PageSize page, const DrawFunction& draw);
 
 // An opaque RGB raster, rows top to bottom, 3 bytes a pixel.
 struct RasterImage {

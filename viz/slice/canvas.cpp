@@ -1,6 +1,8 @@
 #include "slice/canvas.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace fdit::viz {
 
@@ -17,6 +19,13 @@ std::vector<Vec2> arrowOutline(Vec2 tail, Vec2 tip, const ArrowStyle& style) {
   const Vec2 neck = tip - unit * head_length;
   return {tail + side * shaft_half, neck + side * shaft_half, neck + side * head_half, tip,
           neck - side * head_half,  neck - side * shaft_half, tail - side * shaft_half};
+}
+
+void checkPageSize(PageSize page) {
+  if (!(page.width >= 1) || !(page.height >= 1) || page.width > 1e5 || page.height > 1e5) {
+    throw std::invalid_argument("page size must be between 1 and 100000 px, got " +
+                                std::to_string(page.width) + " x " + std::to_string(page.height));
+  }
 }
 
 }  // namespace fdit::viz

@@ -6,6 +6,7 @@
 // (CSS px, 1/96 in) with the origin at the top left and y pointing down; a backend that
 // rasterises at a higher DPI scales underneath.
 
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -85,5 +86,17 @@ class Canvas {
 // backend draws the same shape. Empty when tail == tip. A head longer than 60 % of the arrow
 // is shortened to that, so a short arrow is still recognisably an arrow.
 std::vector<Vec2> arrowOutline(Vec2 tail, Vec2 tip, const ArrowStyle& style);
+
+// Draws a picture of a given size in px onto a canvas. The same function feeds every output.
+using DrawFunction = std::function<void(Canvas&)>;
+
+// The page: width and height in CSS px (1/96 in). A PNG has width * dpi / 96 pixels across,
+// so `dpi` sharpens a raster without changing the layout; SVG is resolution-free.
+struct PageSize {
+  double width = 1200;
+  double height = 1200;
+};
+// Throws std::invalid_argument unless both sides are 1 to 100000 px.
+void checkPageSize(PageSize page);
 
 }  // namespace fdit::viz

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "slice/arrow_scale.h"
-#include "slice/cairo_output.h"
+#include "slice/canvas.h"
 #include "slice/slice_geometry.h"
 
 namespace fdit::viz {

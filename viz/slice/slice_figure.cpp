@@ -1,6 +1,7 @@
 #include "slice/slice_figure.h"
 
 #include "slice/cairo_output.h"
+#include "slice/svg_canvas.h"
 #include "slice/figure_drawing.h"
 #include "slice/figure_plan.h"
 
