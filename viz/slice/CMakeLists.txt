@@ -1,6 +1,7 @@
 # Sources of this folder, added to fdit_viz: the 2D slice figure, its Canvas interface and its
-# backends: Cairo for PNG (through libpng), SVG written directly.
-find_package(PNG REQUIRED)
+# backends: Cairo rasterises for PNG (compressed with libdeflate), SVG is written directly.
+# libdeflate compresses the PNG data (png_writer.cpp says why not libpng).
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_sources(fdit_viz PRIVATE
   arrow_placement.cpp
   arrow_scale.cpp
@@ -22,7 +23,7 @@ target_sources(fdit_viz PRIVATE
   slice_geometry.cpp
   svg_canvas.cpp
 )
-target_link_libraries(fdit_viz PRIVATE PkgConfig::CAIRO PNG::PNG)
+target_link_libraries(fdit_viz PRIVATE PkgConfig::CAIRO PkgConfig::DEFLATE)
 
 # Hand-built frames for the tests, the benchmark and for looking at (not part of fdit_viz).
 add_library(fdit_viz_examples STATIC examples/example_frames.cpp)

@@ -1,88 +1,40 @@
 #include "slice/png_writer.h"
 
-#include <png.h>
+#include <libdeflate.h>
 
 #include <cmath>
-#include <csetjmp>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace fdit::viz {
 namespace {
 
-// Speed over size, and for a figure (flat white, a few thousand small marks) no filter at
-// zlib level 1 is also the smallest: on a 1200x1200 frame it took 23 ms and 667 kB, against
-// 73 ms and 792 kB for level 6 with adaptive filters and 37 ms / 796 kB for level 3 with Sub.
-constexpr int kCompressionLevel = 1;
+// libdeflate at level 2, no PNG filter: on fdit_bench_render's busy 1200x1200 frame it took
+// ~12.5 ms and 647 kB, against ~17 ms and 651 kB for zlib at level 1 through libpng (which
+// held half the PNG frame's time). A figure is mostly flat white, where filters only add work.
+constexpr int kCompressionLevel = 2;
 
-// libpng reports errors by longjmp to the setjmp in encode(); the message travels in the
-// error pointer. Nothing between the setjmp and libpng owns resources that need unwinding.
-struct ErrorSink {
-  std::string message;
-};
+using Compressor = std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)>;
 
-void onError(png_structp png, png_const_charp message) {
-  static_cast<ErrorSink*>(png_get_error_ptr(png))->message = message;
-  png_longjmp(png, 1);
+void putU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
 
-void onWarning(png_structp, png_const_charp) {}
-
-void onWrite(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::ostream*>(png_get_io_ptr(png));
-  out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
-  if (!*out) png_error(png, "the output stream refused the bytes");
-}
-
-void onFlush(png_structp png) {
-  static_cast<std::ostream*>(png_get_io_ptr(png))->flush();
-}
-
-// Owns libpng's two structures for the length of one encode.
-class PngWriteStruct {
- public:
-  explicit PngWriteStruct(ErrorSink* errors) {
-    png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, onError, onWarning);
-    if (png_ == nullptr) throw std::runtime_error("PNG encoding failed: out of memory");
-    info_ = png_create_info_struct(png_);
-    if (info_ == nullptr) {
-      png_destroy_write_struct(&png_, nullptr);
-      throw std::runtime_error("PNG encoding failed: out of memory");
-    }
-  }
-  ~PngWriteStruct() { png_destroy_write_struct(&png_, &info_); }
-  PngWriteStruct(const PngWriteStruct&) = delete;
-  PngWriteStruct& operator=(const PngWriteStruct&) = delete;
-
-  png_structp png() const { return png_; }
-  png_infop info() const { return info_; }
-
- private:
-  png_structp png_ = nullptr;
-  png_infop info_ = nullptr;
-};
-
-void writeImage(png_structp png, png_infop info, std::ostream& out, int width, int height,
-                double dpi, const RgbRowSource& rows) {
-  png_set_write_fn(png, &out, onWrite, onFlush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  const auto per_metre = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
-  png_set_pHYs(png, info, per_metre, per_metre, PNG_RESOLUTION_METER);
-  png_set_compression_level(png, kCompressionLevel);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, rows(y));
-  png_write_end(png, nullptr);
-}
-
-// False when libpng gave up (the message is in the error sink).
-bool encode(png_structp png, png_infop info, std::ostream& out, int width, int height, double dpi,
-            const RgbRowSource& rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  writeImage(png, info, out, width, height, dpi, rows);
-  return true;
+// A chunk: length, type, data, CRC-32 of type and data (all big-endian).
+void chunk(std::ostream& out, const char type[4], const std::uint8_t* data, std::size_t size) {
+  std::vector<std::uint8_t> head;
+  putU32(head, static_cast<std::uint32_t>(size));
+  head.insert(head.end(), type, type + 4);
+  std::uint32_t crc = libdeflate_crc32(0, type, 4);
+  if (size > 0) crc = libdeflate_crc32(crc, data, size);  // a null buffer would reset it
+  std::vector<std::uint8_t> tail;
+  putU32(tail, crc);
+  out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  out.write(reinterpret_cast<const char*>(tail.data()), static_cast<std::streamsize>(tail.size()));
 }
 
 }  // namespace
@@ -93,11 +45,40 @@ void writePngRgb(std::ostream& out, int width, int height, double dpi, const Rgb
                                 std::to_string(height));
   }
   if (!(dpi > 0)) throw std::invalid_argument("PNG DPI must be positive");
-  ErrorSink errors;
-  PngWriteStruct s(&errors);
-  if (!encode(s.png(), s.info(), out, width, height, dpi, rows)) {
-    throw std::runtime_error("PNG encoding failed: " + errors.message);
+
+  // The scanlines, each led by its filter type (0: none).
+  const std::size_t stride = 1 + 3 * static_cast<std::size_t>(width);
+  std::vector<std::uint8_t> raw(stride * static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    std::uint8_t* line = raw.data() + stride * static_cast<std::size_t>(y);
+    line[0] = 0;
+    std::memcpy(line + 1, rows(y), stride - 1);
   }
+  Compressor compressor(libdeflate_alloc_compressor(kCompressionLevel),
+                        &libdeflate_free_compressor);
+  if (!compressor) throw std::runtime_error("PNG encoding failed: out of memory");
+  std::vector<std::uint8_t> data(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
+  const std::size_t size =
+      libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), data.data(), data.size());
+  if (size == 0) throw std::runtime_error("PNG encoding failed: the compressor gave up");
+
+  static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  out.write(reinterpret_cast<const char*>(kSignature), sizeof kSignature);
+  std::vector<std::uint8_t> header;
+  putU32(header, static_cast<std::uint32_t>(width));
+  putU32(header, static_cast<std::uint32_t>(height));
+  header.insert(header.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, no filter set, no
+                                                 // interlace
+  chunk(out, "IHDR", header.data(), header.size());
+  std::vector<std::uint8_t> phys;
+  const auto per_metre = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+  putU32(phys, per_metre);
+  putU32(phys, per_metre);
+  phys.push_back(1);  // unit: metre
+  chunk(out, "pHYs", phys.data(), phys.size());
+  chunk(out, "IDAT", data.data(), size);
+  chunk(out, "IEND", nullptr, 0);
+  if (!out) throw std::runtime_error("PNG encoding failed: the output stream refused the bytes");
 }
 
 }  // namespace fdit::viz

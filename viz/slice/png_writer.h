@@ -10,9 +10,10 @@ namespace fdit::viz {
 // only stay valid until the next call.
 using RgbRowSource = std::function<const std::uint8_t*(int y)>;
 
-// Encodes an 8-bit RGB image as PNG (libpng) and records `dpi` in its pHYs chunk, so a
-// document that honours it places the figure at its intended size. Throws std::runtime_error
-// if libpng fails or the stream goes bad.
+// Encodes an 8-bit RGB image as PNG and records `dpi` in its pHYs chunk, so a document that
+// honours it places the figure at its intended size. The image data is compressed in one call
+// to libdeflate (zlib format), the chunks around it are written here. Throws
+// std::runtime_error if compression fails or the stream goes bad.
 void writePngRgb(std::ostream& out, int width, int height, double dpi, const RgbRowSource& rows);
 
 }  // namespace fdit::viz
