@@ -75,7 +75,7 @@ panels:
     caption: "query {query}: {negatives} of {k} invalid at step {step} of {steps}"
 )",
     R"(figure: strip
-run: {scene: SCENE, planner: eit, seed: 2, batches: 2}
+run: {scene: SCENE, planner: eit, seed: 2, batches: 2, path: true}
 defaults: {size: 300x320, layers: [-legend]}
 panels:
   - name: "b{batch}"
@@ -109,6 +109,13 @@ TEST_F(GalleryCli, MakesEveryFileItsRecipesNameAndAnIndexWithCaptionsAndCommands
   EXPECT_NE(index.find("A demo figure"), std::string::npos);
   EXPECT_NE(r.output.find("5 files, 0 failed, 2 runs planned, 0 reused"), std::string::npos)
       << r.output;
+  // `path: true` adds --path to the run's plan command, and the file is there for panels.
+  std::size_t paths = 0;
+  for (const auto& e : fs::directory_iterator(out + "traces")) {
+    paths += e.path().extension() == ".path" && fs::file_size(e.path()) > 0;
+  }
+  EXPECT_EQ(paths, 1u);
+  EXPECT_NE(index.find(".fdtrace.path"), std::string::npos);
 }
 
 TEST_F(GalleryCli, ThePrintedCommandsRemakeTheFiles) {
@@ -223,7 +230,7 @@ TEST(ShippedGallery, Fig3sQueryFallsFromAboutHalfNegativeToBelowPhiMax) {
   }
   const auto recipes = viz::gallery::loadRecipes("gallery", {"fig3"});
   ASSERT_EQ(recipes.runs.size(), 1u);
-  trace::IndexedTrace t(out + "/traces/" + viz::gallery::traceFileName(recipes.runs[0]));
+  trace::IndexedTrace t(viz::gallery::runFiles(recipes.runs[0], out + "/traces").trace);
   const trace::QueryEvent q = t.readQuery(65);
   ASSERT_EQ(q.steps.size(), 3u);
   EXPECT_GE(q.steps[0].phi, 0.3);

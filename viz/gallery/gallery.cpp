@@ -106,27 +106,29 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   const std::string build = contentHash(readFile(o.executable, "the fdit program"));
 
   // The runs, each planned unless this build already made a whole trace of it.
-  std::vector<std::string> trace_of(all.runs.size());
+  std::vector<RunFiles> files_of(all.runs.size());
   std::vector<std::optional<std::size_t>> plan_job(all.runs.size());
   std::vector<Job> jobs;
   std::vector<std::string> job_label;
   std::map<std::size_t, std::size_t> run_of_job;
   for (std::size_t i = 0; i < all.runs.size(); ++i) {
-    trace_of[i] = (traces / traceFileName(all.runs[i])).string();
+    files_of[i] = runFiles(all.runs[i], traces.string());
+    const std::string& trace = files_of[i].trace;
     const std::string what = all.runs[i].scene + " " + all.runs[i].planner + " seed " +
                              std::to_string(all.runs[i].seed) + ", " +
                              std::to_string(all.runs[i].batches) + " batches";
-    if (!o.replan && usableTrace(trace_of[i], build)) {
+    if (!o.replan && usableTrace(trace, build) &&
+        (files_of[i].path.empty() || fs::is_regular_file(files_of[i].path))) {
       ++report.reused;
-      progress << "run   " << what << ": reusing " << trace_of[i] << "\n";
+      progress << "run   " << what << ": reusing " << trace << "\n";
       continue;
     }
-    fs::remove(buildStamp(trace_of[i]));  // until this build has planned it
+    fs::remove(buildStamp(trace));  // until this build has planned it
     plan_job[i] = jobs.size();
     run_of_job[jobs.size()] = i;
-    jobs.push_back({planArguments(all.runs[i], trace_of[i]),
+    jobs.push_back({planArguments(all.runs[i], files_of[i]),
                     {},
-                    (logs / (fs::path(trace_of[i]).stem().string() + ".log")).string()});
+                    (logs / (fs::path(trace).stem().string() + ".log")).string()});
     job_label.push_back(what);
   }
 
@@ -135,11 +137,12 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   for (const Recipe& r : all.recipes) {
     for (const RecipePanel& p : r.panels) {
       PanelWork w{&r, &p, {}, 0, ""};
-      const std::string trace = p.run ? trace_of[*p.run] : "";
-      const auto commands = p.panel->commands(trace, o.out);
+      const RunFiles run = p.run ? files_of[*p.run] : RunFiles{};
+      const auto commands = p.panel->commands(run, o.out);
       for (std::size_t c = 0; c < commands.size(); ++c) {
         Job job{commands[c], {}, (logs / (p.stem + "-" + std::to_string(c) + ".log")).string()};
         if (p.run && plan_job[*p.run]) job.after.push_back(*plan_job[*p.run]);
+        if (c > 0) job.after.push_back(jobs.size() - 1);  // a panel's commands run in order
         w.jobs.push_back(jobs.size());
         panel_of_job[jobs.size()] = work.size();
         jobs.push_back(std::move(job));
@@ -161,10 +164,10 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
         return;
       }
       ++report.planned;
-      std::ofstream(buildStamp(trace_of[i])) << build;
-      const std::string reason = endReason(trace_of[i]);
+      std::ofstream(buildStamp(files_of[i].trace)) << build;
+      const std::string reason = endReason(files_of[i].trace);
       progress << "run   " << job_label[j] << ": planned in " << seconds(outcome.seconds) << " -> "
-               << trace_of[i] << "\n";
+               << files_of[i].trace << "\n";
       if (reason != "batch limit") {
         progress << "      warning: the run ended by '" << reason
                  << "', not its batch limit, so it may not repeat exactly; raise run.time\n";
@@ -203,13 +206,13 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
       IndexPanel ip;
       ip.stem = p.stem;
       ip.error = w.error;
-      const std::string trace = p.run ? trace_of[*p.run] : "";
+      const RunFiles run = p.run ? files_of[*p.run] : RunFiles{};
       if (p.run) {
-        std::vector<std::string> plan = planArguments(all.runs[*p.run], trace);
+        std::vector<std::string> plan = planArguments(all.runs[*p.run], run);
         plan.insert(plan.begin(), o.program);
         ip.commands.push_back(shellLine(plan));
       }
-      for (std::vector<std::string> c : p.panel->commands(trace, o.out)) {
+      for (std::vector<std::string> c : p.panel->commands(run, o.out)) {
         c.insert(c.begin(), o.program);
         ip.commands.push_back(shellLine(c));
       }
@@ -224,7 +227,7 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
       ip.caption = p.caption;
       if (ip.error.empty() && p.caption.find('{') != std::string::npos) {
         try {
-          ip.caption = fill(p.caption, p.panel->captionValues(trace));
+          ip.caption = fill(p.caption, p.panel->captionValues(run));
         } catch (const std::exception& e) {
           ip.error = std::string("caption: ") + e.what();
           ++report.failed;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/yaml_access.h"
+#include "gallery/run_spec.h"
 
 namespace fdit::viz::gallery {
 
@@ -21,18 +22,18 @@ class Panel {
  public:
   virtual ~Panel() = default;
 
-  // Whether the command needs the figure's run (its trace); a kind that draws a scene alone
-  // says false.
-  virtual bool needsTrace() const { return true; }
-  // The commands (arguments after `fdit`) that draw the panel from `trace` (empty when
-  // !needsTrace()) into `files(dir)`, one per output format.
-  virtual std::vector<std::vector<std::string>> commands(const std::string& trace,
+  // Whether the commands need the figure's run (its trace, its path file with `path: true`);
+  // a kind that draws a scene alone says false.
+  virtual bool needsRun() const { return true; }
+  // The commands (arguments after `fdit`) that draw the panel from `run` (empty files when
+  // !needsRun()) into `files(dir)`. They run in order, each once the one before succeeded.
+  virtual std::vector<std::vector<std::string>> commands(const RunFiles& run,
                                                          const std::string& dir) const = 0;
   // The files the command writes, in `dir`; their names say which figure they belong to.
   virtual std::vector<std::string> files(const std::string& dir) const = 0;
-  // Values for the caption's {placeholders}, read from the trace once it exists.
-  virtual std::map<std::string, std::string> captionValues(const std::string& trace) const {
-    (void)trace;
+  // Values for the caption's {placeholders}, read from the run once it exists.
+  virtual std::map<std::string, std::string> captionValues(const RunFiles& run) const {
+    (void)run;
     return {};
   }
   // The placeholders captionValues() fills, so a recipe naming another is refused early.

@@ -31,7 +31,8 @@ std::string commandPath(const fs::path& recipe_dir, const std::string& scene) {
 
 RunSpec parseRun(const YamlAccess& y, const YAML::Node& node, const fs::path& recipe_dir) {
   y.requireMap(node, "run");
-  y.checkKeys(node, {"scene", "instance", "planner", "seed", "batches", "time", "detail", "set"},
+  y.checkKeys(node,
+              {"scene", "instance", "planner", "seed", "batches", "time", "detail", "set", "path"},
               "run");
   RunSpec r;
   const YAML::Node scene = y.require(node, "scene", "run");
@@ -63,6 +64,7 @@ RunSpec parseRun(const YamlAccess& y, const YAML::Node& node, const fs::path& re
       y.fail(node["detail"], "expected detail full or summary");
     }
   }
+  if (node["path"]) r.path = y.boolean(node["path"], "run.path");
   if (const YAML::Node sets = node["set"]) {
     y.requireMap(sets, "run.set");
     for (const auto& kv : sets) {
@@ -220,7 +222,7 @@ class RecipeLoader {
         }
       }
       panel.caption = panel_caption;
-      if (panel.panel->needsTrace()) {
+      if (panel.panel->needsRun()) {
         if (!run)
           y.fail(p, "panel " + source.stem + " needs a run: give the recipe or the panel one");
         panel.run = run;

@@ -16,6 +16,7 @@ std::string cacheKey(const RunSpec& r) {
                      std::to_string(r.seed) + "\nbatches " + std::to_string(r.batches) + "\ntime " +
                      formatNumber(r.time) + "\ndetail " + r.detail + "\n";
   for (const auto& [name, value] : r.sets) text += "set " + name + "=" + value + "\n";
+  if (r.path) text += "path\n";
   return contentHash(text);
 }
 
@@ -26,14 +27,22 @@ std::string traceFileName(const RunSpec& r) {
          cacheKey(r).substr(0, 8) + ".fdtrace";
 }
 
-std::vector<std::string> planArguments(const RunSpec& r, const std::string& trace) {
+RunFiles runFiles(const RunSpec& spec, const std::string& folder) {
+  RunFiles files;
+  files.trace = (std::filesystem::path(folder) / traceFileName(spec)).string();
+  if (spec.path) files.path = files.trace + ".path";
+  return files;
+}
+
+std::vector<std::string> planArguments(const RunSpec& r, const RunFiles& files) {
   std::vector<std::string> a{"plan", "--scene", r.scene};
   if (r.instance) a.insert(a.end(), {"--instance", std::to_string(r.instance)});
   a.insert(a.end(), {"--planner", r.planner, "--seed", std::to_string(r.seed), "--batches",
                      std::to_string(r.batches), "--time", formatNumber(r.time)});
   for (const auto& [name, value] : r.sets) a.insert(a.end(), {"--set", name + "=" + value});
-  a.insert(a.end(), {"--trace", trace});
+  a.insert(a.end(), {"--trace", files.trace});
   if (r.detail != "full") a.insert(a.end(), {"--trace-detail", r.detail});
+  if (!files.path.empty()) a.insert(a.end(), {"--path", files.path});
   return a;
 }
 

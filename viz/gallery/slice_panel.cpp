@@ -29,12 +29,12 @@ class SlicePanel final : public Panel {
   SlicePanel(std::string stem, RenderRequest request, std::vector<std::string> extensions)
       : stem_(std::move(stem)), request_(std::move(request)), extensions_(std::move(extensions)) {}
 
-  std::vector<std::vector<std::string>> commands(const std::string& trace,
+  std::vector<std::vector<std::string>> commands(const RunFiles& run,
                                                  const std::string& dir) const override {
     std::vector<std::vector<std::string>> out;
     for (const std::string& ext : extensions_) {
       RenderRequest r = request_;
-      r.trace = trace;
+      r.trace = run.trace;
       r.out = (std::filesystem::path(dir) / (stem_ + ext)).string();
       std::vector<std::string> args = renderArguments(r);
       args.insert(args.begin(), "render");
@@ -60,10 +60,10 @@ class SlicePanel final : public Panel {
     return names;
   }
 
-  std::map<std::string, std::string> captionValues(const std::string& trace) const override {
+  std::map<std::string, std::string> captionValues(const RunFiles& run) const override {
     RenderRequest r = request_;
-    r.trace = trace;
-    TraceFrames frames(trace);
+    r.trace = run.trace;
+    TraceFrames frames(run.trace);
     const SliceFrame f = requestedFrame(frames, r);
     std::size_t invalid = 0;
     for (const trace::Sample& s : f.samples) invalid += s.valid ? 0 : 1;
