@@ -119,14 +119,16 @@ void addRenderCommand(CLI::App& app) {
   look->add_option("--zoom", o->zoom,
                    "bounds (default), query (the step's ellipse and charges) or steps (those of "
                    "every step: one window for a progression)");
-  look->add_option("--window", o->window, "Plot window x0,y0,x1,y1 in plane coordinates");
+  look->add_option("--window", o->window,
+                   "Plot window x0,y0,x1,y1 in plane coordinates (--window=-1,... for a "
+                   "negative first number)");
   look->add_option("--arrows", o->arrows, "Charge arrow lengths: log (default) or linear");
   look->add_option("--arrow-decades", o->arrow_decades, "Decades the log arrow scale spans");
   std::string names;
   for (const std::string& n : layerNames()) names += (names.empty() ? "" : ", ") + n;
   look->add_option("--layers", o->layers,
-                   "-name,+name switch layers off/on; names alone switch on exactly those. "
-                   "Layers: " +
+                   "-name,+name switch layers off/on (write --layers=-name,... so the list is "
+                   "not read as an option); names alone switch on exactly those. Layers: " +
                        names + " (measures is off by default)");
   look->add_option("--size", o->size, "Page WIDTHxHEIGHT in px (default 1200x1200)");
   look->add_option("--font-scale", o->font_scale, "Text size factor (default 1)");
