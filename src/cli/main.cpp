@@ -10,9 +10,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fdit ") + FDIT_VERSION);
   app.require_subcommand(1);
   fdit::cli::addPlanCommand(app);
-  fdit::cli::addRender3dCommand(app);
   fdit::cli::addRenderCommand(app);
   fdit::cli::addGalleryCommand(app);
+  fdit::cli::addRender3dCommand(app);
+  fdit::cli::addBenchCommand(app);
   fdit::cli::addSceneCommand(app);
   fdit::cli::addTraceCommand(app);
   try {
