@@ -7,20 +7,12 @@
 #include "run/plan_run.h"
 #include "scene/scene_file.h"
 #include "support/path_check.h"
+#include "support/planner_case.h"
 
 namespace fdit {
 namespace {
 
-struct Case {
-  const char* planner;
-  const char* scene;
-};
-
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.planner << " on " << c.scene;
-}
-
-class BaselineSolves : public ::testing::TestWithParam<Case> {};
+class BaselineSolves : public ::testing::TestWithParam<PlannerCase> {};
 
 // Each baseline solves the scene within the scene's own time limit on fixed seeds, and the
 // path it returns is collision-free at ten times the scene's resolution.
@@ -48,16 +40,13 @@ TEST_P(BaselineSolves, WithinTheScenesTimeLimitWithAValidPath) {
 
 INSTANTIATE_TEST_SUITE_P(
     Planners, BaselineSolves,
-    ::testing::Values(Case{"rrtconnect", "corridor-2d"}, Case{"rrtconnect", "dw-r4"},
-                      Case{"informed-rrtstar", "corridor-2d"}, Case{"informed-rrtstar", "dw-r4"},
-                      Case{"bitstar", "corridor-2d"}, Case{"bitstar", "dw-r4"},
-                      Case{"abitstar", "corridor-2d"}, Case{"abitstar", "dw-r4"},
-                      Case{"aitstar", "corridor-2d"}, Case{"aitstar", "dw-r4"}),
-    [](const auto& p) {
-      std::string name = std::string(p.param.planner) + "_" + p.param.scene;
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+    ::testing::Values(PlannerCase{"rrtconnect", "corridor-2d"}, PlannerCase{"rrtconnect", "dw-r4"},
+                      PlannerCase{"informed-rrtstar", "corridor-2d"},
+                      PlannerCase{"informed-rrtstar", "dw-r4"},
+                      PlannerCase{"bitstar", "corridor-2d"}, PlannerCase{"bitstar", "dw-r4"},
+                      PlannerCase{"abitstar", "corridor-2d"}, PlannerCase{"abitstar", "dw-r4"},
+                      PlannerCase{"aitstar", "corridor-2d"}, PlannerCase{"aitstar", "dw-r4"}),
+    plannerCaseName<::testing::TestParamInfo<PlannerCase>>);
 
 TEST(PlannerRegistry, UnknownNamesListTheKnownOnes) {
   const auto scene = std::make_shared<const Scene>(

@@ -5,20 +5,13 @@
 
 #include "planner_run.h"
 #include "support/path_check.h"
+#include "support/planner_case.h"
 #include "validity/make_checker.h"
 
 namespace fdit {
 namespace {
 
-struct Case {
-  const char* planner;
-  const char* scene;
-};
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.planner << " on " << c.scene;
-}
-
-class PlannerSolves : public ::testing::TestWithParam<Case> {};
+class PlannerSolves : public ::testing::TestWithParam<PlannerCase> {};
 
 // On fixed seeds each planner solves the scene within its time limit; the path is valid when
 // checked at a tenth of the scene's resolution, its length is the reported cost, and the
@@ -42,15 +35,12 @@ TEST_P(PlannerSolves, WithAValidPathAndACostThatNeverIncreases) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, PlannerSolves,
-                         ::testing::Values(Case{"eit", "corridor-2d"}, Case{"eit", "dw-r4"},
-                                           Case{"eit", "rr-r4"}, Case{"fdit", "corridor-2d"},
-                                           Case{"fdit", "dw-r4"}, Case{"fdit", "rr-r4"}),
-                         [](const auto& p) {
-                           return std::string(p.param.planner) + "_" +
-                                  (std::string(p.param.scene) == "corridor-2d" ? "corridor"
-                                   : std::string(p.param.scene) == "dw-r4"     ? "dw_r4"
-                                                                               : "rr_r4");
-                         });
+                         ::testing::Values(PlannerCase{"eit", "corridor-2d"},
+                                           PlannerCase{"eit", "dw-r4"}, PlannerCase{"eit", "rr-r4"},
+                                           PlannerCase{"fdit", "corridor-2d"},
+                                           PlannerCase{"fdit", "dw-r4"},
+                                           PlannerCase{"fdit", "rr-r4"}),
+                         plannerCaseName<::testing::TestParamInfo<PlannerCase>>);
 
 TEST(Planner, CostImprovesAsBatchesArrive) {
   ompl::RNG::setSeed(3);
