@@ -167,6 +167,7 @@ const std::vector<VertexId>& InformedSearch::neighbours(VertexId v, bool reverse
       rec->batch = counters_.batches;
       rec->query = counters_.queries;
       observer_->onQuery(*rec);
+      finder_.reclaim(*rec);
     }
     ++counters_.queries;
   }

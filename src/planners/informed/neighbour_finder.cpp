@@ -47,6 +47,12 @@ void NeighbourFinder::gather(const double* x, VertexId exclude, const nn::Metric
                    by_radius ? from_valid_.size() + from_invalid_.size() : k, out);
 }
 
+void NeighbourFinder::reclaim(trace::QueryEvent& record) {
+  for (std::size_t i = 0; i < record.steps.size(); ++i)
+    record_pool_[i] = std::move(record.steps[i]);
+  record.steps.clear();
+}
+
 bool NeighbourFinder::sameMembers(const Step& a, const Step& b) {
   if (a.members.size() != b.members.size()) return false;
   for (std::size_t i = 0; i < a.members.size(); ++i) {
@@ -176,8 +182,8 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
   // Record steps are filled in place, so their vectors keep their capacity between queries.
   std::size_t recorded = 0;
   auto recordStep = [&](Step& step) {
-    if (rec->steps.size() <= recorded) rec->steps.emplace_back();
-    trace::RefinementStep& slot = rec->steps[recorded];
+    if (record_pool_.size() <= recorded) record_pool_.emplace_back();
+    trace::RefinementStep& slot = record_pool_[recorded];
     slot.step = static_cast<std::uint32_t>(recorded++);
     record(x, step, direction_, ellipsoid_, with_charges, slot);
   };
@@ -252,11 +258,11 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
     keepValid(v, members, out);
     if (rec) {
       // Counts only: the widened set can hold every sample of the graph.
-      if (rec->steps.size() <= recorded) rec->steps.emplace_back();
-      trace::RefinementStep& s = rec->steps[recorded];
+      if (record_pool_.size() <= recorded) record_pool_.emplace_back();
+      trace::RefinementStep& s = record_pool_[recorded];
       s.step = static_cast<std::uint32_t>(recorded++);
-      s.direction = rec->steps[chosen].direction;
-      s.ellipsoid = rec->steps[chosen].ellipsoid;
+      s.direction = record_pool_[chosen].direction;
+      s.ellipsoid = record_pool_[chosen].ellipsoid;
       s.resultant.clear();
       s.charges.clear();
       s.negatives = widened.negatives;
@@ -270,7 +276,10 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
     keepValid(v, steps_[chosen].members, out);
   }
   if (rec) {
-    rec->steps.resize(recorded);
+    // The record borrows the pool's steps (moved, so their buffers travel along) until
+    // reclaim() gives them back: charge lists keep their capacity from query to query.
+    rec->steps.clear();
+    for (std::size_t i = 0; i < recorded; ++i) rec->steps.push_back(std::move(record_pool_[i]));
     rec->neighbours.assign(out.begin(), out.end());
   }
 }

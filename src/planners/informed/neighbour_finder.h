@@ -32,6 +32,10 @@ class NeighbourFinder {
   void find(VertexId v, bool elliptical, std::vector<VertexId>& out, trace::QueryEvent* record,
             bool with_charges);
 
+  // Returns a record's steps to the finder once the observer has seen them, so that the next
+  // record reuses their memory.
+  void reclaim(trace::QueryEvent& record);
+
   std::uint64_t refinementSteps() const { return refinement_steps_; }
 
  private:
@@ -72,6 +76,7 @@ class NeighbourFinder {
   std::vector<double> positions_, contributions_, ones_, v_, direction_, shape_direction_;
   std::vector<std::int8_t> signs_;
   trace::Ellipsoid ellipsoid_;
+  std::vector<trace::RefinementStep> record_pool_;
 };
 
 }  // namespace fdit::planning
