@@ -3,32 +3,10 @@
 #include <ostream>
 
 #include "common/output_file.h"
+#include "markup_escape.h"
 
 namespace fdit::viz::gallery {
 namespace {
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 bool isSvg(const std::string& file) {
   return file.size() > 4 && file.compare(file.size() - 4, 4, ".svg") == 0;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/output_file.h"
+#include "markup_escape.h"
 
 namespace fdit::viz {
 namespace {
@@ -20,35 +21,6 @@ void hexByte(std::string& out, double channel) {
   const long v = std::lround(std::fmax(0.0, std::fmin(1.0, channel)) * 255);
   out += kDigits[v >> 4];
   out += kDigits[v & 15];
-}
-
-// XML-escaped; a space after a space becomes a no-break space, since SVG collapses runs of
-// spaces and captions use them to set numbers apart.
-void escaped(std::string& out, std::string_view text) {
-  char previous = 0;
-  for (char c : text) {
-    if (c == ' ' && previous == ' ') {
-      out += "&#160;";
-      continue;
-    }
-    previous = c;
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
 }
 
 // Group names such as "samples.faded" as class names: letters, digits, '-' and '_'.
@@ -279,7 +251,7 @@ void SvgCanvas::text(Vec2 anchor, std::string_view utf8, const TextStyle& style)
   if (style.h_align == HAlign::kRight) out_ += " text-anchor=\"end\"";
   colour("fill", style.colour);
   out_ += '>';
-  escaped(out_, utf8);
+  appendEscaped(out_, utf8, true);
   out_ += "</text>\n";
 }
 
