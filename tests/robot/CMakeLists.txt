@@ -11,3 +11,8 @@ fdit_add_test(fdit_test_render3d_cli
   SOURCES test_render3d_cli.cpp ${PROJECT_SOURCE_DIR}/tests/viz/png_pixels.cpp
   LIBS fdit_viz PkgConfig::CAIRO)
 add_dependencies(fdit_test_render3d_cli fdit)
+# render3d drawing from traces (a known trace of the shelf scene, written by robot_trace.cpp).
+fdit_add_test(fdit_test_render3d_trace
+  SOURCES test_render3d_trace.cpp robot_trace.cpp ${PROJECT_SOURCE_DIR}/tests/viz/png_pixels.cpp
+  LIBS fdit_viz PkgConfig::CAIRO)
+add_dependencies(fdit_test_render3d_trace fdit)

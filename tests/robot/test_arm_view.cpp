@@ -6,6 +6,7 @@
 #include "arm3d/arm_figure.h"
 #include "arm3d/camera.h"
 #include "arm3d/offscreen_view.h"
+#include "arm_pixels.h"
 #include "common/usage_error.h"
 #include "robot_fixture.h"
 #include "viz/png_pixels.h"
@@ -14,47 +15,12 @@ namespace fdit::viz {
 namespace {
 
 using robot::testing::shelfScene;
+using test::countPixels;
+using test::difference;
+using test::isMagenta;
+using test::isRed;
 
 constexpr int kWidth = 320, kHeight = 240;
-
-double difference(const Rgba& a, const Rgba& b) {
-  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-}
-
-bool isRed(const Rgba& c) {
-  return c.r > 0.3 && c.r > 2.5 * c.g && c.r > 2.5 * c.b;
-}
-bool isMagenta(const Rgba& c) {
-  return c.r > c.g + 0.2 && c.b > c.g + 0.2;
-}
-
-// Points on every visual primitive of the robot at q, in the world.
-std::vector<Eigen::Vector3d> robotSurface(const robot::RobotChecker& c, const Configuration& q) {
-  std::vector<Eigen::Vector3d> out;
-  const auto poses = c.linkPoses(q.data());
-  const auto& links = c.task().model.links();
-  for (std::size_t l = 0; l < links.size(); ++l) {
-    for (const auto& v : links[l].visual) {
-      const Eigen::Isometry3d at = poses[l] * v.shape.origin;
-      const Eigen::Vector3d h = v.shape.kind == robot::Primitive::Kind::kBox
-                                    ? Eigen::Vector3d(0.5 * v.shape.size)
-                                    : Eigen::Vector3d::Constant(v.shape.size.x());
-      const double hz =
-          v.shape.kind == robot::Primitive::Kind::kCylinder ? 0.5 * v.shape.size.z() : h.z();
-      for (int k = 0; k < 27; ++k) {
-        const Eigen::Vector3d s(k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
-        out.push_back(at * Eigen::Vector3d(s.x() * h.x(), s.y() * h.y(), s.z() * hz));
-      }
-    }
-  }
-  const Eigen::Isometry3d box = robot::carriedPose(c.task(), poses);
-  const Eigen::Vector3d h = 0.5 * c.task().carried->size;
-  for (int k = 0; k < 27; ++k) {
-    const Eigen::Vector3d s(k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
-    out.push_back(box * Eigen::Vector3d(s.cwiseProduct(h)));
-  }
-  return out;
-}
 
 struct Rendered {
   ArmFigure figure;
@@ -69,6 +35,11 @@ Rendered render(const ArmFigureSpec& spec, const std::string& camera = "front") 
   OffscreenView view;
   r.image = view.render(r.figure.drawing, r.camera, {kWidth, kHeight, 2});
   return r;
+}
+
+int count(const RgbImage& image, bool (*is)(const Rgba&)) {
+  return countPixels([&image](int x, int y) { return image.at(x, y); }, image.width, image.height,
+                     is);
 }
 
 TEST(ArmView, RendersWithNoDisplay) {
@@ -97,34 +68,11 @@ TEST(ArmView, ArmPixelsAreWhereForwardKinematicsPutsTheLinks) {
   const Rendered r = render(spec, "front");
   const Rgba background = r.figure.drawing.background;
   robot::RobotChecker checker(scene);
-  const auto poses = checker.linkPoses(scene.start.data());
-  int centres = 0;
-  for (std::size_t l = 0; l < scene.robot->model.links().size(); ++l) {
-    for (const auto& v : scene.robot->model.links()[l].visual) {
-      const Eigen::Vector2d p =
-          r.camera.toPixel(poses[l] * v.shape.origin.translation(), kWidth, kHeight);
-      ASSERT_TRUE(p.x() >= 0 && p.y() >= 0 && p.x() < kWidth && p.y() < kHeight);
-      EXPECT_GT(difference(r.image.at(int(p.x()), int(p.y())), background), 0.05)
-          << scene.robot->model.links()[l].name << " at " << p.transpose();
-      ++centres;
-    }
-  }
-  EXPECT_GT(centres, 20);
-  // Outside the projected extent of the robot's surface: background, exactly.
-  Eigen::AlignedBox2d extent;
-  for (const auto& p : robotSurface(checker, scene.start)) {
-    extent.extend(r.camera.toPixel(p, kWidth, kHeight));
-  }
-  int outside = 0;
-  for (int y = 0; y < kHeight; y += 3) {
-    for (int x = 0; x < kWidth; x += 3) {
-      const Eigen::Vector2d c(x + 0.5, y + 0.5);
-      if (extent.exteriorDistance(c) < 3) continue;
-      ++outside;
-      ASSERT_LT(difference(r.image.at(x, y), background), 1.5 / 255) << x << ", " << y;
-    }
-  }
-  EXPECT_GT(outside, 1000);
+  const auto at = [&r](int x, int y) { return r.image.at(x, y); };
+  const auto checks = test::expectRobotAloneAt(at, kWidth, kHeight, r.camera, checker, scene.start,
+                                               background, "start");
+  EXPECT_GT(checks.centres, 20);
+  EXPECT_GT(checks.outside, 1000);
 }
 
 TEST(ArmView, CollidingBodiesAreRedWhenAsked) {
@@ -132,13 +80,7 @@ TEST(ArmView, CollidingBodiesAreRedWhenAsked) {
   ArmFigureSpec spec;
   spec.solid = {{0, 0, 0, 0, -1.5, 0, 0.02, 0}};
   spec.world = false;
-  auto countRed = [](const RgbImage& image) {
-    int n = 0;
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) n += isRed(image.at(x, y)) ? 1 : 0;
-    }
-    return n;
-  };
+  auto countRed = [](const RgbImage& image) { return count(image, isRed); };
   const Rendered on = render(spec, "side");
   EXPECT_FALSE(on.figure.contacts.empty());
   EXPECT_GT(countRed(on.image), 200);
@@ -164,19 +106,9 @@ TEST(ArmView, PathShowsGhostsAndTheEndEffectorTrail) {
   for (const auto& item : r.figure.drawing.items) ghost_ids = std::max(ghost_ids, item.ghost);
   EXPECT_EQ(ghost_ids, 6);
   // The trail runs between the container's start and goal centres.
-  robot::RobotChecker checker(scene);
-  int magenta = 0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) magenta += isMagenta(r.image.at(x, y)) ? 1 : 0;
-  }
-  EXPECT_GT(magenta, 40);
+  EXPECT_GT(count(r.image, isMagenta), 40);
   spec.path.clear();
-  const Rendered none = render(spec, "top");
-  int none_magenta = 0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) none_magenta += isMagenta(none.image.at(x, y)) ? 1 : 0;
-  }
-  EXPECT_EQ(none_magenta, 0);
+  EXPECT_EQ(count(render(spec, "top").image, isMagenta), 0);
 }
 
 TEST(ArmView, PngKeepsThePixels) {

@@ -6,6 +6,7 @@ target_sources(fdit_viz PRIVATE
   draw_list.cpp
   offscreen_view.cpp
   rgb_image.cpp
+  trace_configurations.cpp
   unit_meshes.cpp
 )
 target_link_libraries(fdit_viz PRIVATE PkgConfig::OSMESA)

@@ -131,7 +131,7 @@ class FigureBuilder {
         if (tint) c = mix(c, *tint, kGhostTint);
         c.a *= alpha;
         figure_.drawing.add(v.shape, poses[l], c, ghost);
-        if (ghost == 0) extendFocus(v.shape, poses[l]);
+        extendRobotFocus(v.shape, poses[l], ghost);
       }
     }
     if (task_.carried) {
@@ -144,7 +144,7 @@ class FigureBuilder {
       c.a *= alpha;
       const Eigen::Isometry3d at = robot::carriedPose(task_, poses);
       figure_.drawing.add(p, at, c, ghost);
-      if (ghost == 0) extendFocus(p, at);
+      extendRobotFocus(p, at, ghost);
     }
   }
 
@@ -165,11 +165,19 @@ class FigureBuilder {
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (i > 0) figure_.drawing.addSegment(points[i - 1], points[i], kTrailRadius, palette::kPath);
       figure_.focus.extend(points[i]);
+      figure_.robot_focus.extend(points[i]);
     }
   }
 
   void extendFocus(const robot::Primitive& p, const Eigen::Isometry3d& at) {
     figure_.focus.extend(worldBox(p, at));
+  }
+
+  // Ghosts count for the robot's box (what it sweeps) but not the scene's, which the solid
+  // robot and the world already fill.
+  void extendRobotFocus(const robot::Primitive& p, const Eigen::Isometry3d& at, int ghost) {
+    if (ghost == 0) extendFocus(p, at);
+    figure_.robot_focus.extend(worldBox(p, at));
   }
 
   const Scene& scene_;
@@ -186,20 +194,29 @@ ArmFigure buildArmFigure(const Scene& scene, const ArmFigureSpec& spec) {
   return FigureBuilder(scene, spec).build();
 }
 
+Configuration configurationAlong(const std::vector<Configuration>& path, double fraction) {
+  if (path.empty()) throw std::invalid_argument("configurationAlong: the path is empty");
+  if (path.size() == 1) return path.front();
+  const double t = std::clamp(fraction, 0.0, 1.0);
+  double total = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) total += distance(path[i - 1], path[i]);
+  double left = t * total;  // length still to walk from the segment's start
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double len = distance(path[i - 1], path[i]);
+    if (left <= len || i + 1 == path.size()) {
+      return lerp(path[i - 1], path[i], len > 0 ? std::clamp(left / len, 0.0, 1.0) : 0.0);
+    }
+    left -= len;
+  }
+  return path.back();
+}
+
 std::vector<Configuration> evenlySpaced(const std::vector<Configuration>& path, int count) {
   if (path.empty() || count < 1) return {};
   if (path.size() == 1 || count == 1) return {path.front()};
-  std::vector<double> along = {0};
-  for (std::size_t i = 1; i < path.size(); ++i)
-    along.push_back(along.back() + distance(path[i - 1], path[i]));
   std::vector<Configuration> out;
-  std::size_t seg = 0;
   for (int k = 0; k < count; ++k) {
-    const double s = along.back() * k / (count - 1);
-    while (seg + 2 < path.size() && along[seg + 1] < s) ++seg;
-    const double len = along[seg + 1] - along[seg];
-    const double t = len > 0 ? std::clamp((s - along[seg]) / len, 0.0, 1.0) : 0.0;
-    out.push_back(lerp(path[seg], path[seg + 1], t));
+    out.push_back(configurationAlong(path, static_cast<double>(k) / (count - 1)));
   }
   return out;
 }

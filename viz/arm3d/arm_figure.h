@@ -23,12 +23,18 @@ struct ArmFigureSpec {
 struct ArmFigure {
   DrawList drawing;
   Eigen::AlignedBox3d focus;             // what camera presets frame: all but the floor
+  Eigen::AlignedBox3d robot_focus;       // the robot alone: its solid copies, ghosts and trail
   std::vector<robot::Contact> contacts;  // colliding pairs of the solid configurations
 };
 
 // Builds the drawing from the scene (scene.robot must be set). Link poses and contacts come
 // from robot::RobotChecker; this never computes kinematics itself.
 ArmFigure buildArmFigure(const Scene& scene, const ArmFigureSpec& spec);
+
+// The configuration a `fraction` (clamped to [0, 1]) of the way along the path by joint-space
+// length: 0 the first waypoint, 1 the last, 0.5 the middle. Throws std::invalid_argument for an
+// empty path.
+Configuration configurationAlong(const std::vector<Configuration>& path, double fraction);
 
 // `count` configurations evenly spaced along the path by joint-space length, both ends included
 // (count >= 2; a one-state path gives that state).

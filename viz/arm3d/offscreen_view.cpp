@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -207,6 +208,17 @@ struct OffscreenView::Impl {
     glUniform1i(u_grid, 0);
   }
 };
+
+ViewSize parseViewSize(const std::string& text) {
+  ViewSize size;
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> size.width >> x >> size.height) || x != 'x' || !in.eof() || size.width < 16 ||
+      size.height < 16 || size.width > 8192 || size.height > 8192) {
+    throw std::invalid_argument("expected WIDTHxHEIGHT, each 16..8192");
+  }
+  return size;
+}
 
 OffscreenView::OffscreenView() : impl_(std::make_unique<Impl>()) {}
 OffscreenView::~OffscreenView() = default;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "arm3d/camera.h"
 #include "arm3d/draw_list.h"
@@ -13,6 +14,10 @@ struct ViewSize {
   int height = 768;
   int supersample = 2;  // renders width*s x height*s and averages s x s blocks (anti-aliasing)
 };
+
+// "1024x768": WIDTHxHEIGHT, each 16..8192 (supersample left at its default). Throws
+// std::invalid_argument saying what was expected; callers add where the text came from.
+ViewSize parseViewSize(const std::string& text);
 
 // Rasterises draw lists with OSMesa (Mesa's software OpenGL, no display or GPU needed):
 // shaded, lit primitives, a grid on z = 0, translucent ghosts each drawn as one layer. The
