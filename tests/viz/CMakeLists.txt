@@ -31,5 +31,6 @@ fdit_add_test(fdit_test_viz_cli
     known_trace.cpp
     png_pixels.cpp
     test_gallery_cli.cpp
+    test_gallery_render3d.cpp
     test_render_cli.cpp
   LIBS fdit_viz PkgConfig::CAIRO)

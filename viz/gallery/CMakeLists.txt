@@ -7,6 +7,7 @@ target_sources(fdit_viz PRIVATE
   panel_kinds.cpp
   read_file.cpp
   recipe.cpp
+  render3d_panel.cpp
   run_spec.cpp
   slice_panel.cpp
 )

@@ -1,4 +1,5 @@
 #include "gallery/panel.h"
+#include "gallery/render3d_panel.h"
 #include "gallery/slice_panel.h"
 
 namespace fdit::viz::gallery {
@@ -7,6 +8,7 @@ const std::vector<std::pair<std::string, PanelParser>>& panelKinds() {
   // One row per kind; a new kind adds its row here.
   static const std::vector<std::pair<std::string, PanelParser>> kinds = {
       {"slice", parseSlicePanel},
+      {"render3d", parseRender3dPanel},
   };
   return kinds;
 }
