@@ -25,7 +25,7 @@ struct Render3dOptions {
   std::string scene;
   std::vector<std::string> config = {"start"};
   std::string path_file;
-  std::size_t solution = 0;  // 0: the last
+  std::optional<std::size_t> solution;  // none: the last
   std::optional<double> along;
   std::string camera = "oblique";
   std::string frame = "scene";
@@ -105,7 +105,7 @@ Inputs loadInputs(const Render3dOptions& o) {
     in.scene = in.trace->scene();
     return in;
   }
-  if (o.solution != 0) throw UsageError("--solution N picks a trace's solution; give a TRACE");
+  if (o.solution) throw UsageError("--solution N picks a trace's solution; give a TRACE");
   in.scene = loadSceneFile(o.scene);
   if (!in.scene.robot) {
     throw UsageError(o.scene + " has no robot section; render3d draws robot scenes");
@@ -118,7 +118,7 @@ Inputs loadInputs(const Render3dOptions& o) {
 std::vector<viz::Configuration> pathOf(const Render3dOptions& o, const Inputs& in,
                                        std::vector<std::string>& notes) {
   if (in.trace) {
-    viz::TraceSolution s = in.trace->solution(o.solution);
+    viz::TraceSolution s = in.trace->solution(o.solution.value_or(0));
     std::ostringstream note;
     note << "solution " << s.number << " of " << s.of << ": cost " << s.cost << ", found at "
          << s.wall_time << " s in batch " << s.batch << ", " << s.path.size() << " waypoints";
@@ -156,8 +156,11 @@ void checkOptions(const Render3dOptions& o) {
                      "' followed it (name the TRACE before the options)");
   }
   if (o.along && what != "transition") throw UsageError("--along is for --config transition");
-  if (o.solution != 0 && what != "transition" && what != "path") {
+  if (o.solution && what != "transition" && what != "path") {
     throw UsageError("--solution is for --config transition or path");
+  }
+  if (o.solution && *o.solution == 0) {
+    throw UsageError("--solution 0: solutions are numbered from 1 (the first found)");
   }
   if (o.frame != "scene" && o.frame != "robot") {
     throw UsageError("--frame '" + o.frame + "': expected scene or robot");
@@ -194,8 +197,9 @@ viz::ArmFigureSpec figureContent(const Render3dOptions& o, const Inputs& in,
   } else if (what == "transition") {
     const double along = o.along.value_or(0.5);
     if (!(along >= 0 && along <= 1)) {
-      throw UsageError("--along " + std::to_string(along) +
-                       ": expected a fraction of the path from 0 (start) to 1 (goal)");
+      std::ostringstream text;
+      text << "--along " << along << ": expected a fraction of the path from 0 (start) to 1 (goal)";
+      throw UsageError(text.str());
     }
     spec.solid = {viz::configurationAlong(pathOf(o, in, notes), along)};
     notes.push_back("transition: " + std::to_string(static_cast<int>(along * 100 + 0.5)) +
@@ -276,8 +280,7 @@ void addRender3dCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--solution", o->solution,
                   "Which of the trace's solutions gives the path: 1 the first, ... (default: "
-                  "the last)")
-      ->check(CLI::PositiveNumber);
+                  "the last)");
   cmd->add_option("--along", o->along,
                   "Where the transition lies along the path by joint-space length, 0 (start) "
                   "to 1 (goal); default 0.5");
