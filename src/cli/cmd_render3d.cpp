@@ -156,6 +156,12 @@ void checkOptions(const Render3dOptions& o) {
                      "' followed it (name the TRACE before the options)");
   }
   if (o.along && what != "transition") throw UsageError("--along is for --config transition");
+  if (o.along && !(*o.along >= 0 && *o.along <= 1)) {
+    std::ostringstream text;
+    text << "--along " << *o.along
+         << ": expected a fraction of the path from 0 (start) to 1 (goal)";
+    throw UsageError(text.str());
+  }
   if (o.solution && what != "transition" && what != "path") {
     throw UsageError("--solution is for --config transition or path");
   }
@@ -196,11 +202,6 @@ viz::ArmFigureSpec figureContent(const Render3dOptions& o, const Inputs& in,
     spec.solid = {scene.goal};
   } else if (what == "transition") {
     const double along = o.along.value_or(0.5);
-    if (!(along >= 0 && along <= 1)) {
-      std::ostringstream text;
-      text << "--along " << along << ": expected a fraction of the path from 0 (start) to 1 (goal)";
-      throw UsageError(text.str());
-    }
     spec.solid = {viz::configurationAlong(pathOf(o, in, notes), along)};
     notes.push_back("transition: " + std::to_string(static_cast<int>(along * 100 + 0.5)) +
                     " % along the path by joint-space length");
