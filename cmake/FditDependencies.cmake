@@ -21,8 +21,13 @@ add_library(fdit_ompl INTERFACE)
 target_include_directories(fdit_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 # OMPL_LIBRARIES also names boost and ODE development libraries that libompl-dev does not
 # install; libompl.so records its own dependencies, so linking it alone is enough.
-find_library(FDIT_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
-target_link_libraries(fdit_ompl INTERFACE ${FDIT_OMPL_LIBRARY})
+# Newer OMPL releases (a user's own build, e.g. 2.x through CMAKE_PREFIX_PATH) export a target.
+if(TARGET ompl::ompl)
+  target_link_libraries(fdit_ompl INTERFACE ompl::ompl)
+else()
+  find_library(FDIT_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+  target_link_libraries(fdit_ompl INTERFACE ${FDIT_OMPL_LIBRARY})
+endif()
 message(STATUS "fdit: OMPL ${OMPL_VERSION}")
 if(OMPL_VERSION VERSION_GREATER_EQUAL 1.7.0)
   set(FDIT_HAVE_OMPL_EIT ON)
