@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every command-line mistake is a usage error: 2.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const fdit::InputError& e) {
     std::cerr << "fdit: error: " << e.what() << "\n";
     return 2;
