@@ -19,8 +19,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; every command-line mistake is a usage error: 2.
-    return app.exit(e) == 0 ? 0 : 2;
+    // --help and --version exit 0 and a command's own exit code (CLI::RuntimeError, e.g.
+    // `trace validate`) stands; CLI11's parse errors (codes 100 and up) are usage errors: 2.
+    const int code = app.exit(e);
+    return code >= 100 ? 2 : code;
   } catch (const fdit::InputError& e) {
     std::cerr << "fdit: error: " << e.what() << "\n";
     return 2;
