@@ -10,6 +10,7 @@ namespace fdit::cli {
 void addPlanCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addGalleryCommand(CLI::App& app);
+void addInspectCommand(CLI::App& app);
 void addRender3dCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);

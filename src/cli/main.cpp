@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   fdit::cli::addPlanCommand(app);
   fdit::cli::addRenderCommand(app);
   fdit::cli::addGalleryCommand(app);
+  fdit::cli::addInspectCommand(app);
   fdit::cli::addRender3dCommand(app);
   fdit::cli::addBenchCommand(app);
   fdit::cli::addSceneCommand(app);

@@ -34,3 +34,30 @@ fdit_add_test(fdit_test_viz_cli
     test_gallery_render3d.cpp
     test_render_cli.cpp
   LIBS fdit_viz PkgConfig::CAIRO)
+
+# The inspector (Dear ImGui): its state moves, its canvas and its headless screenshot.
+fdit_add_test(fdit_test_viz_inspector
+  SOURCES
+    known_frames.cpp
+    known_trace.cpp
+    png_pixels.cpp
+    test_imgui_canvas.cpp
+    test_inspector_screenshot.cpp
+    test_polygon_fill.cpp
+    test_trace_navigator.cpp
+  LIBS fdit_inspector_offscreen PkgConfig::CAIRO)
+
+# `fdit inspect --screenshot` and the fdit-inspect window as a user runs them.
+fdit_add_test(fdit_test_viz_inspect_cli
+  SOURCES
+    known_frames.cpp
+    known_trace.cpp
+    png_pixels.cpp
+    test_inspect_cli.cpp
+  LIBS fdit_inspector PkgConfig::CAIRO)
+add_dependencies(fdit_test_viz_inspect_cli fdit)
+if(TARGET fdit-inspect)
+  target_compile_definitions(fdit_test_viz_inspect_cli PRIVATE
+    FDIT_INSPECT_BINARY="$<TARGET_FILE:fdit-inspect>")
+  add_dependencies(fdit_test_viz_inspect_cli fdit-inspect)
+endif()

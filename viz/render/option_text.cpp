@@ -45,6 +45,8 @@ std::string trimmed(const std::string& s) {
   return s.substr(from, s.find_last_not_of(" \t") - from + 1);
 }
 
+}  // namespace
+
 bool Layers::*layerField(const std::string& name) {
   for (const LayerName& l : kLayers) {
     if (name == l.name) return l.field;
@@ -53,6 +55,8 @@ bool Layers::*layerField(const std::string& name) {
   for (const LayerName& l : kLayers) all += (all.empty() ? "" : ", ") + std::string(l.name);
   throw std::invalid_argument("unknown layer '" + name + "'; the layers are " + all);
 }
+
+namespace {
 
 double parseNumber(const std::string& text, const std::string& what) {
   const std::string t = trimmed(text);

@@ -16,6 +16,9 @@ namespace fdit::viz {
 // Layer names, in Layers' order: obstacles, valid, invalid, tree, path, informed, ellipse,
 // charges, resultant, start_goal, axes, legend, caption, bars, measures.
 std::vector<std::string> layerNames();
+// The Layers field a name stands for (the inspector's layer toggles); std::invalid_argument
+// for an unknown name.
+bool Layers::*layerField(const std::string& name);
 // "-tree,-path,+measures" changes `base`; "obstacles,start_goal" (no signs) switches on
 // exactly those. Mixing the two forms, or an unknown name, is an error.
 Layers parseLayers(const std::string& text, const Layers& base = {});

@@ -1,0 +1,43 @@
+#pragma once
+
+// The inspector drawn without a display: an OSMesa framebuffer, the inspector's ImGui
+// context and our GL 3 renderer. What `fdit inspect --screenshot` and the tests use.
+
+#include <memory>
+
+#include "arm3d/rgb_image.h"
+#include "inspector/inspector_session.h"
+#include "inspector/inspector_state.h"
+#include "inspector/inspector_ui.h"
+
+namespace fdit::viz {
+
+struct InspectorScreenshot {
+  RgbImage image;             // rows top down
+  InspectorLayout layout;     // where the view, timeline and panels are in it
+  double setup_ms = 0;        // context, font atlas, shaders
+  double first_frame_ms = 0;  // the first frame (replays the moment, lays the figure out)
+  double frame_ms = 0;        // mean of the frames after it
+};
+
+class OffscreenInspector {
+ public:
+  // std::runtime_error when OSMesa cannot make a GL 3.3 context of that size.
+  OffscreenInspector(int width, int height);
+  ~OffscreenInspector();
+  OffscreenInspector(const OffscreenInspector&) = delete;
+  OffscreenInspector& operator=(const OffscreenInspector&) = delete;
+
+  const InspectorFonts& fonts() const;
+
+  // Runs `frames` frames of the UI (at least 2: auto-sized parts of ImGui settle in the
+  // second) on `state` and reads the last one back. The state is left as the UI left it.
+  InspectorScreenshot capture(InspectorSession& session, InspectorState& state, int frames = 3);
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+  double setup_ms_ = 0;
+};
+
+}  // namespace fdit::viz
