@@ -35,13 +35,14 @@ fdit_add_test(fdit_test_viz_cli
     test_render_cli.cpp
   LIBS fdit_viz PkgConfig::CAIRO)
 
-# The inspector (Dear ImGui): its state moves, its canvas and its headless screenshot.
+# The inspector (Dear ImGui): its state moves, its canvas, its input and its headless screenshot.
 fdit_add_test(fdit_test_viz_inspector
   SOURCES
     known_frames.cpp
     known_trace.cpp
     png_pixels.cpp
     test_imgui_canvas.cpp
+    test_inspector_input.cpp
     test_inspector_screenshot.cpp
     test_polygon_fill.cpp
     test_trace_navigator.cpp

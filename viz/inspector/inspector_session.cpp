@@ -51,6 +51,10 @@ bool InspectorSession::FigureKey::operator==(const FigureKey& o) const {
   const FigureOptions &a = options, &b = o.options;
   return frame == o.frame && step == o.step && a.page.width == b.page.width &&
          a.page.height == b.page.height && a.axes == b.axes && a.zoom == b.zoom &&
+         a.window.has_value() == b.window.has_value() &&
+         (!a.window ||
+          (a.window->lower.x == b.window->lower.x && a.window->lower.y == b.window->lower.y &&
+           a.window->upper.x == b.window->upper.x && a.window->upper.y == b.window->upper.y)) &&
          a.font_scale == b.font_scale && formatLayers(a.layers) == formatLayers(b.layers);
 }
 

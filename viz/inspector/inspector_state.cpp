@@ -24,6 +24,7 @@ FigureOptions figureOptions(const InspectorState& state, PageSize page) {
   options.page = page;
   options.axes = state.dims;
   options.zoom = state.zoom;
+  options.window = state.window;
   options.layers = state.layers;
   const double font = std::min(page.width, page.height) / 36;
   options.font_scale = state.font_scale * std::max(1.0, kLeastFont / font);

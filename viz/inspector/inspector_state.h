@@ -20,6 +20,8 @@ struct InspectorState {
   Layers layers = inspectorLayers();
   std::optional<std::pair<std::size_t, std::size_t>> dims;  // default: the figure's choice
   Zoom zoom = Zoom::kBounds;
+  // A window the pointer zoomed or dragged the plot to (plane coordinates); overrides zoom.
+  std::optional<PlaneBox> window;
   double font_scale = 1;  // on top of what keeps a small view's text readable
   // A charge (index into the shown step's charges) to ring in the view: the one the pointer
   // is over in the charge table.

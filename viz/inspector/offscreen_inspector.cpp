@@ -46,21 +46,26 @@ const InspectorFonts& OffscreenInspector::fonts() const {
 }
 
 InspectorScreenshot OffscreenInspector::capture(InspectorSession& session, InspectorState& state,
-                                                int frames) {
+                                                int frames, const Input& input) {
   frames = std::max(frames, 2);
   const int w = parts_->surface.width(), h = parts_->surface.height();
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
   io.DisplayFramebufferScale = ImVec2(1, 1);
   io.DeltaTime = 1.0f / 60;
-  // No pointer over any window: no hover highlights or tooltips in a screenshot.
-  io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+  for (int k = 0; k < ImGuiKey_COUNT; ++k) io.KeyMap[k] = k;
 
   InspectorScreenshot shot;
   shot.setup_ms = setup_ms_;
   double later = 0;
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    // No pointer over any window (no hover highlights or tooltips), no keys, unless asked.
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    io.MouseWheel = 0;
+    std::fill(std::begin(io.MouseDown), std::end(io.MouseDown), false);
+    std::fill(std::begin(io.KeysDown), std::end(io.KeysDown), false);
+    if (input) input(io, i);
     ImGui::NewFrame();
     shot.layout = parts_->ui.draw(session, state);
     ImGui::Render();

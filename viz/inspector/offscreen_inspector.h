@@ -3,12 +3,15 @@
 // The inspector drawn without a display: an OSMesa framebuffer, the inspector's ImGui
 // context and our GL 3 renderer. What `fdit inspect --screenshot` and the tests use.
 
+#include <functional>
 #include <memory>
 
 #include "arm3d/rgb_image.h"
 #include "inspector/inspector_session.h"
 #include "inspector/inspector_state.h"
 #include "inspector/inspector_ui.h"
+
+struct ImGuiIO;
 
 namespace fdit::viz {
 
@@ -30,9 +33,14 @@ class OffscreenInspector {
 
   const InspectorFonts& fonts() const;
 
+  // What a frame's input is, set before it starts: the pointer (away by default), buttons,
+  // wheel, and keys, whose index is their ImGuiKey (io.KeysDown[ImGuiKey_RightArrow]).
+  using Input = std::function<void(ImGuiIO& io, int frame)>;
+
   // Runs `frames` frames of the UI (at least 2: auto-sized parts of ImGui settle in the
   // second) on `state` and reads the last one back. The state is left as the UI left it.
-  InspectorScreenshot capture(InspectorSession& session, InspectorState& state, int frames = 3);
+  InspectorScreenshot capture(InspectorSession& session, InspectorState& state, int frames = 3,
+                              const Input& input = {});
 
  private:
   struct Parts;

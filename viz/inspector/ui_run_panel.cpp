@@ -7,7 +7,8 @@ namespace fdit::viz {
 namespace {
 
 std::string withTime(const std::string& what, double seconds) {
-  return what + " at " + number(seconds * 1e3, 3) + " ms";
+  return what + " at " +
+         (seconds < 1 ? number(seconds * 1e3, 3) + " ms" : number(seconds, 3) + " s");
 }
 
 }  // namespace

@@ -21,6 +21,29 @@ const trace::Sample* sampleById(const SliceFrame& frame, trace::SampleId id) {
   return nullptr;
 }
 
+// The wheel zooms the plot about the pointer, a drag moves it, a double click goes back to
+// the state's zoom.
+void zoomAndPan(UiFrame& ui, const SliceFigure& figure, Vec2 origin) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const Vec2 at{io.MousePos.x - origin.x, io.MousePos.y - origin.y};
+  if (!ImGui::IsWindowHovered() || !figure.plot().contains(at)) return;
+  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+    ui.next.window.reset();
+    return;
+  }
+  PlaneBox w = figure.transform().window();
+  if (io.MouseWheel != 0) {
+    const Vec2 p = figure.transform().toPlane(at);
+    const double f = std::pow(0.85, io.MouseWheel);
+    w = {p + (w.lower - p) * f, p + (w.upper - p) * f};
+    ui.next.window = w;
+  } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2)) {
+    const double scale = figure.transform().pixelsPerUnit();
+    const Vec2 shift{-io.MouseDelta.x / scale, io.MouseDelta.y / scale};  // the plane's y is up
+    ui.next.window = PlaneBox{w.lower + shift, w.upper + shift};
+  }
+}
+
 // What is under the pointer: the plane point, and the nearest drawn sample within a few px.
 void pointerReadout(const UiFrame& ui, const SliceFigure& figure, Vec2 origin) {
   const ImVec2 mouse = ImGui::GetMousePos();
@@ -86,6 +109,7 @@ void drawSliceView(UiFrame& ui, const Rect& page) {
     }
   }
 
+  zoomAndPan(ui, *figure, origin);
   pointerReadout(ui, *figure, origin);
 }
 

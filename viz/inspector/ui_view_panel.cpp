@@ -63,11 +63,18 @@ void drawSliceChoice(UiFrame& ui) {
     }
   }
   ImGui::SetNextItemWidth(110);
-  if (ImGui::BeginCombo("zoom", zoomName(ui.shown.zoom))) {
+  const char* zoom = ui.shown.window ? "pointer" : zoomName(ui.shown.zoom);
+  if (ImGui::BeginCombo("zoom", zoom)) {
     for (const Zoom z : {Zoom::kBounds, Zoom::kQuery, Zoom::kSteps}) {
-      if (ImGui::Selectable(zoomName(z), z == ui.shown.zoom)) ui.next.zoom = z;
+      if (ImGui::Selectable(zoomName(z), !ui.shown.window && z == ui.shown.zoom)) {
+        ui.next.zoom = z;
+        ui.next.window.reset();
+      }
     }
     ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("or the wheel over the plot; drag to move, double-click to undo");
   }
   ImGui::SameLine();
   float scale = static_cast<float>(ui.shown.font_scale);
