@@ -59,7 +59,7 @@ void drawDimensionPanel(UiFrame& ui) {
                          ImVec2(0, rows * ImGui::GetFrameHeightWithSpacing() + 4))) {
     return;
   }
-  ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_WidthFixed, 36);
+  ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_WidthFixed);
   ImGui::TableSetupColumn("v", ImGuiTableColumnFlags_WidthStretch, 1);
   ImGui::TableSetupColumn("F", ImGuiTableColumnFlags_WidthStretch, 1);
   ImGui::TableSetupColumn("slice", ImGuiTableColumnFlags_WidthFixed, 56);
@@ -69,10 +69,11 @@ void drawDimensionPanel(UiFrame& ui) {
     ImGui::TableNextColumn();
     const bool in_slice = i == shown.axis_x || i == shown.axis_y;
     ImGui::AlignTextToFramePadding();
+    const std::string name = axisName(ui.frame, i);
     if (in_slice) {
-      ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.2f, 1), "x%zu", i);
+      ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.2f, 1), "%s", name.c_str());
     } else {
-      ImGui::Text("x%zu", i);
+      ImGui::TextUnformatted(name.c_str());
     }
     ImGui::TableNextColumn();
     const double v = i < e.v.size() ? e.v[i] : 1;

@@ -48,6 +48,8 @@ std::string number(double value, int significant = 4);
 std::string vectorText(const std::vector<double>& v, std::size_t shown = 4);
 // A label / value row of a two-column table opened by the caller.
 void tableRow(const char* label, const std::string& value);
+// The frame's name for an axis (a robot's joint), else "x" and its index.
+std::string axisName(const SliceFrame& frame, std::size_t axis);
 // The moment in a line: "query 23 · vertex 16 · batch 1 · step 8 of 0–8 (chosen)".
 std::string momentLine(const InspectorState& state, const SliceFrame& frame);
 

@@ -61,7 +61,8 @@ void pointerReadout(const UiFrame& ui, const SliceFigure& figure, Vec2 origin) {
     }
   }
   ImGui::BeginTooltip();
-  ImGui::Text("x%zu = %s   x%zu = %s", slice.axis_x, number(plane.x).c_str(), slice.axis_y,
+  ImGui::Text("%s = %s   %s = %s", axisName(ui.frame, slice.axis_x).c_str(),
+              number(plane.x).c_str(), axisName(ui.frame, slice.axis_y).c_str(),
               number(plane.y).c_str());
   if (nearest != nullptr) {
     ImGui::Separator();

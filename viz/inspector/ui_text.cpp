@@ -31,6 +31,10 @@ void tableRow(const char* label, const std::string& value) {
   ImGui::TextUnformatted(value.c_str());
 }
 
+std::string axisName(const SliceFrame& frame, std::size_t axis) {
+  return axis < frame.axis_names.size() ? frame.axis_names[axis] : "x" + std::to_string(axis);
+}
+
 std::string momentLine(const InspectorState& state, const SliceFrame& frame) {
   const char* dot = " \xC2\xB7 ";
   switch (state.moment.kind) {

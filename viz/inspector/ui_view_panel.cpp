@@ -33,11 +33,11 @@ void drawLayers(UiFrame& ui) {
 void axisCombo(UiFrame& ui, const char* label, bool is_x) {
   const Slice& slice = ui.figure->slice();
   const std::size_t current = is_x ? slice.axis_x : slice.axis_y;
-  const std::string preview = "x" + std::to_string(current);
-  ImGui::SetNextItemWidth(80);
+  const std::string preview = axisName(ui.frame, current);
+  ImGui::SetNextItemWidth(ui.frame.axis_names.empty() ? 80 : 130);
   if (!ImGui::BeginCombo(label, preview.c_str())) return;
   for (std::size_t i = 0; i < ui.frame.dimension(); ++i) {
-    const std::string name = "x" + std::to_string(i);
+    const std::string name = axisName(ui.frame, i) + "##" + std::to_string(i);
     if (!ImGui::Selectable(name.c_str(), i == current)) continue;
     auto dims = std::make_pair(slice.axis_x, slice.axis_y);
     std::size_t& mine = is_x ? dims.first : dims.second;
