@@ -12,7 +12,7 @@
 #include "inspector/gl3_renderer.h"
 #include "inspector/imgui_canvas.h"
 #include "inspector/inspector_context.h"
-#include "inspector/osmesa_surface.h"
+#include "osmesa_surface.h"
 #include "png_pixels.h"
 
 namespace fdit::viz {
@@ -44,7 +44,7 @@ class ImGuiCanvasTest : public ::testing::Test {
     return c.r + c.g + c.b < 2.4;
   }
 
-  OsmesaSurface surface_{300, 200};
+  OsmesaSurface surface_{300, 200, 0};
   InspectorContext context_;
   Gl3Renderer renderer_;
 };

@@ -4,16 +4,17 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "arm3d/unit_meshes.h"
+#include "osmesa_surface.h"
 
 namespace fdit::viz {
 namespace {
@@ -96,45 +97,22 @@ struct GpuMesh {
 }  // namespace
 
 struct OffscreenView::Impl {
-  OSMesaContext context = nullptr;
-  std::vector<std::uint8_t> buffer;  // RGBA, rows bottom up
+  std::unique_ptr<OsmesaSurface> surface;  // made on the first render, resized for each
   GLuint program = 0;
   std::map<robot::Primitive::Kind, GpuMesh> meshes;
   GpuMesh grid;
   GLint u_model = -1, u_view_projection = -1, u_normal = -1, u_color = -1, u_eye = -1, u_key = -1,
         u_fill = -1, u_grid = -1;
 
-  ~Impl() {
-    if (context) OSMesaDestroyContext(context);
-  }
-
   void makeCurrent(int w, int h) {
-    if (!context) {
-      const int attributes[] = {OSMESA_FORMAT,
-                                OSMESA_RGBA,
-                                OSMESA_DEPTH_BITS,
-                                24,
-                                OSMESA_PROFILE,
-                                OSMESA_CORE_PROFILE,
-                                OSMESA_CONTEXT_MAJOR_VERSION,
-                                3,
-                                OSMESA_CONTEXT_MINOR_VERSION,
-                                3,
-                                0};
-      context = OSMesaCreateContextAttribs(attributes, nullptr);
-      if (!context) throw std::runtime_error("3D view: cannot create an OSMesa GL 3.3 context");
-    }
-    buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
-      throw std::runtime_error("3D view: OSMesa cannot draw into a " + std::to_string(w) + "x" +
-                               std::to_string(h) + " buffer");
-    }
-    GLint limits[2] = {0, 0};
-    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, limits);
-    if (w > limits[0] || h > limits[1]) {
-      throw std::runtime_error("3D view: " + std::to_string(w) + "x" + std::to_string(h) +
-                               " (size x supersample) exceeds OpenGL's " +
-                               std::to_string(limits[0]) + "x" + std::to_string(limits[1]));
+    try {
+      if (surface) {
+        surface->resize(w, h);
+      } else {
+        surface = std::make_unique<OsmesaSurface>(w, h, 24);
+      }
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("3D view: ") + e.what());
     }
     if (!program) setUp();
   }
@@ -300,29 +278,8 @@ RgbImage OffscreenView::render(const DrawList& drawing, const Camera& camera,
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDepthMask(GL_TRUE);
-  glFinish();
-
   // Average s x s blocks and turn the rows top down.
-  RgbImage image;
-  image.width = size.width;
-  image.height = size.height;
-  image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
-  const double norm = 1.0 / (s * s);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      int sum[3] = {0, 0, 0};
-      for (int dy = 0; dy < s; ++dy) {
-        const std::uint8_t* src =
-            m.buffer.data() + 4 * (static_cast<std::size_t>(h - 1 - (y * s + dy)) * w + x * s);
-        for (int dx = 0; dx < s; ++dx) {
-          for (int c = 0; c < 3; ++c) sum[c] += src[4 * dx + c];
-        }
-      }
-      std::uint8_t* dst = image.rgb.data() + 3 * (static_cast<std::size_t>(y) * image.width + x);
-      for (int c = 0; c < 3; ++c) dst[c] = static_cast<std::uint8_t>(sum[c] * norm + 0.5);
-    }
-  }
-  return image;
+  return m.surface->read(s);
 }
 
 }  // namespace fdit::viz

@@ -36,7 +36,6 @@ target_link_libraries(fdit_inspector_cli PUBLIC fdit_inspector CLI11::CLI11 PRIV
 add_library(fdit_inspector_offscreen STATIC
   gl3_renderer.cpp
   offscreen_inspector.cpp
-  osmesa_surface.cpp
 )
 target_link_libraries(fdit_inspector_offscreen PUBLIC fdit_inspector
   PRIVATE PkgConfig::OSMESA fdit_warnings)

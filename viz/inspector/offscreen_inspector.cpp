@@ -11,7 +11,7 @@
 
 #include "inspector/gl3_renderer.h"
 #include "inspector/inspector_context.h"
-#include "inspector/osmesa_surface.h"
+#include "osmesa_surface.h"
 
 namespace fdit::viz {
 namespace {
@@ -30,7 +30,7 @@ struct OffscreenInspector::Parts {
   Gl3Renderer renderer;
   InspectorUi ui;
 
-  Parts(int width, int height) : surface(width, height), ui(context.fonts()) {}
+  Parts(int width, int height) : surface(width, height, 0), ui(context.fonts()) {}
 };
 
 OffscreenInspector::OffscreenInspector(int width, int height) {
