@@ -6,7 +6,7 @@ packages=(
   libompl-dev libeigen3-dev libcairo2-dev libosmesa6-dev libimgui-dev libgtest-dev
   libfcl-dev liburdfdom-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libzstd-dev
   libnanoflann-dev libdeflate-dev zlib1g-dev
-  libfontconfig-dev fonts-dejavu-core libglfw3-dev xvfb xauth
+  libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do
