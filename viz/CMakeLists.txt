@@ -1,6 +1,6 @@
 # fdit_viz: everything that draws. It reads traces and scenes through fdit_core and never
 # plans; fdit_core never links it.
-add_library(fdit_viz STATIC markup_escape.cpp osmesa_surface.cpp palette.cpp)
+add_library(fdit_viz STATIC gl_program.cpp markup_escape.cpp osmesa_surface.cpp palette.cpp)
 target_include_directories(fdit_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdit_viz PUBLIC fdit_core PRIVATE PkgConfig::OSMESA fdit_warnings)
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "arm3d/unit_meshes.h"
+#include "gl_program.h"
 #include "osmesa_surface.h"
 
 namespace fdit::viz {
@@ -66,20 +67,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum kind, const char* source) {
-  const GLuint s = glCreateShader(kind);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("3D view: shader does not compile: ") + log);
-  }
-  return s;
-}
-
 Eigen::Matrix4f scaled(const DrawItem& item) {
   Eigen::Vector3d s = item.size;
   if (item.kind == robot::Primitive::Kind::kCylinder)
@@ -118,13 +105,7 @@ struct OffscreenView::Impl {
   }
 
   void setUp() {
-    program = glCreateProgram();
-    glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
-    glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
-    glLinkProgram(program);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) throw std::runtime_error("3D view: shaders do not link");
+    program = linkGlProgram(kVertexShader, kFragmentShader, "3D view");
     u_model = glGetUniformLocation(program, "u_model");
     u_view_projection = glGetUniformLocation(program, "u_view_projection");
     u_normal = glGetUniformLocation(program, "u_normal");

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl_program.h"
+
 namespace fdit::viz {
 namespace {
 
@@ -39,34 +41,10 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum kind, const char* source) {
-  const GLuint shader = glCreateShader(kind);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("inspector: shader does not compile: ") + log);
-  }
-  return shader;
-}
-
 }  // namespace
 
 Gl3Renderer::Gl3Renderer() {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("inspector: shaders do not link");
+  program_ = linkGlProgram(kVertexShader, kFragmentShader, "inspector");
   u_projection_ = glGetUniformLocation(program_, "u_projection");
   u_texture_ = glGetUniformLocation(program_, "u_texture");
 
