@@ -25,6 +25,11 @@ defaults:
   size: 800x860
   format: [png, svg]
 panels:
+  - name: row
+    row: true
+    caption: >-
+      (a)–(c) side by side over one legend, as the paper lays Fig. 3 out, on one arrow scale:
+      k = {k}, negatives {negatives}, positives {positives}, Φ {phi}.
   - name: a
     step: 0
     caption: >-

@@ -19,8 +19,8 @@ struct RenderOptions {
   std::optional<std::size_t> step;
   std::optional<std::uint32_t> batch;
   std::optional<double> time;
-  bool final = false, all_steps = false;
-  std::string pick, dims, through, off_slab, zoom, window, arrows, layers, size, title;
+  bool final = false, all_steps = false, row = false;
+  std::string steps, pick, dims, through, off_slab, zoom, window, arrows, layers, size, title;
   std::optional<double> slab, arrow_decades, font_scale, dpi;
 };
 
@@ -44,13 +44,15 @@ RenderRequest requestOf(const RenderOptions& o) {
   } else if (o.time) {
     r.moment = Moment::Kind::kTime;
     r.time = *o.time;
-  } else if (o.query || !o.pick.empty() || o.step || o.all_steps) {
+  } else if (o.query || !o.pick.empty() || o.step || o.all_steps || o.row || !o.steps.empty()) {
     r.moment = Moment::Kind::kQuery;
   }
   r.query = o.query;
   if (!o.pick.empty()) r.pick = parsed("--pick", o.pick, parsePickRule);
   r.step = o.step;
   r.all_steps = o.all_steps;
+  r.row = o.row;
+  if (!o.steps.empty()) r.steps = parsed("--steps", o.steps, parseSteps);
 
   FigureOptions& f = r.figure;
   if (!o.dims.empty()) f.axes = parsed("--dims", o.dims, parseAxes);
@@ -96,6 +98,11 @@ void addRenderCommand(CLI::App& app) {
                       "the chosen step, whose charges became the neighbours)");
   moments->add_flag("--all-steps", o->all_steps,
                     "One image per step of the query: FILE-step0.png, FILE-step1.png, ...");
+  moments->add_flag("--row", o->row,
+                    "The query's steps side by side in one image over one legend, on one arrow "
+                    "scale (the paper's Fig. 3); --size is each panel's");
+  moments->add_option("--steps", o->steps,
+                      "With --row or --all-steps: these steps only, e.g. 0,2,4 (default: all)");
   auto* batch = moments->add_option("--batch", o->batch, "The state once batch B is done");
   auto* time =
       moments->add_option("--time", o->time, "The state at T seconds (batch and solution times)");

@@ -74,6 +74,16 @@ TEST_F(RenderCli, AllStepsWritesAFilePerStep) {
   EXPECT_TRUE(fs::is_regular_file(out("s-step1.svg")));
 }
 
+TEST_F(RenderCli, RowWritesOneFileWithEveryStep) {
+  const auto r = render("--pick most-steps --row --size 300x320 --out " + out("row.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(out("row.png")), std::string::npos) << r.output;
+  const viz::test::PngPixels image(out("row.png"));
+  EXPECT_EQ(image.width() % 300, 0);  // a panel of 300 px per step, at least two
+  EXPECT_GE(image.width(), 600);
+  EXPECT_GT(image.height(), 320);  // and the legend strip under them
+}
+
 TEST_F(RenderCli, BadRequestsAreOneMessageAndExitCodeTwo) {
   struct Case {
     std::string args, says;
@@ -88,6 +98,9 @@ TEST_F(RenderCli, BadRequestsAreOneMessageAndExitCodeTwo) {
       {"--batch 99 --out " + out("x.png"), "has no batch 99; its batches are 0..2"},
       {"--final --out " + out("x.jpg"), "must end in .png or .svg"},
       {"--batch 1 --step 2 --out " + out("x.png"), "belong to a query moment"},
+      {"--query 0 --row --steps 0,0 --out " + out("x.png"), "step 0 is listed twice"},
+      {"--query 0 --row --steps 1,x --out " + out("x.png"), "expected a step number"},
+      {"--query 0 --row --all-steps --out " + out("x.png"), "exclude each other"},
   };
   for (const Case& c : cases) {
     const auto r = render(c.args);

@@ -1,7 +1,7 @@
 // What `fdit render` draws from a trace (renderTrace, the function behind the command): the
 // pixels where the trace says a wall, a valid and an invalid sample, the start and the
 // resultant's tip are; in SVG one circle per drawn sample, one arrow per charge and the step's
-// ellipse; and one file per step with --all-steps.
+// ellipse; one file per step with --all-steps, and every step in one file with --row.
 
 #include <gtest/gtest.h>
 
@@ -17,6 +17,7 @@
 #include "render/render_request.h"
 #include "replay/trace_frames.h"
 #include "slice/slice_figure.h"
+#include "slice/slice_row.h"
 #include "svg_scan.h"
 
 namespace fdit::viz {
@@ -151,6 +152,51 @@ TEST_F(RenderTrace, AllStepsWritesOneFilePerStepAndPickFindsTheQuery) {
   }
 }
 
+TEST_F(RenderTrace, ARowDrawsTheStepsSideBySideOverOneLegend) {
+  RenderRequest r;
+  r.trace = trace_;
+  r.moment = Moment::Kind::kQuery;
+  r.query = test::kLaterQuery;  // two steps
+  r.row = true;
+  r.figure.page = {500, 520};
+  r.out = test::outputPath("render-row.svg");
+  ASSERT_EQ(renderTrace(r).files, std::vector<std::string>{r.out});
+  const test::SvgDocument doc = test::scanSvg(slurp(r.out));
+  EXPECT_EQ(doc.width, "1000px");
+  auto groups = [&doc](const std::string& name) {
+    return std::count(doc.groups.begin(), doc.groups.end(), name);
+  };
+  EXPECT_EQ(groups("panel"), 2);
+  EXPECT_EQ(groups("legend"), 1);
+  // A resultant in each panel, and the legend's symbol.
+  EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 3u);
+  for (const char* label : {"(a)", "(b)"}) {
+    EXPECT_TRUE(std::any_of(doc.texts.begin(), doc.texts.end(), [&](const test::SvgText& t) {
+      return t.text == label;
+    })) << label;
+  }
+
+  // Panel (b)'s marks are where its own figure puts them, shifted by its place in the row.
+  r.out = test::outputPath("render-row.png");
+  renderTrace(r);
+  TraceFrames frames(trace_);
+  const std::vector<SliceFrame> steps = rowFrames(requestedFrame(frames, r), r);
+  ASSERT_EQ(steps.size(), 2u);
+  const SliceRow row(steps, r.figure);
+  EXPECT_EQ(row.panel(0).arrowDecades(), row.panel(1).arrowDecades());  // one arrow scale
+  const test::PngPixels image(r.out);
+  ASSERT_EQ(image.width(), 1000);
+  ASSERT_GT(image.height(), 520);
+  const Vec2 origin = row.panelOrigin(1);
+  EXPECT_TRUE(shows(image, row.panel(1).toPixel({0.5, 0.2}) + origin, palette::kObstacle));
+  EXPECT_TRUE(shows(image, row.panel(1).toPixel({0.15, 0.8}) + origin, palette::kValidSample));
+  const auto resultant = row.panel(1).resultantArrow();
+  ASSERT_TRUE(resultant);
+  const Vec2 along = resultant->tip - resultant->tail;
+  EXPECT_TRUE(shows(image, resultant->tip - along * (6.0 / along.length()) + origin,
+                    palette::kResultantForce));
+}
+
 TEST_F(RenderTrace, TheMeasuresLayerBracketsTheCorridorsGap) {
   RenderRequest r;
   r.trace = trace_;
@@ -189,6 +235,21 @@ TEST_F(RenderTrace, RequestsTheTraceCannotMeetAreUsageErrors) {
   r.step = 1;
   EXPECT_NE(message(r).find("1 refinement steps (0..0), so no step 1"), std::string::npos)
       << message(r);
+  r.step.reset();
+  r.row = true;
+  r.steps = {0, 3};
+  EXPECT_NE(message(r).find("1 refinement steps (0..0), so --steps cannot draw step 3"),
+            std::string::npos)
+      << message(r);
+  r.step = 0;
+  EXPECT_NE(message(r).find("choose them with --steps, not --step"), std::string::npos)
+      << message(r);
+  r.step.reset();
+  r.row = false;
+  EXPECT_NE(message(r).find("--steps chooses the steps that --row or --all-steps draws"),
+            std::string::npos)
+      << message(r);
+  r.steps.clear();
   r.out = test::outputPath("render-bad.jpg");
   EXPECT_NE(message(r).find("must end in .png or .svg"), std::string::npos);
 }

@@ -3,14 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "known_frames.h"
 #include "slice/cairo_output.h"
-#include "slice/svg_canvas.h"
 #include "slice/plane_to_pixel.h"
 #include "slice/slice_figure.h"
+#include "slice/slice_row.h"
+#include "slice/svg_canvas.h"
 #include "svg_scan.h"
 
 namespace fdit::viz {
@@ -150,6 +152,43 @@ TEST(SliceSvg, TheInformedSetIsDrawnWhenASolutionIsKnown) {
   const auto e = test::fitEllipse(outline->on_curve);
   EXPECT_NEAR(e.semi_major, 0.7 * figure.transform().pixelsPerUnit(), 0.3);
   EXPECT_NEAR(e.angle, -std::atan2(0.7, 0.8), 0.005);  // along start -> goal
+}
+
+TEST(SliceRow, SharesOneArrowScaleAndOneLegendAcrossItsPanels) {
+  const SliceFrame wide_span = [] {
+    SliceFrame f = test::knownCorridor();
+    for (double& c : f.query->steps[0].charges[0].force) c *= 1e-4;  // 4 more decades
+    return f;
+  }();
+  const std::vector<SliceFrame> frames = {test::knownCorridor(), wide_span};
+  FigureOptions options;
+  options.page = {600, 640};
+  const double narrow = SliceFigure(frames[0], options).arrowDecades();
+  const double wide = SliceFigure(frames[1], options).arrowDecades();
+  ASSERT_LT(narrow, wide);
+  const SliceRow row(frames, options);
+  EXPECT_EQ(row.panel(0).arrowDecades(), wide);
+  EXPECT_EQ(row.panel(1).arrowDecades(), wide);
+  EXPECT_EQ(row.page().width, 1200);
+  EXPECT_GT(row.page().height, 640);
+  EXPECT_EQ(row.panelOrigin(1).x, 600);
+
+  // The strip below the panels holds each symbol once, the panels none.
+  std::ostringstream out;
+  writeSvg(out, row.page(), [&row](Canvas& c) { row.draw(c); });
+  const SvgDocument doc = test::scanSvg(out.str());
+  EXPECT_EQ(std::count(doc.groups.begin(), doc.groups.end(), "legend"), 1);
+  EXPECT_GE(row.legend().y, 640);
+  std::size_t legend_texts = 0;
+  for (const auto& t : doc.texts) legend_texts += t.text == "Resultant Force" ? 1 : 0;
+  EXPECT_EQ(legend_texts, 1u);
+
+  // With the legend layer off there is no strip at all.
+  options.layers.legend = false;
+  const SliceRow bare(frames, options);
+  EXPECT_EQ(bare.page().height, 640);
+  EXPECT_EQ(bare.legend().height, 0);
+  EXPECT_THROW(SliceRow({}, options), std::invalid_argument);
 }
 
 }  // namespace

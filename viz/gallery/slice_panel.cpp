@@ -14,13 +14,19 @@ namespace fdit::viz::gallery {
 namespace {
 
 const std::vector<std::string> kSettings = {
-    "query",   "step", "pick",       "batch", "time",   "final",  "dims",
-    "through", "slab", "off_slab",   "zoom",  "window", "arrows", "arrow_decades",
-    "layers",  "size", "font_scale", "dpi",   "title",  "format"};
+    "query",  "step",    "steps",      "row",      "pick",  "batch",  "time",   "final",
+    "dims",   "through", "slab",       "off_slab", "zoom",  "window", "arrows", "arrow_decades",
+    "layers", "size",    "font_scale", "dpi",      "title", "format"};
 
 std::string format(const char* pattern, double v) {
   char text[48];
   std::snprintf(text, sizeof text, pattern, v);
+  return text;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : " \u2192 ") + item;
   return text;
 }
 
@@ -73,7 +79,25 @@ class SlicePanel final : public Panel {
         {"invalid", std::to_string(invalid)},
         {"edges", std::to_string(f.tree.size())},
         {"cost", std::isfinite(f.best_cost) ? format("%.4g", f.best_cost) : "none yet"}};
-    if (const trace::RefinementStep* step = f.currentStep()) {
+    if (request_.row && f.query) {
+      // One value per panel, in the row's order: "8 → 5 → 1".
+      std::vector<std::string> steps, negatives, positives, phi;
+      for (std::size_t s : stepsToDraw(f, r)) {
+        const trace::RefinementStep& step = f.query->steps[s];
+        steps.push_back(std::to_string(s + 1));
+        negatives.push_back(std::to_string(step.negatives));
+        positives.push_back(std::to_string(step.positives));
+        phi.push_back(format("%.2f", step.phi));
+      }
+      v["query"] = std::to_string(f.query->query);
+      v["vertex"] = std::to_string(f.query->vertex);
+      v["k"] = std::to_string(f.query->k);
+      v["step"] = joined(steps);
+      v["negatives"] = joined(negatives);
+      v["positives"] = joined(positives);
+      v["phi"] = joined(phi);
+      v["steps"] = std::to_string(f.query->steps.size());
+    } else if (const trace::RefinementStep* step = f.currentStep()) {
       v["query"] = std::to_string(f.query->query);
       v["vertex"] = std::to_string(f.query->vertex);
       v["k"] = std::to_string(f.query->k);
@@ -154,7 +178,16 @@ std::unique_ptr<Panel> parseSlicePanel(const PanelSource& p) {
     r.pick = parsedSetting(y, *n, "pick", parsePickRule);
   }
   if (r.query || r.pick) r.moment = Moment::Kind::kQuery;
+  if (const YAML::Node* n = p.get("row")) {
+    if (r.moment != Moment::Kind::kQuery) y.fail(*n, "row needs a query (query: N or pick: RULE)");
+    r.row = y.boolean(*n, "row");
+  }
+  if (const YAML::Node* n = p.get("steps")) {
+    if (!r.row) y.fail(*n, "steps chooses the panels of a row; add row: true");
+    r.steps = parsedSetting(y, *n, "steps", parseSteps);
+  }
   if (const YAML::Node* n = p.get("step")) {
+    if (r.row) y.fail(*n, "a row draws several steps; choose them with steps: [...], not step");
     if (r.moment != Moment::Kind::kQuery) y.fail(*n, "step needs a query (query: N or pick: RULE)");
     const long s = y.integer(*n, "step");
     if (s < 0) y.fail(*n, "expected a step number 0 or more");

@@ -1,5 +1,6 @@
 #include "render/option_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -68,12 +69,13 @@ double parseNumber(const std::string& text, const std::string& what) {
   return value;
 }
 
-std::size_t parseIndex(const std::string& text) {
+std::size_t parseIndex(const std::string& text, const char* what = "an axis index") {
   const std::string t = trimmed(text);
   std::size_t value = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (t.empty() || ec != std::errc() || end != t.data() + t.size()) {
-    throw std::invalid_argument("expected an axis index (0, 1, ...), got '" + text + "'");
+    throw std::invalid_argument("expected " + std::string(what) + " (0, 1, ...), got '" + text +
+                                "'");
   }
   return value;
 }
@@ -131,6 +133,26 @@ std::pair<std::size_t, std::size_t> parseAxes(const std::string& text) {
   const std::size_t i = parseIndex(parts[0]), j = parseIndex(parts[1]);
   if (i == j) throw std::invalid_argument("the two axes must differ, got '" + text + "'");
   return {i, j};
+}
+
+std::vector<std::size_t> parseSteps(const std::string& text) {
+  std::vector<std::size_t> steps;
+  for (const std::string& part : split(text, ',')) {
+    const std::size_t s = parseIndex(part, "a step number");
+    if (std::find(steps.begin(), steps.end(), s) != steps.end()) {
+      throw std::invalid_argument("step " + std::to_string(s) + " is listed twice in '" + text +
+                                  "'");
+    }
+    steps.push_back(s);
+  }
+  if (steps.empty()) throw std::invalid_argument("expected step numbers separated by commas");
+  return steps;
+}
+
+std::string formatSteps(const std::vector<std::size_t>& steps) {
+  std::string text;
+  for (std::size_t s : steps) text += (text.empty() ? "" : ",") + std::to_string(s);
+  return text;
 }
 
 PageSize parsePageSize(const std::string& text) {

@@ -27,6 +27,9 @@ std::string formatLayers(const Layers& layers);
 
 // "0,1": two different axis indices.
 std::pair<std::size_t, std::size_t> parseAxes(const std::string& text);
+// "0,2,4": refinement step numbers, each once, in the order to draw them.
+std::vector<std::size_t> parseSteps(const std::string& text);
+std::string formatSteps(const std::vector<std::size_t>& steps);
 // "1200x800": the page in px.
 PageSize parsePageSize(const std::string& text);
 // "0.3,0.35,0.7,0.65": x0, y0, x1, y1 in plane coordinates, x0 < x1 and y0 < y1.

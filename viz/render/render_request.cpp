@@ -4,6 +4,7 @@
 #include "render/option_text.h"
 #include "replay/trace_frames.h"
 #include "slice/slice_figure.h"
+#include "slice/slice_row.h"
 
 namespace fdit::viz {
 namespace {
@@ -25,16 +26,25 @@ void checkFits(const FigureOptions& o, std::size_t n) {
   }
 }
 
-void write(const SliceFrame& frame, const RenderRequest& r, const std::string& path) {
+// A drawing's own refusal (a page too small for its text, ...) said about the file.
+template <class Draw>
+void write(const std::string& path, Draw draw) {
   try {
-    if (imageFormatOf(path) == ImageFormat::kPng) {
-      writeSlicePng(frame, r.figure, path, r.dpi);
-    } else {
-      writeSliceSvg(frame, r.figure, path);
-    }
+    draw(imageFormatOf(path) == ImageFormat::kPng);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("cannot draw ") + path + ": " + e.what());
   }
+}
+
+void write(const SliceFrame& frame, const RenderRequest& r, const std::string& path) {
+  write(path, [&](bool png) {
+    png ? writeSlicePng(frame, r.figure, path, r.dpi) : writeSliceSvg(frame, r.figure, path);
+  });
+}
+
+// "(a)", "(b)", ... as the paper letters its panels (numbers past "(z)").
+std::string panelLabel(std::size_t i) {
+  return "(" + (i < 26 ? std::string(1, static_cast<char>('a' + i)) : std::to_string(i + 1)) + ")";
 }
 
 }  // namespace
@@ -51,14 +61,55 @@ std::string stepFileName(const std::string& out, std::size_t step) {
   return out.substr(0, dot) + "-step" + std::to_string(step) + out.substr(dot);
 }
 
+std::vector<std::size_t> stepsToDraw(const SliceFrame& frame, const RenderRequest& r) {
+  const std::size_t count = frame.query->steps.size();
+  std::vector<std::size_t> steps = r.steps;
+  if (steps.empty()) {
+    for (std::size_t s = 0; s < count; ++s) steps.push_back(s);
+  }
+  for (std::size_t s : steps) {
+    if (s >= count) {
+      throw UsageError("query " + std::to_string(frame.query->query) + " of " + r.trace + " has " +
+                       std::to_string(count) + " refinement steps (0.." +
+                       std::to_string(count - 1) + "), so --steps cannot draw step " +
+                       std::to_string(s));
+    }
+  }
+  return steps;
+}
+
+std::vector<SliceFrame> rowFrames(const SliceFrame& frame, const RenderRequest& r) {
+  std::vector<SliceFrame> panels;
+  for (std::size_t s : stepsToDraw(frame, r)) {
+    panels.push_back(frame);
+    panels.back().step = s;
+    const std::string label = panelLabel(panels.size() - 1);
+    panels.back().title = r.title.empty() ? label : label + " " + r.title;
+  }
+  return panels;
+}
+
 SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
-  if (r.moment != Moment::Kind::kQuery && (r.pick || r.query || r.step || r.all_steps)) {
-    throw UsageError("--step, --all-steps and --pick belong to a query moment, not to --" +
-                     std::string(r.moment == Moment::Kind::kBatch  ? "batch"
-                                 : r.moment == Moment::Kind::kTime ? "time"
-                                                                   : "final"));
+  if (r.moment != Moment::Kind::kQuery &&
+      (r.pick || r.query || r.step || r.all_steps || r.row || !r.steps.empty())) {
+    throw UsageError(
+        "--step, --steps, --all-steps, --row and --pick belong to a query moment, not to --" +
+        std::string(r.moment == Moment::Kind::kBatch  ? "batch"
+                    : r.moment == Moment::Kind::kTime ? "time"
+                                                      : "final"));
   }
   if (r.all_steps && r.step) throw UsageError("--all-steps draws every step; drop --step");
+  if (r.row && r.step) {
+    throw UsageError(
+        "--row draws the query's steps side by side; choose them with --steps, "
+        "not --step");
+  }
+  if (r.row && r.all_steps) {
+    throw UsageError("--row (one file) and --all-steps (a file a step) exclude each other");
+  }
+  if (!r.steps.empty() && !r.row && !r.all_steps) {
+    throw UsageError("--steps chooses the steps that --row or --all-steps draws; give one");
+  }
   checkFits(r.figure, frames.scene().dimension);
   Moment moment;
   moment.kind = r.moment;
@@ -91,8 +142,15 @@ RenderResult renderTrace(const RenderRequest& r) {
   SliceFrame frame = requestedFrame(frames, r);
   RenderResult result;
   if (frame.query) result.query = frame.query->query;
-  if (r.all_steps) {
-    for (std::size_t s = 0; s < frame.query->steps.size(); ++s) {
+  if (r.row) {
+    const std::vector<SliceFrame> panels = rowFrames(frame, r);
+    write(r.out, [&](bool png) {
+      png ? writeSliceRowPng(panels, r.figure, r.out, r.dpi)
+          : writeSliceRowSvg(panels, r.figure, r.out);
+    });
+    result.files.push_back(r.out);
+  } else if (r.all_steps) {
+    for (std::size_t s : stepsToDraw(frame, r)) {
       frame.step = s;
       result.files.push_back(stepFileName(r.out, s));
       write(frame, r, result.files.back());
@@ -133,6 +191,8 @@ std::vector<std::string> renderArguments(const RenderRequest& r) {
       }
       if (r.step) add("--step", std::to_string(*r.step));
       if (r.all_steps) a.push_back("--all-steps");
+      if (r.row) a.push_back("--row");
+      if (!r.steps.empty()) add("--steps", formatSteps(r.steps));
       break;
   }
   const FigureOptions& o = r.figure;

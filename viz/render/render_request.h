@@ -21,6 +21,7 @@ namespace fdit::viz {
 struct RenderRequest {
   std::string trace;
   std::string out;  // FILE.png or FILE.svg; with all_steps, FILE-stepS.png for each step S
+                    // (with row, one FILE: figure.page is then each panel's size)
 
   Moment::Kind moment = Moment::Kind::kFinal;
   std::uint32_t batch = 0;             // kBatch
@@ -29,6 +30,8 @@ struct RenderRequest {
   std::optional<PickRule> pick;        // kQuery: a rule that finds it
   std::optional<std::size_t> step;     // kQuery: default the chosen step
   bool all_steps = false;              // kQuery: one file per refinement step
+  bool row = false;  // kQuery: the steps side by side in one file, one legend (Fig. 3's layout)
+  std::vector<std::size_t> steps;  // all_steps or row: these steps, in this order (default: all)
 
   FigureOptions figure;
   double dpi = 96;    // PNG only: pixels = px * dpi / 96
@@ -53,6 +56,13 @@ class TraceFrames;
 // The frame the request names: its query found by the pick rule when it has one, the step
 // the chosen one when none is given, the title set. Errors as renderTrace's.
 SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& request);
+
+// The steps --all-steps or --row draws from `frame`'s query: those the request lists (else
+// every one), each checked against the query (UsageError).
+std::vector<std::size_t> stepsToDraw(const SliceFrame& frame, const RenderRequest& request);
+// The panels --row draws: `frame` at each of those steps, titled "(a)", "(b)", ... (before
+// the request's title).
+std::vector<SliceFrame> rowFrames(const SliceFrame& frame, const RenderRequest& request);
 
 // Draws what the request asks for. UsageError for a request the trace cannot satisfy (no such
 // query, step or batch; axes or a slice point that do not fit its dimension), InputError for a

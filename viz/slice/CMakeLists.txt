@@ -15,12 +15,14 @@ target_sources(fdit_viz PRIVATE
   figure_plan.cpp
   figure_text.cpp
   measures.cpp
+  offset_canvas.cpp
   plane_to_pixel.cpp
   plot_layers.cpp
   png_writer.cpp
   slice_figure.cpp
   slice_frame.cpp
   slice_geometry.cpp
+  slice_row.cpp
   svg_canvas.cpp
 )
 target_link_libraries(fdit_viz PRIVATE PkgConfig::CAIRO PkgConfig::DEFLATE)

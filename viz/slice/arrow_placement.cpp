@@ -59,6 +59,7 @@ void placeArrows(FigurePlan& plan) {
   }
   const double decades = plan.options.arrow_decades ? *plan.options.arrow_decades
                                                     : ArrowScale::decadesSpanned(magnitudes);
+  plan.arrow_decades = decades;
   const ArrowScale scale(plan.options.arrow_scaling, magnitudes, decades);
   plan.arrow_scale = scale.describe();
   std::vector<Vec2> arrows(step.charges.size());

@@ -47,7 +47,7 @@ void drawAxes(Canvas& canvas, const FigurePlan& plan) {
   canvas.endGroup();
 }
 
-void drawLegend(Canvas& canvas, const FigurePlan& plan) {
+void drawLegend(Canvas& canvas, const FigurePlan& plan, const std::vector<LegendItem>& items) {
   using Symbol = LegendItem::Symbol;
   const double f = plan.sizes.legend_text;
   FigureSizes marks = plan.sizes;  // legend dots a little larger than the plot's, to be seen
@@ -55,7 +55,7 @@ void drawLegend(Canvas& canvas, const FigurePlan& plan) {
   marks.charge_radius = 1.5 * marks.sample_radius;
   const Vec2 half{0.95 * f, 0};
   canvas.beginGroup("legend");
-  for (const LegendItem& item : plan.legend_items) {
+  for (const LegendItem& item : items) {
     const Vec2 c = item.symbol_centre;
     switch (item.symbol) {
       case Symbol::kValid:

@@ -11,7 +11,8 @@ namespace fdit::viz {
 void drawPlot(Canvas& canvas, const FigurePlan& plan);
 // Frame, ticks, tick labels and axis names around the plot.
 void drawAxes(Canvas& canvas, const FigurePlan& plan);
-void drawLegend(Canvas& canvas, const FigurePlan& plan);
+// The legend's `items` (the plan's own, or placed elsewhere), with the plan's marks and sizes.
+void drawLegend(Canvas& canvas, const FigurePlan& plan, const std::vector<LegendItem>& items);
 void drawCaption(Canvas& canvas, const FigurePlan& plan);
 // For n > 2: the ellipsoid's extent and the resultant's components, one bar per axis.
 void drawDimensionBars(Canvas& canvas, const FigurePlan& plan);

@@ -125,6 +125,7 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   const double w = options.page.width, h = options.page.height;
   const double font = std::min(w, h) / 36 * options.font_scale;
   const double pad = 0.6 * font;
+  plan.pad = pad;
   plan.page = {0, 0, w, h};
 
   // Arrow scale text is part of the legend, so arrows are placed (with a provisional plot)
@@ -148,10 +149,10 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
     plan.caption = {pad, bottom - height, w - 2 * pad, height};
     bottom -= height + 0.3 * font;
   }
+  plan.legend_items = legendContents(plan);
   if (on.legend) {
-    plan.legend_items = legendContents(plan);
     const int rows = flowLegend(plan.legend_items, pad, w - 2 * pad, 0, plan.sizes.legend_text);
-    const double height = rows * 1.6 * plan.sizes.legend_text;
+    const double height = rows * legendRowHeight(plan.sizes.legend_text);
     plan.legend = {pad, bottom - height, w - 2 * pad, height};
     for (LegendItem& item : plan.legend_items) {
       item.symbol_centre.y += plan.legend.y;

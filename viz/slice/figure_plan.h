@@ -66,6 +66,7 @@ struct FigurePlan {
   FigureSizes sizes;
 
   Rect page, plot, legend, caption, bars;  // a switched-off block has zero height
+  double pad = 0;                          // the page's margin, px
 
   std::unordered_map<trace::SampleId, std::size_t> sample_index;  // id -> frame->samples
   std::vector<char> on_slab;                                      // per frame->samples
@@ -76,8 +77,11 @@ struct FigurePlan {
   std::optional<PlaneEllipse> informed_section;
   std::vector<std::optional<ArrowPlacement>> charge_arrows;  // per step->charges
   std::optional<ArrowPlacement> resultant;
-  std::string arrow_scale;  // ArrowScale::describe()
+  std::string arrow_scale;   // ArrowScale::describe()
+  double arrow_decades = 0;  // the log scale's range in use (given, or what the charges span)
 
+  // What the legend lists, placed in the figure's legend block (unplaced with the legend off:
+  // a row of figures draws one legend for all from these).
   std::vector<LegendItem> legend_items;
   std::vector<std::string> caption_lines;
 
@@ -96,6 +100,9 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options);
 std::vector<std::string> captionLines(const FigurePlan& plan);
 std::vector<LegendItem> legendContents(const FigurePlan& plan);
 int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font);
+inline double legendRowHeight(double font) {
+  return 1.6 * font;
+}
 // arrow_placement.cpp: the step's charge and resultant arrows (and the scale's description).
 void placeArrows(FigurePlan& plan);
 

@@ -134,7 +134,7 @@ std::vector<LegendItem> legendContents(const FigurePlan& plan) {
 
 int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font) {
   const double symbol_width = 2.2 * font, symbol_gap = 0.5 * font, item_gap = 1.4 * font;
-  const double row_height = 1.6 * font;
+  const double row_height = legendRowHeight(font);
   auto item_width = [&](const LegendItem& item) {
     return symbol_width + symbol_gap + estimateTextWidth(item.label, font);
   };

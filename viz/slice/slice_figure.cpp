@@ -1,9 +1,9 @@
 #include "slice/slice_figure.h"
 
 #include "slice/cairo_output.h"
-#include "slice/svg_canvas.h"
 #include "slice/figure_drawing.h"
 #include "slice/figure_plan.h"
+#include "slice/svg_canvas.h"
 
 namespace fdit::viz {
 
@@ -20,13 +20,16 @@ void SliceFigure::draw(Canvas& canvas) const {
   drawPlot(canvas, plan);
   if (on.measures) drawMeasures(canvas, plan);
   if (on.axes) drawAxes(canvas, plan);
-  if (on.legend) drawLegend(canvas, plan);
+  if (on.legend) viz::drawLegend(canvas, plan, plan.legend_items);
   if (on.caption) drawCaption(canvas, plan);
   if (plan.hasBars()) drawDimensionBars(canvas, plan);
 }
 
 PageSize SliceFigure::page() const {
   return plan_->options.page;
+}
+double SliceFigure::margin() const {
+  return plan_->pad;
 }
 const Slice& SliceFigure::slice() const {
   return plan_->slice;
@@ -58,6 +61,32 @@ std::vector<std::optional<SliceFigure::Arrow>> SliceFigure::chargeArrows() const
 std::optional<SliceFigure::Arrow> SliceFigure::resultantArrow() const {
   if (!plan_->resultant) return std::nullopt;
   return Arrow{plan_->resultant->tail, plan_->resultant->tip};
+}
+
+double SliceFigure::arrowDecades() const {
+  return plan_->arrow_decades;
+}
+
+std::size_t SliceFigure::legendEntries() const {
+  return plan_->legend_items.size();
+}
+
+double SliceFigure::legendHeight(double width) const {
+  std::vector<LegendItem> items = plan_->legend_items;
+  const double font = plan_->sizes.legend_text;
+  return flowLegend(items, 0, width, 0, font) * legendRowHeight(font);
+}
+
+void SliceFigure::drawLegend(Canvas& canvas, const Rect& block) const {
+  std::vector<LegendItem> items = plan_->legend_items;
+  const double font = plan_->sizes.legend_text;
+  const double height = flowLegend(items, block.x, block.width, 0, font) * legendRowHeight(font);
+  const double top = block.y + (block.height - height) / 2;
+  for (LegendItem& item : items) {
+    item.symbol_centre.y += top;
+    item.label_anchor.y += top;
+  }
+  viz::drawLegend(canvas, *plan_, items);
 }
 
 void writeSliceSvg(const SliceFrame& frame, const FigureOptions& options, const std::string& path) {

@@ -36,6 +36,7 @@ class SliceFigure {
 
   void draw(Canvas& canvas) const;
   PageSize page() const;
+  double margin() const;  // px around the page's blocks
 
   // Where things are, in the canvas's px: for tests, and for a live view mapping the mouse.
   const Slice& slice() const;
@@ -51,6 +52,16 @@ class SliceFigure {
   // Per charge of the shown step (nothing where no arrow is drawn), and the resultant.
   std::vector<std::optional<Arrow>> chargeArrows() const;
   std::optional<Arrow> resultantArrow() const;
+  // The log arrow scale's range in use: the one given, else the decades the step's charges
+  // span (0 without a query step).
+  double arrowDecades() const;
+
+  // The legend on its own, for a row of figures that shares one: the entries it lists (what
+  // the plot shows, whether or not the legend layer is on), the height it takes flowed into a
+  // block `width` px wide, and drawing it centred in `block`.
+  std::size_t legendEntries() const;
+  double legendHeight(double width) const;
+  void drawLegend(Canvas& canvas, const Rect& block) const;
 
  private:
   std::unique_ptr<FigurePlan> plan_;
