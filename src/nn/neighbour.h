@@ -24,11 +24,16 @@ struct Neighbour {
 };
 
 // The order of every result list: nearer first, ties broken by the smaller id, so results
-// are deterministic and equal to a brute-force scan.
-inline bool precedes(const Neighbour& a, const Neighbour& b) {
-  return a.squared_distance < b.squared_distance ||
-         (a.squared_distance == b.squared_distance && a.id < b.id);
-}
+// are deterministic and equal to a brute-force scan. A function object rather than a
+// function, so that the heap and sort algorithms it is handed to inline it (as a function
+// pointer it was not inlined, and took a fifth of a 2-D planner run).
+struct Precedes {
+  bool operator()(const Neighbour& a, const Neighbour& b) const {
+    return a.squared_distance < b.squared_distance ||
+           (a.squared_distance == b.squared_distance && a.id < b.id);
+  }
+};
+inline constexpr Precedes precedes{};
 
 // The first k of two result lists merged, in the same order: the k nearest of the union of
 // two disjoint point sets (e.g. the valid and the invalid samples' indices, queried with the

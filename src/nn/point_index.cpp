@@ -38,15 +38,29 @@ class KnnResult {
       return;
     }
     if (squared_distance == bound_ && id > bound_id_) return;
-    std::pop_heap(heap_.begin(), heap_.end(), precedes);
-    heap_.back() = {id, squared_distance};
-    std::push_heap(heap_.begin(), heap_.end(), precedes);
+    replaceWorst({id, squared_distance});
     updateBound();
   }
 
   void finish() { std::sort_heap(heap_.begin(), heap_.end(), precedes); }
 
  private:
+  // The worst member leaves and `n` (which precedes it) enters: one sift down from the root,
+  // where pop_heap then push_heap would walk the heap twice.
+  void replaceWorst(Neighbour n) {
+    const std::size_t size = heap_.size();
+    std::size_t hole = 0;
+    for (;;) {
+      std::size_t child = 2 * hole + 1;
+      if (child >= size) break;
+      if (child + 1 < size && precedes(heap_[child], heap_[child + 1])) ++child;
+      if (!precedes(n, heap_[child])) break;
+      heap_[hole] = heap_[child];
+      hole = child;
+    }
+    heap_[hole] = n;
+  }
+
   void updateBound() {
     bound_ = heap_.front().squared_distance;
     bound_id_ = heap_.front().id;
