@@ -7,7 +7,7 @@
 // Every measurement runs in a child forked before any OMPL generator exists, so all children
 // see the same random numbers; each is repeated and the median wall time kept.
 //
-//   fdit_bench_planner [--repeats R] [--batches B] [--quick]
+//   fdit_bench_planner [--repeats R] [--batches B] [--quick] [--only speed|tracing]
 #include <ompl/base/Planner.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -101,24 +101,7 @@ Outcome run(const std::string& scene_file, const std::string& planner_name, unsi
   return o;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int repeats = 3;
-  unsigned batches = 20;
-  bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
-    if (!std::strcmp(argv[i], "--batches") && i + 1 < argc)
-      batches = static_cast<unsigned>(std::atoi(argv[++i]));
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-  }
-  if (quick) {
-    repeats = 1;
-    batches = 5;
-  }
-  ompl::RNG::setSeed(1);  // before any generator: every child starts from here
-
+void coreSpeed(unsigned batches, int repeats) {
   std::printf("1. Core speed: own index vs OMPL GNAT, %u batches, median of %d\n", batches,
               repeats);
   std::printf("%-8s %-6s %12s %12s %10s %10s %8s  %s\n", "scene", "planner", "iters", "own it/s",
@@ -138,7 +121,9 @@ int main(int argc, char** argv) {
                   own.iterations == gnat.iterations && own.cost == gnat.cost ? "yes" : "NO");
     }
   }
+}
 
+void tracingCost(unsigned batches, int repeats) {
   std::printf(
       "\n2. Tracing cost: fdit, %u batches, median of %d, wall time relative to no observer\n",
       batches, repeats);
@@ -185,5 +170,33 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 3;
+  unsigned batches = 20;
+  bool quick = false;
+  std::string only;  // empty: both parts
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--batches") && i + 1 < argc)
+      batches = static_cast<unsigned>(std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+  }
+  if (quick) {
+    repeats = 1;
+    batches = 5;
+  }
+  if (!only.empty() && only != "speed" && only != "tracing") {
+    std::fprintf(stderr, "fdit_bench_planner: --only takes speed or tracing, not '%s'\n",
+                 only.c_str());
+    return 2;
+  }
+  ompl::RNG::setSeed(1);  // before any generator: every child starts from here
+  if (only != "tracing") coreSpeed(batches, repeats);
+  if (only != "speed") tracingCost(batches, repeats);
   return 0;
 }

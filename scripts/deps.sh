@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libompl-dev libeigen3-dev libcairo2-dev libosmesa6-dev libimgui-dev libgtest-dev
   libfcl-dev liburdfdom-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libzstd-dev
-  libnanoflann-dev libdeflate-dev zlib1g-dev
+  libnanoflann-dev libdeflate-dev
   libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )
 missing=()

@@ -11,8 +11,7 @@ target_sources(fdit_core PRIVATE
   trace_reader.cpp
   trace_writer.cpp
 )
-find_package(ZLIB REQUIRED)  # crc32 for the binary encoding's frame checksums
-target_link_libraries(fdit_core PRIVATE zstd::libzstd_shared ZLIB::ZLIB nlohmann_json::nlohmann_json
+target_link_libraries(fdit_core PRIVATE zstd::libzstd_shared PkgConfig::DEFLATE nlohmann_json::nlohmann_json
   Threads::Threads)  # the trace writer encodes on a thread of its own
 
 # The commit this build was configured from, for trace headers; empty outside a git checkout

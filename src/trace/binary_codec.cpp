@@ -1,7 +1,8 @@
 #include "trace/binary_codec.h"
 
-#include <zlib.h>
+#include <libdeflate.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "trace/schema.h"
@@ -11,9 +12,12 @@ namespace {
 
 // ---- encoding -------------------------------------------------------------------------------
 
+// Writes through a raw pointer into `out`, grown a chunk at a time and cut to the bytes used
+// by finish(): appending byte by byte to the string (a capacity check and a terminator each)
+// cost a quarter of a full trace's writing time.
 class BinaryEmitter {
  public:
-  BinaryEmitter(std::string& out, bool charges) : out_(out), charges_(charges) {}
+  BinaryEmitter(std::string& out, bool charges) : out_(out), used_(out.size()), charges_(charges) {}
 
   template <class T>
   void field(const char*, const T& value) {
@@ -33,11 +37,14 @@ class BinaryEmitter {
   }
 
   void varint(std::uint64_t v) {
+    char* p = room(kMaxVarint);
+    std::size_t n = 0;
     while (v >= 0x80) {
-      out_ += static_cast<char>((v & 0x7F) | 0x80);
+      p[n++] = static_cast<char>((v & 0x7F) | 0x80);
       v >>= 7;
     }
-    out_ += static_cast<char>(v);
+    p[n++] = static_cast<char>(v);
+    used_ -= kMaxVarint - n;
   }
   void put(std::uint64_t v) { varint(v); }
   void put(std::uint32_t v) { varint(v); }
@@ -45,15 +52,15 @@ class BinaryEmitter {
     const auto u = static_cast<std::uint32_t>(v);
     varint((u << 1) ^ (v < 0 ? 0xFFFFFFFFu : 0u));
   }
-  void put(std::int8_t v) { out_ += static_cast<char>(v); }
-  void put(bool b) { out_ += static_cast<char>(b ? 1 : 0); }
-  void put(TreeEvent::Kind k) { out_ += static_cast<char>(k); }
+  void put(std::int8_t v) { *room(1) = static_cast<char>(v); }
+  void put(bool b) { *room(1) = static_cast<char>(b ? 1 : 0); }
+  void put(TreeEvent::Kind k) { *room(1) = static_cast<char>(k); }
   void put(double x) {
     std::uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
-    char le[8];
-    for (int i = 0; i < 8; ++i) le[i] = static_cast<char>((bits >> (8 * i)) & 0xFF);
-    out_.append(le, 8);  // the compiler turns this into one store on little-endian machines
+    char* p = room(8);
+    // Little-endian whatever the machine; the compiler makes this one store on x86.
+    for (int i = 0; i < 8; ++i) p[i] = static_cast<char>((bits >> (8 * i)) & 0xFF);
   }
   template <class T>
   void put(const std::vector<T>& values) {
@@ -62,7 +69,7 @@ class BinaryEmitter {
   }
   void put(const std::string& s) {
     varint(s.size());
-    out_ += s;
+    std::memcpy(room(s.size()), s.data(), s.size());
   }
   void put(const char* s) { put(std::string(s)); }
   void put(const std::vector<std::pair<std::string, std::string>>& params) {
@@ -73,8 +80,23 @@ class BinaryEmitter {
     }
   }
 
+  // Cuts `out` to what was written; call once, after the last put.
+  void finish() { out_.resize(used_); }
+
  private:
+  static constexpr std::size_t kMaxVarint = 10;  // 64 bits, 7 a byte
+  static constexpr std::size_t kChunk = 1024;
+
+  // `n` bytes to write at, taken as used.
+  char* room(std::size_t n) {
+    if (used_ + n > out_.size()) out_.resize(used_ + std::max(n, kChunk));
+    char* p = out_.data() + used_;
+    used_ += n;
+    return p;
+  }
+
   std::string& out_;
+  std::size_t used_;
   bool charges_;
 };
 
@@ -107,6 +129,7 @@ void appendEvent(std::string& out, std::uint64_t seq, const E& e, const EncodeOp
     b.put(static_cast<std::int8_t>(eventTypeOf<E>()));
     b.varint(seq);
     describe(b, e);
+    b.finish();
   });
 }
 
@@ -244,6 +267,7 @@ void appendBinary(std::string& out, const Header& header) {
     BinaryEmitter b(out, true);
     b.put(static_cast<std::int8_t>(EventType::kHeader));
     describe(b, header);
+    b.finish();
   });
 }
 
@@ -274,9 +298,9 @@ FrameHeader readFrameHeader(const char* bytes) {
 }
 
 std::uint32_t frameChecksum(std::string_view body) {
-  // zlib's crc32 takes a uInt length; frames are far below 4 GiB (kMaxFrameBody).
-  return static_cast<std::uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+  // The CRC-32 of zlib and PNG; libdeflate's runs several times faster than zlib's (it uses
+  // the CPU's carry-less multiply), which a full trace's writing and reading both feel.
+  return libdeflate_crc32(0, body.data(), body.size());
 }
 
 Header decodeBinaryHeader(std::string_view body) {

@@ -1,7 +1,6 @@
 # Sources of this folder, added to fdit_viz: the 2D slice figure, its Canvas interface and its
 # backends: Cairo rasterises for PNG (compressed with libdeflate), SVG is written directly.
 # libdeflate compresses the PNG data (png_writer.cpp says why not libpng).
-pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_sources(fdit_viz PRIVATE
   arrow_placement.cpp
   arrow_scale.cpp

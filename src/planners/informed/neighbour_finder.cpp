@@ -140,8 +140,12 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
   out.phi = step.phi;
   resultant(x, step);
   out.resultant.assign(step.force.begin(), step.force.end());
-  out.charges.clear();
-  if (!with_charges) return;
+  if (!with_charges) {
+    out.charges.clear();
+    return;
+  }
+  // Resized, not cleared: the charges kept keep their force vectors' memory (clearing freed
+  // one vector per charge per step, and allocating it again was most of a record's cost).
   out.charges.resize(step.members.size());
   for (std::size_t i = 0; i < step.members.size(); ++i) {
     trace::Charge& c = out.charges[i];
