@@ -13,7 +13,9 @@ add_library(fdit_core STATIC
   validity/make_checker.cpp
   validity/motion_checker.cpp
   problem/ompl_problem.cpp
+  run/bench_record.cpp
   run/benchmark.cpp
+  run/cost_curves.cpp
   run/plan_run.cpp
 )
 target_include_directories(fdit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

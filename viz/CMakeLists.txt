@@ -9,4 +9,5 @@ add_subdirectory(arm3d)  # offscreen 3D view of robot scenes (OSMesa)
 add_subdirectory(replay)   # trace -> SliceFrame at a moment; query pick rules
 add_subdirectory(render)   # `fdit render` requests: options as text, trace to image files
 add_subdirectory(gallery)  # `fdit gallery`: recipes, cached runs, parallel jobs, index.html
+add_subdirectory(plots)      # `fdit bench --plots`: the paper's Fig. 6 from benchmark runs
 add_subdirectory(inspector)  # `fdit inspect` and fdit-inspect (Dear ImGui): step through a trace

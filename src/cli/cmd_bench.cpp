@@ -1,8 +1,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -12,6 +14,8 @@
 #include "cli/commands.h"
 #include "common/output_file.h"
 #include "common/usage_error.h"
+#include "plots/bench_figure.h"
+#include "run/bench_record.h"
 #include "run/benchmark.h"
 #include "scene/scene_file.h"
 
@@ -26,6 +30,8 @@ struct BenchOptions {
   double time_scale = 1.0;
   std::string out;
   std::string table;
+  std::string from;   // read the runs from this --out file instead of running them
+  std::string plots;  // folder for one Fig. 6 plot per problem
 };
 
 struct Job {
@@ -69,16 +75,71 @@ std::string runOne(const std::string& exe, const Job& j) {
   // The JSON line is the last line; OMPL may have warned before it.
   while (!out.empty() && out.back() == '\n') out.pop_back();
   const auto start = out.rfind('\n') + 1;  // npos + 1 == 0: a single line
-  if (out.compare(start, 1, "{") != 0) throw std::runtime_error("no result from: " + cmd + "\n" + out);
+  if (out.compare(start, 1, "{") != 0)
+    throw std::runtime_error("no result from: " + cmd + "\n" + out);
   return out.substr(start);
 }
 
-std::optional<double> optional(const nlohmann::json& v) {
-  return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
+// One plot per problem (PNG and SVG), from the runs' solution histories.
+void writePlots(const std::vector<BenchRun>& runs, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> problems;
+  for (const BenchRun& r : runs) {
+    if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
+      problems.push_back(r.problem);
+    }
+  }
+  for (const std::string& problem : problems) {
+    double limit = 0;
+    bool history = false, solved = false;
+    for (const BenchRun& r : runs) {
+      if (r.problem != problem) continue;
+      limit = std::max(limit, r.time_limit);
+      history = history || !r.solutions.empty();
+      solved = solved || r.solved;
+    }
+    if (solved && !history) {
+      std::cerr << "fdit bench: " << problem
+                << ": the runs hold no solution history (written by an older fdit), so no plot; "
+                   "run them again\n";
+      continue;
+    }
+    if (!(limit > 0)) {
+      std::cerr << "fdit bench: " << problem << ": the runs record no time limit, so no plot\n";
+      continue;
+    }
+    viz::BenchFigureOptions options;
+    options.title = problem;
+    const viz::BenchFigure figure(viz::benchSeries(runs, problem), limit, options);
+    for (const char* ext : {".png", ".svg"}) {
+      const std::string path = (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();
+      viz::writeBenchFigure(figure, path);
+      std::cout << path << "\n";
+    }
+  }
+}
+
+void report(const std::vector<BenchRun>& runs, const BenchOptions& o) {
+  const std::string table = benchTable(summarise(runs));
+  std::cout << table;
+  if (!o.table.empty()) {
+    OutputFile t(o.table);
+    t.stream() << table;
+    t.commit();
+  }
+  if (!o.plots.empty()) writePlots(runs, o.plots);
 }
 
 void runBench(const BenchOptions& o) {
-  if (o.scenes.empty()) throw UsageError("fdit bench needs at least one --scene (or --paper)");
+  if (!o.from.empty()) {
+    if (!o.scenes.empty() || !o.out.empty()) {
+      throw UsageError("--from reads runs already made; it takes no --scene, --paper or --out");
+    }
+    return report(readBenchRuns(o.from), o);
+  }
+  if (o.scenes.empty()) {
+    throw UsageError("fdit bench needs at least one --scene (or --paper), or --from FILE");
+  }
   std::vector<PlannerSpec> planners;
   for (const auto& p : o.planners) planners.push_back(parsePlannerSpec(p));
   std::vector<Job> jobs;
@@ -129,19 +190,13 @@ void runBench(const BenchOptions& o) {
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     auto j = nlohmann::json::parse(lines[i]);
     j["label"] = jobs[i].planner.label;
-    if (out) out->stream() << j.dump() << "\n";
-    runs.push_back({jobs[i].problem, jobs[i].planner.label, jobs[i].instance, jobs[i].seed,
-                    j["solved"].get<bool>(), optional(j["t_init"]), optional(j["c_init"]),
-                    optional(j["c_final"])});
+    const std::string line = j.dump();
+    if (out) out->stream() << line << "\n";
+    runs.push_back(benchRunFromJson(line));
+    runs.back().problem = jobs[i].problem;
   }
-  const std::string table = benchTable(summarise(runs));
-  std::cout << table;
   if (out) out->commit();
-  if (!o.table.empty()) {
-    OutputFile t(o.table);
-    t.stream() << table;
-    t.commit();
-  }
+  report(runs, o);
 }
 
 }  // namespace
@@ -173,6 +228,12 @@ void addBenchCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "Write every run as a JSON line here");
   cmd->add_option("--table", o->table, "Also write the Markdown table here");
+  cmd->add_option("--from", o->from,
+                  "Read the runs from an --out file instead of running them (table and plots "
+                  "again, no planning)");
+  cmd->add_option("--plots", o->plots,
+                  "Write the paper's Fig. 6 per problem here: success and median cost over time "
+                  "with 99 % intervals, initial solutions (fig6-PROBLEM.png and .svg)");
   cmd->callback([o] { runBench(*o); });
 }
 

@@ -156,6 +156,7 @@ void runPlan(const PlanOptions& o) {
                         {"t_init", optionalJson(r.t_init)},
                         {"c_init", optionalJson(r.c_init)},
                         {"c_final", optionalJson(r.c_final)},
+                        {"solutions", r.solutions},
                         {"wall_time", r.wall_time},
                         {"states", r.states},
                         {"state_checks", r.state_checks},
@@ -200,8 +201,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--trace", o->trace,
                   "Record every decision into a trace file (.jsonl, .jsonl.zst, .fdtrace, "
                   ".fdtrace.zst; eit and fdit only)");
-  cmd->add_option("--trace-detail", o->trace_detail,
-                  "full, or summary (no per-charge records)")
+  cmd->add_option("--trace-detail", o->trace_detail, "full, or summary (no per-charge records)")
       ->check(CLI::IsMember({"full", "summary"}))
       ->capture_default_str();
   cmd->callback([o] { runPlan(*o); });

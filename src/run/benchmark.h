@@ -25,6 +25,8 @@ struct BenchRun {
   unsigned seed = 0;
   bool solved = false;
   std::optional<double> t_init, c_init, c_final;
+  double time_limit = 0;
+  std::vector<std::pair<double, double>> solutions;  // (seconds, cost) improvements, if recorded
 };
 
 struct BenchRow {

@@ -21,21 +21,22 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
 
   const Clock::time_point t0 = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  auto noteFirst = [&](double cost) {
+  auto note = [&](double cost) {
+    if (!r.solutions.empty() && !(cost < r.solutions.back().second)) return;
+    r.solutions.emplace_back(seconds(), cost);
     if (!r.t_init) {
-      r.t_init = seconds();
+      r.t_init = r.solutions.back().first;
       r.c_init = cost;
     }
   };
-  problem.pdef->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        noteFirst(cost.value());
-      });
+  problem.pdef->setIntermediateSolutionCallback([&](const ob::Planner*,
+                                                    const std::vector<const ob::State*>&,
+                                                    const ob::Cost cost) { note(cost.value()); });
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.time));
   const ob::PlannerTerminationCondition ptc([&] {
     if (!r.t_init && problem.pdef->hasExactSolution()) {
-      noteFirst(problem.pdef->getSolutionPath()->cost(opt).value());
+      note(problem.pdef->getSolutionPath()->cost(opt).value());
     }
     return Clock::now() >= deadline;
   });
@@ -55,6 +56,9 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
       r.t_init = r.wall_time;
       r.c_init = r.c_final;
     }
+    if (r.solutions.empty() || *r.c_final < r.solutions.back().second) {
+      r.solutions.emplace_back(r.wall_time, *r.c_final);
+    }
     auto* geometric = path->as<ompl::geometric::PathGeometric>();
     for (const ob::State* s : geometric->getStates()) {
       const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -63,6 +67,7 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
   } else {
     r.t_init.reset();
     r.c_init.reset();
+    r.solutions.clear();  // approximate ones only
   }
   ob::PlannerData data(problem.si);
   planner.getPlannerData(data);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "problem/ompl_problem.h"
@@ -25,8 +26,12 @@ struct RunResult {
   std::optional<double> t_init;   // wall time of the first exact solution, seconds from start
   std::optional<double> c_init;   // its cost
   std::optional<double> c_final;  // cost of the best exact solution at the end
-  double wall_time = 0;           // the whole solve() call
-  std::uint64_t states = 0;       // vertices in the planner's data at the end
+  // Every improvement of the best exact solution as the planner reported it: (seconds from
+  // start, cost), times and costs strictly increasing and decreasing. The last is c_final; one
+  // the planner did not report as it happened is entered at the end, at wall_time.
+  std::vector<std::pair<double, double>> solutions;
+  double wall_time = 0;      // the whole solve() call
+  std::uint64_t states = 0;  // vertices in the planner's data at the end
   std::uint64_t state_checks = 0;
   std::uint64_t motion_checks = 0;
   std::vector<std::vector<double>> path;  // the final exact path, start to goal

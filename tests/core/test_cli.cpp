@@ -63,6 +63,51 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_EQ(first.substr(0, 3), "0.1");  // the path starts at the start state
 }
 
+TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 2 --time 0.3 --json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const auto& s = j["solutions"];
+  ASSERT_TRUE(s.is_array());
+  ASSERT_GE(s.size(), 2u) << r.output;  // FDIT* improves on its first solution in 0.3 s
+  EXPECT_DOUBLE_EQ(s[0][0].get<double>(), j["t_init"].get<double>());
+  EXPECT_DOUBLE_EQ(s[0][1].get<double>(), j["c_init"].get<double>());
+  EXPECT_DOUBLE_EQ(s.back()[1].get<double>(), j["c_final"].get<double>());
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    EXPECT_GT(s[i][0].get<double>(), s[i - 1][0].get<double>());  // later
+    EXPECT_LT(s[i][1].get<double>(), s[i - 1][1].get<double>());  // and better
+  }
+}
+
+TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
+  const std::string runs = (dir_ / "runs.jsonl").string(), plots = (dir_ / "plots").string();
+  const auto made = runCommand(fditCommand(
+      "bench --scene scenes/dw-r4.yaml --planner eit --planner fdit --runs 3 -j 2 --out " + runs +
+      " --plots " + plots));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  EXPECT_NE(made.output.find("| dw-r4 | eit | 3/3 |"), std::string::npos) << made.output;
+  EXPECT_NE(made.output.find("fig6-dw-r4.png"), std::string::npos) << made.output;
+  EXPECT_TRUE(fs::is_regular_file(fs::path(plots) / "fig6-dw-r4.svg"));
+
+  // The same table again from the runs file, without planning.
+  fs::remove_all(plots);
+  const auto again = runCommand(fditCommand("bench --from " + runs + " --plots " + plots));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const auto table = [](const std::string& out) { return out.substr(out.find("| problem")); };
+  EXPECT_EQ(table(again.output).substr(0, table(again.output).find("\n" + plots)),
+            table(made.output).substr(0, table(made.output).find("\n" + plots)));
+  EXPECT_TRUE(fs::is_regular_file(fs::path(plots) / "fig6-dw-r4.png"));
+
+  // A damaged line is named by file and line.
+  const std::string bad =
+      write("bad.jsonl", "{\"scene\": \"dw-r4\", \"planner\": \"eit\", \"seed\": 1}\n");
+  const auto refused = runCommand(fditCommand("bench --from " + bad));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(bad + ":1"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("no field 'solved'"), std::string::npos) << refused.output;
+}
+
 struct BadRun {
   const char* name;
   std::string args;

@@ -19,6 +19,7 @@ fdit_add_test(fdit_test_viz_render
     known_trace.cpp
     png_pixels.cpp
     svg_scan.cpp
+    test_bench_figure.cpp
     test_option_text.cpp
     test_render_trace.cpp
     test_trace_frames.cpp
