@@ -10,6 +10,7 @@
 #include "slice/cairo_output.h"
 #include "slice/plane_to_pixel.h"
 #include "slice/svg_canvas.h"
+#include "slice/text_width.h"
 
 namespace fdit::viz {
 namespace {
@@ -104,9 +105,12 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
 
   const double w = options_.page.width, h = options_.page.height;
   font_ = std::min(w, h) / 40;
-  const double pad = font_, left = pad + 4.5 * font_, right = w - pad;
+  // Room on the right for the last time label, centred on the plot's edge.
+  const double pad = font_, left = pad + 4.5 * font_, right = w - pad - 1.6 * font_;
   const double top = pad + 3.2 * font_;
-  const double legend_height = 2.2 * font_ * std::ceil(series_.size() / 4.0);
+  legend_items_.clear();
+  const int rows = flowLegend(left, right - left);
+  const double legend_height = 2.2 * font_ * rows;
   const double available = h - top - legend_height - pad - 4.3 * font_ - 1.8 * font_;
   if (!(available > 160) || !(right - left > 200)) {
     throw std::invalid_argument("the page leaves no room for the plots; make it larger");
@@ -255,18 +259,36 @@ void BenchFigure::drawCost(Canvas& canvas) const {
   canvas.endGroup();
 }
 
+std::string BenchFigure::legendLabel(std::size_t s) const {
+  return series_[s].label + " (" + std::to_string(solved_[s]) + "/" +
+         std::to_string(series_[s].runs.size()) + " solved)";
+}
+
+int BenchFigure::flowLegend(double left, double width) {
+  // Items left to right, a new row when the next would pass the right edge.
+  const double line = 2 * font_, gap = 0.5 * font_, spacing = 1.5 * font_;
+  double x = left;
+  int row = 0;
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    const double item = line + gap + estimateTextWidth(legendLabel(s), 0.85 * font_);
+    if (x > left && x + item > left + width) {
+      x = left;
+      ++row;
+    }
+    legend_items_.push_back({x, static_cast<double>(row)});
+    x += item + spacing;
+  }
+  return row + 1;
+}
+
 void BenchFigure::drawLegend(Canvas& canvas) const {
   canvas.beginGroup("legend");
-  const std::size_t columns = std::min<std::size_t>(4, series_.size());
-  const double column = legend_.width / static_cast<double>(columns);
   TextStyle label{0.85 * font_, palette::kInk, HAlign::kLeft, VAlign::kMiddle};
   for (std::size_t s = 0; s < series_.size(); ++s) {
-    const double x = legend_.x + static_cast<double>(s % columns) * column;
-    const double y = legend_.y + (static_cast<double>(s / columns) + 0.5) * 2.2 * font_;
+    const double x = legend_items_[s].x;
+    const double y = legend_.y + (legend_items_[s].y + 0.5) * 2.2 * font_;
     canvas.line({x, y}, {x + 2 * font_, y}, {colourOf(s), 0.16 * font_});
-    const std::string text = series_[s].label + " (" + std::to_string(solved_[s]) + "/" +
-                             std::to_string(series_[s].runs.size()) + " solved)";
-    canvas.text({x + 2.5 * font_, y}, text, label);
+    canvas.text({x + 2.5 * font_, y}, legendLabel(s), label);
   }
   canvas.endGroup();
 }

@@ -55,6 +55,8 @@ class BenchFigure {
   void drawSuccess(Canvas& canvas) const;
   void drawCost(Canvas& canvas) const;
   void drawLegend(Canvas& canvas) const;
+  std::string legendLabel(std::size_t series) const;
+  int flowLegend(double left, double width);  // places legend_items_; returns the rows
 
   std::vector<BenchSeries> series_;
   std::vector<std::vector<CurvePoint>> curves_;  // per series
@@ -66,6 +68,7 @@ class BenchFigure {
   double t_lo_ = 1e-3;
   double c_lo_ = 0, c_hi_ = 1;
   Rect success_plot_, cost_plot_, legend_;
+  std::vector<Vec2> legend_items_;  // per series: x in px, and the row
 };
 
 // By the file's extension: .png (at `dpi`) or .svg; std::invalid_argument for another.

@@ -15,6 +15,7 @@
 #include "slice/plane_to_pixel.h"
 #include "slice/slice_frame.h"
 #include "slice/slice_geometry.h"
+#include "slice/text_width.h"
 
 namespace fdit::viz {
 
@@ -105,9 +106,5 @@ inline double legendRowHeight(double font) {
 }
 // arrow_placement.cpp: the step's charge and resultant arrows (and the scale's description).
 void placeArrows(FigurePlan& plan);
-
-// A text's width at `size` px, estimated from DejaVu Sans's advance widths (a little over), so
-// the layout does not depend on which backend measures.
-double estimateTextWidth(const std::string& utf8, double size);
 
 }  // namespace fdit::viz
