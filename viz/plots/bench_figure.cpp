@@ -23,6 +23,10 @@ constexpr Rgba kSeriesColours[] = {
     {0.34, 0.71, 0.91}, {0.90, 0.62, 0.00}, {0.20, 0.20, 0.20}, {0.94, 0.89, 0.26},
 };
 
+Stroke gridStroke() {
+  return {mix(palette::kInk, {1, 1, 1}, 0.85), 1};
+}
+
 std::string format(const char* pattern, double v) {
   char text[48];
   std::snprintf(text, sizeof text, pattern, v);
@@ -142,7 +146,7 @@ Vec2 BenchFigure::costPixel(double time, double cost) const {
 }
 
 void BenchFigure::drawTimeAxis(Canvas& canvas, const Rect& plot, bool title) const {
-  const Stroke grid{mix(palette::kInk, {1, 1, 1}, 0.85), 1};
+  const Stroke grid = gridStroke();
   TextStyle label{0.8 * font_, palette::kInk, HAlign::kCentre, VAlign::kTop};
   for (double t = t_lo_; t <= time_limit_ * 1.0001; t *= 10) {
     const double x = timeX(t);
@@ -160,13 +164,23 @@ void BenchFigure::drawTimeAxis(Canvas& canvas, const Rect& plot, bool title) con
   }
 }
 
+void BenchFigure::closePanel(Canvas& canvas, const Rect& plot, const char* y_title) const {
+  canvas.popClip();
+  canvas.rect(plot, Style::outlined({palette::kInk, 1}));
+  TextStyle title{0.9 * font_, palette::kInk, HAlign::kCentre, VAlign::kBottom};
+  title.italic = true;
+  title.rotation = -M_PI / 2;  // reads upwards
+  canvas.text({plot.x - 3.4 * font_, plot.centre().y}, y_title, title);
+  canvas.endGroup();
+}
+
 void BenchFigure::drawSuccess(Canvas& canvas) const {
   const Rect& p = success_plot_;
   canvas.beginGroup("success");
   canvas.rect(p, Style::filled({1, 1, 1}));
   drawTimeAxis(canvas, p, false);
   TextStyle tick{0.8 * font_, palette::kInk, HAlign::kRight, VAlign::kMiddle};
-  const Stroke grid{mix(palette::kInk, {1, 1, 1}, 0.85), 1};
+  const Stroke grid = gridStroke();
   for (int percent = 0; percent <= 100; percent += 50) {
     const double y = successPixel(t_lo_, percent / 100.0).y;
     canvas.line({p.x, y}, {p.right(), y}, grid);
@@ -181,13 +195,7 @@ void BenchFigure::drawSuccess(Canvas& canvas) const {
     }
     canvas.polyline(line, {colourOf(s), 0.16 * font_});
   }
-  canvas.popClip();
-  canvas.rect(p, Style::outlined({palette::kInk, 1}));
-  TextStyle title{0.9 * font_, palette::kInk, HAlign::kCentre, VAlign::kBottom};
-  title.italic = true;
-  title.rotation = -M_PI / 2;
-  canvas.text({p.x - 3.4 * font_, p.centre().y}, "solved", title);
-  canvas.endGroup();
+  closePanel(canvas, p, "solved");
 }
 
 void BenchFigure::drawCost(Canvas& canvas) const {
@@ -198,7 +206,7 @@ void BenchFigure::drawCost(Canvas& canvas) const {
   const auto ticks = niceTicks(c_lo_, c_hi_, 6);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
   TextStyle tick{0.8 * font_, palette::kInk, HAlign::kRight, VAlign::kMiddle};
-  const Stroke grid{mix(palette::kInk, {1, 1, 1}, 0.85), 1};
+  const Stroke grid = gridStroke();
   for (double c : ticks) {
     if (c < c_lo_ || c > c_hi_) continue;
     canvas.line({p.x, costY(c)}, {p.right(), costY(c)}, grid);
@@ -250,13 +258,7 @@ void BenchFigure::drawCost(Canvas& canvas) const {
     for (double y : {y0, y1}) canvas.line({centre.x - cap, y}, {centre.x + cap, y}, arm);
     canvas.circle(centre, 0.32 * font_, Style::filledOutlined(colourOf(s), {palette::kInk, 1}));
   }
-  canvas.popClip();
-  canvas.rect(p, Style::outlined({palette::kInk, 1}));
-  TextStyle title{0.9 * font_, palette::kInk, HAlign::kCentre, VAlign::kBottom};
-  title.italic = true;
-  title.rotation = -M_PI / 2;
-  canvas.text({p.x - 3.4 * font_, p.centre().y}, "median cost", title);
-  canvas.endGroup();
+  closePanel(canvas, p, "median cost");
 }
 
 std::string BenchFigure::legendLabel(std::size_t s) const {

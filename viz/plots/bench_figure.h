@@ -55,6 +55,8 @@ class BenchFigure {
   void drawSuccess(Canvas& canvas) const;
   void drawCost(Canvas& canvas) const;
   void drawLegend(Canvas& canvas) const;
+  // Ends a panel begun with beginGroup and pushClip: its frame and its y axis's title.
+  void closePanel(Canvas& canvas, const Rect& plot, const char* y_title) const;
   std::string legendLabel(std::size_t series) const;
   int flowLegend(double left, double width);  // places legend_items_; returns the rows
 
