@@ -199,6 +199,10 @@ TEST_F(GalleryCli, RecipeMistakesAreOneMessageAtTheirLine) {
        "a.yaml:6:11: step needs a query"},
       {"figure: x\n" + run + "panels:\n  - name: \"b\"\n    for_each: {batch: [1, 2]}\n",
        "needs {batch} in its name"},
+      {"figure: x\n" + run + "panels:\n  - name: a\n    query: 0\n    steps: [0, 1]\n",
+       "a.yaml:6:12: steps chooses the panels of a row; add row: true"},
+      {"figure: x\n" + run + "panels:\n  - name: a\n    query: 0\n    row: true\n    step: 1\n",
+       "a.yaml:7:11: a row draws several steps; choose them with steps: [...], not step"},
   };
   for (const Case& c : cases) {
     const std::string file = recipe("a.yaml", c.text);
@@ -224,7 +228,7 @@ TEST(ShippedGallery, Fig3sQueryFallsFromAboutHalfNegativeToBelowPhiMax) {
   const std::string out = viz::test::outputPath("fig3");
   const auto r = runCommand(fditCommand("gallery gallery --only fig3 --out " + out));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const std::string panel : {"a", "b", "c"}) {
+  for (const std::string panel : {"a", "b", "c", "row"}) {
     EXPECT_TRUE(fs::is_regular_file(out + "/fig3-" + panel + ".png")) << panel;
     EXPECT_TRUE(fs::is_regular_file(out + "/fig3-" + panel + ".svg")) << panel;
   }
