@@ -19,7 +19,7 @@ struct RenderOptions {
   std::optional<std::size_t> step;
   std::optional<std::uint32_t> batch;
   std::optional<double> time;
-  bool final = false, all_steps = false, row = false;
+  bool final = false, all_steps = false, row = false, all_batches = false;
   std::string steps, pick, dims, through, off_slab, zoom, window, arrows, layers, size, title;
   std::optional<double> slab, arrow_decades, font_scale, dpi;
 };
@@ -38,9 +38,10 @@ RenderRequest requestOf(const RenderOptions& o) {
   RenderRequest r;
   r.trace = o.trace;
   r.out = o.out;
-  if (o.batch) {
+  if (o.batch || o.all_batches) {
     r.moment = Moment::Kind::kBatch;
-    r.batch = *o.batch;
+    r.batch = o.batch.value_or(0);
+    r.all_batches = o.all_batches;
   } else if (o.time) {
     r.moment = Moment::Kind::kTime;
     r.time = *o.time;
@@ -87,7 +88,10 @@ void addRenderCommand(CLI::App& app) {
       "render", "Draw one moment of a trace on a 2D slice: a query step, a batch, a time, the end");
   cmd->add_option("trace", o->trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();
-  cmd->add_option("--out", o->out, "Image to write: FILE.png or FILE.svg")->required();
+  cmd->add_option("--out", o->out,
+                  "Image to write: FILE.png or FILE.svg; FILE.html: one page that steps through "
+                  "the frames (--all-steps, --all-batches)")
+      ->required();
 
   auto* moments = cmd->add_option_group("moment", "Which moment (default: --final)");
   auto* query = moments->add_option("--query", o->query, "Query N, with one of its steps");
@@ -104,12 +108,16 @@ void addRenderCommand(CLI::App& app) {
   moments->add_option("--steps", o->steps,
                       "With --row or --all-steps: these steps only, e.g. 0,2,4 (default: all)");
   auto* batch = moments->add_option("--batch", o->batch, "The state once batch B is done");
+  auto* all_batches =
+      moments->add_flag("--all-batches", o->all_batches,
+                        "The state after every batch: FILE-batch1.png, ... (or one .html page)");
   auto* time =
       moments->add_option("--time", o->time, "The state at T seconds (batch and solution times)");
   auto* final = moments->add_flag("--final", o->final, "The state at the end of the trace");
   query->excludes(pick);
   for (CLI::Option* a : {query, pick}) a->excludes(batch)->excludes(time)->excludes(final);
-  batch->excludes(time)->excludes(final);
+  batch->excludes(time)->excludes(final)->excludes(all_batches);
+  for (CLI::Option* a : {query, pick, time, final}) a->excludes(all_batches);
   time->excludes(final);
 
   auto* look = cmd->add_option_group("figure", "What the figure shows and how");

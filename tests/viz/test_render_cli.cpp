@@ -96,7 +96,7 @@ TEST_F(RenderCli, BadRequestsAreOneMessageAndExitCodeTwo) {
       {"--final --dims 1 --out " + out("x.png"), "--dims 1: expected two axis indices"},
       {"--final --layers=-trees --out " + out("x.png"), "unknown layer 'trees'"},
       {"--batch 99 --out " + out("x.png"), "has no batch 99; its batches are 0..2"},
-      {"--final --out " + out("x.jpg"), "must end in .png or .svg"},
+      {"--final --out " + out("x.jpg"), "must end in .png, .svg or .html"},
       {"--batch 1 --step 2 --out " + out("x.png"), "belong to a query moment"},
       {"--query 0 --row --steps 0,0 --out " + out("x.png"), "step 0 is listed twice"},
       {"--query 0 --row --steps 1,x --out " + out("x.png"), "expected a step number"},

@@ -197,6 +197,79 @@ TEST_F(RenderTrace, ARowDrawsTheStepsSideBySideOverOneLegend) {
                     palette::kResultantForce));
 }
 
+// The frames of a stepper page: each figure's label, whether it starts hidden, and its SVG.
+struct PageFrame {
+  std::string label;
+  bool hidden = false;
+  std::string svg;
+};
+
+std::string fromBase64(const std::string& text) {
+  const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    bits = bits << 6 | static_cast<std::uint32_t>(digits.find(c));
+    if ((count += 6) >= 8) out += static_cast<char>((bits >> (count -= 8)) & 0xFF);
+  }
+  return out;
+}
+
+std::vector<PageFrame> pageFrames(const std::string& html) {
+  std::vector<PageFrame> frames;
+  const std::string open = "<figure data-label=\"", data = "base64,";
+  for (auto at = html.find(open); at != std::string::npos; at = html.find(open, at + 1)) {
+    PageFrame f;
+    const auto label_end = html.find('"', at + open.size());
+    f.label = html.substr(at + open.size(), label_end - at - open.size());
+    f.hidden = html.compare(label_end + 1, 7, " hidden") == 0;
+    const auto from = html.find(data, label_end) + data.size();
+    f.svg = fromBase64(html.substr(from, html.find('"', from) - from));
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+TEST_F(RenderTrace, AnHtmlPageStepsThroughTheQuerysStepsOrTheRunsBatches) {
+  RenderRequest r = queryRequest(test::outputPath("steps.html"));
+  r.query = test::kLaterQuery;  // two steps
+  r.all_steps = true;
+  r.figure.page = {400, 420};
+  ASSERT_EQ(renderTrace(r).files, std::vector<std::string>{r.out});
+  const std::vector<PageFrame> steps = pageFrames(slurp(r.out));
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].label, "query 6, step 1 of 2");
+  EXPECT_EQ(steps[1].label, "query 6, step 2 of 2 (chosen)");
+  EXPECT_FALSE(steps[0].hidden);  // without the script the page shows the first
+  EXPECT_TRUE(steps[1].hidden);
+  for (const PageFrame& f : steps) {
+    const test::SvgDocument doc = test::scanSvg(f.svg);
+    EXPECT_EQ(doc.width, "400px");
+    EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 2u);  // plot and legend
+  }
+
+  RenderRequest b;
+  b.trace = trace_;
+  b.moment = Moment::Kind::kBatch;
+  b.all_batches = true;
+  b.out = test::outputPath("batches.html");
+  renderTrace(b);
+  const std::vector<PageFrame> batches = pageFrames(slurp(b.out));
+  TraceFrames frames(trace_);
+  ASSERT_EQ(batches.size(), frames.index().batchNumbers().size());
+  EXPECT_EQ(batches.back().label,
+            "after batch " + std::to_string(frames.index().batchNumbers().back()));
+
+  // The same batches as separate images.
+  b.out = test::outputPath("batch.png");
+  const RenderResult files = renderTrace(b);
+  ASSERT_EQ(files.files.size(), batches.size());
+  EXPECT_EQ(files.files.back(), batchFileName(b.out, frames.index().batchNumbers().back()));
+  for (const std::string& f : files.files) EXPECT_TRUE(std::filesystem::is_regular_file(f)) << f;
+}
+
 TEST_F(RenderTrace, TheMeasuresLayerBracketsTheCorridorsGap) {
   RenderRequest r;
   r.trace = trace_;
@@ -250,8 +323,17 @@ TEST_F(RenderTrace, RequestsTheTraceCannotMeetAreUsageErrors) {
             std::string::npos)
       << message(r);
   r.steps.clear();
-  r.out = test::outputPath("render-bad.jpg");
-  EXPECT_NE(message(r).find("must end in .png or .svg"), std::string::npos);
+  r.row = true;
+  r.out = test::outputPath("render-bad.html");
+  EXPECT_NE(message(r).find("--row draws one image"), std::string::npos) << message(r);
+  r.row = false;
+  r.moment = Moment::Kind::kBatch;
+  r.all_batches = true;
+  r.step = 0;
+  EXPECT_NE(message(r).find("--all-batches draws the state after every batch"), std::string::npos)
+      << message(r);
+  r = queryRequest(test::outputPath("render-bad.jpg"));
+  EXPECT_NE(message(r).find("must end in .png, .svg or .html"), std::string::npos);
 }
 
 }  // namespace

@@ -1,10 +1,14 @@
 #include "render/render_request.h"
 
+#include <sstream>
+
 #include "common/usage_error.h"
+#include "render/html_stepper.h"
 #include "render/option_text.h"
 #include "replay/trace_frames.h"
 #include "slice/slice_figure.h"
 #include "slice/slice_row.h"
+#include "slice/svg_canvas.h"
 
 namespace fdit::viz {
 namespace {
@@ -42,6 +46,27 @@ void write(const SliceFrame& frame, const RenderRequest& r, const std::string& p
   });
 }
 
+// The frames as one stepper page: each drawn to SVG text, labelled.
+void writeStepper(const std::vector<std::pair<std::string, SliceFrame>>& frames,
+                  const RenderRequest& r, const std::string& title) {
+  std::vector<StepperFrame> pages;
+  write(r.out, [&](bool) {
+    for (const auto& [label, frame] : frames) {
+      const SliceFigure figure(frame, r.figure);
+      std::ostringstream svg;
+      writeSvg(svg, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
+      pages.push_back({label, svg.str()});
+    }
+  });
+  writeHtmlStepper(r.out, title, pages);
+}
+
+std::string stepLabel(const SliceFrame& f, std::size_t step) {
+  const trace::QueryEvent& q = *f.query;
+  return "query " + std::to_string(q.query) + ", step " + std::to_string(step + 1) + " of " +
+         std::to_string(q.steps.size()) + (step == q.chosen_step ? " (chosen)" : "");
+}
+
 // "(a)", "(b)", ... as the paper letters its panels (numbers past "(z)").
 std::string panelLabel(std::size_t i) {
   return "(" + (i < 26 ? std::string(1, static_cast<char>('a' + i)) : std::to_string(i + 1)) + ")";
@@ -52,13 +77,26 @@ std::string panelLabel(std::size_t i) {
 ImageFormat imageFormatOf(const std::string& path) {
   if (endsWith(path, ".png")) return ImageFormat::kPng;
   if (endsWith(path, ".svg")) return ImageFormat::kSvg;
+  if (endsWith(path, ".html")) return ImageFormat::kHtml;
   throw UsageError("the output " + (path.empty() ? std::string("(none given)") : path) +
-                   " must end in .png or .svg");
+                   " must end in .png, .svg or .html");
 }
 
-std::string stepFileName(const std::string& out, std::size_t step) {
+namespace {
+
+std::string numberedFileName(const std::string& out, const char* what, std::uint64_t n) {
   const auto dot = out.rfind('.');
-  return out.substr(0, dot) + "-step" + std::to_string(step) + out.substr(dot);
+  return out.substr(0, dot) + "-" + what + std::to_string(n) + out.substr(dot);
+}
+
+}  // namespace
+
+std::string stepFileName(const std::string& out, std::size_t step) {
+  return numberedFileName(out, "step", step);
+}
+
+std::string batchFileName(const std::string& out, std::uint32_t batch) {
+  return numberedFileName(out, "batch", batch);
 }
 
 std::vector<std::size_t> stepsToDraw(const SliceFrame& frame, const RenderRequest& r) {
@@ -137,12 +175,60 @@ SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
 }
 
 RenderResult renderTrace(const RenderRequest& r) {
-  imageFormatOf(r.out);  // before the trace is read
+  const ImageFormat format = imageFormatOf(r.out);  // before the trace is read
+  if (format == ImageFormat::kHtml && r.row) {
+    throw UsageError(
+        "--row draws one image; write it as .png or .svg (an .html page steps "
+        "through --all-steps instead)");
+  }
   TraceFrames frames(r.trace);
-  SliceFrame frame = requestedFrame(frames, r);
   RenderResult result;
+  const std::string title = r.title.empty() ? r.trace : r.title;
+  if (r.all_batches) {
+    if (r.moment != Moment::Kind::kBatch || r.row || r.all_steps || r.step || !r.steps.empty() ||
+        r.pick || r.query) {
+      throw UsageError(
+          "--all-batches draws the state after every batch; it takes no --query, "
+          "--pick, --step(s), --time, --final, --row or --all-steps");
+    }
+    checkFits(r.figure, frames.scene().dimension);
+    std::vector<std::pair<std::string, SliceFrame>> batches;
+    for (std::uint32_t b : frames.index().batchNumbers()) {
+      Moment m;
+      m.kind = Moment::Kind::kBatch;
+      m.batch = b;
+      SliceFrame f = frames.frame(m);
+      f.title = r.title;
+      batches.emplace_back("after batch " + std::to_string(b), std::move(f));
+    }
+    if (format == ImageFormat::kHtml) {
+      writeStepper(batches, r, title);
+      result.files.push_back(r.out);
+    } else {
+      for (std::size_t i = 0; i < batches.size(); ++i) {
+        result.files.push_back(batchFileName(r.out, batches[i].second.batch));
+        write(batches[i].second, r, result.files.back());
+      }
+    }
+    result.warnings = frames.warnings();
+    return result;
+  }
+  SliceFrame frame = requestedFrame(frames, r);
   if (frame.query) result.query = frame.query->query;
-  if (r.row) {
+  if (format == ImageFormat::kHtml) {
+    std::vector<std::pair<std::string, SliceFrame>> pages;
+    if (r.all_steps) {
+      for (std::size_t s : stepsToDraw(frame, r)) {
+        frame.step = s;
+        pages.emplace_back(stepLabel(frame, s), frame);
+      }
+    } else {
+      pages.emplace_back(frame.query ? stepLabel(frame, frame.step) : "the moment asked for",
+                         frame);
+    }
+    writeStepper(pages, r, title);
+    result.files.push_back(r.out);
+  } else if (r.row) {
     const std::vector<SliceFrame> panels = rowFrames(frame, r);
     write(r.out, [&](bool png) {
       png ? writeSliceRowPng(panels, r.figure, r.out, r.dpi)
@@ -178,7 +264,11 @@ std::vector<std::string> renderArguments(const RenderRequest& r) {
     case Moment::Kind::kFinal:
       break;
     case Moment::Kind::kBatch:
-      add("--batch", std::to_string(r.batch));
+      if (r.all_batches) {
+        a.push_back("--all-batches");
+      } else {
+        add("--batch", std::to_string(r.batch));
+      }
       break;
     case Moment::Kind::kTime:
       add("--time", formatNumber(r.time));

@@ -20,8 +20,10 @@ namespace fdit::viz {
 
 struct RenderRequest {
   std::string trace;
-  std::string out;  // FILE.png or FILE.svg; with all_steps, FILE-stepS.png for each step S
-                    // (with row, one FILE: figure.page is then each panel's size)
+  // FILE.png or FILE.svg; with all_steps, FILE-stepS.png for each step S (with row, one FILE:
+  // figure.page is then each panel's size). FILE.html: one page that steps through the frames
+  // (all_steps, all_batches, or the one moment).
+  std::string out;
 
   Moment::Kind moment = Moment::Kind::kFinal;
   std::uint32_t batch = 0;             // kBatch
@@ -31,6 +33,7 @@ struct RenderRequest {
   std::optional<std::size_t> step;     // kQuery: default the chosen step
   bool all_steps = false;              // kQuery: one file per refinement step
   bool row = false;  // kQuery: the steps side by side in one file, one legend (Fig. 3's layout)
+  bool all_batches = false;  // kBatch: the state after every batch, one file each (FILE-batchB)
   std::vector<std::size_t> steps;  // all_steps or row: these steps, in this order (default: all)
 
   FigureOptions figure;
@@ -39,11 +42,12 @@ struct RenderRequest {
 };
 
 // Output formats by the file's extension.
-enum class ImageFormat { kPng, kSvg };
-// UsageError unless `path` ends in .png or .svg.
+enum class ImageFormat { kPng, kSvg, kHtml };
+// UsageError unless `path` ends in .png, .svg or .html.
 ImageFormat imageFormatOf(const std::string& path);
-// FILE.png -> FILE-step2.png.
+// FILE.png -> FILE-step2.png, FILE-batch3.png.
 std::string stepFileName(const std::string& out, std::size_t step);
+std::string batchFileName(const std::string& out, std::uint32_t batch);
 
 struct RenderResult {
   std::vector<std::string> files;      // written, in order
