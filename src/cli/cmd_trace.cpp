@@ -12,6 +12,7 @@
 #include "common/usage_error.h"
 #include "trace/json_codec.h"
 #include "trace/replay.h"
+#include "trace/trace_diff.h"
 #include "trace/trace_index.h"
 #include "trace/trace_reader.h"
 #include "trace/trace_writer.h"
@@ -259,6 +260,17 @@ void runConvert(const ConvertOptions& o) {
   std::cout << "\n";
 }
 
+struct DiffOptions {
+  std::string a, b;
+};
+
+// Like diff(1): exit 0 when every decision is the same, 1 when the runs part somewhere.
+void runDiff(const DiffOptions& o) {
+  const trace::TraceDiff d = trace::diffTraces(o.a, o.b);
+  std::cout << trace::describeDiff(d);
+  if (d.first) throw CLI::RuntimeError(1);
+}
+
 struct QueryOptions {
   std::string file;
   std::uint64_t query = 0;
@@ -316,6 +328,15 @@ void addTraceCommand(CLI::App& app) {
   c->add_option("--detail", conv->detail, "full or summary (default: the input's)")
       ->check(CLI::IsMember({"full", "summary"}));
   c->callback([conv] { runConvert(*conv); });
+
+  auto diff = std::make_shared<DiffOptions>();
+  CLI::App* d = trace->add_subcommand(
+      "diff",
+      "Where two runs part: header differences, the first record whose decisions differ "
+      "(wall-clock fields aside), neighbour sets of matching queries; exit 0 same, 1 differ");
+  d->add_option("a", diff->a, "First trace")->required();
+  d->add_option("b", diff->b, "Second trace")->required();
+  d->callback([diff] { runDiff(*diff); });
 
   auto query = std::make_shared<QueryOptions>();
   CLI::App* q =

@@ -8,6 +8,7 @@ target_sources(fdit_core PRIVATE
   replay.cpp
   synthetic_trace.cpp
   trace_index.cpp
+  trace_diff.cpp
   trace_reader.cpp
   trace_writer.cpp
 )

@@ -1,5 +1,6 @@
 // `fdit trace ...` and `fdit plan --trace`, driven the way a user drives them.
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "scene/scene_file.h"
@@ -195,6 +196,51 @@ TEST_F(TraceTest, SameSeedAndBatchesGiveTheSameTraceButForClocks) {
     for (std::size_t i = 0; i < a.size(); ++i)
       ASSERT_EQ(a[i], b[i]) << planner << " line " << i + 1;
   }
+}
+
+TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
+  auto plan = [&](const std::string& planner, const std::string& name) {
+    const auto r = fdit("plan --scene " + scene("dw-r4.yaml") + " --planner " + planner +
+                        " --seed 3 --batches 3 --time 30 --trace " + file(name));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  };
+  plan("fdit", "fdit.fdtrace");
+  plan("fdit", "fdit-again.jsonl.zst");  // the same run in the other encoding
+  plan("eit", "eit.fdtrace");
+  plan("fdit --set variant=reference", "reference.fdtrace");
+
+  const auto same = fdit("trace diff " + file("fdit.fdtrace") + " " + file("fdit-again.jsonl.zst"));
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("first       none"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("headers     the same run set-up"), std::string::npos);
+
+  // FDIT* bends the neighbour search, so the runs part at a query's neighbours; the trace
+  // numbers samples differently (it keeps invalid ones) and the comparison is not fooled.
+  const auto parted = fdit("trace diff " + file("eit.fdtrace") + " " + file("fdit.fdtrace"));
+  EXPECT_EQ(parted.exit_code, 1) << parted.output;
+  EXPECT_NE(parted.output.find("header      planner: eit -> fdit"), std::string::npos);
+  EXPECT_NE(parted.output.find(": neighbours only in A:"), std::string::npos) << parted.output;
+
+  // The authors'-code reading of FDIT* widens the query and then keeps only the plain k-NN of
+  // the valid samples: exactly EIT*'s neighbours, so every decision is EIT*'s.
+  const auto reference =
+      fdit("trace diff " + file("eit.fdtrace") + " " + file("reference.fdtrace"));
+  EXPECT_EQ(reference.exit_code, 0) << reference.output;
+  EXPECT_NE(reference.output.find("parameter variant: paper -> reference"), std::string::npos);
+  EXPECT_NE(reference.output.find("mean Jaccard 1.000"), std::string::npos) << reference.output;
+
+  // A run cut short is compared as far as it goes.
+  std::filesystem::copy_file(file("fdit.fdtrace"), file("cut.fdtrace"));
+  std::filesystem::resize_file(file("cut.fdtrace"),
+                               std::filesystem::file_size(file("cut.fdtrace")) / 2);
+  const auto cut = fdit("trace diff " + file("fdit.fdtrace") + " " + file("cut.fdtrace"));
+  EXPECT_EQ(cut.exit_code, 1) << cut.output;
+  EXPECT_NE(cut.output.find("B ends here; A goes on"), std::string::npos) << cut.output;
+  EXPECT_NE(cut.output.find("(truncated)"), std::string::npos) << cut.output;
+
+  const auto bad = fdit("trace diff " + file("fdit.fdtrace") + " " + file("none.fdtrace"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("none.fdtrace"), std::string::npos) << bad.output;
 }
 
 }  // namespace
