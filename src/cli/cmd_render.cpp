@@ -24,16 +24,6 @@ struct RenderOptions {
   std::optional<double> slab, arrow_decades, font_scale, dpi;
 };
 
-// A parser's std::invalid_argument becomes a usage error naming the option.
-template <class F>
-auto parsed(const char* option, const std::string& text, F parse) {
-  try {
-    return parse(text);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(option) + " " + text + ": " + e.what());
-  }
-}
-
 RenderRequest requestOf(const RenderOptions& o) {
   RenderRequest r;
   r.trace = o.trace;
@@ -49,25 +39,26 @@ RenderRequest requestOf(const RenderOptions& o) {
     r.moment = Moment::Kind::kQuery;
   }
   r.query = o.query;
-  if (!o.pick.empty()) r.pick = parsed("--pick", o.pick, parsePickRule);
+  if (!o.pick.empty()) r.pick = parsedOption("--pick", o.pick, parsePickRule);
   r.step = o.step;
   r.all_steps = o.all_steps;
   r.row = o.row;
-  if (!o.steps.empty()) r.steps = parsed("--steps", o.steps, parseSteps);
+  if (!o.steps.empty()) r.steps = parsedOption("--steps", o.steps, parseSteps);
 
   FigureOptions& f = r.figure;
-  if (!o.dims.empty()) f.axes = parsed("--dims", o.dims, parseAxes);
-  if (!o.through.empty()) f.through = parsed("--through", o.through, parseNumbers);
+  if (!o.dims.empty()) f.axes = parsedOption("--dims", o.dims, parseAxes);
+  if (!o.through.empty()) f.through = parsedOption("--through", o.through, parseNumbers);
   f.slab_half_width = o.slab;
-  if (!o.off_slab.empty()) f.off_slab = parsed("--off-slab", o.off_slab, parseOffSlab);
-  if (!o.zoom.empty()) f.zoom = parsed("--zoom", o.zoom, parseZoom);
-  if (!o.window.empty()) f.window = parsed("--window", o.window, parseWindow);
-  if (!o.arrows.empty()) f.arrow_scaling = parsed("--arrows", o.arrows, parseArrowScaling);
+  if (!o.off_slab.empty()) f.off_slab = parsedOption("--off-slab", o.off_slab, parseOffSlab);
+  if (!o.zoom.empty()) f.zoom = parsedOption("--zoom", o.zoom, parseZoom);
+  if (!o.window.empty()) f.window = parsedOption("--window", o.window, parseWindow);
+  if (!o.arrows.empty()) f.arrow_scaling = parsedOption("--arrows", o.arrows, parseArrowScaling);
   f.arrow_decades = o.arrow_decades;
   if (!o.layers.empty()) {
-    f.layers = parsed("--layers", o.layers, [](const std::string& t) { return parseLayers(t); });
+    f.layers =
+        parsedOption("--layers", o.layers, [](const std::string& t) { return parseLayers(t); });
   }
-  if (!o.size.empty()) f.page = parsed("--size", o.size, parsePageSize);
+  if (!o.size.empty()) f.page = parsedOption("--size", o.size, parsePageSize);
   if (o.font_scale) f.font_scale = *o.font_scale;
   if (o.dpi) r.dpi = *o.dpi;
   r.title = o.title;

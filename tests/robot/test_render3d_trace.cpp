@@ -14,6 +14,7 @@
 #include "arm_pixels.h"
 #include "robot_fixture.h"
 #include "robot_trace.h"
+#include "support/read_file.h"
 #include "support/run_command.h"
 #include "viz/png_pixels.h"
 
@@ -26,13 +27,6 @@ using robot::testing::shelfScene;
 constexpr int kWidth = 320, kHeight = 240;
 // Eye and target in metres: the robot seen from the front right, all of it inside the image.
 const std::string kLook = "look:0.6,-3.2,1.4,-0.1,0.1,0.6";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class Render3dTrace : public ::testing::Test {
  protected:

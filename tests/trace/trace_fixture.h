@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support/read_file.h"
 #include "trace/json_codec.h"
 #include "trace/synthetic_trace.h"
 #include "trace/trace_reader.h"
@@ -94,13 +95,6 @@ inline std::vector<Record> readAll(const std::string& path, bool* truncated = nu
   while (reader.next(r)) out.push_back(r);
   if (truncated) *truncated = reader.truncated();
   return out;
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 inline void spit(const std::string& path, const std::string& bytes) {

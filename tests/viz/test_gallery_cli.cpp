@@ -13,6 +13,7 @@
 #include "gallery/recipe.h"
 #include "known_trace.h"
 #include "png_pixels.h"
+#include "support/read_file.h"
 #include "support/run_command.h"
 #include "trace/trace_index.h"
 
@@ -20,13 +21,6 @@ namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string unescapeHtml(std::string s) {
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{

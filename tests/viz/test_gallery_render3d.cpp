@@ -15,19 +15,13 @@
 #include "gallery/recipe.h"
 #include "known_trace.h"
 #include "png_pixels.h"
+#include "support/read_file.h"
 #include "support/run_command.h"
 
 namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // How much of the picture is not the 3D view's background.
 double drawnShare(const std::string& png_file) {

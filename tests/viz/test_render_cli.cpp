@@ -12,19 +12,13 @@
 
 #include "known_trace.h"
 #include "png_pixels.h"
+#include "support/read_file.h"
 #include "support/run_command.h"
 
 namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class RenderCli : public ::testing::Test {
  protected:

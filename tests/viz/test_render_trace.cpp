@@ -18,6 +18,7 @@
 #include "replay/trace_frames.h"
 #include "slice/slice_figure.h"
 #include "slice/slice_row.h"
+#include "support/read_file.h"
 #include "svg_scan.h"
 
 namespace fdit::viz {
@@ -38,13 +39,6 @@ const Rgba kWhite{1, 1, 1};
 
 bool isArrow(const test::SvgPath& p) {
   return test::isPolygon(p, 7);
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class RenderTrace : public ::testing::Test {

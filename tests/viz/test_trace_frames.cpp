@@ -17,6 +17,7 @@
 #include "known_trace.h"
 #include "replay/query_pick.h"
 #include "replay/trace_frames.h"
+#include "support/read_file.h"
 
 namespace fdit::viz {
 namespace {
@@ -123,13 +124,6 @@ INSTANTIATE_TEST_SUITE_P(Encodings, TraceFramesTest,
                            std::replace(n.begin(), n.end(), '.', '_');
                            return n;
                          });
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(TraceFramesTruncated, DrawsWhatTheWholeRecordsHoldAndWarns) {
   const std::string whole = test::outputPath("whole.jsonl"), cut = test::outputPath("cut.jsonl");

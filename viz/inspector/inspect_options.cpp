@@ -7,21 +7,9 @@
 #include "render/option_text.h"
 
 namespace fdit::viz {
-namespace {
-
-template <class F>
-auto parsed(const char* option, const std::string& text, F parse) {
-  try {
-    return parse(text);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(option) + " " + text + ": " + e.what());
-  }
-}
-
-}  // namespace
 
 PageSize inspectSize(const InspectOptions& o) {
-  const PageSize size = parsed("--size", o.size, parsePageSize);
+  const PageSize size = parsedOption("--size", o.size, parsePageSize);
   if (size.width < 320 || size.height < 320 || size.width > 8192 || size.height > 8192 ||
       size.width != static_cast<int>(size.width) || size.height != static_cast<int>(size.height)) {
     throw UsageError("--size " + o.size + ": the inspector needs whole pixels, 320 to 8192 a side");
@@ -31,10 +19,10 @@ PageSize inspectSize(const InspectOptions& o) {
 
 InspectorState initialState(const InspectOptions& o, InspectorSession& session) {
   InspectorState state;
-  if (!o.dims.empty()) state.dims = parsed("--dims", o.dims, parseAxes);
-  if (!o.zoom.empty()) state.zoom = parsed("--zoom", o.zoom, parseZoom);
+  if (!o.dims.empty()) state.dims = parsedOption("--dims", o.dims, parseAxes);
+  if (!o.zoom.empty()) state.zoom = parsedOption("--zoom", o.zoom, parseZoom);
   if (!o.layers.empty()) {
-    state.layers = parsed("--layers", o.layers, [](const std::string& t) {
+    state.layers = parsedOption("--layers", o.layers, [](const std::string& t) {
       return parseLayers(t, InspectorState::inspectorLayers());
     });
   }
@@ -48,7 +36,7 @@ InspectorState initialState(const InspectOptions& o, InspectorSession& session) 
     r.moment = Moment::Kind::kQuery;
   }
   r.query = o.query;
-  if (!o.pick.empty()) r.pick = parsed("--pick", o.pick, parsePickRule);
+  if (!o.pick.empty()) r.pick = parsedOption("--pick", o.pick, parsePickRule);
   r.step = o.step;
   r.figure = figureOptions(state, {1200, 1200});
   const SliceFrame frame = requestedFrame(session.frames(), r);

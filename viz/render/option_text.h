@@ -5,10 +5,12 @@
 // throws std::invalid_argument with a message saying what was expected; callers add where.
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "common/usage_error.h"
 #include "slice/figure_options.h"
 
 namespace fdit::viz {
@@ -43,6 +45,17 @@ ArrowScaling parseArrowScaling(const std::string& text);  // log | linear
 const char* arrowScalingName(ArrowScaling scaling);
 OffSlab parseOffSlab(const std::string& text);  // fade | hide
 const char* offSlabName(OffSlab off_slab);
+
+// Runs one of the parsers above on an option's text; its std::invalid_argument becomes a
+// UsageError naming the option and the text ("--size 12: ...").
+template <class F>
+auto parsedOption(const char* option, const std::string& text, F parse) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(option) + " " + text + ": " + e.what());
+  }
+}
 
 // Numbers written so they read back exactly (shortest round-trip form).
 std::string formatNumber(double value);
