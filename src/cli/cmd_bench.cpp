@@ -193,7 +193,6 @@ void runBench(const BenchOptions& o) {
     const std::string line = j.dump();
     if (out) out->stream() << line << "\n";
     runs.push_back(benchRunFromJson(line));
-    runs.back().problem = jobs[i].problem;
   }
   if (out) out->commit();
   report(runs, o);

@@ -40,10 +40,6 @@ std::string decadeLabel(double t) {
   return format("%g s", t);
 }
 
-MedianEstimate medianOf(std::vector<double> values, double confidence) {
-  return medianWithInterval(values, confidence);
-}
-
 }  // namespace
 
 std::vector<BenchSeries> benchSeries(const std::vector<BenchRun>& runs,
@@ -86,8 +82,8 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
       first = std::min(first, run.front().first);
     }
     solved_.push_back(t_init.size());
-    t_init_.push_back(medianOf(t_init, options_.confidence));
-    c_init_.push_back(medianOf(c_init, options_.confidence));
+    t_init_.push_back(medianWithInterval(t_init, options_.confidence));
+    c_init_.push_back(medianWithInterval(c_init, options_.confidence));
     for (const CurvePoint& p : curves_.back()) {
       for (double c : {p.cost.median, p.cost.lower, p.cost.upper}) {
         if (std::isfinite(c)) costs.push_back(c);
