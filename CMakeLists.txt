@@ -16,10 +16,14 @@ option(FDIT_WERROR "Treat the project's own warnings as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FditDependencies)
 include(FditWarnings)
+include(FditLibrary)
 
-add_subdirectory(src)
-add_subdirectory(viz)
-add_subdirectory(src/cli)
+add_subdirectory(src)   # the core: scene -> plan -> trace -> bench records
+add_subdirectory(viz)   # everything that draws, from traces and records
+add_subdirectory(apps)  # the executables: fdit, fdit-inspect
+if(FDIT_BUILD_TESTS OR FDIT_BUILD_BENCH)
+  add_subdirectory(tests/support)  # fixtures the tests and the benchmarks share
+endif()
 if(FDIT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -7,17 +7,17 @@ target_link_libraries(fdit_bench_render PRIVATE fdit_viz_examples fdit_warnings)
 # Exact k-NN: PointIndex (k-d tree, scan) vs OMPL's GNAT and nanoflann (src/nn).
 find_package(nanoflann REQUIRED)
 add_executable(fdit_bench_knn knn_bench.cpp)
-target_link_libraries(fdit_bench_knn PRIVATE fdit_core nanoflann::nanoflann fdit_warnings)
+target_link_libraries(fdit_bench_knn PRIVATE fdit::nn fdit::force fdit::common fdit_ompl nanoflann::nanoflann fdit_warnings)
 
 # Trace encode/decode throughput and size per 1000 queries in R^2/R^8/R^16 (src/trace).
 add_executable(fdit_bench_trace trace_bench.cpp)
-target_link_libraries(fdit_bench_trace PRIVATE fdit_core fdit_warnings)
+target_link_libraries(fdit_bench_trace PRIVATE fdit::trace fdit::common fdit_test_support fdit_warnings)
 
 # The planner core on its own index vs on OMPL's GNAT, and the cost of tracing (src/planners).
 add_executable(fdit_bench_planner planner_bench.cpp)
-target_link_libraries(fdit_bench_planner PRIVATE fdit_core fdit_warnings)
+target_link_libraries(fdit_bench_planner PRIVATE fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit::force fdit_warnings)
 
 # The robot scene: FCL collision checks per second, the 3D frame and a 20-ghost path image
 # (src/robot, viz/arm3d).
 add_executable(fdit_bench_robot robot_bench.cpp)
-target_link_libraries(fdit_bench_robot PRIVATE fdit_viz fdit_warnings)
+target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::scene fdit::robot fdit::common fdit_warnings)

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "common/rng.h"
-#include "force/search_shape.h"
-#include "nn/point_index.h"
+#include "fdit/common/rng.h"
+#include "fdit/force/search_shape.h"
+#include "fdit/nn/point_index.h"
 
 namespace {
 

@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "planners/registry.h"
-#include "run/plan_run.h"
-#include "scene/scene_file.h"
-#include "trace/header.h"
-#include "trace/trace_writer.h"
+#include "fdit/planners/registry.h"
+#include "fdit/run/plan_run.h"
+#include "fdit/scene/scene_file.h"
+#include "fdit/trace/header.h"
+#include "fdit/trace/trace_writer.h"
 
 namespace {
 

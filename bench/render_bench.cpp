@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "common/output_file.h"
-#include "slice/cairo_output.h"
-#include "slice/examples/example_frames.h"
-#include "slice/slice_figure.h"
+#include "fdit/common/output_file.h"
+#include "fdit/viz/slice/cairo_output.h"
+#include "fdit/viz/slice/examples/example_frames.h"
+#include "fdit/viz/slice/slice_figure.h"
 
 namespace {
 

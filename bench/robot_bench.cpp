@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "arm3d/arm_figure.h"
-#include "arm3d/camera.h"
-#include "arm3d/offscreen_view.h"
-#include "common/rng.h"
-#include "robot/motion_bound.h"
-#include "robot/robot_checker.h"
-#include "scene/scene_file.h"
+#include "fdit/common/rng.h"
+#include "fdit/robot/motion_bound.h"
+#include "fdit/robot/robot_checker.h"
+#include "fdit/scene/scene_checkers.h"
+#include "fdit/scene/scene_file.h"
+#include "fdit/viz/arm3d/arm_figure.h"
+#include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/arm3d/offscreen_view.h"
 
 namespace {
 
@@ -51,7 +52,7 @@ void report(const char* what, const CheckRate& r) {
 int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : "scenes/darko-shelf.yaml";
   const fdit::Scene scene = fdit::loadSceneFile(file);
-  const fdit::robot::RobotChecker checker(scene);
+  const auto checker = fdit::makeRobotChecker(scene);
   const std::size_t n = scene.dimension;
   fdit::StableRng rng(2024);
 

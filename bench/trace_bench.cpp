@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "common/rng.h"
-#include "trace/synthetic_trace.h"
-#include "trace/trace_index.h"
-#include "trace/trace_reader.h"
-#include "trace/trace_writer.h"
+#include "fdit/common/rng.h"
+#include "fdit/trace/trace_index.h"
+#include "fdit/trace/trace_reader.h"
+#include "fdit/trace/trace_writer.h"
+#include "support/synthetic_trace.h"
 
 namespace {
 

@@ -12,7 +12,7 @@ find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# PNG compression (viz) and the CRC-32 of binary trace frames (src/trace).
+# PNG compression (viz) and the CRC-32 of binary trace frames (src/fdit/trace).
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 if(FDIT_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,5 +1,14 @@
 include(GoogleTest)
 
+# Every core library, and every drawing one (until each suite names its own).
+add_library(fdit_all_core INTERFACE)
+target_link_libraries(fdit_all_core INTERFACE fdit::common fdit::nn fdit::force fdit::validity
+  fdit::robot fdit::scene fdit::trace fdit::planners fdit::run fdit::bench fdit_test_support)
+add_library(fdit_all_viz INTERFACE)
+target_link_libraries(fdit_all_viz INTERFACE fdit_all_core fdit::viz_common fdit::viz_gl
+  fdit::viz_slice fdit::viz_replay fdit::viz_arm3d fdit::viz_render fdit::viz_plots
+  fdit::viz_gallery fdit::viz_inspector fdit::viz_inspector_offscreen fdit::cli fdit_viz_examples)
+
 # fdit_add_test(<name> SOURCES <files...> [LIBS <targets...>]): one GoogleTest executable whose
 # cases ctest discovers. Tests run from the source tree so they can read scenes/ and fixtures.
 function(fdit_add_test name)

@@ -3,9 +3,9 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "planners/registry.h"
-#include "run/plan_run.h"
-#include "scene/scene_file.h"
+#include "fdit/planners/registry.h"
+#include "fdit/run/plan_run.h"
+#include "fdit/scene/scene_file.h"
 #include "support/path_check.h"
 #include "support/planner_case.h"
 

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <limits>
 
-#include "common/input_error.h"
-#include "run/bench_record.h"
-#include "run/cost_curves.h"
+#include "fdit/bench/bench_record.h"
+#include "fdit/bench/cost_curves.h"
+#include "fdit/common/input_error.h"
 
 namespace fdit {
 namespace {

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "common/rng.h"
-#include "scene/generators.h"
-#include "validity/box_world.h"
+#include "fdit/common/rng.h"
+#include "fdit/scene/generators.h"
+#include "fdit/validity/box_world.h"
 
 namespace fdit {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "common/rng.h"
+#include "fdit/common/rng.h"
 
 namespace fdit {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "common/input_error.h"
-#include "scene/scene_file.h"
+#include "fdit/common/input_error.h"
+#include "fdit/scene/scene_file.h"
 #include "scene_text.h"
 
 namespace fdit {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/rng.h"
-#include "validity/box_motion.h"
-#include "validity/box_world.h"
-#include "validity/discrete_motion.h"
+#include "fdit/common/rng.h"
+#include "fdit/validity/box_motion.h"
+#include "fdit/validity/box_world.h"
+#include "fdit/validity/discrete_motion.h"
 
 namespace fdit {
 namespace {

@@ -7,8 +7,8 @@
 #include <map>
 #include <vector>
 
-#include "nn/metric.h"
-#include "nn/neighbour.h"
+#include "fdit/nn/metric.h"
+#include "fdit/nn/neighbour.h"
 
 namespace fdit::nn::testing {
 

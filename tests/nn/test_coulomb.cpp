@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "force/charge_set.h"
-#include "force/coulomb.h"
+#include "fdit/force/charge_set.h"
+#include "fdit/force/coulomb.h"
 
 namespace fdit::force {
 namespace {

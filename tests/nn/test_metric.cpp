@@ -4,8 +4,8 @@
 #include <limits>
 #include <vector>
 
-#include "common/rng.h"
-#include "nn/metric.h"
+#include "fdit/common/rng.h"
+#include "fdit/nn/metric.h"
 
 namespace fdit::nn {
 namespace {

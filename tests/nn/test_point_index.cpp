@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "brute_force.h"
-#include "common/rng.h"
-#include "force/search_shape.h"
-#include "nn/point_index.h"
+#include "fdit/common/rng.h"
+#include "fdit/force/search_shape.h"
+#include "fdit/nn/point_index.h"
 
 namespace fdit::nn {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "force/rgg_parameters.h"
+#include "fdit/force/rgg_parameters.h"
 
 namespace fdit::force {
 namespace {

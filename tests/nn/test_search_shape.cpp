@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "force/search_shape.h"
+#include "fdit/force/search_shape.h"
 
 namespace fdit::force {
 namespace {

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "planners/registry.h"
-#include "run/plan_run.h"
-#include "scene/scene_file.h"
+#include "fdit/planners/registry.h"
+#include "fdit/run/plan_run.h"
+#include "fdit/scene/scene_file.h"
 #include "support/recording_observer.h"
 
 namespace fdit {

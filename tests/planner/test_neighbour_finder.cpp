@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "planners/informed/neighbour_finder.h"
+#include "fdit/planners/informed/neighbour_finder.h"
 
 namespace fdit::planning {
 namespace {

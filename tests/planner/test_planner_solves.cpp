@@ -3,10 +3,10 @@
 
 #include <set>
 
+#include "fdit/scene/scene_checkers.h"
 #include "planner_run.h"
 #include "support/path_check.h"
 #include "support/planner_case.h"
-#include "validity/make_checker.h"
 
 namespace fdit {
 namespace {

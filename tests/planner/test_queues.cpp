@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "planners/informed/edge_memory.h"
-#include "planners/informed/forward_queue.h"
-#include "planners/informed/reverse_queue.h"
+#include "fdit/planners/informed/edge_memory.h"
+#include "fdit/planners/informed/forward_queue.h"
+#include "fdit/planners/informed/reverse_queue.h"
 
 namespace fdit::planning {
 namespace {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "arm3d/camera.h"
-#include "palette.h"
-#include "robot/robot_checker.h"
+#include "fdit/robot/robot_checker.h"
+#include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/common/palette.h"
 
 namespace fdit::viz::test {
 

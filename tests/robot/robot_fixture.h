@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "robot/robot_checker.h"
-#include "robot/robot_task.h"
-#include "scene/scene_file.h"
+#include "fdit/robot/robot_checker.h"
+#include "fdit/robot/robot_task.h"
+#include "fdit/scene/scene_file.h"
 
 namespace fdit::robot::testing {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "fdit/trace/header.h"
+#include "fdit/trace/trace_writer.h"
 #include "robot_fixture.h"
-#include "trace/header.h"
-#include "trace/trace_writer.h"
 
 namespace fdit::robot::testing {
 

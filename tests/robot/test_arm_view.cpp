@@ -3,11 +3,12 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "arm3d/arm_figure.h"
-#include "arm3d/camera.h"
-#include "arm3d/offscreen_view.h"
 #include "arm_pixels.h"
-#include "common/usage_error.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/scene/scene_checkers.h"
+#include "fdit/viz/arm3d/arm_figure.h"
+#include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/arm3d/offscreen_view.h"
 #include "robot_fixture.h"
 #include "viz/png_pixels.h"
 
@@ -67,7 +68,7 @@ TEST(ArmView, ArmPixelsAreWhereForwardKinematicsPutsTheLinks) {
   spec.ground_grid = false;
   const Rendered r = render(spec, "front");
   const Rgba background = r.figure.drawing.background;
-  robot::RobotChecker checker(scene);
+  const auto checker = makeRobotChecker(scene);
   const auto at = [&r](int x, int y) { return r.image.at(x, y); };
   const auto checks = test::expectRobotAloneAt(at, kWidth, kHeight, r.camera, checker, scene.start,
                                                background, "start");

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "robot/robot_checker.h"
+#include "fdit/robot/robot_checker.h"
+#include "fdit/scene/scene_checkers.h"
 #include "robot_fixture.h"
-#include "validity/make_checker.h"
 
 namespace fdit::robot {
 namespace {
@@ -34,14 +34,14 @@ Eigen::AlignedBox3d worldExtent(const RobotTask& task, const std::string& label)
 
 TEST(Collision, StartAndGoalAreFree) {
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   EXPECT_TRUE(c.isValid(s.start.data())) << describeContacts(c, s.start.data());
   EXPECT_TRUE(c.isValid(s.goal.data())) << describeContacts(c, s.goal.data());
 }
 
 TEST(Collision, StartHoldsTheContainerJustAboveThePallet) {
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   const auto box = carriedExtent(c, s.start);
   const auto pallet = worldExtent(c.task(), "pallet");
   EXPECT_NEAR(box.min().z() - pallet.max().z(), 0.020, 1e-4);
@@ -51,7 +51,7 @@ TEST(Collision, StartHoldsTheContainerJustAboveThePallet) {
 
 TEST(Collision, GoalHasTheContainerInTheSlotWithFiveMillimetresEachSide) {
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   const auto& task = c.task();
   const auto box = carriedExtent(c, s.goal);
   const auto left = worldExtent(task, "large container left");
@@ -74,7 +74,7 @@ TEST(Collision, ShiftingAlongTheSlotTellsInsideFromTouching) {
   // The base joint moves everything along x, across the slot: 4 mm keeps 1 mm of clearance,
   // 5.1 mm pushes the container 0.1 mm into a large container.
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   const auto& task = c.task();
   for (const double sign : {-1.0, 1.0}) {
     const BodyId wall =
@@ -91,7 +91,7 @@ TEST(Collision, ShiftingAlongTheSlotTellsInsideFromTouching) {
 
 TEST(Collision, ClearlyFreeAndClearlyInTheShelf) {
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   const auto& task = c.task();
   // The container held in front of the shelf, well clear of everything.
   const std::vector<double> free = {0.0,       0.125546,  -0.565639, -0.087192,
@@ -117,7 +117,7 @@ TEST(Collision, ClearlyFreeAndClearlyInTheShelf) {
 
 TEST(Collision, SelfCollisionIsCheckedBetweenNonAdjacentLinksOnly) {
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   const auto& task = c.task();
   RobotCollision collision(task);
   auto link = [&](const char* n) { return linkBody(task, n); };
@@ -139,7 +139,7 @@ TEST(Collision, SelfCollisionIsCheckedBetweenNonAdjacentLinksOnly) {
 
 TEST(Collision, OutOfBoundsIsInvalid) {
   const Scene& s = shelfScene();
-  RobotChecker c(s);
+  const auto c = makeRobotChecker(s);
   std::vector<double> q = s.goal;
   q[4] = -0.05;  // panda_joint4's upper limit is -0.0698
   EXPECT_FALSE(c.isValid(q.data()));

@@ -4,10 +4,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/input_error.h"
-#include "common/rng.h"
-#include "robot/forward_kinematics.h"
-#include "robot/robot_model.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/rng.h"
+#include "fdit/robot/forward_kinematics.h"
+#include "fdit/robot/robot_model.h"
 
 namespace fdit::robot {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "common/rng.h"
-#include "robot/motion_bound.h"
+#include "fdit/common/rng.h"
+#include "fdit/robot/motion_bound.h"
 #include "robot_fixture.h"
 
 namespace fdit::robot {

@@ -8,10 +8,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "arm3d/arm_figure.h"
-#include "arm3d/camera.h"
-#include "arm3d/draw_list.h"
 #include "arm_pixels.h"
+#include "fdit/scene/scene_checkers.h"
+#include "fdit/viz/arm3d/arm_figure.h"
+#include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/arm3d/draw_list.h"
 #include "robot_fixture.h"
 #include "robot_trace.h"
 #include "support/read_file.h"
@@ -59,7 +60,7 @@ class Render3dTrace : public ::testing::Test {
     ASSERT_EQ(png.width(), kWidth);
     ASSERT_EQ(png.height(), kHeight);
     const viz::Camera camera = viz::cameraFromSpec(kLook, {}, double(kWidth) / kHeight);
-    const robot::RobotChecker checker(shelfScene());
+    const auto checker = makeRobotChecker(shelfScene());
     const auto at = [&png](int x, int y) { return png.at({x + 0.5, y + 0.5}); };
     const auto checks = viz::test::expectRobotAloneAt(at, kWidth, kHeight, camera, checker, q,
                                                       viz::DrawList{}.background, what);

@@ -3,11 +3,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/input_error.h"
-#include "common/rng.h"
-#include "robot/robot_checker.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/rng.h"
+#include "fdit/robot/robot_checker.h"
+#include "fdit/scene/scene_checkers.h"
+#include "fdit/scene/scene_file.h"
 #include "robot_fixture.h"
-#include "scene/scene_file.h"
 
 namespace fdit {
 namespace {
@@ -80,7 +81,8 @@ TEST(RobotSceneFile, WrittenBackItNeedsNoOtherFile) {
   EXPECT_EQ(back.lower, s.lower);
   EXPECT_EQ(back.resolution, s.resolution);
   // Same answers everywhere.
-  robot::RobotChecker a(s), b(back);
+  const auto a = makeRobotChecker(s);
+  const auto b = makeRobotChecker(back);
   StableRng rng(5);
   std::vector<double> q(8);
   for (int i = 0; i < 500; ++i) {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "scene/scene.h"
-#include "validity/discrete_motion.h"
-#include "validity/state_checker.h"
+#include "fdit/scene/scene.h"
+#include "fdit/validity/discrete_motion.h"
+#include "fdit/validity/state_checker.h"
 
 namespace fdit {
 

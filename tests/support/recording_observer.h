@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "trace/observer.h"
+#include "fdit/trace/observer.h"
 
 namespace fdit {
 

@@ -1,10 +1,10 @@
 // Damaged records and foreign schemas are clear errors naming the file, the byte and the line
 // (or record); random damage never crashes the reader.
 
-#include "common/input_error.h"
-#include "common/rng.h"
-#include "trace/binary_codec.h"
-#include "trace/replay.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/rng.h"
+#include "fdit/trace/binary_codec.h"
+#include "fdit/trace/replay.h"
 #include "trace_fixture.h"
 
 namespace fdit::trace {

@@ -1,6 +1,6 @@
 // Random access through the index returns exactly what a front-to-back read returns.
 
-#include "trace/trace_index.h"
+#include "fdit/trace/trace_index.h"
 #include "trace_fixture.h"
 
 namespace fdit::trace {

@@ -1,7 +1,7 @@
 // ReplayState rebuilds what a renderer draws, and refuses events that contradict it.
 
-#include "trace/replay.h"
-#include "trace/trace_index.h"
+#include "fdit/trace/replay.h"
+#include "fdit/trace/trace_index.h"
 #include "trace_fixture.h"
 
 namespace fdit::trace {

@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "scene/scene_file.h"
+#include "fdit/scene/scene_file.h"
+#include "fdit/trace/replay.h"
+#include "fdit/trace/trace_index.h"
 #include "support/run_command.h"
-#include "trace/replay.h"
-#include "trace/trace_index.h"
 #include "trace_fixture.h"
 
 namespace fdit::trace {

@@ -6,7 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "common/input_error.h"
+#include "fdit/common/input_error.h"
 #include "trace_fixture.h"
 
 namespace fdit::trace {

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "fdit/trace/json_codec.h"
+#include "fdit/trace/trace_reader.h"
+#include "fdit/trace/trace_writer.h"
 #include "support/read_file.h"
-#include "trace/json_codec.h"
-#include "trace/synthetic_trace.h"
-#include "trace/trace_reader.h"
-#include "trace/trace_writer.h"
+#include "support/synthetic_trace.h"
 
 namespace fdit::trace {
 

@@ -10,7 +10,7 @@ fdit_add_test(fdit_test_viz_slice
     test_slice_geometry.cpp
     test_slice_png.cpp
     test_slice_svg.cpp
-  LIBS fdit_viz fdit_viz_examples PkgConfig::CAIRO)
+  LIBS fdit_all_viz  PkgConfig::CAIRO)
 
 # Trace -> frame -> image: moments, `fdit render`'s requests and option text.
 fdit_add_test(fdit_test_viz_render
@@ -23,7 +23,7 @@ fdit_add_test(fdit_test_viz_render
     test_option_text.cpp
     test_render_trace.cpp
     test_trace_frames.cpp
-  LIBS fdit_viz PkgConfig::CAIRO)
+  LIBS fdit_all_viz PkgConfig::CAIRO)
 
 # `fdit render` and `fdit gallery` run as a user runs them.
 fdit_add_test(fdit_test_viz_cli
@@ -34,7 +34,7 @@ fdit_add_test(fdit_test_viz_cli
     test_gallery_cli.cpp
     test_gallery_render3d.cpp
     test_render_cli.cpp
-  LIBS fdit_viz PkgConfig::CAIRO)
+  LIBS fdit_all_viz PkgConfig::CAIRO)
 
 # The inspector (Dear ImGui): its state moves, its canvas, its input and its headless screenshot.
 fdit_add_test(fdit_test_viz_inspector
@@ -47,7 +47,7 @@ fdit_add_test(fdit_test_viz_inspector
     test_inspector_screenshot.cpp
     test_polygon_fill.cpp
     test_trace_navigator.cpp
-  LIBS fdit_inspector_offscreen PkgConfig::CAIRO)
+  LIBS fdit_all_viz PkgConfig::CAIRO)
 
 # `fdit inspect --screenshot` and the fdit-inspect window as a user runs them.
 fdit_add_test(fdit_test_viz_inspect_cli
@@ -56,7 +56,7 @@ fdit_add_test(fdit_test_viz_inspect_cli
     known_trace.cpp
     png_pixels.cpp
     test_inspect_cli.cpp
-  LIBS fdit_inspector PkgConfig::CAIRO)
+  LIBS fdit_all_viz PkgConfig::CAIRO)
 add_dependencies(fdit_test_viz_inspect_cli fdit)
 if(TARGET fdit-inspect)
   target_compile_definitions(fdit_test_viz_inspect_cli PRIVATE

@@ -5,8 +5,8 @@
 
 #include <cstddef>
 
+#include "fdit/viz/slice/vec2.h"
 #include "png_pixels.h"
-#include "slice/vec2.h"
 
 namespace fdit::viz::test {
 

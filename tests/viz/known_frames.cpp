@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "scene/generators.h"
+#include "fdit/scene/generators.h"
 
 namespace fdit::viz::test {
 namespace {

@@ -2,7 +2,7 @@
 
 // Small hand-built frames whose every position the tests know.
 
-#include "slice/slice_frame.h"
+#include "fdit/viz/slice/slice_frame.h"
 
 namespace fdit::viz::test {
 

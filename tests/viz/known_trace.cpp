@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "fdit/scene/scene_file.h"
+#include "fdit/trace/header.h"
+#include "fdit/trace/trace_writer.h"
 #include "known_frames.h"
-#include "scene/scene_file.h"
-#include "trace/header.h"
-#include "trace/trace_writer.h"
 
 namespace fdit::viz::test {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "slice/slice_frame.h"
+#include "fdit/viz/slice/slice_frame.h"
 
 namespace fdit::viz::test {
 

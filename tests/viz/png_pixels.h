@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "palette.h"
-#include "slice/vec2.h"
+#include "fdit/viz/common/palette.h"
+#include "fdit/viz/slice/vec2.h"
 
 namespace fdit::viz::test {
 

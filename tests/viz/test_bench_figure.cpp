@@ -6,10 +6,10 @@
 
 #include <sstream>
 
+#include "fdit/viz/plots/bench_figure.h"
+#include "fdit/viz/slice/svg_canvas.h"
 #include "known_trace.h"
-#include "plots/bench_figure.h"
 #include "png_pixels.h"
-#include "slice/svg_canvas.h"
 #include "svg_scan.h"
 
 namespace fdit::viz {

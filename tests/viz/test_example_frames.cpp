@@ -5,10 +5,10 @@
 
 #include <sstream>
 
-#include "slice/cairo_output.h"
-#include "slice/svg_canvas.h"
-#include "slice/examples/example_frames.h"
-#include "slice/slice_figure.h"
+#include "fdit/viz/slice/cairo_output.h"
+#include "fdit/viz/slice/examples/example_frames.h"
+#include "fdit/viz/slice/slice_figure.h"
+#include "fdit/viz/slice/svg_canvas.h"
 #include "svg_scan.h"
 
 namespace fdit::viz {

@@ -10,12 +10,12 @@
 #include <regex>
 #include <sstream>
 
-#include "gallery/recipe.h"
+#include "fdit/trace/trace_index.h"
+#include "fdit/viz/gallery/recipe.h"
 #include "known_trace.h"
 #include "png_pixels.h"
 #include "support/read_file.h"
 #include "support/run_command.h"
-#include "trace/trace_index.h"
 
 namespace fdit {
 namespace {

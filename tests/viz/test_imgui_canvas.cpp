@@ -9,10 +9,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "inspector/gl3_renderer.h"
-#include "inspector/imgui_canvas.h"
-#include "inspector/inspector_context.h"
-#include "osmesa_surface.h"
+#include "fdit/viz/gl/osmesa_surface.h"
+#include "fdit/viz/inspector/gl3_renderer.h"
+#include "fdit/viz/inspector/imgui_canvas.h"
+#include "fdit/viz/inspector/inspector_context.h"
 #include "png_pixels.h"
 
 namespace fdit::viz {

@@ -10,8 +10,8 @@
 #include <filesystem>
 
 #include "colour_share.h"
-#include "inspector/inspector_context.h"
-#include "inspector/inspector_ui.h"
+#include "fdit/viz/inspector/inspector_context.h"
+#include "fdit/viz/inspector/inspector_ui.h"
 #include "known_trace.h"
 #include "png_pixels.h"
 #include "support/run_command.h"

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
-#include "inspector/offscreen_inspector.h"
+#include "fdit/viz/inspector/offscreen_inspector.h"
 #include "known_trace.h"
 
 namespace fdit::viz {

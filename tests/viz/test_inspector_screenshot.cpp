@@ -13,11 +13,11 @@
 #include <map>
 
 #include "colour_share.h"
-#include "inspector/inspector_context.h"
-#include "inspector/offscreen_inspector.h"
+#include "fdit/viz/inspector/inspector_context.h"
+#include "fdit/viz/inspector/offscreen_inspector.h"
+#include "fdit/viz/render/render_request.h"
 #include "known_trace.h"
 #include "png_pixels.h"
-#include "render/render_request.h"
 #include "support/run_command.h"
 
 namespace fdit::viz {

@@ -5,8 +5,8 @@
 
 #include <stdexcept>
 
-#include "render/option_text.h"
-#include "render/render_request.h"
+#include "fdit/viz/render/option_text.h"
+#include "fdit/viz/render/render_request.h"
 
 namespace fdit::viz {
 namespace {

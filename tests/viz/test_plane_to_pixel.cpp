@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "slice/arrow_scale.h"
-#include "slice/canvas.h"
-#include "slice/plane_to_pixel.h"
+#include "fdit/viz/slice/arrow_scale.h"
+#include "fdit/viz/slice/canvas.h"
+#include "fdit/viz/slice/plane_to_pixel.h"
 
 namespace fdit::viz {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "inspector/polygon_fill.h"
-#include "slice/canvas.h"
+#include "fdit/viz/inspector/polygon_fill.h"
+#include "fdit/viz/slice/canvas.h"
 
 namespace fdit::viz {
 namespace {

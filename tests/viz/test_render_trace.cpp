@@ -10,14 +10,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/usage_error.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/viz/render/render_request.h"
+#include "fdit/viz/replay/trace_frames.h"
+#include "fdit/viz/slice/slice_figure.h"
+#include "fdit/viz/slice/slice_row.h"
 #include "known_frames.h"
 #include "known_trace.h"
 #include "png_pixels.h"
-#include "render/render_request.h"
-#include "replay/trace_frames.h"
-#include "slice/slice_figure.h"
-#include "slice/slice_row.h"
 #include "support/read_file.h"
 #include "svg_scan.h"
 

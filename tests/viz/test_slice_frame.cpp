@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "fdit/viz/slice/slice_figure.h"
 #include "known_frames.h"
-#include "slice/slice_figure.h"
 
 namespace fdit::viz {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "common/rng.h"
-#include "slice/slice_geometry.h"
+#include "fdit/common/rng.h"
+#include "fdit/viz/slice/slice_geometry.h"
 
 namespace fdit::viz {
 namespace {

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "fdit/viz/slice/plane_to_pixel.h"
+#include "fdit/viz/slice/slice_figure.h"
 #include "known_frames.h"
 #include "png_pixels.h"
-#include "slice/plane_to_pixel.h"
-#include "slice/slice_figure.h"
 
 namespace fdit::viz {
 namespace {

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "fdit/viz/slice/cairo_output.h"
+#include "fdit/viz/slice/plane_to_pixel.h"
+#include "fdit/viz/slice/slice_figure.h"
+#include "fdit/viz/slice/slice_row.h"
+#include "fdit/viz/slice/svg_canvas.h"
 #include "known_frames.h"
-#include "slice/cairo_output.h"
-#include "slice/plane_to_pixel.h"
-#include "slice/slice_figure.h"
-#include "slice/slice_row.h"
-#include "slice/svg_canvas.h"
 #include "svg_scan.h"
 
 namespace fdit::viz {

@@ -11,12 +11,12 @@
 #include <functional>
 #include <sstream>
 
-#include "common/input_error.h"
-#include "common/usage_error.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/viz/replay/query_pick.h"
+#include "fdit/viz/replay/trace_frames.h"
 #include "known_frames.h"
 #include "known_trace.h"
-#include "replay/query_pick.h"
-#include "replay/trace_frames.h"
 #include "support/read_file.h"
 
 namespace fdit::viz {

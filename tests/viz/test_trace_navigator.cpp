@@ -8,9 +8,9 @@
 
 #include <filesystem>
 
-#include "common/usage_error.h"
-#include "inspector/inspector_session.h"
-#include "inspector/trace_navigator.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/viz/inspector/inspector_session.h"
+#include "fdit/viz/inspector/trace_navigator.h"
 #include "known_trace.h"
 #include "support/run_command.h"
 

@@ -1,0 +1,4 @@
+# The executables, on top of every library: nothing below links them.
+add_subdirectory(cli)           # CLI glue the two programs share
+add_subdirectory(fdit)          # `fdit`: one subcommand a file
+add_subdirectory(fdit-inspect)  # the inspector in a window (GLFW + libGL)

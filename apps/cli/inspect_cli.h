@@ -1,0 +1,15 @@
+#pragma once
+
+#include "fdit/viz/inspector/inspect_options.h"
+
+namespace CLI {
+class App;
+}
+
+namespace fdit::viz {
+
+// Registers the inspector's options on a (sub)command: `fdit inspect` and `fdit-inspect` take
+// the same ones.
+void addInspectOptions(CLI::App& app, InspectOptions& options);
+
+}  // namespace fdit::viz

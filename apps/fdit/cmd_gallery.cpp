@@ -1,0 +1,49 @@
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <thread>
+
+#include "commands.h"
+#include "fdit/viz/gallery/gallery.h"
+
+namespace fdit::cli {
+namespace {
+
+// The running binary, so the gallery's children are this very build.
+std::string selfExecutable() {
+  char path[4096];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) throw std::runtime_error("cannot find this program's own file (/proc/self/exe)");
+  return std::string(path, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+void addGalleryCommand(CLI::App& app) {
+  auto o = std::make_shared<viz::gallery::GalleryOptions>();
+  o->jobs = std::max(1u, std::thread::hardware_concurrency());
+  CLI::App* cmd = app.add_subcommand(
+      "gallery", "Plan (or reuse) every recipe's run, draw every figure, write DIR/index.html");
+  cmd->add_option("recipes", o->recipes, "A recipe file or a folder of them (gallery/*.yaml)")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Folder for the figures, traces/ and index.html")
+      ->capture_default_str();
+  cmd->add_option("--only", o->only, "Only these figures (the recipes' `figure` names)")
+      ->delimiter(',');
+  cmd->add_option("-j,--jobs", o->jobs, "Processes at once (default: the cores)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--replan", o->replan, "Plan every run again, even with a cached trace");
+  cmd->callback([o, cmd] {
+    o->executable = selfExecutable();
+    // Commands in index.html name fdit the way it was called here.
+    o->program = cmd->get_parent()->get_name().empty() ? "fdit" : cmd->get_parent()->get_name();
+    const auto report = viz::gallery::runGallery(*o, std::cout);
+    std::cout << "index " << report.index << ": " << report.files.size() << " files, "
+              << report.failed << " failed, " << report.planned << " runs planned, "
+              << report.reused << " reused, " << report.seconds << " s\n";
+    if (report.failed > 0) throw CLI::RuntimeError(1);
+  });
+}
+
+}  // namespace fdit::cli

@@ -1,0 +1,82 @@
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "fdit/cli/inspect_cli.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/viz/common/rgb_image.h"
+#include "fdit/viz/inspector/inspector_fonts.h"
+#include "fdit/viz/inspector/inspector_session.h"
+#include "fdit/viz/inspector/offscreen_inspector.h"
+
+namespace fdit::cli {
+namespace {
+
+using namespace fdit::viz;
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// `fdit` links OSMesa and so must never link libGL (TOOLCHAIN.md); the window is the separate
+// fdit-inspect beside it. Without --screenshot, hand over to it.
+[[noreturn]] void openWindow(const InspectOptions& o) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const auto program = self.parent_path() / "fdit-inspect";
+  if (ec || !std::filesystem::is_regular_file(program)) {
+    throw UsageError(
+        "fdit inspect draws offscreen and needs --screenshot OUT.png; the interactive window "
+        "is the fdit-inspect program, which this build does not have (it needs GLFW: "
+        "libglfw3-dev)");
+  }
+  std::vector<std::string> words = inspectArguments(o);
+  words.insert(words.begin(), program.string());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  throw std::runtime_error("cannot start " + program.string() + ": " + std::strerror(errno));
+}
+
+void runInspect(const InspectOptions& o) {
+  if (o.screenshot.empty()) openWindow(o);
+  if (!endsWith(o.screenshot, ".png")) {
+    throw UsageError("--screenshot " + o.screenshot + ": the screenshot must be a .png file");
+  }
+  const PageSize size = inspectSize(o);
+  InspectorSession session(o.trace);
+  InspectorState state = initialState(o, session);
+  OffscreenInspector inspector(static_cast<int>(size.width), static_cast<int>(size.height));
+  const InspectorScreenshot shot = inspector.capture(session, state, o.frames > 0 ? o.frames : 3);
+  writePng(shot.image, o.screenshot);
+  for (const std::string& w : session.frames().warnings()) {
+    std::cerr << "fdit: warning: " << w << "\n";
+  }
+  if (!inspector.fonts().warning.empty()) {
+    std::cerr << "fdit: warning: " << inspector.fonts().warning << "\n";
+  }
+  std::cout << "wrote " << o.screenshot << " (" << shot.image.width << "x" << shot.image.height
+            << "): set-up " << static_cast<long>(shot.setup_ms) << " ms, first frame "
+            << static_cast<long>(shot.first_frame_ms) << " ms, then " << shot.frame_ms
+            << " ms a frame\n";
+}
+
+}  // namespace
+
+void addInspectCommand(CLI::App& app) {
+  auto o = std::make_shared<InspectOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "inspect",
+      "Step through a trace in the Dear ImGui inspector: --screenshot OUT.png draws it "
+      "offscreen (no display needed); without it, the fdit-inspect window opens");
+  addInspectOptions(*cmd, *o);
+  cmd->callback([o] { runInspect(*o); });
+}
+
+}  // namespace fdit::cli

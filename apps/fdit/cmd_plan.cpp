@@ -1,0 +1,210 @@
+#include <ompl/base/Planner.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "fdit/common/output_file.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/planners/registry.h"
+#include "fdit/run/plan_run.h"
+#include "fdit/scene/scene_file.h"
+#include "fdit/trace/header.h"
+#include "fdit/trace/trace_writer.h"
+
+namespace fdit::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scene;
+  int instance = 0;
+  std::string planner = "aitstar";
+  double time = 0;       // 0: the scene's time limit
+  unsigned batches = 0;  // 0: no batch limit
+  std::uint32_t seed = 1;
+  std::vector<std::string> sets;
+  std::string path_out;
+  bool json = false;
+  bool list_params = false;
+  bool verbose = false;
+  std::string trace;  // empty: no trace
+  std::string trace_detail = "full";
+};
+
+std::pair<std::string, std::string> splitSetting(const std::string& s) {
+  const auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw UsageError("--set expects name=value, got '" + s + "'");
+  }
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+
+nlohmann::json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+void printHuman(const Scene& scene, const RunResult& r, double time_limit) {
+  auto opt = [](const std::optional<double>& v, const char* unit) {
+    if (!v) return std::string("-");
+    std::ostringstream s;
+    s << std::setprecision(6) << *v << unit;
+    return s.str();
+  };
+  std::cout << "scene           " << (scene.name.empty() ? scene.source_path : scene.name) << " ("
+            << scene.dimension << "-D, " << scene.obstacles.size() << " boxes";
+  if (scene.instance) std::cout << ", instance " << scene.instance;
+  std::cout << ")\n"
+            << "planner         " << r.planner << "   seed " << r.seed << "   time limit "
+            << time_limit << " s\n"
+            << "solved          " << (r.solved ? "yes" : "no") << "\n"
+            << "t_init          " << opt(r.t_init, " s") << "\n"
+            << "c_init          " << opt(r.c_init, "") << "\n"
+            << "c_final         " << opt(r.c_final, "") << "\n"
+            << "states          " << r.states << "\n"
+            << "collision checks " << r.state_checks << " states in " << r.motion_checks
+            << " motion checks\n";
+  if (r.solved) std::cout << "path            " << r.path.size() << " waypoints\n";
+}
+
+void writePath(const std::string& file, const RunResult& r) {
+  OutputFile out(file);
+  out.stream() << std::setprecision(17);
+  for (const auto& q : r.path) {
+    for (std::size_t i = 0; i < q.size(); ++i) out.stream() << (i ? " " : "") << q[i];
+    out.stream() << "\n";
+  }
+  out.commit();
+}
+
+// Checks everything about --trace first, so a mistake leaves no file behind, then creates the
+// trace (its header written) and attaches it to the planner.
+std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const Scene& scene,
+                                              ompl::base::Planner& planner, double time_limit) {
+  trace::TraceWriterOptions options;
+  options.detail = trace::parseDetail(o.trace_detail);
+  trace::traceFormatForPath(o.trace);
+  if (!attachObserver(planner, nullptr)) {
+    throw UsageError("planner " + o.planner + " does not record traces; use eit or fdit");
+  }
+  const trace::RunSettings run{o.planner, plannerParameters(planner), o.seed, time_limit,
+                               o.batches};
+  auto writer =
+      std::make_unique<trace::TraceWriter>(o.trace, trace::makeHeader(scene, run), options);
+  attachObserver(planner, writer.get());
+  return writer;
+}
+
+void runPlan(const PlanOptions& o) {
+  ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+  // Before any OMPL object exists: every RNG OMPL makes afterwards derives from this seed.
+  ompl::RNG::setSeed(o.seed);
+  auto scene = std::make_shared<const Scene>(loadSceneFile(o.scene, {o.instance}));
+  OmplProblem problem = makeOmplProblem(scene);
+  auto planner = makePlanner(o.planner, problem.si);
+  for (const auto& s : o.sets) {
+    const auto [name, value] = splitSetting(s);
+    setPlannerParameter(*planner, name, value);
+  }
+  if (o.batches > 0) {
+    if (!planner->params().hasParam("max_batches")) {
+      throw UsageError("planner " + o.planner + " has no batch limit; --batches needs eit or fdit");
+    }
+    setPlannerParameter(*planner, "max_batches", std::to_string(o.batches));
+  }
+  if (o.list_params) {
+    for (const auto& [name, value] : plannerParameters(*planner)) {
+      std::cout << name << " = " << value << "\n";
+    }
+    return;
+  }
+  const double time_limit = o.time > 0 ? o.time : scene->time_limit;
+  std::unique_ptr<trace::TraceWriter> trace_writer;
+  if (!o.trace.empty()) trace_writer = openTrace(o, *scene, *planner, time_limit);
+  RunResult r;
+  try {
+    r = runPlanner(problem, *planner, {time_limit});
+  } catch (...) {
+    if (trace_writer) {  // a run that never ran leaves no trace behind
+      trace_writer.reset();
+      std::remove(o.trace.c_str());
+    }
+    throw;
+  }
+  if (trace_writer) {
+    attachObserver(*planner, nullptr);
+    trace_writer->close();
+  }
+  r.planner = o.planner;
+  if (!o.path_out.empty()) {
+    if (!r.solved)
+      throw std::runtime_error("no exact solution, so no path for --path " + o.path_out);
+    writePath(o.path_out, r);
+  }
+  if (o.json) {
+    nlohmann::json j = {{"planner", r.planner},
+                        {"scene", scene->name},
+                        {"instance", scene->instance},
+                        {"seed", r.seed},
+                        {"time_limit", time_limit},
+                        {"solved", r.solved},
+                        {"t_init", optionalJson(r.t_init)},
+                        {"c_init", optionalJson(r.c_init)},
+                        {"c_final", optionalJson(r.c_final)},
+                        {"solutions", r.solutions},
+                        {"wall_time", r.wall_time},
+                        {"states", r.states},
+                        {"state_checks", r.state_checks},
+                        {"motion_checks", r.motion_checks}};
+    // Whatever else the planner reports (batches, queries, ...), by OMPL progress property name.
+    nlohmann::json progress = nlohmann::json::object();
+    for (const auto& [name, property] : planner->getPlannerProgressProperties()) {
+      progress[name.substr(0, name.rfind(' '))] = property();
+    }
+    j["progress"] = progress;
+    std::cout << j.dump() << "\n";
+  } else {
+    printHuman(*scene, r, time_limit);
+  }
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan on a scene with one planner and print the result");
+  cmd->add_option("--scene", o->scene, "Scene file (scenes/*.yaml)")->required();
+  cmd->add_option("--instance", o->instance, "Generator instance, 1..N (random_rectangles scenes)")
+      ->check(CLI::PositiveNumber);
+  std::string names;
+  for (const auto& p : plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
+  cmd->add_option("--planner", o->planner, "Planner, one of:" + names)->capture_default_str();
+  cmd->add_option("--time", o->time, "Time limit in seconds (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--batches", o->batches,
+                  "Stop after this many batches whatever the time (the reproducible mode; "
+                  "--time still bounds the run)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "Random seed; same seed and inputs, same run")
+      ->capture_default_str();
+  cmd->add_option("--set", o->sets, "Planner parameter name=value (repeatable; see --list-params)");
+  cmd->add_option("--path", o->path_out, "Write the solution path, one waypoint per line");
+  cmd->add_flag("--json", o->json, "Print one JSON line instead of the table");
+  cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
+  cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");
+  cmd->add_option("--trace", o->trace,
+                  "Record every decision into a trace file (.jsonl, .jsonl.zst, .fdtrace, "
+                  ".fdtrace.zst; eit and fdit only)");
+  cmd->add_option("--trace-detail", o->trace_detail, "full, or summary (no per-charge records)")
+      ->check(CLI::IsMember({"full", "summary"}))
+      ->capture_default_str();
+  cmd->callback([o] { runPlan(*o); });
+}
+
+}  // namespace fdit::cli

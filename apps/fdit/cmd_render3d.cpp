@@ -1,0 +1,312 @@
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "commands.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/robot/robot_checker.h"
+#include "fdit/scene/scene_checkers.h"
+#include "fdit/scene/scene_file.h"
+#include "fdit/viz/arm3d/arm_figure.h"
+#include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/arm3d/offscreen_view.h"
+#include "fdit/viz/arm3d/trace_configurations.h"
+
+namespace fdit::cli {
+namespace {
+
+struct Render3dOptions {
+  std::string trace;
+  std::string scene;
+  std::vector<std::string> config = {"start"};
+  std::string path_file;
+  std::optional<std::size_t> solution;  // none: the last
+  std::optional<double> along;
+  std::string camera = "oblique";
+  std::string frame = "scene";
+  std::string size = "1024x768";
+  int supersample = 2;
+  int ghosts = 20;
+  bool no_highlight = false;
+  bool no_grid = false;
+  bool no_world = false;
+  std::string out;
+};
+
+// A path as `fdit plan --path` writes it: one waypoint a line, joint values apart by spaces.
+std::vector<viz::Configuration> readPathFile(const std::string& file, std::size_t dimension) {
+  std::ifstream in(file);
+  if (!in)
+    throw InputError({file, 0, 0}, std::string("cannot read the path: ") + std::strerror(errno));
+  std::vector<viz::Configuration> path;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream values(line);
+    viz::Configuration q;
+    double v = 0;
+    while (values >> v) q.push_back(v);
+    if (!values.eof()) throw InputError({file, number, 0}, "expected numbers, got '" + line + "'");
+    if (q.empty()) continue;
+    if (q.size() != dimension) {
+      throw InputError({file, number, 0}, "expected " + std::to_string(dimension) +
+                                              " joint values, got " + std::to_string(q.size()));
+    }
+    path.push_back(std::move(q));
+  }
+  if (path.empty()) throw InputError({file, 0, 0}, "the path has no waypoints");
+  return path;
+}
+
+viz::Configuration parseJoints(const std::string& list, std::size_t dimension) {
+  viz::Configuration q;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    try {
+      q.push_back(std::stod(item, &used));
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) {
+      throw UsageError("--config joints=...: '" + item + "' is not a number");
+    }
+  }
+  if (q.size() != dimension) {
+    throw UsageError("--config joints=... needs " + std::to_string(dimension) + " values, got " +
+                     std::to_string(q.size()));
+  }
+  return q;
+}
+
+// What the configurations are drawn from: a scene file (with a --path file for paths) or a
+// trace, which embeds its scene and records its samples and solutions.
+struct Inputs {
+  Scene scene;
+  std::optional<viz::TraceConfigurations> trace;
+  std::vector<viz::Configuration> path_file;
+};
+
+Inputs loadInputs(const Render3dOptions& o) {
+  if (o.trace.empty() == o.scene.empty()) {
+    throw UsageError("render3d draws either a TRACE or a --scene FILE: give exactly one");
+  }
+  Inputs in;
+  if (!o.trace.empty()) {
+    if (!o.path_file.empty()) {
+      throw UsageError("--path is for --scene; a trace draws its own solution (--solution N)");
+    }
+    in.trace.emplace(o.trace);
+    in.scene = in.trace->scene();
+    return in;
+  }
+  if (o.solution) throw UsageError("--solution N picks a trace's solution; give a TRACE");
+  in.scene = loadSceneFile(o.scene);
+  if (!in.scene.robot) {
+    throw UsageError(o.scene + " has no robot section; render3d draws robot scenes");
+  }
+  if (!o.path_file.empty()) in.path_file = readPathFile(o.path_file, in.scene.dimension);
+  return in;
+}
+
+// The solution's path (a trace) or the --path file's; what transition and path draw.
+std::vector<viz::Configuration> pathOf(const Render3dOptions& o, const Inputs& in,
+                                       std::vector<std::string>& notes) {
+  if (in.trace) {
+    viz::TraceSolution s = in.trace->solution(o.solution.value_or(0));
+    std::ostringstream note;
+    note << "solution " << s.number << " of " << s.of << ": cost " << s.cost << ", found at "
+         << s.wall_time << " s in batch " << s.batch << ", " << s.path.size() << " waypoints";
+    notes.push_back(note.str());
+    return std::move(s.path);
+  }
+  if (in.path_file.empty()) {
+    throw UsageError("--config " + o.config[0] + " needs --path FILE (or a TRACE to draw from)");
+  }
+  return in.path_file;
+}
+
+trace::SampleId parseSampleId(const Render3dOptions& o) {
+  if (o.config.size() != 2)
+    throw UsageError("--config sample needs a sample id: --config sample N");
+  const std::string& text = o.config[1];
+  std::size_t used = 0;
+  unsigned long long id = 0;
+  try {
+    id = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || text[0] == '-' || id >= trace::kNoSample) {
+    throw UsageError("--config sample " + text + ": expected a sample id (0, 1, 2, ...)");
+  }
+  return static_cast<trace::SampleId>(id);
+}
+
+// Option combinations that make no sense, refused before any file is read.
+void checkOptions(const Render3dOptions& o) {
+  const std::string& what = o.config[0];
+  if (o.config.size() > 1 && what != "sample") {
+    throw UsageError("--config " + what + " takes no value, but '" + o.config[1] +
+                     "' followed it (name the TRACE before the options)");
+  }
+  if (o.along && what != "transition") throw UsageError("--along is for --config transition");
+  if (o.along && !(*o.along >= 0 && *o.along <= 1)) {
+    std::ostringstream text;
+    text << "--along " << *o.along
+         << ": expected a fraction of the path from 0 (start) to 1 (goal)";
+    throw UsageError(text.str());
+  }
+  if (o.solution && what != "transition" && what != "path") {
+    throw UsageError("--solution is for --config transition or path");
+  }
+  if (o.solution && *o.solution == 0) {
+    throw UsageError("--solution 0: solutions are numbered from 1 (the first found)");
+  }
+  if (o.frame != "scene" && o.frame != "robot") {
+    throw UsageError("--frame '" + o.frame + "': expected scene or robot");
+  }
+}
+
+// The box the camera presets frame. Around the robot, a margin keeps what it reaches for in
+// view (the containers beside the slot, the pallet under the pick).
+Eigen::AlignedBox3d framedBox(const Render3dOptions& o, const viz::ArmFigure& figure) {
+  constexpr double kRobotMargin = 0.2;  // metres
+  if (o.frame == "scene") return figure.focus;
+  Eigen::AlignedBox3d box = figure.robot_focus;
+  box.min() -= Eigen::Vector3d::Constant(kRobotMargin);
+  box.max() += Eigen::Vector3d::Constant(kRobotMargin);
+  return box;
+}
+
+// What to draw. Configurations come from the scene (start, goal), the command line (joints=),
+// a path file or a trace (its solution's path, its samples); this is the one place that
+// decides.
+viz::ArmFigureSpec figureContent(const Render3dOptions& o, const Inputs& in,
+                                 std::vector<std::string>& notes) {
+  const std::string& what = o.config[0];
+  viz::ArmFigureSpec spec;
+  spec.ghosts = o.ghosts;
+  spec.highlight_collisions = !o.no_highlight;
+  spec.ground_grid = !o.no_grid;
+  spec.world = !o.no_world;
+  const Scene& scene = in.scene;
+  if (what == "start") {
+    spec.solid = {scene.start};
+  } else if (what == "goal") {
+    spec.solid = {scene.goal};
+  } else if (what == "transition") {
+    const double along = o.along.value_or(0.5);
+    spec.solid = {viz::configurationAlong(pathOf(o, in, notes), along)};
+    notes.push_back("transition: " + std::to_string(static_cast<int>(along * 100 + 0.5)) +
+                    " % along the path by joint-space length");
+  } else if (what == "path") {
+    spec.path = pathOf(o, in, notes);
+    spec.solid = {spec.path.back()};
+  } else if (what == "sample") {
+    const trace::SampleId id = parseSampleId(o);
+    if (!in.trace) throw UsageError("--config sample N draws a trace's sample; give a TRACE");
+    const viz::TraceSample s = in.trace->sample(id);
+    spec.solid = {s.q};
+    notes.push_back("sample " + std::to_string(s.id) + " (added in batch " +
+                    std::to_string(s.batch) +
+                    "): " + (s.valid ? "valid" : "invalid (in collision)"));
+  } else if (what.rfind("joints=", 0) == 0) {
+    spec.solid = {parseJoints(what.substr(7), scene.dimension)};
+  } else {
+    throw UsageError("--config '" + what +
+                     "': expected start, goal, transition, path, sample N or joints=q0,q1,...");
+  }
+  return spec;
+}
+
+void runRender3d(const Render3dOptions& o) {
+  checkOptions(o);
+  viz::ViewSize size;
+  try {
+    size = viz::parseViewSize(o.size);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--size '" + o.size + "': " + e.what());
+  }
+  size.supersample = o.supersample;
+  const Inputs in = loadInputs(o);
+  if (in.trace) {
+    for (const std::string& w : in.trace->warnings()) std::cerr << "fdit: warning: " << w << "\n";
+  }
+  std::vector<std::string> notes;
+  const viz::ArmFigureSpec spec = figureContent(o, in, notes);
+  const auto t0 = std::chrono::steady_clock::now();
+  const viz::ArmFigure figure = viz::buildArmFigure(in.scene, spec);
+  const viz::Camera camera = viz::cameraFromSpec(o.camera, framedBox(o, figure),
+                                                 static_cast<double>(size.width) / size.height);
+  viz::OffscreenView view;
+  const viz::RgbImage image = view.render(figure.drawing, camera, size);
+  viz::writePng(image, o.out);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  for (const std::string& n : notes) std::cout << n << "\n";
+  const auto checker = makeRobotChecker(in.scene);
+  for (const auto& q : spec.solid) {
+    if (!checker.withinBounds(q.data()))
+      std::cout << "note: the configuration is outside the joint bounds\n";
+  }
+  if (!figure.contacts.empty()) {
+    std::cout << "in collision, drawn red:"
+              << robot::describeContacts(checker, spec.solid[0].data()) << "\n";
+  }
+  std::cout << "wrote " << o.out << " (" << size.width << "x" << size.height << ", supersampling "
+            << size.supersample << ", " << static_cast<long>(ms) << " ms)\n";
+}
+
+}  // namespace
+
+void addRender3dCommand(CLI::App& app) {
+  auto o = std::make_shared<Render3dOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render3d", "Draw a robot run (a trace) or scene in 3D, offscreen (OSMesa), to PNG");
+  cmd->add_option("trace", o->trace,
+                  "Trace of a run on a robot scene; its embedded scene is drawn (or give --scene)");
+  cmd->add_option("--scene", o->scene,
+                  "Robot scene file instead of a trace (scenes/darko-shelf.yaml)");
+  cmd->add_option("--config", o->config,
+                  "What to draw: start, goal, transition (a configuration partway along the "
+                  "path, --along), path (ghosts and end-effector trail along it), sample N (a "
+                  "trace's sample; colliding bodies red) or joints=q0,q1,...")
+      ->expected(1, 2)
+      ->capture_default_str();
+  cmd->add_option("--solution", o->solution,
+                  "Which of the trace's solutions gives the path: 1 the first, ... (default: "
+                  "the last)");
+  cmd->add_option("--along", o->along,
+                  "Where the transition lies along the path by joint-space length, 0 (start) "
+                  "to 1 (goal); default 0.5");
+  cmd->add_option("--path", o->path_file, "With --scene: a path file as `fdit plan --path` writes");
+  cmd->add_option("--camera", o->camera,
+                  "front, side, top, oblique, orbit:AZ,EL[,DIST] (degrees, metres) or "
+                  "look:EX,EY,EZ,TX,TY,TZ")
+      ->capture_default_str();
+  cmd->add_option("--frame", o->frame,
+                  "What the camera presets frame: scene (all but the floor) or robot (the "
+                  "robot, its ghosts and trail, and 0.2 m around them)")
+      ->capture_default_str();
+  cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--supersample", o->supersample, "Anti-aliasing: render N times larger, average")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--ghosts", o->ghosts, "Translucent copies along the path (--config path)")
+      ->check(CLI::Range(2, 200))
+      ->capture_default_str();
+  cmd->add_flag("--no-highlight", o->no_highlight, "Do not draw colliding bodies red");
+  cmd->add_flag("--no-grid", o->no_grid, "Leave out the ground grid");
+  cmd->add_flag("--no-world", o->no_world, "Leave out the scene's boxes: the robot alone");
+  cmd->add_option("--out", o->out, "PNG file to write")->required();
+  cmd->callback([o] { runRender3d(*o); });
+}
+
+}  // namespace fdit::cli

@@ -1,0 +1,67 @@
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.h"
+#include "fdit/common/rng.h"
+#include "fdit/scene/scene_checkers.h"
+#include "fdit/scene/scene_file.h"
+
+namespace fdit::cli {
+namespace {
+
+struct SceneCheckOptions {
+  std::string file;
+  int instance = 0;
+  int samples = 100000;
+};
+
+void runSceneCheck(const SceneCheckOptions& o) {
+  // Loading already checks everything a scene can get wrong; this reports what it found.
+  const Scene s = loadSceneFile(o.file, {o.instance});
+  const auto checker = makeStateChecker(s);
+  StableRng rng(12345);
+  std::vector<double> q(s.dimension);
+  int free = 0;
+  for (int i = 0; i < o.samples; ++i) {
+    for (std::size_t a = 0; a < s.dimension; ++a) q[a] = rng.uniform(s.lower[a], s.upper[a]);
+    free += checker->isValid(q.data()) ? 1 : 0;
+  }
+  auto vec = [](const std::vector<double>& v) {
+    std::ostringstream out;
+    out << "(";
+    for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+    return out.str() + ")";
+  };
+  std::cout << o.file << ": ok\n"
+            << "  name           " << s.name << "\n"
+            << "  dimension      " << s.dimension << "\n"
+            << "  boxes          " << s.obstacles.size() << "\n";
+  if (s.instance_count) {
+    std::cout << "  instance       " << s.instance << " of " << s.instance_count << "\n";
+  }
+  std::cout << "  start          " << vec(s.start) << " valid\n"
+            << "  goal           " << vec(s.goal) << " valid, tolerance " << s.goal_tolerance
+            << "\n"
+            << "  resolution     " << s.resolution << "\n"
+            << "  time limit     " << s.time_limit << " s\n"
+            << "  free fraction  " << static_cast<double>(free) / o.samples << " (estimated from "
+            << o.samples << " uniform samples)\n";
+}
+
+}  // namespace
+
+void addSceneCommand(CLI::App& app) {
+  CLI::App* scene = app.add_subcommand("scene", "Work with scene files");
+  scene->require_subcommand(1);
+  auto o = std::make_shared<SceneCheckOptions>();
+  CLI::App* check = scene->add_subcommand("check", "Load and check a scene, print a summary");
+  check->add_option("file", o->file, "Scene file")->required();
+  check->add_option("--instance", o->instance, "Generator instance, 1..N")
+      ->check(CLI::PositiveNumber);
+  check->add_option("--samples", o->samples, "Samples for the free-fraction estimate")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  check->callback([o] { runSceneCheck(*o); });
+}
+
+}  // namespace fdit::cli

@@ -1,0 +1,38 @@
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/usage_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"fdit: plan with FDIT* and its baselines, trace every decision, draw the traces"};
+  app.set_version_flag("--version", std::string("fdit ") + FDIT_VERSION);
+  app.require_subcommand(1);
+  fdit::cli::addPlanCommand(app);
+  fdit::cli::addRenderCommand(app);
+  fdit::cli::addGalleryCommand(app);
+  fdit::cli::addInspectCommand(app);
+  fdit::cli::addRender3dCommand(app);
+  fdit::cli::addBenchCommand(app);
+  fdit::cli::addSceneCommand(app);
+  fdit::cli::addTraceCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0 and a command's own exit code (CLI::RuntimeError, e.g.
+    // `trace validate`) stands; CLI11's parse errors (codes 100 and up) are usage errors: 2.
+    const int code = app.exit(e);
+    return code >= 100 ? 2 : code;
+  } catch (const fdit::InputError& e) {
+    std::cerr << "fdit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const fdit::UsageError& e) {
+    std::cerr << "fdit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fdit: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,136 @@
+#include "fdit/common/yaml_access.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace fdit {
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list of " + std::to_string(node.size());
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
+  }
+}
+
+}  // namespace
+
+SourceLocation YamlAccess::at(const YAML::Node& node) const {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return {file_, 0, 0};
+  return {file_, mark.line + 1, mark.column + 1};
+}
+
+void YamlAccess::fail(const YAML::Node& node, const std::string& message) const {
+  throw InputError(at(node), message);
+}
+
+YAML::Node YamlAccess::parse(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+  }
+}
+
+void YamlAccess::requireMap(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsMap())
+    fail(node, "expected " + what + " to be a mapping (key: value), got " + describe(node));
+}
+
+void YamlAccess::checkKeys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+                           const std::string& what) const {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(kv.first, "unknown key '" + key + "' in " + what + "; expected one of: " + list);
+    }
+  }
+}
+
+YAML::Node YamlAccess::require(const YAML::Node& map, const char* key,
+                               const std::string& what) const {
+  YAML::Node v = map[key];
+  if (!v) fail(map, "missing '" + std::string(key) + "' in " + what);
+  return v;
+}
+
+double YamlAccess::number(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, "expected a number for " + what + ", got " + describe(node));
+  const std::string& s = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
+    fail(node, "expected a finite number for " + what + ", got " + describe(node));
+  }
+  return v;
+}
+
+double YamlAccess::positive(const YAML::Node& node, const std::string& what) const {
+  const double v = number(node, what);
+  if (!(v > 0)) fail(node, "expected a positive number for " + what + ", got " + describe(node));
+  return v;
+}
+
+double YamlAccess::nonNegative(const YAML::Node& node, const std::string& what) const {
+  const double v = number(node, what);
+  if (v < 0) fail(node, "expected a non-negative number for " + what + ", got " + describe(node));
+  return v;
+}
+
+long YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, "expected an integer for " + what + ", got " + describe(node));
+  const std::string& s = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
+    fail(node, "expected an integer for " + what + ", got " + describe(node));
+  }
+  return v;
+}
+
+std::string YamlAccess::text(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, "expected a string for " + what + ", got " + describe(node));
+  return node.Scalar();
+}
+
+bool YamlAccess::boolean(const YAML::Node& node, const std::string& what) const {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+  }
+  fail(node, "expected true or false for " + what + ", got " + describe(node));
+}
+
+std::vector<double> YamlAccess::numbers(const YAML::Node& node, std::size_t length,
+                                        const std::string& what) const {
+  const std::string expected =
+      length ? "a list of " + std::to_string(length) + " numbers" : "a list of numbers";
+  if (!node.IsSequence() || node.size() == 0 || (length && node.size() != length)) {
+    fail(node, "expected " + expected + " for " + what + ", got " + describe(node));
+  }
+  std::vector<double> out;
+  out.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out.push_back(number(node[i], what + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+}  // namespace fdit

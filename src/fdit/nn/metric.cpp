@@ -1,0 +1,126 @@
+#include "fdit/nn/metric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace fdit::nn {
+namespace {
+
+void requireDimension(std::size_t dimension) {
+  if (dimension < 1 || dimension > kMaxDimension) {
+    throw std::invalid_argument("nn::Metric: dimension " + std::to_string(dimension) +
+                                " is outside [1, " + std::to_string(kMaxDimension) + "]");
+  }
+}
+
+void requireScale(double value, const char* what) {
+  if (!(std::isfinite(value) && value > 0)) {
+    throw std::invalid_argument(std::string("nn::Metric: ") + what +
+                                " must be finite and > 0, got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+Metric::Metric(Kind kind, std::size_t dimension)
+    : kind_(kind), dimension_(static_cast<std::uint32_t>(dimension)) {
+  for (std::size_t i = 0; i < dimension; ++i) {
+    inverse_scale_[i] = 1;
+    direction_[i] = 0;
+  }
+}
+
+Metric Metric::euclidean(std::size_t dimension) {
+  requireDimension(dimension);
+  return Metric(Kind::kEuclidean, dimension);
+}
+
+Metric Metric::axisWeighted(const double* v, std::size_t dimension) {
+  requireDimension(dimension);
+  Metric m(Kind::kAxisWeighted, dimension);
+  double smallest = v[0], largest = v[0];
+  for (std::size_t i = 0; i < dimension; ++i) {
+    requireScale(v[i], "every axis scale v_i");
+    m.inverse_scale_[i] = 1 / v[i];
+    smallest = std::min(smallest, v[i]);
+    largest = std::max(largest, v[i]);
+  }
+  m.lower_factor_ = 1 / largest;
+  m.upper_factor_ = 1 / smallest;
+  return m;
+}
+
+Metric Metric::oriented(const double* direction, std::size_t dimension, double along,
+                        double across) {
+  requireDimension(dimension);
+  requireScale(along, "the semi-axis along the direction");
+  requireScale(across, "the semi-axis across the direction");
+  Metric m(Kind::kOriented, dimension);
+  // Scale by the largest component first so that the norm cannot overflow or underflow.
+  double largest = 0;
+  for (std::size_t i = 0; i < dimension; ++i) {
+    if (!std::isfinite(direction[i])) {
+      throw std::invalid_argument("nn::Metric: the spheroid's direction is not finite");
+    }
+    largest = std::max(largest, std::abs(direction[i]));
+  }
+  if (largest == 0) throw std::invalid_argument("nn::Metric: the spheroid's direction is zero");
+  double norm_sq = 0;
+  for (std::size_t i = 0; i < dimension; ++i) {
+    const double c = direction[i] / largest;
+    norm_sq += c * c;
+  }
+  const double norm = std::sqrt(norm_sq);
+  for (std::size_t i = 0; i < dimension; ++i) m.direction_[i] = direction[i] / largest / norm;
+  m.inverse_along_sq_ = 1 / (along * along);
+  m.inverse_across_sq_ = 1 / (across * across);
+  m.lower_factor_ = 1 / std::max(along, across);
+  m.upper_factor_ = 1 / std::min(along, across);
+  return m;
+}
+
+// The reference arithmetic. QueryKernel (block_kernels.h) repeats these operations lane by
+// lane in this order; this file is compiled without floating-point contraction so that
+// neither side fuses a multiply-add the other does not.
+double Metric::squaredDistance(const double* x, const double* y) const {
+  const std::size_t n = dimension_;
+  switch (kind_) {
+    case Kind::kEuclidean: {
+      double acc = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = x[i] - y[i];
+        acc += d * d;
+      }
+      return acc;
+    }
+    case Kind::kAxisWeighted: {
+      double acc = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = (x[i] - y[i]) * inverse_scale_[i];
+        acc += d * d;
+      }
+      return acc;
+    }
+    case Kind::kOriented: {
+      double sum_sq = 0, along = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = x[i] - y[i];
+        sum_sq += d * d;
+        along += direction_[i] * d;
+      }
+      const double t2 = along * along;
+      const double perpendicular = sum_sq - t2;
+      return t2 * inverse_along_sq_ +
+             (perpendicular > 0 ? perpendicular : 0.0) * inverse_across_sq_;
+    }
+  }
+  return 0;
+}
+
+double Metric::distance(const double* x, const double* y) const {
+  return std::sqrt(squaredDistance(x, y));
+}
+
+}  // namespace fdit::nn

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fdit/nn/gnat_index.h"
+#include "fdit/nn/kd_tree.h"
+#include "fdit/nn/metric.h"
+#include "fdit/nn/neighbour.h"
+#include "fdit/nn/point_blocks.h"
+
+namespace fdit::nn {
+
+// How a PointIndex answers queries. kAuto picks by dimension, from measurements on uniform
+// points (k = 20): a k-d tree up to kKdTreeMaxDimension (in R^12 it is ~2.4x faster than the
+// scan at N = 1e5 and level at 1e4), a linear scan above it (the tree is level in R^14 and
+// slower in R^16, where it visits most leaves; bench/knn_bench.cpp shows R^16).
+// kGnat is OMPL's GNAT (what OMPL's EIT* uses), kept for comparisons, not for speed.
+enum class Structure : std::uint8_t { kAuto, kKdTree, kScan, kGnat };
+constexpr std::size_t kKdTreeMaxDimension = 12;
+
+const char* structureName(Structure structure);
+
+// A dynamic set of points in R^n with stable ids and EXACT nearest-neighbour queries under a
+// per-query Metric. Results are sorted by (squared distance, id) and equal a brute-force scan
+// with Metric::squaredDistance, distances included, bit for bit.
+//
+// Built for the planner's rhythm: add a batch, query many times, prune. Points added since
+// the last (re)build sit in a tail that every query scans linearly; removed points leave dead
+// lanes in the tree. A query first rebuilds the k-d tree when the tail scanning done since
+// the last rebuild has cost about as much as a rebuild would (rent-or-buy: with the cost
+// model right, at most about twice the work of the best schedule in hindsight; cheap when
+// few queries follow a batch), or when more than an eighth of the tree's lanes are dead.
+// Queries reuse the caller's `out` vector and allocate nothing once it has grown (a rebuild
+// reuses its scratch). Queries are not const (they may rebuild) and not thread-safe: one
+// index per thread.
+class PointIndex {
+ public:
+  // Throws std::invalid_argument for a dimension outside [1, kMaxDimension].
+  explicit PointIndex(std::size_t dimension, Structure structure = Structure::kAuto);
+
+  std::size_t dimension() const { return store_.dimension(); }
+  std::size_t size() const { return store_.size(); }
+  bool contains(Id id) const { return store_.contains(id); }
+  // The structure in use (kAuto resolved).
+  Structure structure() const { return structure_; }
+
+  // Adds one point; `x` holds dimension() coordinates. Throws std::invalid_argument for
+  // id == kNoId, an id already present or a non-finite coordinate (and adds nothing).
+  void add(Id id, const double* x);
+  // Adds `count` points, coordinates row-major. All or nothing, errors as above.
+  void add(const Id* ids, const double* x, std::size_t count);
+  // Throws std::invalid_argument when the id is not present.
+  void remove(Id id);
+  // Writes the point's dimension() coordinates; throws when the id is not present.
+  void coordinates(Id id, double* out) const;
+  void reserve(std::size_t points) { store_.reserve(points); }
+
+  // The min(k, size) nearest points to q under `metric`, sorted by (squared distance, id);
+  // `exclude_id` is left out (pass the query vertex's own id). Replaces `out`'s contents.
+  void nearest(const double* q, std::size_t k, const Metric& metric, std::vector<Neighbour>& out,
+               Id exclude_id = kNoId);
+  // Every point with squared distance <= radius * radius, in the same order. radius >= 0;
+  // infinity returns every point.
+  void withinRadius(const double* q, double radius, const Metric& metric,
+                    std::vector<Neighbour>& out, Id exclude_id = kNoId);
+
+  // Builds the k-d tree now (no-op for kScan); queries do this themselves when due. Useful to
+  // take the rebuild out of a timed section.
+  void rebuild();
+
+  // A rebuild of N points costs about this many times N * log2(N / kBlockLanes) point
+  // distances of a scan (bench/knn_bench.cpp, N = 1e5: 7 in R^16, 9 in R^8, 13 in R^4).
+  static constexpr double kRebuildCostFactor = 10;
+
+ private:
+  void rebuildIfDue();
+  void checkQuery(const double* q, const Metric& metric) const;
+  template <class Result>
+  void search(const double* q, const Metric& metric, Result& result) const;
+
+  PointBlocks store_;
+  KdTree tree_;
+  std::unique_ptr<GnatIndex> gnat_;  // answers the queries when structure_ is kGnat
+  Structure structure_;
+  double tail_work_ = 0;  // tail points scanned by queries since the last rebuild
+  // Rebuild scratch, kept to reuse its capacity.
+  std::vector<double> scratch_coords_;
+  std::vector<Id> scratch_ids_;
+  std::vector<std::uint32_t> scratch_order_;
+};
+
+}  // namespace fdit::nn

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <memory>
+
+#include "fdit/planners/informed/core_params.h"
+
+namespace fdit {
+
+class PlannerObserver;
+namespace planning {
+class InformedSearch;
+class OmplSearchContext;
+}  // namespace planning
+
+// The project's EIT*-style planner, and FDIT* when its neighbour search is elliptical. One
+// class, so that EIT* and FDIT* differ only in the parameters a trace records (registered as
+// `eit` and `fdit`; every FDIT* mechanism can be switched on its own). Needs an R^n state
+// space and the path-length objective.
+class ForceInformedTrees : public ompl::base::Planner {
+ public:
+  ForceInformedTrees(const ompl::base::SpaceInformationPtr& si, bool elliptical,
+                     const std::string& name);
+  ~ForceInformedTrees() override;
+
+  void setup() override;
+  void clear() override;
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  // The instrumentation seam; null (the default) costs a pointer test per event.
+  void setObserver(PlannerObserver* observer);
+
+  const planning::CoreParams& coreParams() const { return core_; }
+  const planning::NeighbourParams& neighbourParams() const { return nbr_; }
+  // Sets every parameter of the authors' public implementation ("reference") or back to the
+  // paper's reading ("paper").
+  void setVariant(const std::string& variant);
+  std::string variant() const { return variant_; }
+
+  double bestCost() const;
+  std::uint64_t queryCount() const;
+  std::uint32_t batchCount() const;
+
+ private:
+  void declareParameters();
+
+  planning::CoreParams core_;
+  planning::NeighbourParams nbr_;
+  std::string variant_ = "paper";
+  PlannerObserver* observer_ = nullptr;
+  std::unique_ptr<planning::OmplSearchContext> context_;
+  std::unique_ptr<planning::InformedSearch> search_;
+};
+
+}  // namespace fdit

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "fdit/nn/point_index.h"
+#include "fdit/planners/informed/edge_memory.h"
+#include "fdit/planners/informed/vertex.h"
+
+namespace fdit::planning {
+
+// The implicit random geometric graph: every sample drawn (valid ones are vertices, invalid
+// ones are kept only as FDIT*'s negative charges), their nearest-neighbour indices, what is
+// known about edges, and the graph's version `tag` (bumped whenever samples come or go, which
+// is what invalidates cached neighbour sets).
+class SearchGraph {
+ public:
+  explicit SearchGraph(std::size_t dimension, nn::Structure structure = nn::Structure::kAuto);
+
+  std::size_t dimension() const { return dimension_; }
+
+  // Adds a sample and returns its id. Valid samples enter the vertex index, invalid ones the
+  // charge index (when `index_invalid`; otherwise they are only counted).
+  VertexId addSample(const double* x, bool valid, bool index_invalid);
+  const double* coordinates(VertexId id) const { return &coords_[std::size_t{id} * dimension_]; }
+  bool isValidSample(VertexId id) const { return valid_[id] != 0; }
+  bool isAlive(VertexId id) const { return alive_[id] != 0; }
+  Vertex& vertex(VertexId id) { return vertices_[id]; }
+  const Vertex& vertex(VertexId id) const { return vertices_[id]; }
+  std::size_t sampleCount() const { return valid_.size(); }
+
+  void markStart(VertexId id);
+  void markGoal(VertexId id);
+  const std::vector<VertexId>& starts() const { return starts_; }
+  const std::vector<VertexId>& goals() const { return goals_; }
+  // Sets the straight-line bounds of a vertex from the current starts and goals.
+  void initialiseBounds(VertexId id, double resolution_length);
+
+  nn::PointIndex& validIndex() { return valid_index_; }
+  nn::PointIndex& invalidIndex() { return invalid_index_; }
+  std::size_t aliveValidCount() const { return valid_index_.size(); }
+  std::size_t aliveInvalidCount() const { return invalid_index_.size(); }
+
+  EdgeMemory& edges() { return edges_; }
+  const EdgeMemory& edges() const { return edges_; }
+
+  std::uint64_t tag() const { return tag_; }
+  void bumpTag() { ++tag_; }
+
+  // True when no path through x can beat `solution_cost` (the informed-set rule).
+  bool canBePruned(const double* x, double solution_cost) const;
+  struct PruneResult {
+    std::vector<VertexId> samples;                     // removed from the graph
+    std::vector<std::pair<VertexId, VertexId>> edges;  // (parent, child) left the forward tree
+  };
+  // Removes every alive sample (valid and invalid, never a start) that can be pruned and
+  // detaches pruned vertices from the forward tree; their subtrees leave the tree with them.
+  PruneResult prune(double solution_cost);
+
+  double distance(VertexId a, VertexId b) const;
+  double distanceTo(VertexId a, const double* x) const;
+
+ private:
+  void detachForwardSubtree(VertexId id, PruneResult& result);
+
+  std::size_t dimension_;
+  std::vector<double> coords_;
+  std::vector<std::uint8_t> valid_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<Vertex> vertices_;
+  std::vector<VertexId> starts_, goals_;
+  nn::PointIndex valid_index_;
+  nn::PointIndex invalid_index_;
+  EdgeMemory edges_;
+  std::uint64_t tag_ = 1;
+};
+
+}  // namespace fdit::planning

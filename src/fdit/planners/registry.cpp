@@ -1,0 +1,108 @@
+#include "fdit/planners/registry.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+
+#include "fdit/common/usage_error.h"
+#include "fdit/planners/baselines.h"
+#include "fdit/planners/force_informed_trees.h"
+
+namespace fdit {
+namespace {
+
+using Factory = std::function<std::shared_ptr<ompl::base::Planner>(
+    const std::shared_ptr<ompl::base::SpaceInformation>&)>;
+
+struct Entry {
+  PlannerInfo info;
+  Factory make;
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = {
+      {{"fdit", "FDIT*: the EIT* core with force-directed elliptical neighbours (traced)"},
+       [](const auto& si) { return std::make_shared<ForceInformedTrees>(si, true, "FDITstar"); }},
+      {{"eit", "EIT*: this project's EIT* core with plain k-nearest neighbours (traced)"},
+       [](const auto& si) { return std::make_shared<ForceInformedTrees>(si, false, "EITstar"); }},
+      {{"rrtconnect", "OMPL RRT-Connect (bidirectional, not anytime)"}, makeRrtConnect},
+      {{"informed-rrtstar", "OMPL Informed RRT* (5 % goal bias, k-nearest)"}, makeInformedRrtStar},
+      {{"bitstar", "OMPL BIT* (200 samples a batch, k-nearest, pruning)"}, makeBitStar},
+      {{"abitstar", "OMPL ABIT* (200 samples a batch, k-nearest, pruning)"}, makeAbitStar},
+      {{"aitstar", "OMPL AIT* (200 samples a batch, k-nearest, pruning)"}, makeAitStar},
+#ifdef FDIT_HAVE_OMPL_EIT
+      {{"ompl-eit", "OMPL's own EIT* (200 samples a batch, k-nearest, pruning)"}, makeOmplEitStar},
+#endif
+  };
+  return table;
+}
+
+std::string knownNames() {
+  std::string s;
+  for (const auto& e : entries()) s += (s.empty() ? "" : ", ") + e.info.name;
+  return s;
+}
+
+std::vector<std::string> parameterNames(const ompl::base::Planner& planner) {
+  std::vector<std::string> names;
+  planner.params().getParamNames(names);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+std::vector<PlannerInfo> plannerCatalogue() {
+  std::vector<PlannerInfo> out;
+  for (const auto& e : entries()) out.push_back(e.info);
+  return out;
+}
+
+std::shared_ptr<ompl::base::Planner> makePlanner(
+    const std::string& name, const std::shared_ptr<ompl::base::SpaceInformation>& si) {
+  for (const auto& e : entries()) {
+    if (e.info.name == name) return e.make(si);
+  }
+  throw UsageError("unknown planner '" + name + "'; expected one of: " + knownNames());
+}
+
+void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
+                         const std::string& value) {
+  const auto names = parameterNames(planner);
+  if (!std::binary_search(names.begin(), names.end(), name)) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw UsageError("unknown parameter '" + name + "' for planner " + planner.getName() +
+                     "; its parameters are: " + list);
+  }
+  // OMPL logs its own warning for a value it cannot parse; ours below says it better.
+  const auto level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const bool accepted = planner.params().setParam(name, value);
+  ompl::msg::setLogLevel(level);
+  if (!accepted) {
+    const std::string range = planner.params()[name].getRangeSuggestion();
+    throw UsageError("planner " + planner.getName() + " refused " + name + "=" + value +
+                     (range.empty() ? "" : " (expected one of " + range + ")") +
+                     " (see `fdit plan --planner ... --list-params` for the current values)");
+  }
+}
+
+bool attachObserver(ompl::base::Planner& planner, PlannerObserver* observer) {
+  auto* traced = dynamic_cast<ForceInformedTrees*>(&planner);
+  if (!traced) return false;
+  traced->setObserver(observer);
+  return true;
+}
+
+std::vector<std::pair<std::string, std::string>> plannerParameters(
+    const ompl::base::Planner& planner) {
+  std::map<std::string, std::string> values;
+  planner.params().getParams(values);
+  return {values.begin(), values.end()};
+}
+
+}  // namespace fdit

@@ -1,0 +1,7 @@
+# FCL and urdfdom stay private: their headers appear only in robot_collision.cpp and
+# robot_model.cpp.
+fdit_add_library(robot FOLDER fdit/robot
+  SOURCES forward_kinematics.cpp motion_bound.cpp robot_checker.cpp robot_collision.cpp
+          robot_model.cpp robot_task.cpp
+  PUBLIC fdit::validity Eigen3::Eigen
+  PRIVATE fdit::common fcl urdfdom::urdfdom_model)

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fdit/scene/scene.h"
+#include "fdit/validity/motion_checker.h"
+#include "fdit/validity/state_checker.h"
+
+namespace ompl::base {
+class SpaceInformation;
+class ProblemDefinition;
+}  // namespace ompl::base
+
+namespace fdit {
+
+// Validity work done through OMPL during one run, counted where OMPL calls our checkers.
+struct CheckCounters {
+  std::uint64_t state_checks = 0;   // every single-state validity test, inside motions too
+  std::uint64_t motion_checks = 0;  // checkMotion calls
+};
+
+// A scene set up for OMPL: an R^n space with the scene's bounds, our checkers behind OMPL's
+// validity and motion interfaces, start, goal region and the path-length objective.
+struct OmplProblem {
+  std::shared_ptr<const Scene> scene;
+  std::shared_ptr<const StateChecker> checker;
+  std::shared_ptr<const MotionChecker> motion;  // refers to *checker
+  std::shared_ptr<ompl::base::SpaceInformation> si;
+  std::shared_ptr<ompl::base::ProblemDefinition> pdef;
+  std::shared_ptr<CheckCounters> counters;
+};
+
+OmplProblem makeOmplProblem(std::shared_ptr<const Scene> scene);
+
+}  // namespace fdit

@@ -1,0 +1,129 @@
+#include "fdit/scene/generators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+#include <string>
+
+#include "fdit/common/rng.h"
+
+namespace fdit {
+namespace {
+
+// A box over [0,1]^n constrained only along axes 0 and 1.
+Box planeBox(std::size_t n, double x0lo, double x0hi, double x1lo, double x1hi, std::string label) {
+  Box b{std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), std::move(label)};
+  b.lower[0] = x0lo;
+  b.upper[0] = x0hi;
+  b.lower[1] = x1lo;
+  b.upper[1] = x1hi;
+  return b;
+}
+
+bool coversInPlane(const Box& b, const std::vector<double>& p) {
+  return p[0] >= b.lower[0] && p[0] <= b.upper[0] && p[1] >= b.lower[1] && p[1] <= b.upper[1];
+}
+
+}  // namespace
+
+std::vector<Box> dividingWalls(std::size_t dimension) {
+  if (dimension < 2) throw std::invalid_argument("dividing_walls needs at least 2 dimensions");
+  const double wall_centre[3] = {0.25, 0.5, 0.75};
+  const double wall_thickness[3] = {0.05, 0.10, 0.05};
+  const double gap_width[6] = {0.05, 0.03, 0.01, 0.01, 0.03, 0.05};
+  std::vector<Box> boxes;
+  for (int w = 0; w < 3; ++w) {
+    const double x0lo = wall_centre[w] - wall_thickness[w] / 2;
+    const double x0hi = wall_centre[w] + wall_thickness[w] / 2;
+    // The wall is the pieces of [0,1] along axis 1 between consecutive gaps.
+    double from = 0.0;
+    for (int g = 0; g <= 6; ++g) {
+      const double to = g < 6 ? (g + 1) / 7.0 - gap_width[g] / 2 : 1.0;
+      boxes.push_back(
+          planeBox(dimension, x0lo, x0hi, from, to,
+                   "wall " + std::to_string(w + 1) + " piece " + std::to_string(g + 1)));
+      if (g < 6) from = (g + 1) / 7.0 + gap_width[g] / 2;
+    }
+  }
+  return boxes;
+}
+
+std::vector<Box> randomRectangles(const RandomRectanglesParams& p, const std::vector<double>& start,
+                                  const std::vector<double>& goal) {
+  if (p.dimension < 2) throw std::invalid_argument("random_rectangles needs at least 2 dimensions");
+  StableRng rng(p.seed);
+  constexpr int kMaxInstanceDraws = 1000;
+  for (int attempt = 0; attempt < kMaxInstanceDraws; ++attempt) {
+    std::vector<Box> boxes;
+    while (static_cast<int>(boxes.size()) < p.count) {
+      double lo[2], hi[2];
+      for (int a = 0; a < 2; ++a) {
+        const double side = rng.uniform(p.min_side, p.max_side);
+        const double centre = rng.uniform01();
+        lo[a] = std::max(0.0, centre - side / 2);
+        hi[a] = std::min(1.0, centre + side / 2);
+      }
+      Box b = planeBox(p.dimension, lo[0], hi[0], lo[1], hi[1],
+                       "rectangle " + std::to_string(boxes.size() + 1));
+      if (coversInPlane(b, start) || coversInPlane(b, goal)) continue;
+      boxes.push_back(std::move(b));
+    }
+    if (connectedInPlane(boxes, start, goal)) return boxes;
+  }
+  throw std::runtime_error("random_rectangles: no instance with start and goal connected after " +
+                           std::to_string(kMaxInstanceDraws) + " draws");
+}
+
+std::vector<Box> corridorWalls(const CorridorParams& p) {
+  const double half = p.corridor_width / 2;
+  return {planeBox(2, p.wall_lower, p.wall_upper, 0.0, p.corridor_centre - half, "lower wall"),
+          planeBox(2, p.wall_lower, p.wall_upper, p.corridor_centre + half, 1.0, "upper wall")};
+}
+
+bool connectedInPlane(const std::vector<Box>& boxes, const std::vector<double>& start,
+                      const std::vector<double>& goal, double cell) {
+  const int n = static_cast<int>(std::ceil(1.0 / cell));
+  std::vector<char> blocked(static_cast<std::size_t>(n) * n, 0);
+  auto index = [n](int i, int j) { return static_cast<std::size_t>(j) * n + i; };
+  for (const Box& b : boxes) {
+    // Cells [i*cell, (i+1)*cell] that touch the closed box.
+    const int i0 = std::max(0, static_cast<int>(std::floor(b.lower[0] / cell)) - 1);
+    const int i1 = std::min(n - 1, static_cast<int>(std::floor(b.upper[0] / cell)) + 1);
+    const int j0 = std::max(0, static_cast<int>(std::floor(b.lower[1] / cell)) - 1);
+    const int j1 = std::min(n - 1, static_cast<int>(std::floor(b.upper[1] / cell)) + 1);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const bool touches = (i + 1) * cell >= b.lower[0] && i * cell <= b.upper[0] &&
+                             (j + 1) * cell >= b.lower[1] && j * cell <= b.upper[1];
+        if (touches) blocked[index(i, j)] = 1;
+      }
+    }
+  }
+  auto cellOf = [&](const std::vector<double>& p) {
+    const int i = std::clamp(static_cast<int>(p[0] / cell), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(p[1] / cell), 0, n - 1);
+    return std::make_pair(i, j);
+  };
+  const auto [si, sj] = cellOf(start);
+  const auto [gi, gj] = cellOf(goal);
+  if (blocked[index(si, sj)] || blocked[index(gi, gj)]) return false;
+  std::deque<std::pair<int, int>> open{{si, sj}};
+  blocked[index(si, sj)] = 2;
+  while (!open.empty()) {
+    const auto [i, j] = open.front();
+    open.pop_front();
+    if (i == gi && j == gj) return true;
+    const int di[4] = {1, -1, 0, 0};
+    const int dj[4] = {0, 0, 1, -1};
+    for (int d = 0; d < 4; ++d) {
+      const int a = i + di[d], c = j + dj[d];
+      if (a < 0 || c < 0 || a >= n || c >= n || blocked[index(a, c)]) continue;
+      blocked[index(a, c)] = 2;
+      open.emplace_back(a, c);
+    }
+  }
+  return false;
+}
+
+}  // namespace fdit

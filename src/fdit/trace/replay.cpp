@@ -1,0 +1,172 @@
+#include "fdit/trace/replay.h"
+
+#include <string>
+
+namespace fdit::trace {
+namespace {
+
+std::string idText(SampleId id) {
+  return id == kNoSample ? "none" : std::to_string(id);
+}
+
+}  // namespace
+
+const SampleState* ReplayState::sample(SampleId id) const {
+  const auto it = index_.find(id);
+  return it == index_.end() ? nullptr : &samples_[it->second];
+}
+
+bool ReplayState::inTree(SampleId id) const {
+  const SampleState* s = sample(id);
+  return s && s->in_tree;
+}
+
+std::vector<std::pair<SampleId, SampleId>> ReplayState::treeEdges() const {
+  std::vector<std::pair<SampleId, SampleId>> edges;
+  for (const auto& s : samples_) {
+    if (s.in_tree && s.parent != kNoSample) edges.emplace_back(s.parent, s.id);
+  }
+  return edges;
+}
+
+SampleState& ReplayState::known(SampleId id, const char* role) {
+  const auto it = index_.find(id);
+  if (it == index_.end()) {
+    throw ReplayError(std::string(role) + " " + idText(id) + " is a sample no batch added");
+  }
+  return samples_[it->second];
+}
+
+SampleState& ReplayState::alive(SampleId id, const char* role) {
+  SampleState& s = known(id, role);
+  if (!s.alive) {
+    throw ReplayError(std::string(role) + " " + idText(id) + " was pruned in batch " +
+                      std::to_string(s.batch_pruned));
+  }
+  return s;
+}
+
+void ReplayState::apply(const Record& record) {
+  std::visit(
+      [&](const auto& e) {
+        iteration_ = e.iteration;
+        batch_ = e.batch;
+      },
+      record.event);
+  if (const auto* b = std::get_if<BatchEvent>(&record.event)) applyBatch(*b);
+  if (const auto* q = std::get_if<QueryEvent>(&record.event)) applyQuery(*q);
+  if (const auto* t = std::get_if<TreeEvent>(&record.event)) applyTree(*t);
+  if (const auto* s = std::get_if<SolutionEvent>(&record.event)) applySolution(*s);
+  if (const auto* e = std::get_if<EndEvent>(&record.event)) {
+    end_ = *e;
+    wall_time_ = e->wall_time;
+  }
+  ++records_;
+}
+
+void ReplayState::applySkippedQuery(const RecordKey& key) {
+  iteration_ = key.iteration;
+  batch_ = key.batch;
+  ++queries_;
+  last_query_ = key.query;
+  ++records_;
+}
+
+void ReplayState::applyBatch(const BatchEvent& e) {
+  for (SampleId id : e.pruned) {
+    SampleState& s = alive(id, "pruned sample");
+    s.alive = false;
+    s.batch_pruned = e.batch;
+    --alive_;
+    if (s.in_tree) {
+      s.in_tree = false;
+      s.parent = kNoSample;
+      --tree_size_;
+    }
+  }
+  for (const Sample& a : e.added) {
+    if (a.id == kNoSample) throw ReplayError("an added sample has the reserved id " + idText(a.id));
+    if (index_.count(a.id)) {
+      throw ReplayError("added sample " + std::to_string(a.id) + " was already added in batch " +
+                        std::to_string(samples_[index_[a.id]].batch_added));
+    }
+    index_.emplace(a.id, samples_.size());
+    SampleState s;
+    s.id = a.id;
+    s.x = a.x;
+    s.valid = a.valid;
+    s.batch_added = e.batch;
+    samples_.push_back(std::move(s));
+    ++alive_;
+  }
+  wall_time_ = e.wall_time;
+}
+
+void ReplayState::applyQuery(const QueryEvent& e) {
+  alive(e.vertex, "query vertex");
+  for (const auto& step : e.steps) {
+    for (const auto& c : step.charges) alive(c.id, "charge");
+  }
+  for (SampleId n : e.neighbours) alive(n, "neighbour");
+  ++queries_;
+  last_query_ = e.query;
+}
+
+void ReplayState::applyTree(const TreeEvent& e) {
+  using Kind = TreeEvent::Kind;
+  if (e.kind == Kind::kInvalidEdge) {
+    known(e.parent, "invalid edge source");
+    known(e.child, "invalid edge target");
+    invalid_.emplace_back(e.parent, e.child);
+    return;
+  }
+  SampleState& child = alive(e.child, "tree child");
+  switch (e.kind) {
+    case Kind::kAdd: {
+      SampleState& parent = alive(e.parent, "tree parent");
+      if (child.in_tree) {
+        throw ReplayError("add: child " + idText(e.child) + " is already in the tree (parent " +
+                          idText(child.parent) + "); a new parent is a rewire");
+      }
+      if (!parent.in_tree) {  // the root
+        parent.in_tree = true;
+        ++tree_size_;
+      }
+      child.in_tree = true;
+      ++tree_size_;
+      break;
+    }
+    case Kind::kRewire:
+      alive(e.parent, "tree parent");
+      if (!child.in_tree) {
+        throw ReplayError("rewire: child " + idText(e.child) + " is not in the tree");
+      }
+      if (e.old_parent != kNoSample && e.old_parent != child.parent) {
+        throw ReplayError("rewire: child " + idText(e.child) + " has parent " +
+                          idText(child.parent) + ", not old_parent " + idText(e.old_parent));
+      }
+      break;
+    case Kind::kPrune:
+      if (!child.in_tree) {
+        throw ReplayError("prune: child " + idText(e.child) + " is not in the tree");
+      }
+      child.in_tree = false;
+      child.parent = kNoSample;
+      --tree_size_;
+      return;
+    case Kind::kInvalidEdge:
+      break;
+  }
+  child.parent = e.parent;
+  child.edge_cost = e.edge_cost;
+  child.cost_to_come = e.cost_to_come;
+}
+
+void ReplayState::applySolution(const SolutionEvent& e) {
+  for (SampleId id : e.path) known(id, "path vertex");
+  solutions_.push_back(e);
+  if (!best_ || e.cost < best_->cost) best_ = e;
+  wall_time_ = e.wall_time;
+}
+
+}  // namespace fdit::trace

@@ -1,0 +1,324 @@
+#include "fdit/trace/trace_writer.h"
+
+#include <zstd.h>
+
+#include <cerrno>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "fdit/common/usage_error.h"
+#include "fdit/trace/binary_codec.h"
+#include "fdit/trace/json_codec.h"
+
+namespace fdit::trace {
+
+// Where encoded bytes go: the file, compressed or not. Each write() reaches the operating
+// system before it returns (no stdio buffering left behind), so SIGKILL loses nothing written.
+class TraceSink {
+ public:
+  TraceSink(const std::string& path, const TraceFormat& format, int level) : path_(path) {
+    file_ = std::fopen(path.c_str(), "wb");
+    if (!file_) {
+      throw UsageError("cannot write trace " + path + ": " + std::strerror(errno));
+    }
+    if (format.compressed) {
+      cctx_ = ZSTD_createCCtx();
+      if (!cctx_) throw std::bad_alloc();
+      ZSTD_CCtx_setParameter(cctx_, ZSTD_c_compressionLevel, level);
+      ZSTD_CCtx_setParameter(cctx_, ZSTD_c_checksumFlag, 1);
+    }
+  }
+  ~TraceSink() {
+    if (file_) std::fclose(file_);
+    ZSTD_freeCCtx(cctx_);
+  }
+
+  // Writes `bytes` (compressed: as one whole zstd frame) and flushes the stdio buffer.
+  void write(const std::string& bytes) {
+    if (!file_) throw std::runtime_error("trace " + path_ + " is already closed");
+    const char* data = bytes.data();
+    std::size_t size = bytes.size();
+    if (cctx_) {
+      compressed_.resize(ZSTD_compressBound(bytes.size()));
+      const std::size_t n =
+          ZSTD_compress2(cctx_, compressed_.data(), compressed_.size(), data, size);
+      if (ZSTD_isError(n)) {
+        throw std::runtime_error("zstd failed on trace " + path_ + ": " + ZSTD_getErrorName(n));
+      }
+      data = compressed_.data();
+      size = n;
+    }
+    if (std::fwrite(data, 1, size, file_) != size || std::fflush(file_) != 0) {
+      throw std::runtime_error("error writing trace " + path_ + ": " + std::strerror(errno));
+    }
+  }
+
+  void close() {
+    if (!file_) return;
+    const int r = std::fclose(file_);
+    file_ = nullptr;
+    if (r != 0)
+      throw std::runtime_error("error closing trace " + path_ + ": " + std::strerror(errno));
+  }
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  ZSTD_CCtx* cctx_ = nullptr;
+  std::vector<char> compressed_;
+};
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+const char* detailName(TraceDetail detail) {
+  return detail == TraceDetail::kFull ? "full" : "summary";
+}
+
+TraceDetail parseDetail(const std::string& name) {
+  if (name == "full") return TraceDetail::kFull;
+  if (name == "summary") return TraceDetail::kSummary;
+  throw UsageError("trace detail '" + name + "' is unknown; expected full or summary");
+}
+
+TraceFormat traceFormatForPath(const std::string& path) {
+  if (endsWith(path, ".jsonl")) return {Encoding::kJsonLines, false};
+  if (endsWith(path, ".jsonl.zst")) return {Encoding::kJsonLines, true};
+  if (endsWith(path, ".fdtrace")) return {Encoding::kBinary, false};
+  if (endsWith(path, ".fdtrace.zst")) return {Encoding::kBinary, true};
+  throw UsageError("trace file '" + path +
+                   "' has an unknown extension; expected .jsonl, .jsonl.zst, .fdtrace or "
+                   ".fdtrace.zst");
+}
+
+// Encodes records into a buffer and hands it to the sink at every flush: at the records that
+// ask for one and whenever the buffer passes flush_bytes. Used by one thread at a time.
+class RecordEncoder {
+ public:
+  RecordEncoder(const std::string& path, const TraceFormat& format,
+                const TraceWriterOptions& options, const Header& header)
+      : format_(format),
+        flush_bytes_(options.flush_bytes),
+        encode_{options.detail == TraceDetail::kFull},
+        sink_(path, format, options.zstd_level) {
+    if (format_.encoding == Encoding::kJsonLines) {
+      appendJson(buffer_, header);
+    } else {
+      buffer_.append(kBinaryMagic);
+      appendBinary(buffer_, header);
+    }
+    flush();
+  }
+
+  template <class E>
+  void add(std::uint64_t seq, const E& e, bool flush_now) {
+    if (format_.encoding == Encoding::kJsonLines) {
+      appendJson(buffer_, seq, e, encode_);
+    } else {
+      appendBinary(buffer_, seq, e, encode_);
+    }
+    if (flush_now || buffer_.size() >= flush_bytes_) flush();
+  }
+
+  void flush() {
+    if (buffer_.empty()) return;
+    sink_.write(buffer_);
+    buffer_.clear();
+  }
+
+  void close() {
+    flush();
+    sink_.close();
+  }
+
+ private:
+  TraceFormat format_;
+  std::size_t flush_bytes_;
+  EncodeOptions encode_;
+  TraceSink sink_;
+  std::string buffer_;
+};
+
+// Runs a RecordEncoder on its own thread: the planner's thread only copies each record into
+// a queue. A record that asks for a flush waits until it is written, so "after onBatch
+// returns, the batch is in the file" holds as without the thread, and the frames and bytes
+// are the same (flush decisions depend on the records alone). A write error is rethrown to
+// the planner's thread at its next call.
+class EncoderThread {
+ public:
+  explicit EncoderThread(RecordEncoder& encoder) : encoder_(encoder), thread_([this] { run(); }) {}
+  ~EncoderThread() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    has_work_.notify_one();
+    thread_.join();
+  }
+
+  void push(Record&& record, bool flush_now) {
+    std::unique_lock<std::mutex> lock(m_);
+    // Bounded: a planner faster than the encoder waits rather than filling memory.
+    progress_.wait(lock, [&] { return queue_.size() < kMaxPending || error_; });
+    rethrow();
+    queue_.push_back({std::move(record), flush_now});
+    has_work_.notify_one();
+    if (flush_now) waitIdle(lock);
+  }
+
+  // Returns once every record pushed so far has been encoded (and, if it asked, written).
+  void drain() {
+    std::unique_lock<std::mutex> lock(m_);
+    waitIdle(lock);
+  }
+
+ private:
+  static constexpr std::size_t kMaxPending = 256;
+
+  struct Item {
+    Record record;
+    bool flush;
+  };
+
+  void waitIdle(std::unique_lock<std::mutex>& lock) {
+    progress_.wait(lock, [&] { return (queue_.empty() && busy_ == 0) || error_; });
+    rethrow();
+  }
+
+  void rethrow() {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+  void run() {
+    std::vector<Item> work;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        has_work_.wait(lock, [&] { return !queue_.empty() || stop_; });
+        if (queue_.empty()) return;  // stopping, and nothing left
+        work.assign(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
+        queue_.clear();
+        busy_ = work.size();
+      }
+      progress_.notify_all();  // room in the queue again
+      std::exception_ptr failure;
+      try {
+        for (const Item& item : work) {
+          std::visit([&](const auto& e) { encoder_.add(item.record.seq, e, item.flush); },
+                     item.record.event);
+        }
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      work.clear();
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        busy_ = 0;
+        if (failure && !error_) error_ = failure;
+      }
+      progress_.notify_all();
+    }
+  }
+
+  RecordEncoder& encoder_;
+  std::mutex m_;
+  std::condition_variable has_work_, progress_;
+  std::deque<Item> queue_;
+  std::size_t busy_ = 0;  // records taken from the queue and not yet encoded
+  bool stop_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: started once everything above exists
+};
+
+TraceWriter::TraceWriter(const std::string& path, Header header, const TraceWriterOptions& options)
+    : path_(path),
+      header_(std::move(header)),
+      options_(options),
+      format_(traceFormatForPath(path)) {
+  header_.schema = kSchema;
+  header_.detail = detailName(options_.detail);
+  encoder_ = std::make_unique<RecordEncoder>(path, format_, options_, header_);
+  if (options_.background) worker_ = std::make_unique<EncoderThread>(*encoder_);
+}
+
+TraceWriter::~TraceWriter() {
+  try {
+    close();
+  } catch (const std::exception&) {
+    // Destructors must not throw; close() is there for callers who want to know.
+  }
+}
+
+template <class E>
+void TraceWriter::add(const E& e, bool flush_now) {
+  if (!encoder_) throw std::runtime_error("trace " + path_ + " is already closed");
+  const std::uint64_t seq = seq_++;
+  if (worker_) {
+    Record r;
+    r.seq = seq;
+    r.event.template emplace<E>(e);
+    worker_->push(std::move(r), flush_now);
+  } else {
+    encoder_->add(seq, e, flush_now);
+  }
+}
+
+void TraceWriter::onBatch(const BatchEvent& e) {
+  add(e, true);
+}
+void TraceWriter::onQuery(const QueryEvent& e) {
+  add(e, false);
+}
+void TraceWriter::onTree(const TreeEvent& e) {
+  add(e, false);
+}
+void TraceWriter::onSolution(const SolutionEvent& e) {
+  add(e, true);
+}
+void TraceWriter::onEnd(const EndEvent& e) {
+  add(e, true);
+}
+
+void TraceWriter::write(const Event& e) {
+  const EventType t = typeOf(e);
+  const bool flush_now =
+      t == EventType::kBatch || t == EventType::kSolution || t == EventType::kEnd;
+  std::visit([&](const auto& ev) { add(ev, flush_now); }, e);
+}
+
+void TraceWriter::flush() {
+  if (!encoder_) return;
+  if (worker_) worker_->drain();
+  encoder_->flush();
+}
+
+void TraceWriter::close() {
+  if (!encoder_) return;
+  std::exception_ptr failure;
+  try {
+    if (worker_) worker_->drain();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  worker_.reset();
+  try {
+    encoder_->close();
+  } catch (...) {
+    if (!failure) failure = std::current_exception();
+  }
+  encoder_.reset();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace fdit::trace

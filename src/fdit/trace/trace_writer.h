@@ -1,0 +1,87 @@
+#pragma once
+
+// Streams a run's events into a trace file as the planner reports them. The encoding follows
+// the file name: .jsonl (JSON Lines), .jsonl.zst (the same, zstd-compressed), .fdtrace (fdit
+// binary), .fdtrace.zst. Records are buffered and handed to the operating system at every
+// batch, solution and end record and whenever the buffer passes `flush_bytes`, so a run killed
+// with SIGKILL leaves a file that reads up to its last flush. Compressed files end a zstd frame
+// at every flush, which is also where a reader can start decompressing. Optionally encoding,
+// compression and writing run on the writer's own thread, beside the planner.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "fdit/trace/observer.h"
+#include "fdit/trace/record_codec.h"
+
+namespace fdit::trace {
+
+enum class TraceDetail : std::uint8_t { kFull, kSummary };
+const char* detailName(TraceDetail detail);  // "full", "summary"
+// "full" or "summary"; anything else throws UsageError.
+TraceDetail parseDetail(const std::string& name);
+
+struct TraceFormat {
+  Encoding encoding = Encoding::kJsonLines;
+  bool compressed = false;
+};
+// The format a file name asks for; an unknown extension throws UsageError listing the known.
+TraceFormat traceFormatForPath(const std::string& path);
+
+struct TraceWriterOptions {
+  TraceDetail detail = TraceDetail::kFull;
+  std::size_t flush_bytes = std::size_t(1) << 20;
+  // Encode, compress and write on a thread of the writer's own, so the planner only copies
+  // each record; records that flush (batch, solution, end) still wait until they are written.
+  // Off by default: on a busy 2-core machine it measured slower than writing inline (the
+  // copy and the hand-off cost more than the overlap gains); try it where cores are free.
+  bool background = false;
+  int zstd_level = 1;  // random doubles compress little; level 1 writes fastest at ~ the same size
+};
+
+class RecordEncoder;
+class EncoderThread;
+
+class TraceWriter : public PlannerObserver {
+ public:
+  // Creates (or replaces) the file and writes the header; its `schema` and `detail` are set
+  // from this build and `options`. Throws UsageError for an unknown extension or a file that
+  // cannot be created, std::runtime_error when writing fails later.
+  TraceWriter(const std::string& path, Header header, const TraceWriterOptions& options = {});
+  ~TraceWriter() override;  // flushes; errors there are dropped (call close() to see them)
+  TraceWriter(const TraceWriter&) = delete;
+  TraceWriter& operator=(const TraceWriter&) = delete;
+
+  bool wantsCharges() const override { return options_.detail == TraceDetail::kFull; }
+  void onBatch(const BatchEvent& e) override;
+  void onQuery(const QueryEvent& e) override;
+  void onTree(const TreeEvent& e) override;
+  void onSolution(const SolutionEvent& e) override;
+  void onEnd(const EndEvent& e) override;
+  // Any event, numbered like the others (what `fdit trace convert` uses).
+  void write(const Event& e);
+
+  // Hands everything buffered to the operating system. Throws std::runtime_error on failure.
+  void flush();
+  // flush() and close the file; later events throw. Rethrows a write error of the encoder
+  // thread.
+  void close();
+
+  const Header& header() const { return header_; }
+  std::uint64_t events() const { return seq_; }
+
+ private:
+  template <class E>
+  void add(const E& e, bool flush_now);
+
+  std::string path_;
+  Header header_;
+  TraceWriterOptions options_;
+  TraceFormat format_;
+  std::unique_ptr<RecordEncoder> encoder_;
+  std::unique_ptr<EncoderThread> worker_;  // set when options.background
+  std::uint64_t seq_ = 0;
+};
+
+}  // namespace fdit::trace

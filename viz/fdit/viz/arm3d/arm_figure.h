@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include "fdit/robot/robot_checker.h"
+#include "fdit/scene/scene.h"
+#include "fdit/viz/arm3d/draw_list.h"
+
+namespace fdit::viz {
+
+using Configuration = std::vector<double>;
+
+// What a 3D figure of a robot scene shows.
+struct ArmFigureSpec {
+  std::vector<Configuration> solid;  // drawn opaque; colliding bodies red (highlight_collisions)
+  std::vector<Configuration> path;   // a path: translucent ghosts along it, end-effector trail
+  int ghosts = 20;                   // evenly spaced along `path`, both ends included
+  bool highlight_collisions = true;
+  bool ground_grid = true;
+  bool world = true;  // the scene's boxes (off: the robot alone)
+};
+
+struct ArmFigure {
+  DrawList drawing;
+  Eigen::AlignedBox3d focus;             // what camera presets frame: all but the floor
+  Eigen::AlignedBox3d robot_focus;       // the robot alone: its solid copies, ghosts and trail
+  std::vector<robot::Contact> contacts;  // colliding pairs of the solid configurations
+};
+
+// Builds the drawing from the scene (scene.robot must be set). Link poses and contacts come
+// from robot::RobotChecker; this never computes kinematics itself.
+ArmFigure buildArmFigure(const Scene& scene, const ArmFigureSpec& spec);
+
+// The configuration a `fraction` (clamped to [0, 1]) of the way along the path by joint-space
+// length: 0 the first waypoint, 1 the last, 0.5 the middle. Throws std::invalid_argument for an
+// empty path.
+Configuration configurationAlong(const std::vector<Configuration>& path, double fraction);
+
+// `count` configurations evenly spaced along the path by joint-space length, both ends included
+// (count >= 2; a one-state path gives that state).
+std::vector<Configuration> evenlySpaced(const std::vector<Configuration>& path, int count);
+
+// The point the trail follows: the carried box's centre, else the origin of the last link.
+Eigen::Vector3d endEffector(const robot::RobotChecker& checker, const double* q);
+
+}  // namespace fdit::viz

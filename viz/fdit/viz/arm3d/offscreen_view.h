@@ -1,0 +1,40 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/arm3d/draw_list.h"
+#include "fdit/viz/common/rgb_image.h"
+
+namespace fdit::viz {
+
+struct ViewSize {
+  int width = 1024;
+  int height = 768;
+  int supersample = 2;  // renders width*s x height*s and averages s x s blocks (anti-aliasing)
+};
+
+// "1024x768": WIDTHxHEIGHT, each 16..8192 (supersample left at its default). Throws
+// std::invalid_argument saying what was expected; callers add where the text came from.
+ViewSize parseViewSize(const std::string& text);
+
+// Rasterises draw lists with OSMesa (Mesa's software OpenGL, no display or GPU needed):
+// shaded, lit primitives, a grid on z = 0, translucent ghosts each drawn as one layer. The
+// context is made on the first render and reused. One view per thread.
+class OffscreenView {
+ public:
+  OffscreenView();
+  ~OffscreenView();
+  OffscreenView(const OffscreenView&) = delete;
+  OffscreenView& operator=(const OffscreenView&) = delete;
+
+  // Throws std::runtime_error when OpenGL cannot be set up or the size is beyond its limits.
+  RgbImage render(const DrawList& drawing, const Camera& camera, const ViewSize& size);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fdit::viz

@@ -1,0 +1,90 @@
+#include "fdit/viz/gl/osmesa_surface.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace fdit::viz {
+
+OsmesaSurface::OsmesaSurface(int width, int height, int depth_bits) {
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            depth_bits,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
+  if (width < 1 || height < 1) {
+    throw std::invalid_argument("the image size must be positive, got " + std::to_string(width) +
+                                "x" + std::to_string(height));
+  }
+  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (context_ == nullptr) throw std::runtime_error("cannot create an OSMesa GL 3.3 context");
+  try {
+    resize(width, height);
+  } catch (...) {
+    OSMesaDestroyContext(context_);
+    throw;
+  }
+}
+
+OsmesaSurface::~OsmesaSurface() {
+  OSMesaDestroyContext(context_);
+}
+
+void OsmesaSurface::resize(int width, int height) {
+  if (width < 1 || height < 1) {
+    throw std::invalid_argument("the image size must be positive, got " + std::to_string(width) +
+                                "x" + std::to_string(height));
+  }
+  rgba_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  if (!OSMesaMakeCurrent(context_, rgba_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    throw std::runtime_error("OSMesa cannot draw into a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " buffer");
+  }
+  GLint limits[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, limits);
+  if (width > limits[0] || height > limits[1]) {
+    throw std::runtime_error(std::to_string(width) + "x" + std::to_string(height) +
+                             " is larger than OpenGL's " + std::to_string(limits[0]) + "x" +
+                             std::to_string(limits[1]));
+  }
+  width_ = width;
+  height_ = height;
+}
+
+RgbImage OsmesaSurface::read(int supersample) const {
+  glFinish();
+  const int s = supersample < 1 ? 1 : supersample;
+  RgbImage image;
+  image.width = width_ / s;
+  image.height = height_ / s;
+  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+                   3);
+  const int norm = s * s;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      int sum[3] = {0, 0, 0};
+      for (int dy = 0; dy < s; ++dy) {
+        const std::uint8_t* src =
+            rgba_.data() + 4 * (static_cast<std::size_t>(height_ - 1 - (y * s + dy)) * width_ +
+                                static_cast<std::size_t>(x) * s);
+        for (int dx = 0; dx < s; ++dx) {
+          for (int c = 0; c < 3; ++c) sum[c] += src[4 * dx + c];
+        }
+      }
+      std::uint8_t* dst = image.rgb.data() + 3 * (static_cast<std::size_t>(y) * image.width + x);
+      for (int c = 0; c < 3; ++c) dst[c] = static_cast<std::uint8_t>((sum[c] + norm / 2) / norm);
+    }
+  }
+  return image;
+}
+
+}  // namespace fdit::viz

@@ -1,0 +1,20 @@
+# The trace inspector (Dear ImGui). Its UI draws into an ImGui context and knows no window or
+# GPU; two front ends put it on screen: offscreen with OSMesa (`fdit inspect --screenshot`) and
+# in a window with GLFW (apps/fdit-inspect, a program of its own because it links libGL, which
+# must stay out of an OSMesa process).
+
+# The UI, its Canvas backend and the state it changes: no GL.
+fdit_add_library(viz_inspector FOLDER fdit/viz/inspector
+  SOURCES imgui_canvas.cpp inspect_options.cpp inspector_context.cpp inspector_fonts.cpp
+          inspector_session.cpp inspector_state.cpp inspector_ui.cpp polygon_fill.cpp
+          trace_navigator.cpp ui_dimension_panel.cpp ui_query_panel.cpp ui_run_panel.cpp
+          ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view_panel.cpp
+  PUBLIC fdit::viz_common fdit::viz_render fdit::viz_replay fdit::viz_slice PkgConfig::IMGUI
+  PRIVATE fdit::common PkgConfig::FONTCONFIG)
+
+# Offscreen: OSMesa and our own GL 3 renderer, nothing that asks for libGL. A library of its
+# own so that the window program never links it.
+add_library(fdit_viz_inspector_offscreen STATIC gl3_renderer.cpp offscreen_inspector.cpp)
+add_library(fdit::viz_inspector_offscreen ALIAS fdit_viz_inspector_offscreen)
+target_link_libraries(fdit_viz_inspector_offscreen PUBLIC fdit::viz_inspector
+  PRIVATE fdit::viz_gl PkgConfig::OSMESA fdit_warnings)

@@ -1,0 +1,40 @@
+#pragma once
+
+// The inspector's windows, built into the current ImGui context once a frame (between
+// ImGui::NewFrame and ImGui::Render): the slice view, the timeline below it and the panels
+// beside it. The UI knows no window system or GPU; the front ends (offscreen_inspector.h, the
+// fdit-inspect program) feed it input and draw what it builds.
+
+#include <string>
+
+#include "fdit/viz/inspector/inspector_session.h"
+#include "fdit/viz/inspector/inspector_state.h"
+#include "fdit/viz/slice/vec2.h"
+
+namespace fdit::viz {
+
+struct InspectorFonts;
+
+// Where the windows go on a display of `width` x `height` (ImGui's units): the panel column
+// at the right, the timeline under the view, the slice's page filling the view.
+struct InspectorLayout {
+  Rect view, timeline, side;
+};
+InspectorLayout inspectorLayout(double width, double height);
+
+class InspectorUi {
+ public:
+  // `fonts` must outlive the UI.
+  explicit InspectorUi(const InspectorFonts& fonts);
+
+  // One frame: draws `state` and applies what the keys and widgets ask for to it (a move the
+  // trace cannot make leaves it as it was and says why in the timeline). Returns the layout.
+  InspectorLayout draw(InspectorSession& session, InspectorState& state);
+
+ private:
+  const InspectorFonts& fonts_;
+  std::string status_;  // the last refusal or note, shown in the timeline
+  int pick_rule_ = 0;   // the timeline's choice of --pick rule
+};
+
+}  // namespace fdit::viz

@@ -1,0 +1,330 @@
+#include "fdit/viz/plots/bench_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "fdit/viz/slice/cairo_output.h"
+#include "fdit/viz/slice/plane_to_pixel.h"
+#include "fdit/viz/slice/svg_canvas.h"
+#include "fdit/viz/slice/text_width.h"
+
+namespace fdit::viz {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Distinguishable on white and for the common colour blindnesses (Okabe and Ito's set).
+constexpr Rgba kSeriesColours[] = {
+    {0.00, 0.45, 0.70}, {0.84, 0.37, 0.00}, {0.00, 0.62, 0.45}, {0.80, 0.47, 0.65},
+    {0.34, 0.71, 0.91}, {0.90, 0.62, 0.00}, {0.20, 0.20, 0.20}, {0.94, 0.89, 0.26},
+};
+
+Stroke gridStroke() {
+  return {mix(palette::kInk, {1, 1, 1}, 0.85), 1};
+}
+
+std::string format(const char* pattern, double v) {
+  char text[48];
+  std::snprintf(text, sizeof text, pattern, v);
+  return text;
+}
+
+// "1 ms", "10 ms", "0.1 s", "1 s", ...: the decades of the log time axis.
+std::string decadeLabel(double t) {
+  if (t < 1e-3 * 0.999) return format("%g \u00B5s", t * 1e6);
+  if (t < 0.999) return format("%g ms", t * 1e3);
+  return format("%g s", t);
+}
+
+}  // namespace
+
+std::vector<BenchSeries> benchSeries(const std::vector<BenchRun>& runs,
+                                     const std::string& problem) {
+  std::vector<BenchSeries> series;
+  std::map<std::string, std::size_t> at;
+  for (const BenchRun& r : runs) {
+    if (r.problem != problem) continue;
+    auto it = at.find(r.planner);
+    if (it == at.end()) {
+      it = at.emplace(r.planner, series.size()).first;
+      series.push_back({r.planner, {}});
+    }
+    series[it->second].runs.push_back(r.solved ? r.solutions : SolutionHistory{});
+  }
+  return series;
+}
+
+Rgba BenchFigure::colourOf(std::size_t series) {
+  return kSeriesColours[series % (sizeof kSeriesColours / sizeof kSeriesColours[0])];
+}
+
+BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
+                         const BenchFigureOptions& options)
+    : series_(std::move(series)), time_limit_(time_limit), options_(options) {
+  if (series_.empty()) throw std::invalid_argument("a benchmark figure needs at least one planner");
+  if (!(time_limit_ > 0)) throw std::invalid_argument("the time limit must be positive");
+  checkPageSize(options_.page);
+
+  // The statistics, and from them the axes' ranges.
+  double first = time_limit_;
+  std::vector<double> costs;
+  for (const BenchSeries& s : series_) {
+    curves_.push_back(costCurve(s.runs, time_limit_, options_.confidence));
+    std::vector<double> t_init, c_init;
+    for (const SolutionHistory& run : s.runs) {
+      if (run.empty() || run.front().first > time_limit_) continue;
+      t_init.push_back(run.front().first);
+      c_init.push_back(run.front().second);
+      first = std::min(first, run.front().first);
+    }
+    solved_.push_back(t_init.size());
+    t_init_.push_back(medianWithInterval(t_init, options_.confidence));
+    c_init_.push_back(medianWithInterval(c_init, options_.confidence));
+    for (const CurvePoint& p : curves_.back()) {
+      for (double c : {p.cost.median, p.cost.lower, p.cost.upper}) {
+        if (std::isfinite(c)) costs.push_back(c);
+      }
+    }
+    for (double c : {c_init_.back().lower, c_init_.back().upper}) {
+      if (std::isfinite(c)) costs.push_back(c);
+    }
+  }
+  // From the decade below the earliest first solution, at most five decades under the limit.
+  t_lo_ = std::pow(10.0, std::floor(std::log10(std::max(first * 0.9, time_limit_ * 1e-5))));
+  if (!(t_lo_ < time_limit_)) t_lo_ = time_limit_ / 10;
+  if (!costs.empty()) {
+    const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+    const double margin = std::max(0.05 * (*hi - *lo), 1e-6 * std::max(1.0, *hi));
+    c_lo_ = *lo - margin;
+    c_hi_ = *hi + margin;
+  }
+
+  const double w = options_.page.width, h = options_.page.height;
+  font_ = std::min(w, h) / 40;
+  // Room on the right for the last time label, centred on the plot's edge.
+  const double pad = font_, left = pad + 4.5 * font_, right = w - pad - 1.6 * font_;
+  const double top = pad + 3.2 * font_;
+  legend_items_.clear();
+  const int rows = flowLegend(left, right - left);
+  const double legend_height = 2.2 * font_ * rows;
+  const double available = h - top - legend_height - pad - 4.3 * font_ - 1.8 * font_;
+  if (!(available > 160) || !(right - left > 200)) {
+    throw std::invalid_argument("the page leaves no room for the plots; make it larger");
+  }
+  success_plot_ = {left, top, right - left, 0.3 * available};
+  cost_plot_ = {left, success_plot_.bottom() + 1.8 * font_, right - left, 0.7 * available};
+  legend_ = {left, cost_plot_.bottom() + 3.0 * font_, right - left, legend_height};
+}
+
+double BenchFigure::timeX(double t) const {
+  const double u = (std::log10(std::max(t, t_lo_)) - std::log10(t_lo_)) /
+                   (std::log10(time_limit_) - std::log10(t_lo_));
+  return success_plot_.x + u * success_plot_.width;
+}
+
+double BenchFigure::costY(double c) const {
+  const double u = (std::clamp(c, c_lo_, c_hi_) - c_lo_) / (c_hi_ - c_lo_);
+  return cost_plot_.bottom() - u * cost_plot_.height;
+}
+
+Vec2 BenchFigure::successPixel(double time, double share) const {
+  // 0 and 100 % a little inside the frame, so a curve along either stays visible.
+  const double inset = 0.06 * success_plot_.height;
+  return {timeX(time), success_plot_.bottom() - inset - share * (success_plot_.height - 2 * inset)};
+}
+
+Vec2 BenchFigure::costPixel(double time, double cost) const {
+  return {timeX(time), costY(cost)};
+}
+
+void BenchFigure::drawTimeAxis(Canvas& canvas, const Rect& plot, bool title) const {
+  const Stroke grid = gridStroke();
+  TextStyle label{0.8 * font_, palette::kInk, HAlign::kCentre, VAlign::kTop};
+  for (double t = t_lo_; t <= time_limit_ * 1.0001; t *= 10) {
+    const double x = timeX(t);
+    canvas.line({x, plot.y}, {x, plot.bottom()}, grid);
+    canvas.text({x, plot.bottom() + 0.3 * font_}, decadeLabel(t), label);
+  }
+  if (std::abs(std::log10(time_limit_) - std::round(std::log10(time_limit_))) > 1e-9) {
+    const double x = timeX(time_limit_);  // the limit itself, when it is not a decade
+    canvas.text({x, plot.bottom() + 0.3 * font_}, decadeLabel(time_limit_), label);
+  }
+  if (title) {
+    label.size = 0.9 * font_;
+    label.italic = true;
+    canvas.text({plot.centre().x, plot.bottom() + 1.6 * font_}, "time (log scale)", label);
+  }
+}
+
+void BenchFigure::closePanel(Canvas& canvas, const Rect& plot, const char* y_title) const {
+  canvas.popClip();
+  canvas.rect(plot, Style::outlined({palette::kInk, 1}));
+  TextStyle title{0.9 * font_, palette::kInk, HAlign::kCentre, VAlign::kBottom};
+  title.italic = true;
+  title.rotation = -M_PI / 2;  // reads upwards
+  canvas.text({plot.x - 3.4 * font_, plot.centre().y}, y_title, title);
+  canvas.endGroup();
+}
+
+void BenchFigure::drawSuccess(Canvas& canvas) const {
+  const Rect& p = success_plot_;
+  canvas.beginGroup("success");
+  canvas.rect(p, Style::filled({1, 1, 1}));
+  drawTimeAxis(canvas, p, false);
+  TextStyle tick{0.8 * font_, palette::kInk, HAlign::kRight, VAlign::kMiddle};
+  const Stroke grid = gridStroke();
+  for (int percent = 0; percent <= 100; percent += 50) {
+    const double y = successPixel(t_lo_, percent / 100.0).y;
+    canvas.line({p.x, y}, {p.right(), y}, grid);
+    canvas.text({p.x - 0.4 * font_, y}, std::to_string(percent) + " %", tick);
+  }
+  canvas.pushClip({p.x - 2, p.y - 2, p.width + 4, p.height + 4});
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    std::vector<Vec2> line{successPixel(t_lo_, 0)};
+    for (const CurvePoint& c : curves_[s]) {
+      line.push_back({timeX(c.time), line.back().y});
+      line.push_back(successPixel(c.time, c.solved));
+    }
+    canvas.polyline(line, {colourOf(s), 0.16 * font_});
+  }
+  closePanel(canvas, p, "solved");
+}
+
+void BenchFigure::drawCost(Canvas& canvas) const {
+  const Rect& p = cost_plot_;
+  canvas.beginGroup("cost");
+  canvas.rect(p, Style::filled({1, 1, 1}));
+  drawTimeAxis(canvas, p, true);
+  const auto ticks = niceTicks(c_lo_, c_hi_, 6);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  TextStyle tick{0.8 * font_, palette::kInk, HAlign::kRight, VAlign::kMiddle};
+  const Stroke grid = gridStroke();
+  for (double c : ticks) {
+    if (c < c_lo_ || c > c_hi_) continue;
+    canvas.line({p.x, costY(c)}, {p.right(), costY(c)}, grid);
+    canvas.text({p.x - 0.4 * font_, costY(c)}, tickLabel(c, step), tick);
+  }
+  canvas.pushClip(p);
+  // Bands first, so every median line stays on top of every band.
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    std::vector<Vec2> upper, lower;
+    for (std::size_t i = 0; i < curves_[s].size(); ++i) {
+      const CurvePoint& c = curves_[s][i];
+      if (!std::isfinite(c.cost.median)) continue;
+      const double until = i + 1 < curves_[s].size() ? curves_[s][i + 1].time : c.time;
+      // An infinite upper end (the interval's rank not yet solved) draws at the plot's top.
+      for (double t : {c.time, until}) {
+        upper.push_back({timeX(t), std::isfinite(c.cost.upper) ? costY(c.cost.upper) : p.y});
+        lower.push_back({timeX(t), costY(c.cost.lower)});
+      }
+    }
+    if (upper.empty()) continue;
+    std::vector<Vec2> band = upper;
+    band.insert(band.end(), lower.rbegin(), lower.rend());
+    Rgba fill = colourOf(s);
+    fill.a = 0.22;
+    canvas.polygon(band, Style::filled(fill));
+  }
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    std::vector<Vec2> line;
+    for (std::size_t i = 0; i < curves_[s].size(); ++i) {
+      const CurvePoint& c = curves_[s][i];
+      if (!std::isfinite(c.cost.median)) continue;
+      const double until = i + 1 < curves_[s].size() ? curves_[s][i + 1].time : c.time;
+      line.push_back(costPixel(c.time, c.cost.median));
+      line.push_back(costPixel(until, c.cost.median));
+    }
+    if (line.size() >= 2) canvas.polyline(line, {colourOf(s), 0.16 * font_});
+  }
+  // Initial solutions: median time and cost, arms to their intervals.
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    if (solved_[s] == 0) continue;
+    const Stroke arm{mix(colourOf(s), palette::kInk, 0.35), 0.12 * font_};
+    const Vec2 centre = costPixel(t_init_[s].median, c_init_[s].median);
+    const double cap = 0.3 * font_;
+    const double x0 = timeX(t_init_[s].lower), x1 = timeX(t_init_[s].upper);
+    const double y0 = costY(c_init_[s].lower), y1 = costY(c_init_[s].upper);
+    canvas.line({x0, centre.y}, {x1, centre.y}, arm);
+    canvas.line({centre.x, y0}, {centre.x, y1}, arm);
+    for (double x : {x0, x1}) canvas.line({x, centre.y - cap}, {x, centre.y + cap}, arm);
+    for (double y : {y0, y1}) canvas.line({centre.x - cap, y}, {centre.x + cap, y}, arm);
+    canvas.circle(centre, 0.32 * font_, Style::filledOutlined(colourOf(s), {palette::kInk, 1}));
+  }
+  closePanel(canvas, p, "median cost");
+}
+
+std::string BenchFigure::legendLabel(std::size_t s) const {
+  return series_[s].label + " (" + std::to_string(solved_[s]) + "/" +
+         std::to_string(series_[s].runs.size()) + " solved)";
+}
+
+int BenchFigure::flowLegend(double left, double width) {
+  // Items left to right, a new row when the next would pass the right edge.
+  const double line = 2 * font_, gap = 0.5 * font_, spacing = 1.5 * font_;
+  double x = left;
+  int row = 0;
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    const double item = line + gap + estimateTextWidth(legendLabel(s), 0.85 * font_);
+    if (x > left && x + item > left + width) {
+      x = left;
+      ++row;
+    }
+    legend_items_.push_back({x, static_cast<double>(row)});
+    x += item + spacing;
+  }
+  return row + 1;
+}
+
+void BenchFigure::drawLegend(Canvas& canvas) const {
+  canvas.beginGroup("legend");
+  TextStyle label{0.85 * font_, palette::kInk, HAlign::kLeft, VAlign::kMiddle};
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    const double x = legend_items_[s].x;
+    const double y = legend_.y + (legend_items_[s].y + 0.5) * 2.2 * font_;
+    canvas.line({x, y}, {x + 2 * font_, y}, {colourOf(s), 0.16 * font_});
+    canvas.text({x + 2.5 * font_, y}, legendLabel(s), label);
+  }
+  canvas.endGroup();
+}
+
+void BenchFigure::draw(Canvas& canvas) const {
+  canvas.rect({0, 0, options_.page.width, options_.page.height}, Style::filled({1, 1, 1}));
+  std::size_t runs = 0;
+  for (const BenchSeries& s : series_) runs = std::max(runs, s.runs.size());
+  const std::string title = (options_.title.empty() ? "" : options_.title + ": ") +
+                            std::to_string(runs) + " runs a planner, " + format("%g", time_limit_) +
+                            " s each";
+  canvas.text({options_.page.width / 2, font_ * 1.8}, title,
+              {1.0 * font_, palette::kInk, HAlign::kCentre, VAlign::kBaseline, true});
+  const std::string percent = format("%g", 100 * options_.confidence) + " %";
+  canvas.text({options_.page.width / 2, font_ * 3.1},
+              "bands: " + percent +
+                  " interval of the median cost; crosses: median initial "
+                  "solution, arms its " +
+                  percent + " intervals",
+              {0.75 * font_, palette::kInk, HAlign::kCentre, VAlign::kBaseline});
+  drawSuccess(canvas);
+  drawCost(canvas);
+  drawLegend(canvas);
+}
+
+void writeBenchFigure(const BenchFigure& figure, const std::string& path, double dpi) {
+  const auto draw = [&figure](Canvas& c) { figure.draw(c); };
+  const auto endsWith = [&path](const char* tail) {
+    const std::string t(tail);
+    return path.size() >= t.size() && path.compare(path.size() - t.size(), t.size(), t) == 0;
+  };
+  if (endsWith(".png")) {
+    writePngFile(path, figure.page(), dpi, draw);
+  } else if (endsWith(".svg")) {
+    writeSvgFile(path, figure.page(), draw);
+  } else {
+    throw std::invalid_argument("a plot file must end in .png or .svg: " + path);
+  }
+}
+
+}  // namespace fdit::viz

@@ -1,0 +1,79 @@
+#pragma once
+
+// The paper's Fig. 6 for one problem, drawn from benchmark runs alone (`fdit bench --plots`):
+// above, the share of runs solved over time; below, the median best cost over time with its
+// nonparametric 99 % interval shaded, and each planner's median initial solution (time, cost)
+// as a cross whose arms are those medians' intervals. Time runs on a log axis, since initial
+// solutions come in milliseconds and the limits are seconds. One colour per planner, in the
+// order given.
+
+#include <string>
+#include <vector>
+
+#include "fdit/bench/benchmark.h"
+#include "fdit/bench/cost_curves.h"
+#include "fdit/viz/slice/canvas.h"
+
+namespace fdit::viz {
+
+struct BenchSeries {
+  std::string label;
+  std::vector<SolutionHistory> runs;  // every run, solved or not
+};
+
+// The series of `problem`'s runs, one per planner label in first-seen order.
+std::vector<BenchSeries> benchSeries(const std::vector<BenchRun>& runs, const std::string& problem);
+
+struct BenchFigureOptions {
+  PageSize page{900, 860};
+  double confidence = 0.99;
+  std::string title;  // default: the problem's name and the run count
+};
+
+class BenchFigure {
+ public:
+  // std::invalid_argument for no series, a time limit that is not positive, or a page that
+  // leaves no room for the plots.
+  BenchFigure(std::vector<BenchSeries> series, double time_limit,
+              const BenchFigureOptions& options);
+
+  void draw(Canvas& canvas) const;
+  PageSize page() const { return options_.page; }
+
+  // Where things are, in px: for tests.
+  const Rect& successPlot() const { return success_plot_; }
+  const Rect& costPlot() const { return cost_plot_; }
+  Vec2 successPixel(double time, double share) const;
+  Vec2 costPixel(double time, double cost) const;
+  double timeAxisStart() const { return t_lo_; }
+  static Rgba colourOf(std::size_t series);
+
+ private:
+  double timeX(double t) const;
+  double costY(double c) const;
+  void drawTimeAxis(Canvas& canvas, const Rect& plot, bool labels) const;
+  void drawSuccess(Canvas& canvas) const;
+  void drawCost(Canvas& canvas) const;
+  void drawLegend(Canvas& canvas) const;
+  // Ends a panel begun with beginGroup and pushClip: its frame and its y axis's title.
+  void closePanel(Canvas& canvas, const Rect& plot, const char* y_title) const;
+  std::string legendLabel(std::size_t series) const;
+  int flowLegend(double left, double width);  // places legend_items_; returns the rows
+
+  std::vector<BenchSeries> series_;
+  std::vector<std::vector<CurvePoint>> curves_;  // per series
+  std::vector<MedianEstimate> t_init_, c_init_;  // per series, over its solved runs
+  std::vector<std::size_t> solved_;              // per series, by the time limit
+  double time_limit_;
+  BenchFigureOptions options_;
+  double font_ = 12;
+  double t_lo_ = 1e-3;
+  double c_lo_ = 0, c_hi_ = 1;
+  Rect success_plot_, cost_plot_, legend_;
+  std::vector<Vec2> legend_items_;  // per series: x in px, and the row
+};
+
+// By the file's extension: .png (at `dpi`) or .svg; std::invalid_argument for another.
+void writeBenchFigure(const BenchFigure& figure, const std::string& path, double dpi = 96);
+
+}  // namespace fdit::viz

@@ -1,0 +1,313 @@
+#include "fdit/viz/render/render_request.h"
+
+#include <sstream>
+
+#include "fdit/common/usage_error.h"
+#include "fdit/viz/render/html_stepper.h"
+#include "fdit/viz/render/option_text.h"
+#include "fdit/viz/replay/trace_frames.h"
+#include "fdit/viz/slice/slice_figure.h"
+#include "fdit/viz/slice/slice_row.h"
+#include "fdit/viz/slice/svg_canvas.h"
+
+namespace fdit::viz {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Axes and the slice point must fit the run; said in the command line's words.
+void checkFits(const FigureOptions& o, std::size_t n) {
+  if (o.axes && (o.axes->first >= n || o.axes->second >= n)) {
+    throw UsageError("--dims " + std::to_string(o.axes->first) + "," +
+                     std::to_string(o.axes->second) + " does not fit the run: it is " +
+                     std::to_string(n) + "-D, so the axes are 0.." + std::to_string(n - 1));
+  }
+  if (o.through && o.through->size() != n) {
+    throw UsageError("--through has " + std::to_string(o.through->size()) +
+                     " coordinates; the run is " + std::to_string(n) + "-D");
+  }
+}
+
+// A drawing's own refusal (a page too small for its text, ...) said about the file.
+template <class Draw>
+void write(const std::string& path, Draw draw) {
+  try {
+    draw(imageFormatOf(path) == ImageFormat::kPng);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("cannot draw ") + path + ": " + e.what());
+  }
+}
+
+void write(const SliceFrame& frame, const RenderRequest& r, const std::string& path) {
+  write(path, [&](bool png) {
+    png ? writeSlicePng(frame, r.figure, path, r.dpi) : writeSliceSvg(frame, r.figure, path);
+  });
+}
+
+// The frames as one stepper page: each drawn to SVG text, labelled.
+void writeStepper(const std::vector<std::pair<std::string, SliceFrame>>& frames,
+                  const RenderRequest& r, const std::string& title) {
+  std::vector<StepperFrame> pages;
+  write(r.out, [&](bool) {
+    for (const auto& [label, frame] : frames) {
+      const SliceFigure figure(frame, r.figure);
+      std::ostringstream svg;
+      writeSvg(svg, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
+      pages.push_back({label, svg.str()});
+    }
+  });
+  writeHtmlStepper(r.out, title, pages);
+}
+
+std::string stepLabel(const SliceFrame& f, std::size_t step) {
+  const trace::QueryEvent& q = *f.query;
+  return "query " + std::to_string(q.query) + ", step " + std::to_string(step + 1) + " of " +
+         std::to_string(q.steps.size()) + (step == q.chosen_step ? " (chosen)" : "");
+}
+
+// "(a)", "(b)", ... as the paper letters its panels (numbers past "(z)").
+std::string panelLabel(std::size_t i) {
+  return "(" + (i < 26 ? std::string(1, static_cast<char>('a' + i)) : std::to_string(i + 1)) + ")";
+}
+
+}  // namespace
+
+ImageFormat imageFormatOf(const std::string& path) {
+  if (endsWith(path, ".png")) return ImageFormat::kPng;
+  if (endsWith(path, ".svg")) return ImageFormat::kSvg;
+  if (endsWith(path, ".html")) return ImageFormat::kHtml;
+  throw UsageError("the output " + (path.empty() ? std::string("(none given)") : path) +
+                   " must end in .png, .svg or .html");
+}
+
+namespace {
+
+std::string numberedFileName(const std::string& out, const char* what, std::uint64_t n) {
+  const auto dot = out.rfind('.');
+  return out.substr(0, dot) + "-" + what + std::to_string(n) + out.substr(dot);
+}
+
+}  // namespace
+
+std::string stepFileName(const std::string& out, std::size_t step) {
+  return numberedFileName(out, "step", step);
+}
+
+std::string batchFileName(const std::string& out, std::uint32_t batch) {
+  return numberedFileName(out, "batch", batch);
+}
+
+std::vector<std::size_t> stepsToDraw(const SliceFrame& frame, const RenderRequest& r) {
+  const std::size_t count = frame.query->steps.size();
+  std::vector<std::size_t> steps = r.steps;
+  if (steps.empty()) {
+    for (std::size_t s = 0; s < count; ++s) steps.push_back(s);
+  }
+  for (std::size_t s : steps) {
+    if (s >= count) {
+      throw UsageError("query " + std::to_string(frame.query->query) + " of " + r.trace + " has " +
+                       std::to_string(count) + " refinement steps (0.." +
+                       std::to_string(count - 1) + "), so --steps cannot draw step " +
+                       std::to_string(s));
+    }
+  }
+  return steps;
+}
+
+std::vector<SliceFrame> rowFrames(const SliceFrame& frame, const RenderRequest& r) {
+  std::vector<SliceFrame> panels;
+  for (std::size_t s : stepsToDraw(frame, r)) {
+    panels.push_back(frame);
+    panels.back().step = s;
+    const std::string label = panelLabel(panels.size() - 1);
+    panels.back().title = r.title.empty() ? label : label + " " + r.title;
+  }
+  return panels;
+}
+
+SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
+  if (r.moment != Moment::Kind::kQuery &&
+      (r.pick || r.query || r.step || r.all_steps || r.row || !r.steps.empty())) {
+    throw UsageError(
+        "--step, --steps, --all-steps, --row and --pick belong to a query moment, not to --" +
+        std::string(r.moment == Moment::Kind::kBatch  ? "batch"
+                    : r.moment == Moment::Kind::kTime ? "time"
+                                                      : "final"));
+  }
+  if (r.all_steps && r.step) throw UsageError("--all-steps draws every step; drop --step");
+  if (r.row && r.step) {
+    throw UsageError(
+        "--row draws the query's steps side by side; choose them with --steps, "
+        "not --step");
+  }
+  if (r.row && r.all_steps) {
+    throw UsageError("--row (one file) and --all-steps (a file a step) exclude each other");
+  }
+  if (!r.steps.empty() && !r.row && !r.all_steps) {
+    throw UsageError("--steps chooses the steps that --row or --all-steps draws; give one");
+  }
+  checkFits(r.figure, frames.scene().dimension);
+  Moment moment;
+  moment.kind = r.moment;
+  moment.batch = r.batch;
+  moment.time = r.time;
+  if (r.moment == Moment::Kind::kQuery) {
+    if (r.pick) {
+      const auto picked = pickQuery(frames.trace(), *r.pick);
+      if (!picked) {
+        throw UsageError(r.trace + " has no query that --pick " + pickRuleName(*r.pick) +
+                         " accepts (none was refined past its first step)");
+      }
+      moment.query = *picked;
+    } else if (r.query) {
+      moment.query = *r.query;
+    } else {
+      throw UsageError("a query moment needs --query N or --pick RULE");
+    }
+    moment.step = r.step.value_or(0);
+  }
+  SliceFrame frame = frames.frame(moment);
+  frame.title = r.title;
+  if (frame.query && !r.step) frame.step = frame.query->chosen_step;
+  return frame;
+}
+
+RenderResult renderTrace(const RenderRequest& r) {
+  const ImageFormat format = imageFormatOf(r.out);  // before the trace is read
+  if (format == ImageFormat::kHtml && r.row) {
+    throw UsageError(
+        "--row draws one image; write it as .png or .svg (an .html page steps "
+        "through --all-steps instead)");
+  }
+  TraceFrames frames(r.trace);
+  RenderResult result;
+  const std::string title = r.title.empty() ? r.trace : r.title;
+  if (r.all_batches) {
+    if (r.moment != Moment::Kind::kBatch || r.row || r.all_steps || r.step || !r.steps.empty() ||
+        r.pick || r.query) {
+      throw UsageError(
+          "--all-batches draws the state after every batch; it takes no --query, "
+          "--pick, --step(s), --time, --final, --row or --all-steps");
+    }
+    checkFits(r.figure, frames.scene().dimension);
+    std::vector<std::pair<std::string, SliceFrame>> batches;
+    for (std::uint32_t b : frames.index().batchNumbers()) {
+      Moment m;
+      m.kind = Moment::Kind::kBatch;
+      m.batch = b;
+      SliceFrame f = frames.frame(m);
+      f.title = r.title;
+      batches.emplace_back("after batch " + std::to_string(b), std::move(f));
+    }
+    if (format == ImageFormat::kHtml) {
+      writeStepper(batches, r, title);
+      result.files.push_back(r.out);
+    } else {
+      for (std::size_t i = 0; i < batches.size(); ++i) {
+        result.files.push_back(batchFileName(r.out, batches[i].second.batch));
+        write(batches[i].second, r, result.files.back());
+      }
+    }
+    result.warnings = frames.warnings();
+    return result;
+  }
+  SliceFrame frame = requestedFrame(frames, r);
+  if (frame.query) result.query = frame.query->query;
+  if (format == ImageFormat::kHtml) {
+    std::vector<std::pair<std::string, SliceFrame>> pages;
+    if (r.all_steps) {
+      for (std::size_t s : stepsToDraw(frame, r)) {
+        frame.step = s;
+        pages.emplace_back(stepLabel(frame, s), frame);
+      }
+    } else {
+      pages.emplace_back(frame.query ? stepLabel(frame, frame.step) : "the moment asked for",
+                         frame);
+    }
+    writeStepper(pages, r, title);
+    result.files.push_back(r.out);
+  } else if (r.row) {
+    const std::vector<SliceFrame> panels = rowFrames(frame, r);
+    write(r.out, [&](bool png) {
+      png ? writeSliceRowPng(panels, r.figure, r.out, r.dpi)
+          : writeSliceRowSvg(panels, r.figure, r.out);
+    });
+    result.files.push_back(r.out);
+  } else if (r.all_steps) {
+    for (std::size_t s : stepsToDraw(frame, r)) {
+      frame.step = s;
+      result.files.push_back(stepFileName(r.out, s));
+      write(frame, r, result.files.back());
+    }
+  } else {
+    result.files.push_back(r.out);
+    write(frame, r, r.out);
+  }
+  result.warnings = frames.warnings();
+  return result;
+}
+
+std::vector<std::string> renderArguments(const RenderRequest& r) {
+  std::vector<std::string> a{r.trace};
+  // A value that starts with '-' (-tree, -0.5) would read as an option: join it to its flag.
+  auto add = [&a](const char* flag, const std::string& value) {
+    if (!value.empty() && value[0] == '-') {
+      a.push_back(std::string(flag) + "=" + value);
+    } else {
+      a.push_back(flag);
+      a.push_back(value);
+    }
+  };
+  switch (r.moment) {
+    case Moment::Kind::kFinal:
+      break;
+    case Moment::Kind::kBatch:
+      if (r.all_batches) {
+        a.push_back("--all-batches");
+      } else {
+        add("--batch", std::to_string(r.batch));
+      }
+      break;
+    case Moment::Kind::kTime:
+      add("--time", formatNumber(r.time));
+      break;
+    case Moment::Kind::kQuery:
+      if (r.pick) {
+        add("--pick", pickRuleName(*r.pick));
+      } else if (r.query) {
+        add("--query", std::to_string(*r.query));
+      }
+      if (r.step) add("--step", std::to_string(*r.step));
+      if (r.all_steps) a.push_back("--all-steps");
+      if (r.row) a.push_back("--row");
+      if (!r.steps.empty()) add("--steps", formatSteps(r.steps));
+      break;
+  }
+  const FigureOptions& o = r.figure;
+  const FigureOptions defaults;
+  if (o.axes) add("--dims", std::to_string(o.axes->first) + "," + std::to_string(o.axes->second));
+  if (o.through) add("--through", formatNumbers(*o.through));
+  if (o.slab_half_width) add("--slab", formatNumber(*o.slab_half_width));
+  if (o.off_slab != defaults.off_slab) add("--off-slab", offSlabName(o.off_slab));
+  if (o.zoom != defaults.zoom) add("--zoom", zoomName(o.zoom));
+  if (o.window) {
+    add("--window", formatNumbers({o.window->lower.x, o.window->lower.y, o.window->upper.x,
+                                   o.window->upper.y}));
+  }
+  if (o.arrow_scaling != defaults.arrow_scaling) add("--arrows", arrowScalingName(o.arrow_scaling));
+  if (o.arrow_decades) add("--arrow-decades", formatNumber(*o.arrow_decades));
+  const std::string layers = formatLayers(o.layers);
+  if (!layers.empty()) add("--layers", layers);
+  if (o.page.width != defaults.page.width || o.page.height != defaults.page.height) {
+    add("--size", formatNumber(o.page.width) + "x" + formatNumber(o.page.height));
+  }
+  if (o.font_scale != defaults.font_scale) add("--font-scale", formatNumber(o.font_scale));
+  if (r.dpi != 96) add("--dpi", formatNumber(r.dpi));
+  if (!r.title.empty()) add("--title", r.title);
+  add("--out", r.out);
+  return a;
+}
+
+}  // namespace fdit::viz

@@ -1,0 +1,231 @@
+#include "fdit/viz/replay/trace_frames.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+#include "fdit/common/input_error.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/robot/robot_task.h"
+#include "fdit/scene/scene_file.h"
+#include "fdit/trace/replay.h"
+
+namespace fdit::viz {
+namespace {
+
+using trace::EventType;
+using trace::RecordKey;
+
+Scene rebuildScene(const std::string& path, const trace::Header& h) {
+  if (h.scene_yaml.empty()) {
+    throw InputError({path},
+                     "the trace embeds no scene (its header's scene_yaml is empty), so "
+                     "there is nothing to draw its samples against");
+  }
+  Scene scene;
+  try {
+    scene = loadSceneText(h.scene_yaml, path + " (embedded scene)");
+  } catch (const InputError& e) {
+    throw InputError({path},
+                     "the scene embedded in the trace cannot be rebuilt: " + std::string(e.what()));
+  }
+  if (scene.dimension != h.dimension) {
+    throw InputError({path}, "the embedded scene is " + std::to_string(scene.dimension) +
+                                 "-D but the trace's header says " + std::to_string(h.dimension) +
+                                 "-D");
+  }
+  if (scene.dimension < 2) {
+    throw InputError({path}, "the run is 1-D; a slice figure needs at least 2 dimensions");
+  }
+  return scene;
+}
+
+bool timed(EventType t) {
+  return t == EventType::kBatch || t == EventType::kSolution || t == EventType::kEnd;
+}
+
+double wallTimeOf(const trace::Event& e) {
+  if (const auto* b = std::get_if<trace::BatchEvent>(&e)) return b->wall_time;
+  if (const auto* s = std::get_if<trace::SolutionEvent>(&e)) return s->wall_time;
+  if (const auto* x = std::get_if<trace::EndEvent>(&e)) return x->wall_time;
+  return 0;
+}
+
+// Where a query sits in the trace, in words for "it has no query N" messages.
+std::string queryRange(const trace::TraceIndex& index) {
+  const auto numbers = index.queryNumbers();
+  if (numbers.empty()) return "it has no queries";
+  return "its queries are " + std::to_string(numbers.front()) + ".." +
+         std::to_string(numbers.back());
+}
+
+}  // namespace
+
+TraceFrames::TraceFrames(const std::string& path)
+    : path_(path), trace_(path), scene_(rebuildScene(path, trace_.header())) {
+  if (trace_.index().truncated()) {
+    warn(path + " is truncated after byte " + std::to_string(trace_.index().truncatedAt()) +
+         (trace_.reader().compressed() ? " of the decompressed data" : "") + " (" +
+         std::to_string(trace_.index().records()) +
+         " whole records): drawing what those records describe");
+  }
+}
+
+void TraceFrames::warn(const std::string& message) {
+  if (std::find(warnings_.begin(), warnings_.end(), message) == warnings_.end()) {
+    warnings_.push_back(message);
+  }
+}
+
+void TraceFrames::rewind(trace::ReplayState& state) {
+  state = trace::ReplayState();
+  if (trace_.index().records() > 0) trace_.seekSeq(0);
+}
+
+trace::QueryEvent TraceFrames::query(std::uint64_t n) {
+  if (!trace_.index().query(n)) {
+    throw UsageError(path_ + " has no query " + std::to_string(n) + "; " +
+                     queryRange(trace_.index()) +
+                     (trace_.index().truncated() ? " (the trace is truncated)" : ""));
+  }
+  return trace_.readQuery(n);
+}
+
+SliceFrame TraceFrames::frame(const Moment& m) {
+  trace::ReplayState state;
+  try {
+    return frameAt(m, state);
+  } catch (const trace::ReplayError& e) {
+    throw InputError({path_}, "record " + std::to_string(state.records()) +
+                                  " contradicts the records before it: " + e.what());
+  }
+}
+
+SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
+  rewind(state);
+  const trace::TraceIndex& index = trace_.index();
+  trace::TraceReader& reader = trace_.reader();
+  const std::string tail = index.truncated() ? " (the trace is truncated)" : "";
+  switch (m.kind) {
+    case Moment::Kind::kFinal: {
+      replayUntil(reader, state, [](const RecordKey&) { return false; });
+      SliceFrame f = frameOf(state);
+      f.time = state.wallTime();
+      return f;
+    }
+    case Moment::Kind::kBatch: {
+      const auto batches = index.batchNumbers();
+      if (batches.empty() || m.batch > batches.back()) {
+        throw UsageError(path_ + " has no batch " + std::to_string(m.batch) + "; " +
+                         (batches.empty()
+                              ? std::string("it has no records")
+                              : "its batches are 0.." + std::to_string(batches.back())) +
+                         tail);
+      }
+      if (index.truncated() && m.batch == batches.back()) {
+        warn("batch " + std::to_string(m.batch) +
+             " is the last in the truncated trace; its events may be cut short");
+      }
+      const std::uint32_t b = m.batch;
+      replayUntil(reader, state, [b](const RecordKey& k) { return k.batch > b; });
+      SliceFrame f = frameOf(state);
+      f.time = state.wallTime();
+      return f;
+    }
+    case Moment::Kind::kTime: {
+      if (!(m.time >= 0)) {
+        throw UsageError("the time must be 0 or more seconds, got " + std::to_string(m.time));
+      }
+      // Records without a time (queries, tree changes) belong to the last timed one before.
+      RecordKey key;
+      trace::Record r;
+      while (reader.advance(key)) {
+        if (key.type == EventType::kQuery) {
+          state.applySkippedQuery(key);
+          continue;
+        }
+        reader.decode(r);
+        if (timed(key.type) && wallTimeOf(r.event) > m.time) break;
+        state.apply(r);
+      }
+      SliceFrame f = frameOf(state);
+      f.time = m.time;
+      return f;
+    }
+    case Moment::Kind::kQuery: {
+      const auto at = index.query(m.query);
+      if (!at) {
+        throw UsageError(path_ + " has no query " + std::to_string(m.query) + "; " +
+                         queryRange(index) + tail);
+      }
+      const std::uint64_t seq = at->seq;
+      replayUntil(reader, state, [seq](const RecordKey& k) { return k.seq >= seq; });
+      trace::QueryEvent q = trace_.readQuery(m.query);
+      if (m.step >= q.steps.size()) {
+        throw UsageError("query " + std::to_string(m.query) + " of " + path_ + " has " +
+                         std::to_string(q.steps.size()) + " refinement steps (0.." +
+                         std::to_string(q.steps.size() - 1) + "), so no step " +
+                         std::to_string(m.step));
+      }
+      SliceFrame f = frameOf(state);
+      f.batch = q.batch;
+      f.query = std::move(q);
+      f.step = m.step;
+      if (trace_.header().detail == "summary") {
+        warn(path_ + " is a summary trace: its queries record no charges, so no charge arrows");
+      }
+      return f;
+    }
+  }
+  return {};
+}
+
+SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
+  SliceFrame f;
+  f.lower = scene_.lower;
+  f.upper = scene_.upper;
+  f.start = scene_.start;
+  f.goal = scene_.goal;
+  if (scene_.robot) {
+    // Joint space has no boxes to draw; the axes are the joints.
+    const auto& model = scene_.robot->model;
+    for (int j : model.variables()) {
+      f.axis_names.push_back(model.joints()[static_cast<std::size_t>(j)].name);
+    }
+  } else {
+    f.obstacles = scene_.obstacles;
+  }
+  f.batch = state.batch();
+
+  std::unordered_set<trace::SampleId> alive;
+  for (const trace::SampleState& s : state.samples()) {
+    if (!s.alive) continue;
+    f.samples.push_back({s.id, s.x, s.valid});
+    alive.insert(s.id);
+  }
+  std::size_t dropped = 0;
+  for (const auto& [parent, child] : state.treeEdges()) {
+    if (alive.count(parent) == 0) {
+      ++dropped;
+      continue;
+    }
+    f.tree.push_back({parent, child});
+  }
+  if (dropped > 0) {
+    warn(std::to_string(dropped) +
+         " tree edges hang from pruned samples; they are left out of the figure");
+  }
+  if (const auto& best = state.best()) {
+    const bool whole = std::all_of(best->path.begin(), best->path.end(),
+                                   [&alive](trace::SampleId id) { return alive.count(id) != 0; });
+    if (whole) {
+      f.path = best->path;
+    } else {
+      warn("the best solution's path names pruned samples; the path is left out");
+    }
+    f.best_cost = best->cost;
+  }
+  return f;
+}
+
+}  // namespace fdit::viz

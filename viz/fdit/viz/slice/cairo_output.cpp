@@ -1,0 +1,84 @@
+#include "fdit/viz/slice/cairo_output.h"
+
+#include <cairo.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "fdit/common/output_file.h"
+#include "fdit/viz/common/png_writer.h"
+#include "fdit/viz/slice/cairo_canvas.h"
+
+namespace fdit::viz {
+namespace {
+
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+void checkStatus(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string(what) + ": " + cairo_status_to_string(status));
+  }
+}
+
+// Runs `draw` on a fresh context of `surface`, after painting the page white.
+void drawOn(cairo_surface_t* surface, double scale, const DrawFunction& draw) {
+  ContextPtr cr(cairo_create(surface), &cairo_destroy);
+  checkStatus(cairo_status(cr.get()), "cannot draw");
+  cairo_scale(cr.get(), scale, scale);
+  cairo_set_source_rgb(cr.get(), 1, 1, 1);
+  cairo_paint(cr.get());
+  CairoCanvas canvas(cr.get());
+  draw(canvas);
+  checkStatus(cairo_status(cr.get()), "drawing failed");
+}
+
+}  // namespace
+
+RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw) {
+  checkPageSize(page);
+  if (!(dpi >= 10) || dpi > 2400) {
+    throw std::invalid_argument("DPI must be between 10 and 2400, got " + std::to_string(dpi));
+  }
+  const double scale = dpi / 96.0;
+  RasterImage image;
+  image.width = static_cast<int>(std::lround(page.width * scale));
+  image.height = static_cast<int>(std::lround(page.height * scale));
+  image.dpi = dpi;
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height),
+                     &cairo_surface_destroy);
+  checkStatus(cairo_surface_status(surface.get()), "cannot create an image surface");
+  drawOn(surface.get(), scale, draw);
+  cairo_surface_flush(surface.get());
+
+  // RGB24 keeps each pixel as a native-endian 0x00RRGGBB word.
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+  std::uint8_t* to = image.rgb.data();
+  for (int y = 0; y < image.height; ++y) {
+    const auto* from =
+        reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint32_t p = from[x];
+      *to++ = static_cast<std::uint8_t>(p >> 16);
+      *to++ = static_cast<std::uint8_t>(p >> 8);
+      *to++ = static_cast<std::uint8_t>(p);
+    }
+  }
+  return image;
+}
+
+void writePng(std::ostream& out, const RasterImage& image) {
+  writePngRgb(out, image.width, image.height, image.dpi, [&image](int y) { return image.row(y); });
+}
+
+void writePngFile(const std::string& path, PageSize page, double dpi, const DrawFunction& draw) {
+  const RasterImage image = rasterise(page, dpi, draw);
+  OutputFile file(path);
+  writePng(file.stream(), image);
+  file.commit();
+}
+
+}  // namespace fdit::viz

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "fdit/viz/slice/canvas.h"
+
+namespace fdit::viz {
+
+// An opaque RGB raster, rows top to bottom, 3 bytes a pixel.
+struct RasterImage {
+  int width = 0, height = 0;
+  double dpi = 96;
+  std::vector<std::uint8_t> rgb;
+
+  const std::uint8_t* row(int y) const {
+    return rgb.data() + static_cast<std::size_t>(y) * width * 3;
+  }
+};
+
+// Rasterises (Cairo image surface, antialiased) onto white at `dpi`.
+RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw);
+void writePng(std::ostream& out, const RasterImage& image);
+// rasterise + writePng into a file that appears only when complete (OutputFile).
+void writePngFile(const std::string& path, PageSize page, double dpi, const DrawFunction& draw);
+
+}  // namespace fdit::viz
