@@ -67,7 +67,7 @@ Outcome median(const std::function<Outcome()>& work, int repeats) {
   return runs[runs.size() / 2];
 }
 
-class DiscardingObserver final : public PlannerObserver {
+class DiscardingObserver final : public trace::PlannerObserver {
  public:
   void onBatch(const trace::BatchEvent&) override {}
   void onQuery(const trace::QueryEvent&) override {}
@@ -79,18 +79,18 @@ class DiscardingObserver final : public PlannerObserver {
 // One run with --batches; `observe` may attach an observer (and return it to keep it alive).
 Outcome run(const std::string& scene_file, const std::string& planner_name, unsigned batches,
             const std::vector<std::pair<std::string, std::string>>& params,
-            const std::function<std::unique_ptr<PlannerObserver>(const Scene&,
-                                                                 ompl::base::Planner&)>& observe) {
+            const std::function<std::unique_ptr<trace::PlannerObserver>(
+                const scene::Scene&, ompl::base::Planner&)>& observe) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  const auto scene = std::make_shared<const Scene>(loadSceneFile(scene_file));
-  OmplProblem problem = makeOmplProblem(scene);
-  auto planner = makePlanner(planner_name, problem.si);
-  for (const auto& [k, v] : params) setPlannerParameter(*planner, k, v);
-  setPlannerParameter(*planner, "max_batches", std::to_string(batches));
-  std::unique_ptr<PlannerObserver> observer;
+  const auto scene = std::make_shared<const scene::Scene>(scene::loadSceneFile(scene_file));
+  run::OmplProblem problem = run::makeOmplProblem(scene);
+  auto planner = planners::makePlanner(planner_name, problem.si);
+  for (const auto& [k, v] : params) planners::setPlannerParameter(*planner, k, v);
+  planners::setPlannerParameter(*planner, "max_batches", std::to_string(batches));
+  std::unique_ptr<trace::PlannerObserver> observer;
   if (observe) observer = observe(*scene, *planner);
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = runPlanner(problem, *planner, {1e9});
+  const run::RunResult r = run::runPlanner(problem, *planner, {1e9});
   observer.reset();  // closes a trace file: part of the cost
   Outcome o;
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -135,10 +135,10 @@ void tracingCost(unsigned batches, int repeats) {
     std::printf("%s: no observer %.3f s (%llu iterations)\n", scene, none.seconds, none.iterations);
     const Outcome discard = median(
         [&] {
-          return run(file, "fdit", batches, {}, [](const Scene&, ompl::base::Planner& p) {
+          return run(file, "fdit", batches, {}, [](const scene::Scene&, ompl::base::Planner& p) {
             auto o = std::make_unique<DiscardingObserver>();
-            attachObserver(p, o.get());
-            return std::unique_ptr<PlannerObserver>(std::move(o));
+            planners::attachObserver(p, o.get());
+            return std::unique_ptr<trace::PlannerObserver>(std::move(o));
           });
         },
         repeats);
@@ -149,17 +149,18 @@ void tracingCost(unsigned batches, int repeats) {
         const std::string path = dir + "/" + scene + "-" + detail + ext;
         const Outcome traced = median(
             [&] {
-              return run(file, "fdit", batches, {}, [&](const Scene& s, ompl::base::Planner& p) {
-                trace::RunSettings settings{"fdit", plannerParameters(p),
-                                            static_cast<std::uint32_t>(ompl::RNG::getSeed()), 1e9,
-                                            batches};
-                trace::TraceWriterOptions options;
-                options.detail = trace::parseDetail(detail);
-                auto w = std::make_unique<trace::TraceWriter>(path, trace::makeHeader(s, settings),
-                                                              options);
-                attachObserver(p, w.get());
-                return std::unique_ptr<PlannerObserver>(std::move(w));
-              });
+              return run(
+                  file, "fdit", batches, {}, [&](const scene::Scene& s, ompl::base::Planner& p) {
+                    trace::RunSettings settings{"fdit", planners::plannerParameters(p),
+                                                static_cast<std::uint32_t>(ompl::RNG::getSeed()),
+                                                1e9, batches};
+                    trace::TraceWriterOptions options;
+                    options.detail = trace::parseDetail(detail);
+                    auto w = std::make_unique<trace::TraceWriter>(
+                        path, trace::makeHeader(s, settings), options);
+                    planners::attachObserver(p, w.get());
+                    return std::unique_ptr<trace::PlannerObserver>(std::move(w));
+                  });
             },
             repeats);
         const auto bytes = std::filesystem::file_size(path);

@@ -51,8 +51,8 @@ void report(const char* what, const CheckRate& r) {
 
 int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : "scenes/darko-shelf.yaml";
-  const fdit::Scene scene = fdit::loadSceneFile(file);
-  const auto checker = fdit::makeRobotChecker(scene);
+  const fdit::scene::Scene scene = fdit::scene::loadSceneFile(file);
+  const auto checker = fdit::scene::makeRobotChecker(scene);
   const std::size_t n = scene.dimension;
   fdit::StableRng rng(2024);
 

@@ -26,7 +26,7 @@ namespace {
 using namespace fdit::trace;
 using Clock = std::chrono::steady_clock;
 
-class Recorder : public fdit::PlannerObserver {
+class Recorder : public fdit::trace::PlannerObserver {
  public:
   void onBatch(const BatchEvent& e) override { events.emplace_back(e); }
   void onQuery(const QueryEvent& e) override { events.emplace_back(e); }

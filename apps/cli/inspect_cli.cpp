@@ -5,14 +5,14 @@
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/replay/query_pick.h"
 
-namespace fdit::viz {
+namespace fdit::cli {
 
-void addInspectOptions(CLI::App& app, InspectOptions& o) {
+void addInspectOptions(CLI::App& app, viz::InspectOptions& o) {
   app.add_option("trace", o.trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();
   auto* moments = app.add_option_group("moment", "Where to start (default: the end of the run)");
   auto* query = moments->add_option("--query", o.query, "Query N, at its chosen step");
-  auto* pick = moments->add_option("--pick", o.pick, "The query a rule finds: " + pickRuleNames());
+  auto* pick = moments->add_option("--pick", o.pick, "The query a rule finds: " + viz::pickRuleNames());
   moments->add_option("--step", o.step, "Refinement step S of the query, 0-based");
   auto* batch = moments->add_option("--batch", o.batch, "The state once batch B is done");
   query->excludes(pick)->excludes(batch);
@@ -22,7 +22,7 @@ void addInspectOptions(CLI::App& app, InspectOptions& o) {
   look->add_option("--dims", o.dims,
                    "The slice's two axes, i,j (default: where the ellipse reaches furthest)");
   std::string names;
-  for (const std::string& n : layerNames()) names += (names.empty() ? "" : ", ") + n;
+  for (const std::string& n : viz::layerNames()) names += (names.empty() ? "" : ", ") + n;
   look->add_option("--layers", o.layers,
                    "-name,+name switch layers off/on from the inspector's (all but caption, "
                    "bars and measures); write --layers=-name,... Layers: " +
@@ -37,4 +37,4 @@ void addInspectOptions(CLI::App& app, InspectOptions& o) {
       ->check(CLI::Range(1, 100000));
 }
 
-}  // namespace fdit::viz
+}  // namespace fdit::cli

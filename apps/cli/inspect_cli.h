@@ -6,10 +6,10 @@ namespace CLI {
 class App;
 }
 
-namespace fdit::viz {
+namespace fdit::cli {
 
 // Registers the inspector's options on a (sub)command: `fdit inspect` and `fdit-inspect` take
 // the same ones.
-void addInspectOptions(CLI::App& app, InspectOptions& options);
+void addInspectOptions(CLI::App& app, viz::InspectOptions& options);
 
-}  // namespace fdit::viz
+}  // namespace fdit::cli

@@ -145,7 +145,7 @@ void run(const InspectOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app{"fdit-inspect: step through an fdit trace in a window (Dear ImGui)"};
   fdit::viz::InspectOptions options;
-  fdit::viz::addInspectOptions(app, options);
+  fdit::cli::addInspectOptions(app, options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

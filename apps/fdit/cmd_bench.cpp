@@ -36,7 +36,7 @@ struct BenchOptions {
 
 struct Job {
   std::string problem;
-  PlannerSpec planner;
+  bench::PlannerSpec planner;
   std::string scene_file;
   int instance;
   unsigned seed;
@@ -81,10 +81,10 @@ std::string runOne(const std::string& exe, const Job& j) {
 }
 
 // One plot per problem (PNG and SVG), from the runs' solution histories.
-void writePlots(const std::vector<BenchRun>& runs, const std::string& dir) {
+void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir) {
   std::filesystem::create_directories(dir);
   std::vector<std::string> problems;
-  for (const BenchRun& r : runs) {
+  for (const bench::BenchRun& r : runs) {
     if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
       problems.push_back(r.problem);
     }
@@ -92,7 +92,7 @@ void writePlots(const std::vector<BenchRun>& runs, const std::string& dir) {
   for (const std::string& problem : problems) {
     double limit = 0;
     bool history = false, solved = false;
-    for (const BenchRun& r : runs) {
+    for (const bench::BenchRun& r : runs) {
       if (r.problem != problem) continue;
       limit = std::max(limit, r.time_limit);
       history = history || !r.solutions.empty();
@@ -119,8 +119,8 @@ void writePlots(const std::vector<BenchRun>& runs, const std::string& dir) {
   }
 }
 
-void report(const std::vector<BenchRun>& runs, const BenchOptions& o) {
-  const std::string table = benchTable(summarise(runs));
+void report(const std::vector<bench::BenchRun>& runs, const BenchOptions& o) {
+  const std::string table = bench::benchTable(bench::summarise(runs));
   std::cout << table;
   if (!o.table.empty()) {
     OutputFile t(o.table);
@@ -135,16 +135,16 @@ void runBench(const BenchOptions& o) {
     if (!o.scenes.empty() || !o.out.empty()) {
       throw UsageError("--from reads runs already made; it takes no --scene, --paper or --out");
     }
-    return report(readBenchRuns(o.from), o);
+    return report(bench::readBenchRuns(o.from), o);
   }
   if (o.scenes.empty()) {
     throw UsageError("fdit bench needs at least one --scene (or --paper), or --from FILE");
   }
-  std::vector<PlannerSpec> planners;
-  for (const auto& p : o.planners) planners.push_back(parsePlannerSpec(p));
+  std::vector<bench::PlannerSpec> planners;
+  for (const auto& p : o.planners) planners.push_back(bench::parsePlannerSpec(p));
   std::vector<Job> jobs;
   for (const auto& file : o.scenes) {
-    const Scene scene = loadSceneFile(file);  // bad scenes fail here, before any run
+    const scene::Scene scene = scene::loadSceneFile(file);  // bad scenes fail here, before any run
     for (const auto& planner : planners) {
       for (int r = 0; r < o.runs; ++r) {
         const int instance = scene.instance_count ? r % scene.instance_count + 1 : 0;
@@ -184,7 +184,7 @@ void runBench(const BenchOptions& o) {
   for (auto& t : pool) t.join();
   if (!failure.empty()) throw std::runtime_error(failure);
 
-  std::vector<BenchRun> runs;
+  std::vector<bench::BenchRun> runs;
   std::unique_ptr<OutputFile> out;
   if (!o.out.empty()) out = std::make_unique<OutputFile>(o.out);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -192,7 +192,7 @@ void runBench(const BenchOptions& o) {
     j["label"] = jobs[i].planner.label;
     const std::string line = j.dump();
     if (out) out->stream() << line << "\n";
-    runs.push_back(benchRunFromJson(line));
+    runs.push_back(bench::benchRunFromJson(line));
   }
   if (out) out->commit();
   report(runs, o);

@@ -49,7 +49,7 @@ nlohmann::json optionalJson(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-void printHuman(const Scene& scene, const RunResult& r, double time_limit) {
+void printHuman(const scene::Scene& scene, const run::RunResult& r, double time_limit) {
   auto opt = [](const std::optional<double>& v, const char* unit) {
     if (!v) return std::string("-");
     std::ostringstream s;
@@ -72,7 +72,7 @@ void printHuman(const Scene& scene, const RunResult& r, double time_limit) {
   if (r.solved) std::cout << "path            " << r.path.size() << " waypoints\n";
 }
 
-void writePath(const std::string& file, const RunResult& r) {
+void writePath(const std::string& file, const run::RunResult& r) {
   OutputFile out(file);
   out.stream() << std::setprecision(17);
   for (const auto& q : r.path) {
@@ -84,19 +84,19 @@ void writePath(const std::string& file, const RunResult& r) {
 
 // Checks everything about --trace first, so a mistake leaves no file behind, then creates the
 // trace (its header written) and attaches it to the planner.
-std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const Scene& scene,
+std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const scene::Scene& scene,
                                               ompl::base::Planner& planner, double time_limit) {
   trace::TraceWriterOptions options;
   options.detail = trace::parseDetail(o.trace_detail);
   trace::traceFormatForPath(o.trace);
-  if (!attachObserver(planner, nullptr)) {
+  if (!planners::attachObserver(planner, nullptr)) {
     throw UsageError("planner " + o.planner + " does not record traces; use eit or fdit");
   }
-  const trace::RunSettings run{o.planner, plannerParameters(planner), o.seed, time_limit,
+  const trace::RunSettings run{o.planner, planners::plannerParameters(planner), o.seed, time_limit,
                                o.batches};
   auto writer =
       std::make_unique<trace::TraceWriter>(o.trace, trace::makeHeader(scene, run), options);
-  attachObserver(planner, writer.get());
+  planners::attachObserver(planner, writer.get());
   return writer;
 }
 
@@ -104,21 +104,21 @@ void runPlan(const PlanOptions& o) {
   ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
   // Before any OMPL object exists: every RNG OMPL makes afterwards derives from this seed.
   ompl::RNG::setSeed(o.seed);
-  auto scene = std::make_shared<const Scene>(loadSceneFile(o.scene, {o.instance}));
-  OmplProblem problem = makeOmplProblem(scene);
-  auto planner = makePlanner(o.planner, problem.si);
+  auto scene = std::make_shared<const scene::Scene>(scene::loadSceneFile(o.scene, {o.instance}));
+  run::OmplProblem problem = run::makeOmplProblem(scene);
+  auto planner = planners::makePlanner(o.planner, problem.si);
   for (const auto& s : o.sets) {
     const auto [name, value] = splitSetting(s);
-    setPlannerParameter(*planner, name, value);
+    planners::setPlannerParameter(*planner, name, value);
   }
   if (o.batches > 0) {
     if (!planner->params().hasParam("max_batches")) {
       throw UsageError("planner " + o.planner + " has no batch limit; --batches needs eit or fdit");
     }
-    setPlannerParameter(*planner, "max_batches", std::to_string(o.batches));
+    planners::setPlannerParameter(*planner, "max_batches", std::to_string(o.batches));
   }
   if (o.list_params) {
-    for (const auto& [name, value] : plannerParameters(*planner)) {
+    for (const auto& [name, value] : planners::plannerParameters(*planner)) {
       std::cout << name << " = " << value << "\n";
     }
     return;
@@ -126,9 +126,9 @@ void runPlan(const PlanOptions& o) {
   const double time_limit = o.time > 0 ? o.time : scene->time_limit;
   std::unique_ptr<trace::TraceWriter> trace_writer;
   if (!o.trace.empty()) trace_writer = openTrace(o, *scene, *planner, time_limit);
-  RunResult r;
+  run::RunResult r;
   try {
-    r = runPlanner(problem, *planner, {time_limit});
+    r = run::runPlanner(problem, *planner, {time_limit});
   } catch (...) {
     if (trace_writer) {  // a run that never ran leaves no trace behind
       trace_writer.reset();
@@ -137,7 +137,7 @@ void runPlan(const PlanOptions& o) {
     throw;
   }
   if (trace_writer) {
-    attachObserver(*planner, nullptr);
+    planners::attachObserver(*planner, nullptr);
     trace_writer->close();
   }
   r.planner = o.planner;
@@ -183,7 +183,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--instance", o->instance, "Generator instance, 1..N (random_rectangles scenes)")
       ->check(CLI::PositiveNumber);
   std::string names;
-  for (const auto& p : plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
+  for (const auto& p : planners::plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
   cmd->add_option("--planner", o->planner, "Planner, one of:" + names)->capture_default_str();
   cmd->add_option("--time", o->time, "Time limit in seconds (default: the scene's)")
       ->check(CLI::PositiveNumber);

@@ -88,7 +88,7 @@ viz::Configuration parseJoints(const std::string& list, std::size_t dimension) {
 // What the configurations are drawn from: a scene file (with a --path file for paths) or a
 // trace, which embeds its scene and records its samples and solutions.
 struct Inputs {
-  Scene scene;
+  scene::Scene scene;
   std::optional<viz::TraceConfigurations> trace;
   std::vector<viz::Configuration> path_file;
 };
@@ -107,7 +107,7 @@ Inputs loadInputs(const Render3dOptions& o) {
     return in;
   }
   if (o.solution) throw UsageError("--solution N picks a trace's solution; give a TRACE");
-  in.scene = loadSceneFile(o.scene);
+  in.scene = scene::loadSceneFile(o.scene);
   if (!in.scene.robot) {
     throw UsageError(o.scene + " has no robot section; render3d draws robot scenes");
   }
@@ -196,7 +196,7 @@ viz::ArmFigureSpec figureContent(const Render3dOptions& o, const Inputs& in,
   spec.highlight_collisions = !o.no_highlight;
   spec.ground_grid = !o.no_grid;
   spec.world = !o.no_world;
-  const Scene& scene = in.scene;
+  const scene::Scene& scene = in.scene;
   if (what == "start") {
     spec.solid = {scene.start};
   } else if (what == "goal") {
@@ -251,7 +251,7 @@ void runRender3d(const Render3dOptions& o) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& n : notes) std::cout << n << "\n";
-  const auto checker = makeRobotChecker(in.scene);
+  const auto checker = scene::makeRobotChecker(in.scene);
   for (const auto& q : spec.solid) {
     if (!checker.withinBounds(q.data()))
       std::cout << "note: the configuration is outside the joint bounds\n";

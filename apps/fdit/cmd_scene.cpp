@@ -17,8 +17,8 @@ struct SceneCheckOptions {
 
 void runSceneCheck(const SceneCheckOptions& o) {
   // Loading already checks everything a scene can get wrong; this reports what it found.
-  const Scene s = loadSceneFile(o.file, {o.instance});
-  const auto checker = makeStateChecker(s);
+  const scene::Scene s = scene::loadSceneFile(o.file, {o.instance});
+  const auto checker = scene::makeStateChecker(s);
   StableRng rng(12345);
   std::vector<double> q(s.dimension);
   int free = 0;

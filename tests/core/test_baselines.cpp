@@ -19,14 +19,14 @@ class BaselineSolves : public ::testing::TestWithParam<PlannerCase> {};
 TEST_P(BaselineSolves, WithinTheScenesTimeLimitWithAValidPath) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(42);
-  const auto scene = std::make_shared<const Scene>(
-      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + GetParam().scene + ".yaml"));
+  const auto scene = std::make_shared<const scene::Scene>(
+      scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + GetParam().scene + ".yaml"));
   int solved = 0;
   constexpr int kRuns = 3;
   for (int run = 0; run < kRuns; ++run) {
-    OmplProblem problem = makeOmplProblem(scene);
-    auto planner = makePlanner(GetParam().planner, problem.si);
-    const RunResult r = runPlanner(problem, *planner, {scene->time_limit});
+    run::OmplProblem problem = run::makeOmplProblem(scene);
+    auto planner = planners::makePlanner(GetParam().planner, problem.si);
+    const run::RunResult r = run::runPlanner(problem, *planner, {scene->time_limit});
     if (!r.solved) continue;
     ++solved;
     EXPECT_TRUE(pathIsValid(*scene, *problem.checker, r.path));
@@ -49,36 +49,36 @@ INSTANTIATE_TEST_SUITE_P(
     plannerCaseName<::testing::TestParamInfo<PlannerCase>>);
 
 TEST(PlannerRegistry, UnknownNamesListTheKnownOnes) {
-  const auto scene = std::make_shared<const Scene>(
-      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml"));
-  OmplProblem problem = makeOmplProblem(scene);
+  const auto scene = std::make_shared<const scene::Scene>(
+      scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml"));
+  run::OmplProblem problem = run::makeOmplProblem(scene);
   try {
-    makePlanner("rrt-sharp", problem.si);
+    planners::makePlanner("rrt-sharp", problem.si);
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("aitstar"), std::string::npos) << e.what();
   }
-  auto planner = makePlanner("bitstar", problem.si);
+  auto planner = planners::makePlanner("bitstar", problem.si);
   try {
-    setPlannerParameter(*planner, "samples", "100");
+    planners::setPlannerParameter(*planner, "samples", "100");
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("samples_per_batch"), std::string::npos) << e.what();
   }
-  setPlannerParameter(*planner, "samples_per_batch", "123");
+  planners::setPlannerParameter(*planner, "samples_per_batch", "123");
   bool found = false;
-  for (const auto& [name, value] : plannerParameters(*planner)) {
+  for (const auto& [name, value] : planners::plannerParameters(*planner)) {
     if (name == "samples_per_batch") found = value == "123";
   }
   EXPECT_TRUE(found);
 }
 
 TEST(PlannerRegistry, PaperSettingsAreTheDefaults) {
-  const auto scene = std::make_shared<const Scene>(
-      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml"));
-  OmplProblem problem = makeOmplProblem(scene);
+  const auto scene = std::make_shared<const scene::Scene>(
+      scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml"));
+  run::OmplProblem problem = run::makeOmplProblem(scene);
   for (const char* name : {"bitstar", "abitstar", "aitstar"}) {
-    auto planner = makePlanner(name, problem.si);
+    auto planner = planners::makePlanner(name, problem.si);
     std::map<std::string, std::string> p;
     planner->params().getParams(p);
     EXPECT_EQ(p["samples_per_batch"], "200") << name;
@@ -86,7 +86,7 @@ TEST(PlannerRegistry, PaperSettingsAreTheDefaults) {
     EXPECT_EQ(p["use_k_nearest"], "1") << name;
     EXPECT_EQ(p["use_graph_pruning"], "1") << name;
   }
-  auto rrt = makePlanner("informed-rrtstar", problem.si);
+  auto rrt = planners::makePlanner("informed-rrtstar", problem.si);
   std::map<std::string, std::string> p;
   rrt->params().getParams(p);
   EXPECT_EQ(std::stod(p["goal_bias"]), 0.05);

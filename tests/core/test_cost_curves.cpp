@@ -18,36 +18,36 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(CostCurves, ARunsCostIsItsLastSolutionSoFar) {
-  const SolutionHistory run = {{0.1, 5}, {0.5, 3}};
-  EXPECT_EQ(costAt(run, 0.05), kInf);
-  EXPECT_EQ(costAt(run, 0.1), 5);
-  EXPECT_EQ(costAt(run, 0.4), 5);
-  EXPECT_EQ(costAt(run, 2), 3);
-  EXPECT_EQ(costAt({}, 2), kInf);
+  const bench::SolutionHistory run = {{0.1, 5}, {0.5, 3}};
+  EXPECT_EQ(bench::costAt(run, 0.05), kInf);
+  EXPECT_EQ(bench::costAt(run, 0.1), 5);
+  EXPECT_EQ(bench::costAt(run, 0.4), 5);
+  EXPECT_EQ(bench::costAt(run, 2), 3);
+  EXPECT_EQ(bench::costAt({}, 2), kInf);
 }
 
 TEST(CostCurves, TheMediansIntervalComesFromTheBinomialTails) {
   // By hand: P(B <= 3) = 1351 / 2^20 = 0.0013 <= 0.005 < P(B <= 4) = 0.0059 for n = 20, so
   // the 99 % interval is [x_(4), x_(17)] (1-based); for n = 100 it is [x_(37), x_(64)].
-  EXPECT_EQ(medianInterval(20, 0.99), std::make_pair(std::size_t{3}, std::size_t{16}));
-  EXPECT_EQ(medianInterval(100, 0.99), std::make_pair(std::size_t{36}, std::size_t{63}));
+  EXPECT_EQ(bench::medianInterval(20, 0.99), std::make_pair(std::size_t{3}, std::size_t{16}));
+  EXPECT_EQ(bench::medianInterval(100, 0.99), std::make_pair(std::size_t{36}, std::size_t{63}));
   // At 95 % for n = 20: P(B <= 5) = 0.0207 <= 0.025 < P(B <= 6) = 0.0577: [x_(6), x_(15)].
-  EXPECT_EQ(medianInterval(20, 0.95), std::make_pair(std::size_t{5}, std::size_t{14}));
-  EXPECT_FALSE(medianInterval(5, 0.99));  // 2 / 32 misses already: too few runs
+  EXPECT_EQ(bench::medianInterval(20, 0.95), std::make_pair(std::size_t{5}, std::size_t{14}));
+  EXPECT_FALSE(bench::medianInterval(5, 0.99));  // 2 / 32 misses already: too few runs
 }
 
 TEST(CostCurves, TheMedianCountsUnsolvedRunsAsInfinite) {
   std::vector<double> odd = {3, kInf, 1};
-  const MedianEstimate m = medianWithInterval(odd, 0.99);
+  const bench::MedianEstimate m = bench::medianWithInterval(odd, 0.99);
   EXPECT_EQ(m.median, 3);
   EXPECT_EQ(m.lower, 3);  // too few for an interval: it collapses onto the median
   std::vector<double> half = {1, 2, kInf, kInf};
-  EXPECT_EQ(medianWithInterval(half, 0.99).median, kInf);
+  EXPECT_EQ(bench::medianWithInterval(half, 0.99).median, kInf);
 }
 
 TEST(CostCurves, CurvesStepAtEveryImprovement) {
-  const std::vector<SolutionHistory> runs = {{{0.1, 5}, {0.5, 3}}, {{0.2, 4}}, {}};
-  const auto curve = costCurve(runs, 1.0, 0.99);
+  const std::vector<bench::SolutionHistory> runs = {{{0.1, 5}, {0.5, 3}}, {{0.2, 4}}, {}};
+  const auto curve = bench::costCurve(runs, 1.0, 0.99);
   ASSERT_EQ(curve.size(), 4u);
   const double times[] = {0.1, 0.2, 0.5, 1.0};
   const double solved[] = {1.0 / 3, 2.0 / 3, 2.0 / 3, 2.0 / 3};
@@ -58,11 +58,11 @@ TEST(CostCurves, CurvesStepAtEveryImprovement) {
     EXPECT_EQ(curve[i].cost.median, medians[i]) << i;
   }
   // A solution after the limit is not counted.
-  EXPECT_EQ(costCurve({{{2.0, 1}}}, 1.0, 0.99).back().solved, 0);
+  EXPECT_EQ(bench::costCurve({{{2.0, 1}}}, 1.0, 0.99).back().solved, 0);
 }
 
 TEST(BenchRecord, ReadsARunLineAndNamesWhatIsWrong) {
-  const BenchRun r = benchRunFromJson(
+  const bench::BenchRun r = bench::benchRunFromJson(
       R"({"scene":"dw-r4","planner":"fdit","label":"fdit-ref","seed":3,"instance":0,)"
       R"("solved":true,"t_init":0.01,"c_init":2.5,"c_final":1.5,"time_limit":0.3,)"
       R"("solutions":[[0.01,2.5],[0.2,1.5]]})");
@@ -77,7 +77,7 @@ TEST(BenchRecord, ReadsARunLineAndNamesWhatIsWrong) {
 
   auto message = [](const std::string& line) {
     try {
-      benchRunFromJson(line);
+      bench::benchRunFromJson(line);
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
@@ -96,7 +96,7 @@ TEST(BenchRecord, ReadsARunLineAndNamesWhatIsWrong) {
                       << R"("t_init":null,"c_init":null,"c_final":null})"
                       << "\n\n{oops\n";
   try {
-    readBenchRuns(path.string());
+    bench::readBenchRuns(path.string());
     FAIL() << "read a damaged file";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().line, 3);

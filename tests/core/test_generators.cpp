@@ -7,7 +7,7 @@
 namespace fdit {
 namespace {
 
-bool freeAt(const BoxWorld& w, std::vector<double> q) {
+bool freeAt(const validity::BoxWorld& w, std::vector<double> q) {
   return w.isValid(q.data());
 }
 
@@ -20,7 +20,8 @@ std::vector<double> at(std::size_t n, double x0, double x1) {
 
 TEST(DividingWalls, HasThePdtGeometry) {
   for (std::size_t n : {2u, 4u, 16u}) {
-    const BoxWorld w(std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), dividingWalls(n));
+    const validity::BoxWorld w(std::vector<double>(n, 0.0), std::vector<double>(n, 1.0),
+                               scene::dividingWalls(n));
     // Inside each wall, away from every gap.
     EXPECT_FALSE(freeAt(w, at(n, 0.25, 0.05)));
     EXPECT_FALSE(freeAt(w, at(n, 0.5, 0.95)));
@@ -53,14 +54,14 @@ TEST(DividingWalls, HasThePdtGeometry) {
 }
 
 TEST(RandomRectangles, IsDeterministicForASeedAndDiffersAcrossSeeds) {
-  RandomRectanglesParams p;
+  scene::RandomRectanglesParams p;
   p.dimension = 8;
   const std::vector<double> start(8, 0.4), goal(8, 0.9);
   p.seed = 3;
-  const auto a = randomRectangles(p, start, goal);
-  const auto b = randomRectangles(p, start, goal);
+  const auto a = scene::randomRectangles(p, start, goal);
+  const auto b = scene::randomRectangles(p, start, goal);
   p.seed = 4;
-  const auto c = randomRectangles(p, start, goal);
+  const auto c = scene::randomRectangles(p, start, goal);
   ASSERT_EQ(a.size(), 35u);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].lower, b[i].lower);
@@ -71,13 +72,13 @@ TEST(RandomRectangles, IsDeterministicForASeedAndDiffersAcrossSeeds) {
 
 TEST(RandomRectangles, BoxesHaveThePapersShapeAndAvoidStartAndGoal) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    RandomRectanglesParams p;
+    scene::RandomRectanglesParams p;
     p.dimension = 4;
     p.seed = seed;
     const std::vector<double> start(4, 0.4), goal(4, 0.9);
-    const auto boxes = randomRectangles(p, start, goal);
+    const auto boxes = scene::randomRectangles(p, start, goal);
     ASSERT_EQ(boxes.size(), 35u);
-    for (const Box& b : boxes) {
+    for (const validity::Box& b : boxes) {
       for (int a = 0; a < 2; ++a) {
         const double side = b.upper[a] - b.lower[a];
         // Clipping at the cube's faces can only shorten a side.
@@ -91,10 +92,10 @@ TEST(RandomRectangles, BoxesHaveThePapersShapeAndAvoidStartAndGoal) {
         EXPECT_EQ(b.upper[a], 1.0);
       }
     }
-    const BoxWorld w(std::vector<double>(4, 0.0), std::vector<double>(4, 1.0), boxes);
+    const validity::BoxWorld w(std::vector<double>(4, 0.0), std::vector<double>(4, 1.0), boxes);
     EXPECT_TRUE(w.isValid(start.data()));
     EXPECT_TRUE(w.isValid(goal.data()));
-    EXPECT_TRUE(connectedInPlane(boxes, start, goal));
+    EXPECT_TRUE(scene::connectedInPlane(boxes, start, goal));
   }
 }
 
@@ -102,12 +103,12 @@ TEST(RandomRectangles, MostInstancesBlockTheStraightLine) {
   // The paper's costs rule out a free straight start-goal line; count how often it is blocked.
   int blocked = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    RandomRectanglesParams p;
+    scene::RandomRectanglesParams p;
     p.dimension = 16;
     p.seed = seed;
     const std::vector<double> start(16, 0.4), goal(16, 0.9);
-    const BoxWorld w(std::vector<double>(16, 0.0), std::vector<double>(16, 1.0),
-                     randomRectangles(p, start, goal));
+    const validity::BoxWorld w(std::vector<double>(16, 0.0), std::vector<double>(16, 1.0),
+                               scene::randomRectangles(p, start, goal));
     bool hit = false;
     std::vector<double> q(16);
     for (int i = 0; i <= 1000 && !hit; ++i) {
@@ -121,14 +122,14 @@ TEST(RandomRectangles, MostInstancesBlockTheStraightLine) {
 
 TEST(ConnectedInPlane, SeesAWallThatCutsTheSquare) {
   const std::vector<double> s{0.1, 0.5}, g{0.9, 0.5};
-  Box wall{{0.45, 0.0}, {0.55, 1.0}, "wall"};
-  EXPECT_FALSE(connectedInPlane({wall}, s, g));
+  validity::Box wall{{0.45, 0.0}, {0.55, 1.0}, "wall"};
+  EXPECT_FALSE(scene::connectedInPlane({wall}, s, g));
   wall.upper[1] = 0.9;
-  EXPECT_TRUE(connectedInPlane({wall}, s, g));
+  EXPECT_TRUE(scene::connectedInPlane({wall}, s, g));
 }
 
 TEST(Corridor, LeavesOneCorridorThroughTheWalls) {
-  const BoxWorld w({0, 0}, {1, 1}, corridorWalls({0.35, 0.65, 0.5, 0.1}));
+  const validity::BoxWorld w({0, 0}, {1, 1}, scene::corridorWalls({0.35, 0.65, 0.5, 0.1}));
   EXPECT_TRUE(freeAt(w, {0.5, 0.5}));
   EXPECT_TRUE(freeAt(w, {0.5, 0.549}));
   EXPECT_FALSE(freeAt(w, {0.5, 0.551}));

@@ -18,7 +18,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 // Loads `text` expecting an InputError; returns it for the caller to inspect.
 InputError loadError(const std::string& text) {
   try {
-    loadSceneText(text, "bad.yaml");
+    scene::loadSceneText(text, "bad.yaml");
   } catch (const InputError& e) {
     return e;
   }
@@ -27,7 +27,7 @@ InputError loadError(const std::string& text) {
 }
 
 TEST(SceneFile, ParsesAValidScene) {
-  const Scene s = loadSceneText(validSceneText(), "tiny.yaml");
+  const scene::Scene s = scene::loadSceneText(validSceneText(), "tiny.yaml");
   EXPECT_EQ(s.name, "tiny");
   EXPECT_EQ(s.dimension, 2u);
   EXPECT_EQ(s.lower, (std::vector<double>{0, 0}));
@@ -43,7 +43,7 @@ TEST(SceneFile, ParsesAValidScene) {
 }
 
 TEST(SceneFile, SpanBoxesFillTheUnnamedAxes) {
-  const Scene s = loadSceneText(
+  const scene::Scene s = scene::loadSceneText(
       "dimension: 4\nbounds: [0, 1]\nstart: [0.1, 0.1, 0.1, 0.1]\n"
       "goal: {state: [0.9, 0.9, 0.9, 0.9]}\nobstacles:\n  - span: {1: [0.2, 0.3]}\n",
       "span.yaml");
@@ -54,8 +54,8 @@ TEST(SceneFile, SpanBoxesFillTheUnnamedAxes) {
 
 TEST(SceneFile, ExpandedYamlReadsBackExactly) {
   for (const char* file : {"scenes/rr-r8.yaml", "scenes/dw-r16.yaml", "scenes/corridor-2d.yaml"}) {
-    const Scene a = loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/" + file, {});
-    const Scene b = loadSceneText(sceneToYaml(a), "expanded.yaml");
+    const scene::Scene a = scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/" + file, {});
+    const scene::Scene b = scene::loadSceneText(scene::sceneToYaml(a), "expanded.yaml");
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.start, b.start);
     EXPECT_EQ(a.goal, b.goal);
@@ -132,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SceneFile, UnreadableFileIsAnInputError) {
   try {
-    loadSceneFile("/nonexistent/scene.yaml");
+    scene::loadSceneFile("/nonexistent/scene.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().file, "/nonexistent/scene.yaml");
@@ -142,23 +142,25 @@ TEST(SceneFile, UnreadableFileIsAnInputError) {
 
 TEST(SceneFile, InstanceOutsideTheScenesInstancesIsAnError) {
   const std::string rr = std::string(FDIT_SOURCE_DIR) + "/scenes/rr-r4.yaml";
-  EXPECT_THROW(loadSceneFile(rr, {11}), InputError);
-  EXPECT_THROW(loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml", {2}), InputError);
-  EXPECT_EQ(loadSceneFile(rr, {10}).instance, 10);
-  EXPECT_EQ(loadSceneFile(rr).instance, 1);
-  EXPECT_EQ(loadSceneFile(rr).instance_count, 10);
+  EXPECT_THROW(scene::loadSceneFile(rr, {11}), InputError);
+  EXPECT_THROW(scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/dw-r4.yaml", {2}),
+               InputError);
+  EXPECT_EQ(scene::loadSceneFile(rr, {10}).instance, 10);
+  EXPECT_EQ(scene::loadSceneFile(rr).instance, 1);
+  EXPECT_EQ(scene::loadSceneFile(rr).instance_count, 10);
 }
 
 TEST(SceneFile, EveryShippedSceneLoads) {
   for (const char* f :
        {"corridor-2d", "dw-r2", "dw-r4", "dw-r8", "dw-r16", "rr-r2", "rr-r4", "rr-r8", "rr-r16"}) {
-    EXPECT_NO_THROW(loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml")) << f;
+    EXPECT_NO_THROW(scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml"))
+        << f;
   }
 }
 
 TEST(SceneFile, ShippedScenesCarryThePapersTimeLimits) {
   auto limit = [](const char* f) {
-    return loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml").time_limit;
+    return scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml").time_limit;
   };
   EXPECT_DOUBLE_EQ(limit("dw-r4"), 0.3);
   EXPECT_DOUBLE_EQ(limit("dw-r8"), 0.6);

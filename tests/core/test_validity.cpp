@@ -13,11 +13,11 @@ namespace {
 
 // The plain definition: inside the bounds and inside no box on every axis.
 bool bruteForceValid(const std::vector<double>& lo, const std::vector<double>& hi,
-                     const std::vector<Box>& boxes, const double* q) {
+                     const std::vector<validity::Box>& boxes, const double* q) {
   for (std::size_t a = 0; a < lo.size(); ++a) {
     if (q[a] < lo[a] || q[a] > hi[a]) return false;
   }
-  for (const Box& b : boxes) {
+  for (const validity::Box& b : boxes) {
     bool inside = true;
     for (std::size_t a = 0; a < lo.size(); ++a)
       inside = inside && q[a] >= b.lower[a] && q[a] <= b.upper[a];
@@ -30,9 +30,9 @@ TEST(BoxWorld, AgreesWithTheBruteForceDefinition) {
   StableRng rng(7);
   for (std::size_t n : {2u, 3u, 8u, 16u}) {
     const std::vector<double> lo(n, -1.0), hi(n, 2.0);
-    std::vector<Box> boxes;
+    std::vector<validity::Box> boxes;
     for (int b = 0; b < 25; ++b) {
-      Box box{lo, hi, "b"};
+      validity::Box box{lo, hi, "b"};
       // Some boxes constrain every axis, most only two or three (as the generators' do).
       const std::size_t constrained = (b % 5 == 0) ? n : std::min<std::size_t>(n, 2 + b % 2);
       for (std::size_t k = 0; k < constrained; ++k) {
@@ -43,7 +43,7 @@ TEST(BoxWorld, AgreesWithTheBruteForceDefinition) {
       }
       boxes.push_back(box);
     }
-    const BoxWorld world(lo, hi, boxes);
+    const validity::BoxWorld world(lo, hi, boxes);
     std::vector<double> q(n);
     int agreeing = 0, free = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -59,7 +59,7 @@ TEST(BoxWorld, AgreesWithTheBruteForceDefinition) {
 }
 
 TEST(BoxWorld, BoxFacesAreInCollision) {
-  const BoxWorld w({0, 0}, {1, 1}, {Box{{0.4, 0.4}, {0.6, 0.6}, "b"}});
+  const validity::BoxWorld w({0, 0}, {1, 1}, {validity::Box{{0.4, 0.4}, {0.6, 0.6}, "b"}});
   const double face[2] = {0.4, 0.5}, outside[2] = {0.3999999, 0.5}, out_of_bounds[2] = {1.01, 0.5};
   EXPECT_FALSE(w.isValid(face));
   EXPECT_TRUE(w.isValid(outside));
@@ -67,9 +67,9 @@ TEST(BoxWorld, BoxFacesAreInCollision) {
   EXPECT_EQ(w.boxContaining(face), 0);
 }
 
-class CountingChecker final : public StateChecker {
+class CountingChecker final : public validity::StateChecker {
  public:
-  explicit CountingChecker(const StateChecker& inner) : inner_(inner) {}
+  explicit CountingChecker(const validity::StateChecker& inner) : inner_(inner) {}
   std::size_t dimension() const override { return inner_.dimension(); }
   bool isValid(const double* q) const override {
     ++calls;
@@ -78,13 +78,13 @@ class CountingChecker final : public StateChecker {
   mutable int calls = 0;
 
  private:
-  const StateChecker& inner_;
+  const validity::StateChecker& inner_;
 };
 
 TEST(DiscreteMotionChecker, TestsEveryStateOfAFreeSegmentOnce) {
-  const BoxWorld w({0, 0}, {1, 1}, {});
+  const validity::BoxWorld w({0, 0}, {1, 1}, {});
   CountingChecker counting(w);
-  const DiscreteMotionChecker m(counting, 0.01);
+  const validity::DiscreteMotionChecker m(counting, 0.01);
   const double a[2] = {0.1, 0.1}, b[2] = {0.9, 0.7};  // length 1.0: 100 segments
   std::uint64_t checks = 0;
   EXPECT_TRUE(m.isValid(a, b, &checks));
@@ -94,27 +94,27 @@ TEST(DiscreteMotionChecker, TestsEveryStateOfAFreeSegmentOnce) {
 }
 
 TEST(DiscreteMotionChecker, FindsAWallThinnerThanTheSegmentButWiderThanTheResolution) {
-  const BoxWorld w({0, 0}, {1, 1}, {Box{{0.5, 0.0}, {0.502, 1.0}, "thin"}});
+  const validity::BoxWorld w({0, 0}, {1, 1}, {validity::Box{{0.5, 0.0}, {0.502, 1.0}, "thin"}});
   const double a[2] = {0.1, 0.5}, b[2] = {0.9, 0.5};
-  EXPECT_FALSE(DiscreteMotionChecker(w, 0.001).isValid(a, b, nullptr));
+  EXPECT_FALSE(validity::DiscreteMotionChecker(w, 0.001).isValid(a, b, nullptr));
   // At a resolution coarser than the wall the discrete check can step over it: that is why the
   // scene's resolution must be below the thinnest feature.
   const double c[2] = {0.0, 0.5}, d[2] = {0.9, 0.5};
-  EXPECT_TRUE(DiscreteMotionChecker(w, 0.5).isValid(c, d, nullptr));
+  EXPECT_TRUE(validity::DiscreteMotionChecker(w, 0.5).isValid(c, d, nullptr));
   // The exact checker never does.
-  EXPECT_FALSE(BoxMotionChecker(w, 0.5).isValid(c, d, nullptr));
+  EXPECT_FALSE(validity::BoxMotionChecker(w, 0.5).isValid(c, d, nullptr));
 }
 
 TEST(DiscreteMotionChecker, RejectsABlockedSegmentAfterFewChecks) {
-  const BoxWorld w({0, 0}, {1, 1}, {Box{{0.45, 0.0}, {0.55, 1.0}, "wall"}});
+  const validity::BoxWorld w({0, 0}, {1, 1}, {validity::Box{{0.45, 0.0}, {0.55, 1.0}, "wall"}});
   const double a[2] = {0.0, 0.5}, b[2] = {1.0, 0.5};
   std::uint64_t checks = 0;
-  EXPECT_FALSE(DiscreteMotionChecker(w, 0.001).isValid(a, b, &checks));
+  EXPECT_FALSE(validity::DiscreteMotionChecker(w, 0.001).isValid(a, b, &checks));
   EXPECT_LE(checks, 3u);  // b, then the midpoint is in the wall
 }
 
 // Length of the part of segment a->b inside the closed box (slab method); 0 when it misses.
-double chordInBox(const double* a, const double* b, const Box& box) {
+double chordInBox(const double* a, const double* b, const validity::Box& box) {
   double t0 = 0, t1 = 1;
   for (int k = 0; k < 2; ++k) {
     const double d = b[k] - a[k];
@@ -132,21 +132,21 @@ double chordInBox(const double* a, const double* b, const Box& box) {
 
 TEST(DiscreteMotionChecker, AgreesWithExactSegmentBoxIntersection) {
   StableRng rng(11);
-  std::vector<Box> boxes;
+  std::vector<validity::Box> boxes;
   for (int i = 0; i < 30; ++i) {
     const double x = rng.uniform01(), y = rng.uniform01(), s = rng.uniform(0.02, 0.1);
-    boxes.push_back(Box{{x, y}, {x + s, y + s}, "b"});
+    boxes.push_back(validity::Box{{x, y}, {x + s, y + s}, "b"});
   }
-  const BoxWorld w({0, 0}, {2, 2}, boxes);
+  const validity::BoxWorld w({0, 0}, {2, 2}, boxes);
   const double resolution = 0.002;
-  const DiscreteMotionChecker m(w, resolution);
-  const BoxMotionChecker exact(w, resolution);
+  const validity::DiscreteMotionChecker m(w, resolution);
+  const validity::BoxMotionChecker exact(w, resolution);
   int blocked = 0;
   for (int i = 0; i < 3000; ++i) {
     double a[2] = {rng.uniform01(), rng.uniform01()}, b[2] = {rng.uniform01(), rng.uniform01()};
     if (!w.isValid(a)) continue;
     double longest = 0;
-    for (const Box& box : boxes) longest = std::max(longest, chordInBox(a, b, box));
+    for (const validity::Box& box : boxes) longest = std::max(longest, chordInBox(a, b, box));
     const bool valid = m.isValid(a, b, nullptr);
     // A free segment always passes; a passed one can only have clipped a box by less than a step.
     if (longest == 0) {
@@ -166,8 +166,8 @@ TEST(DiscreteMotionChecker, AgreesWithExactSegmentBoxIntersection) {
 
 TEST(BoxMotionChecker, SegmentsTouchingAFaceOrCornerAreBlocked) {
   // Binary-exact numbers, so "touching" is exact too.
-  const BoxWorld w({0, 0}, {1, 1}, {Box{{0.25, 0.25}, {0.75, 0.75}, "b"}});
-  const BoxMotionChecker m(w, 0.001);
+  const validity::BoxWorld w({0, 0}, {1, 1}, {validity::Box{{0.25, 0.25}, {0.75, 0.75}, "b"}});
+  const validity::BoxMotionChecker m(w, 0.001);
   const double a[2] = {0.125, 0.25}, b[2] = {0.875, 0.25};   // along the lower face
   const double c[2] = {0.0, 0.5}, d[2] = {0.5, 1.0};         // through the corner (0.25, 0.75) only
   const double e[2] = {0.0, 0.5 + 1e-9}, f[2] = {0.5, 1.0};  // passes just outside it
@@ -181,12 +181,12 @@ TEST(BoxMotionChecker, SegmentsTouchingAFaceOrCornerAreBlocked) {
 
 TEST(BoxMotionChecker, HighDimensionalBoxesOnlyConstrainTheirAxes) {
   std::vector<double> lo(16, 0.0), hi(16, 1.0);
-  Box wall{lo, hi, "wall"};
+  validity::Box wall{lo, hi, "wall"};
   wall.lower[0] = 0.45;
   wall.upper[0] = 0.55;
   wall.upper[1] = 0.5;  // open above x1 = 0.5
-  const BoxWorld w(lo, hi, {wall});
-  const BoxMotionChecker m(w, 0.001);
+  const validity::BoxWorld w(lo, hi, {wall});
+  const validity::BoxMotionChecker m(w, 0.001);
   std::vector<double> a(16, 0.3), b(16, 0.7);
   a[1] = b[1] = 0.6;
   EXPECT_TRUE(m.isValid(a.data(), b.data(), nullptr));

@@ -14,27 +14,27 @@
 
 namespace fdit {
 
-inline std::shared_ptr<const Scene> shippedScene(const std::string& name) {
-  return std::make_shared<const Scene>(
-      loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
+inline std::shared_ptr<const scene::Scene> shippedScene(const std::string& name) {
+  return std::make_shared<const scene::Scene>(
+      scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + name + ".yaml"));
 }
 
 struct TracedRun {
-  RunResult result;
+  run::RunResult result;
   RecordingObserver observer;
 };
 
 // One run of a registered planner with parameters, observed.
-inline std::unique_ptr<TracedRun> tracedRun(const std::shared_ptr<const Scene>& scene,
+inline std::unique_ptr<TracedRun> tracedRun(const std::shared_ptr<const scene::Scene>& scene,
                                             const std::string& planner_name, double time,
                                             const std::map<std::string, std::string>& params = {}) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   auto run = std::make_unique<TracedRun>();
-  OmplProblem problem = makeOmplProblem(scene);
-  auto planner = makePlanner(planner_name, problem.si);
-  for (const auto& [k, v] : params) setPlannerParameter(*planner, k, v);
-  attachObserver(*planner, &run->observer);
-  run->result = runPlanner(problem, *planner, {time});
+  run::OmplProblem problem = run::makeOmplProblem(scene);
+  auto planner = planners::makePlanner(planner_name, problem.si);
+  for (const auto& [k, v] : params) planners::setPlannerParameter(*planner, k, v);
+  planners::attachObserver(*planner, &run->observer);
+  run->result = run::runPlanner(problem, *planner, {time});
   return run;
 }
 

@@ -4,7 +4,7 @@
 
 #include "fdit/planners/informed/neighbour_finder.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 namespace {
 
 // A lattice of samples 0.02 apart around the mouth of a corridor along +x: for x >= 0 only
@@ -201,4 +201,4 @@ TEST(NeighbourFinder, RadiusModeTakesEverySampleInTheEllipsoid) {
 }
 
 }  // namespace
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -19,10 +19,10 @@ class PlannerSolves : public ::testing::TestWithParam<PlannerCase> {};
 TEST_P(PlannerSolves, WithAValidPathAndACostThatNeverIncreases) {
   ompl::RNG::setSeed(11);
   const auto scene = shippedScene(GetParam().scene);
-  const auto checker = makeStateChecker(*scene);
+  const auto checker = scene::makeStateChecker(*scene);
   for (int run = 0; run < 3; ++run) {
     const auto traced = tracedRun(scene, GetParam().planner, scene->time_limit);
-    const RunResult& r = traced->result;
+    const run::RunResult& r = traced->result;
     ASSERT_TRUE(r.solved) << "run " << run;
     EXPECT_TRUE(pathIsValid(*scene, *checker, r.path)) << "run " << run;
     EXPECT_NEAR(pathLength(r.path), *r.c_final, 1e-9);

@@ -6,7 +6,7 @@
 #include "fdit/planners/informed/forward_queue.h"
 #include "fdit/planners/informed/reverse_queue.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -76,4 +76,4 @@ TEST(EdgeMemory, IsSymmetric) {
 }
 
 }  // namespace
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -12,12 +12,12 @@
 namespace fdit::robot::testing {
 
 // The shelf scene, loaded once per suite (tests run from the repository root).
-inline const Scene& shelfScene() {
-  static const Scene scene = loadSceneFile("scenes/darko-shelf.yaml");
+inline const scene::Scene& shelfScene() {
+  static const scene::Scene scene = scene::loadSceneFile("scenes/darko-shelf.yaml");
   return scene;
 }
 
-inline BodyId worldBody(const RobotTask& task, const std::string& label) {
+inline BodyId worldBody(const robot::RobotTask& task, const std::string& label) {
   for (std::size_t i = 0; i < task.world.size(); ++i) {
     if (task.world[i].label == label) return {BodyId::Kind::kWorld, static_cast<int>(i)};
   }
@@ -25,7 +25,7 @@ inline BodyId worldBody(const RobotTask& task, const std::string& label) {
   return {BodyId::Kind::kWorld, -1};
 }
 
-inline BodyId linkBody(const RobotTask& task, const std::string& name) {
+inline BodyId linkBody(const robot::RobotTask& task, const std::string& name) {
   const int l = task.model.findLink(name);
   EXPECT_GE(l, 0) << "no link '" << name << "'";
   return {BodyId::Kind::kLink, l};

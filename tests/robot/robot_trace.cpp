@@ -42,7 +42,7 @@ trace::SolutionEvent solution(std::uint32_t batch, double time, bool first,
 }  // namespace
 
 std::uint64_t writeShelfTrace(const std::string& path) {
-  const Scene& scene = shelfScene();
+  const scene::Scene& scene = shelfScene();
   trace::TraceWriter w(path, trace::makeHeader(scene, {"fdit", {}, 7, 1.0, 2}),
                        {trace::TraceDetail::kSummary});
   trace::BatchEvent b0;
@@ -73,7 +73,7 @@ std::uint64_t writeShelfTrace(const std::string& path) {
 }
 
 void writeBoxWorldTrace(const std::string& path) {
-  const Scene scene = loadSceneFile("scenes/corridor-2d.yaml");
+  const scene::Scene scene = scene::loadSceneFile("scenes/corridor-2d.yaml");
   trace::TraceWriter w(path, trace::makeHeader(scene, {"fdit", {}, 1, 1.0, 1}));
   trace::BatchEvent b0;
   b0.added = {{0, scene.start, true}, {1, scene.goal, true}};

@@ -61,14 +61,14 @@ TEST(ArmView, RendersWithNoDisplay) {
 
 TEST(ArmView, ArmPixelsAreWhereForwardKinematicsPutsTheLinks) {
   // The robot alone: every pixel is either robot or background.
-  const Scene& scene = shelfScene();
+  const scene::Scene& scene = shelfScene();
   ArmFigureSpec spec;
   spec.solid = {scene.start};
   spec.world = false;
   spec.ground_grid = false;
   const Rendered r = render(spec, "front");
   const Rgba background = r.figure.drawing.background;
-  const auto checker = makeRobotChecker(scene);
+  const auto checker = scene::makeRobotChecker(scene);
   const auto at = [&r](int x, int y) { return r.image.at(x, y); };
   const auto checks = test::expectRobotAloneAt(at, kWidth, kHeight, r.camera, checker, scene.start,
                                                background, "start");
@@ -95,7 +95,7 @@ TEST(ArmView, CollidingBodiesAreRedWhenAsked) {
 }
 
 TEST(ArmView, PathShowsGhostsAndTheEndEffectorTrail) {
-  const Scene& scene = shelfScene();
+  const scene::Scene& scene = shelfScene();
   ArmFigureSpec spec;
   spec.solid = {scene.goal};
   spec.world = false;

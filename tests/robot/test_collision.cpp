@@ -33,15 +33,15 @@ Eigen::AlignedBox3d worldExtent(const RobotTask& task, const std::string& label)
 }
 
 TEST(Collision, StartAndGoalAreFree) {
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   EXPECT_TRUE(c.isValid(s.start.data())) << describeContacts(c, s.start.data());
   EXPECT_TRUE(c.isValid(s.goal.data())) << describeContacts(c, s.goal.data());
 }
 
 TEST(Collision, StartHoldsTheContainerJustAboveThePallet) {
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   const auto box = carriedExtent(c, s.start);
   const auto pallet = worldExtent(c.task(), "pallet");
   EXPECT_NEAR(box.min().z() - pallet.max().z(), 0.020, 1e-4);
@@ -50,8 +50,8 @@ TEST(Collision, StartHoldsTheContainerJustAboveThePallet) {
 }
 
 TEST(Collision, GoalHasTheContainerInTheSlotWithFiveMillimetresEachSide) {
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   const auto& task = c.task();
   const auto box = carriedExtent(c, s.goal);
   const auto left = worldExtent(task, "large container left");
@@ -73,8 +73,8 @@ TEST(Collision, GoalHasTheContainerInTheSlotWithFiveMillimetresEachSide) {
 TEST(Collision, ShiftingAlongTheSlotTellsInsideFromTouching) {
   // The base joint moves everything along x, across the slot: 4 mm keeps 1 mm of clearance,
   // 5.1 mm pushes the container 0.1 mm into a large container.
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   const auto& task = c.task();
   for (const double sign : {-1.0, 1.0}) {
     const BodyId wall =
@@ -90,8 +90,8 @@ TEST(Collision, ShiftingAlongTheSlotTellsInsideFromTouching) {
 }
 
 TEST(Collision, ClearlyFreeAndClearlyInTheShelf) {
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   const auto& task = c.task();
   // The container held in front of the shelf, well clear of everything.
   const std::vector<double> free = {0.0,       0.125546,  -0.565639, -0.087192,
@@ -116,8 +116,8 @@ TEST(Collision, ClearlyFreeAndClearlyInTheShelf) {
 }
 
 TEST(Collision, SelfCollisionIsCheckedBetweenNonAdjacentLinksOnly) {
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   const auto& task = c.task();
   RobotCollision collision(task);
   auto link = [&](const char* n) { return linkBody(task, n); };
@@ -138,17 +138,17 @@ TEST(Collision, SelfCollisionIsCheckedBetweenNonAdjacentLinksOnly) {
 }
 
 TEST(Collision, OutOfBoundsIsInvalid) {
-  const Scene& s = shelfScene();
-  const auto c = makeRobotChecker(s);
+  const scene::Scene& s = shelfScene();
+  const auto c = scene::makeRobotChecker(s);
   std::vector<double> q = s.goal;
   q[4] = -0.05;  // panda_joint4's upper limit is -0.0698
   EXPECT_FALSE(c.isValid(q.data()));
 }
 
 TEST(Collision, MotionChecksSeeTheSlotWalls) {
-  const Scene& s = shelfScene();
-  const auto states = makeStateChecker(s);
-  const auto motion = makeMotionChecker(s, *states);
+  const scene::Scene& s = shelfScene();
+  const auto states = scene::makeStateChecker(s);
+  const auto motion = scene::makeMotionChecker(s, *states);
   std::vector<double> inside = s.goal, through = s.goal;
   inside[0] -= 0.004;
   // Base 25 cm left, shoulder tilted back: the container ends clear in front of the left large

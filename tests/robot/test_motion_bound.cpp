@@ -46,7 +46,7 @@ std::vector<std::pair<int, Eigen::Vector3d>> surfacePoints(const RobotTask& task
 }
 
 TEST(MotionBound, SceneResolutionMovesNoPointFartherThanTheClearance) {
-  const Scene& s = shelfScene();
+  const scene::Scene& s = shelfScene();
   const MotionBound b = motionBound(*s.robot);
   ASSERT_EQ(b.lever_arms.size(), 8u);
   EXPECT_DOUBLE_EQ(b.lever_arms[0], 1.0);  // the prismatic base
@@ -54,7 +54,7 @@ TEST(MotionBound, SceneResolutionMovesNoPointFartherThanTheClearance) {
 }
 
 TEST(MotionBound, NoSampledPointOutrunsTheBound) {
-  const Scene& s = shelfScene();
+  const scene::Scene& s = shelfScene();
   const RobotTask& task = *s.robot;
   const MotionBound bound = motionBound(task);
   const auto points = surfacePoints(task);

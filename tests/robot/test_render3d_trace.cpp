@@ -60,7 +60,7 @@ class Render3dTrace : public ::testing::Test {
     ASSERT_EQ(png.width(), kWidth);
     ASSERT_EQ(png.height(), kHeight);
     const viz::Camera camera = viz::cameraFromSpec(kLook, {}, double(kWidth) / kHeight);
-    const auto checker = makeRobotChecker(shelfScene());
+    const auto checker = scene::makeRobotChecker(shelfScene());
     const auto at = [&png](int x, int y) { return png.at({x + 0.5, y + 0.5}); };
     const auto checks = viz::test::expectRobotAloneAt(at, kWidth, kHeight, camera, checker, q,
                                                       viz::DrawList{}.background, what);
@@ -81,7 +81,7 @@ class Render3dTrace : public ::testing::Test {
 };
 
 TEST_F(Render3dTrace, DrawsTheTracesConfigurationsWhereForwardKinematicsPutsThem) {
-  const Scene& scene = shelfScene();
+  const scene::Scene& scene = shelfScene();
   struct Case {
     std::string args;
     std::vector<double> q;

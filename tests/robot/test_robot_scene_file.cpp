@@ -32,7 +32,7 @@ std::string robotSceneText() {
 
 InputError loadError(const std::string& text, const std::string& label = "scenes/x.yaml") {
   try {
-    loadSceneText(text, label);
+    scene::loadSceneText(text, label);
   } catch (const InputError& e) {
     return e;
   }
@@ -47,9 +47,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 TEST(RobotSceneFile, BoundsDefaultToTheJointLimits) {
-  const Scene s = loadSceneText(robotSceneText(), "scenes/x.yaml");
+  const scene::Scene s = scene::loadSceneText(robotSceneText(), "scenes/x.yaml");
   ASSERT_TRUE(s.robot);
-  EXPECT_EQ(s.motion_check, MotionCheck::kDiscrete);
+  EXPECT_EQ(s.motion_check, scene::MotionCheck::kDiscrete);
   EXPECT_DOUBLE_EQ(s.lower[0], -0.6);
   EXPECT_DOUBLE_EQ(s.upper[0], 0.6);
   EXPECT_DOUBLE_EQ(s.lower[4], -3.0718);
@@ -59,12 +59,12 @@ TEST(RobotSceneFile, BoundsDefaultToTheJointLimits) {
 }
 
 TEST(RobotSceneFile, WrittenBackItNeedsNoOtherFile) {
-  const Scene& s = shelfScene();
-  const std::string yaml = sceneToYaml(s);
+  const scene::Scene& s = shelfScene();
+  const std::string yaml = scene::sceneToYaml(s);
   EXPECT_EQ(yaml.find("urdf: "), std::string::npos);
   EXPECT_NE(yaml.find("urdf_text"), std::string::npos);
   // A label in a folder without the URDF: only the embedded text can make this load.
-  const Scene back = loadSceneText(yaml, "/nonexistent/elsewhere.yaml");
+  const scene::Scene back = scene::loadSceneText(yaml, "/nonexistent/elsewhere.yaml");
   ASSERT_TRUE(back.robot);
   EXPECT_EQ(back.robot->urdf_text, s.robot->urdf_text);
   EXPECT_EQ(back.robot->model.links().size(), s.robot->model.links().size());
@@ -81,8 +81,8 @@ TEST(RobotSceneFile, WrittenBackItNeedsNoOtherFile) {
   EXPECT_EQ(back.lower, s.lower);
   EXPECT_EQ(back.resolution, s.resolution);
   // Same answers everywhere.
-  const auto a = makeRobotChecker(s);
-  const auto b = makeRobotChecker(back);
+  const auto a = scene::makeRobotChecker(s);
+  const auto b = scene::makeRobotChecker(back);
   StableRng rng(5);
   std::vector<double> q(8);
   for (int i = 0; i < 500; ++i) {

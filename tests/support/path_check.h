@@ -11,7 +11,7 @@ namespace fdit {
 
 // Whether a path is collision-free when every segment is checked at resolution/10, and whether
 // it really starts at the start and ends in the goal region.
-inline bool pathIsValid(const Scene& scene, const StateChecker& checker,
+inline bool pathIsValid(const scene::Scene& scene, const validity::StateChecker& checker,
                         const std::vector<std::vector<double>>& path) {
   if (path.size() < 2) return false;
   double d0 = 0, d1 = 0;
@@ -20,7 +20,7 @@ inline bool pathIsValid(const Scene& scene, const StateChecker& checker,
     d1 += std::pow(path.back()[a] - scene.goal[a], 2);
   }
   if (std::sqrt(d0) > 1e-9 || std::sqrt(d1) > scene.goal_tolerance) return false;
-  const DiscreteMotionChecker fine(checker, scene.resolution / 10);
+  const validity::DiscreteMotionChecker fine(checker, scene.resolution / 10);
   if (!checker.isValid(path.front().data())) return false;
   for (std::size_t i = 1; i < path.size(); ++i) {
     if (!fine.isValid(path[i - 1].data(), path[i].data(), nullptr)) return false;

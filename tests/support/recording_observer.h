@@ -10,7 +10,7 @@ namespace fdit {
 
 // Keeps what a planner decided — neighbour sets, tree changes, solutions — as text lines
 // without any wall-clock values, so two runs can be compared line by line.
-class RecordingObserver final : public PlannerObserver {
+class RecordingObserver final : public trace::PlannerObserver {
  public:
   void onBatch(const trace::BatchEvent& e) override {
     std::ostringstream s;

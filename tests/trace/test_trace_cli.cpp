@@ -161,8 +161,8 @@ TEST_F(TraceTest, APlannerRunsTraceHoldsWhatThePlannerReported) {
     EXPECT_EQ(trace.header().seed, 4u);
     EXPECT_EQ(trace.header().batch_limit, 3u);
     // The embedded scene stands in for the file: it loads and is the same problem.
-    const Scene embedded = loadSceneText(trace.header().scene_yaml, "embedded scene");
-    const Scene original = loadSceneFile(scene("corridor-2d.yaml"));
+    const scene::Scene embedded = scene::loadSceneText(trace.header().scene_yaml, "embedded scene");
+    const scene::Scene original = scene::loadSceneFile(scene("corridor-2d.yaml"));
     EXPECT_EQ(embedded.dimension, trace.header().dimension);
     EXPECT_EQ(embedded.obstacles.size(), original.obstacles.size());
     EXPECT_EQ(embedded.start, original.start);

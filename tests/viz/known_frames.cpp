@@ -53,7 +53,7 @@ SliceFrame knownCorridor() {
   SliceFrame f;
   f.lower = {0, 0};
   f.upper = {1, 1};
-  f.obstacles = corridorWalls({0.35, 0.65, 0.5, 0.1});
+  f.obstacles = scene::corridorWalls({0.35, 0.65, 0.5, 0.1});
   f.start = {0.1, 0.15};
   f.goal = {0.9, 0.85};
   f.batch = 1;

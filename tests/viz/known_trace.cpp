@@ -41,7 +41,7 @@ std::string outputPath(const std::string& name) {
 
 std::uint64_t writeKnownTrace(const std::string& path) {
   SliceFrame f = knownCorridor();
-  const Scene scene = loadSceneFile("scenes/corridor-2d.yaml");
+  const scene::Scene scene = scene::loadSceneFile("scenes/corridor-2d.yaml");
   trace::TraceWriter w(path, trace::makeHeader(scene, {"fdit", {}, 1, 1.0, 2}));
 
   trace::BatchEvent b0;

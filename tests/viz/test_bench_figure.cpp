@@ -21,7 +21,7 @@ std::vector<BenchSeries> knownSeries() {
   BenchSeries fast{"fast", {}}, slow{"slow", {}};
   for (int i = 0; i < 20; ++i) {
     fast.runs.push_back({{0.01 * (1 + i / 20.0), 3.0}, {0.1, 2.0}});
-    slow.runs.push_back(i < 10 ? SolutionHistory{{0.05, 2.5}} : SolutionHistory{});
+    slow.runs.push_back(i < 10 ? bench::SolutionHistory{{0.05, 2.5}} : bench::SolutionHistory{});
   }
   return {fast, slow};
 }

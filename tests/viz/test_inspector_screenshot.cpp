@@ -147,7 +147,7 @@ TEST_F(HeadlessInspector, TheViewShowsWallsAndSamplesWhereTheTraceHasThem) {
 
   // Walls: inside each obstacle, points no sample, edge, arrow or ellipse comes near.
   int walls = 0;
-  for (const Box& box : session_->frames().scene().obstacles) {
+  for (const validity::Box& box : session_->frames().scene().obstacles) {
     for (int i = 1; i < 10; ++i) {
       for (int j = 1; j < 10; ++j) {
         const double u = i / 10.0, v = j / 10.0;
@@ -187,7 +187,7 @@ TEST_F(HeadlessInspector, TheViewShowsWallsAndSamplesWhereTheTraceHasThem) {
       const Vec2 p{plot.x + u * plot.width, plot.y + v * plot.height};
       const Vec2 plane = figure_->transform().toPlane(p);
       bool in_wall = false;
-      for (const Box& box : session_->frames().scene().obstacles) {
+      for (const validity::Box& box : session_->frames().scene().obstacles) {
         in_wall |= plane.x >= box.lower[0] - 0.02 && plane.x <= box.upper[0] + 0.02 &&
                    plane.y >= box.lower[1] - 0.02 && plane.y <= box.upper[1] + 0.02;
       }

@@ -6,7 +6,7 @@
 
 #include "fdit/common/input_error.h"
 
-namespace fdit {
+namespace fdit::bench {
 namespace {
 
 using Json = nlohmann::json;
@@ -82,4 +82,4 @@ std::vector<BenchRun> readBenchRuns(const std::string& path) {
   return runs;
 }
 
-}  // namespace fdit
+}  // namespace fdit::bench

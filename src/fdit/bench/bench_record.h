@@ -9,7 +9,7 @@
 
 #include "fdit/bench/benchmark.h"
 
-namespace fdit {
+namespace fdit::bench {
 
 // std::invalid_argument saying which field is missing or of the wrong type. `label` (or, when
 // absent, `planner`) names the planner; `scene` the problem.
@@ -18,4 +18,4 @@ BenchRun benchRunFromJson(const std::string& line);
 // Every run of a file of such lines (blank lines skipped); InputError with file and line.
 std::vector<BenchRun> readBenchRuns(const std::string& path);
 
-}  // namespace fdit
+}  // namespace fdit::bench

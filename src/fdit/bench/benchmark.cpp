@@ -7,7 +7,7 @@
 
 #include "fdit/common/usage_error.h"
 
-namespace fdit {
+namespace fdit::bench {
 
 PlannerSpec parsePlannerSpec(const std::string& spec) {
   PlannerSpec p;
@@ -103,4 +103,4 @@ std::string benchTable(const std::vector<BenchRow>& rows, const std::string& bas
   return s.str();
 }
 
-}  // namespace fdit
+}  // namespace fdit::bench

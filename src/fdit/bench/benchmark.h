@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace fdit {
+namespace fdit::bench {
 
 // A planner as a benchmark names it: "label=planner:param=value,param=value", where the label
 // and the parameters are optional ("fdit", "fdit-ref=fdit:variant=reference").
@@ -43,4 +43,4 @@ std::vector<BenchRow> summarise(const std::vector<BenchRun>& runs);
 std::string benchTable(const std::vector<BenchRow>& rows, const std::string& baseline = "eit",
                        const std::string& candidate = "fdit");
 
-}  // namespace fdit
+}  // namespace fdit::bench

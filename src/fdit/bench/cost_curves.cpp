@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace fdit {
+namespace fdit::bench {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -87,4 +87,4 @@ std::vector<CurvePoint> costCurve(const std::vector<SolutionHistory>& runs, doub
   return curve;
 }
 
-}  // namespace fdit
+}  // namespace fdit::bench

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-namespace fdit {
+namespace fdit::bench {
 
 using SolutionHistory = std::vector<std::pair<double, double>>;  // (seconds, cost), improving
 
@@ -41,4 +41,4 @@ struct CurvePoint {
 std::vector<CurvePoint> costCurve(const std::vector<SolutionHistory>& runs, double until,
                                   double confidence);
 
-}  // namespace fdit
+}  // namespace fdit::bench

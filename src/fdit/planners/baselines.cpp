@@ -8,7 +8,7 @@
 
 namespace og = ompl::geometric;
 
-namespace fdit {
+namespace fdit::planners {
 namespace {
 
 // The paper's Section VI settings for the batch-sampling planners.
@@ -60,4 +60,4 @@ std::shared_ptr<ompl::base::Planner> makeAitStar(const ompl::base::SpaceInformat
   return p;
 }
 
-}  // namespace fdit
+}  // namespace fdit::planners

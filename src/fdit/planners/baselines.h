@@ -7,7 +7,7 @@ class Planner;
 class SpaceInformation;
 }  // namespace ompl::base
 
-namespace fdit {
+namespace fdit::planners {
 
 // OMPL 1.5.2's own planners, configured as the paper ran them.
 std::shared_ptr<ompl::base::Planner> makeRrtConnect(
@@ -26,4 +26,4 @@ std::shared_ptr<ompl::base::Planner> makeOmplEitStar(
 std::shared_ptr<ompl::base::Planner> makeAitStar(
     const std::shared_ptr<ompl::base::SpaceInformation>& si);
 
-}  // namespace fdit
+}  // namespace fdit::planners

@@ -14,8 +14,7 @@
 
 namespace ob = ompl::base;
 
-namespace fdit {
-namespace planning {
+namespace fdit::planners {
 
 // The world as OMPL gives it: validity and motion checks through the SpaceInformation (so
 // OMPL-level counters see them), informed sampling, the goal region and the clock.
@@ -100,8 +99,6 @@ class OmplSearchContext final : public SearchContext {
   bool started_ = false;
   std::chrono::steady_clock::time_point t0_;
 };
-
-}  // namespace planning
 
 namespace {
 
@@ -313,7 +310,7 @@ void ForceInformedTrees::setVariant(const std::string& variant) {
   nbr_.normalise = ref;
 }
 
-void ForceInformedTrees::setObserver(PlannerObserver* observer) {
+void ForceInformedTrees::setObserver(trace::PlannerObserver* observer) {
   observer_ = observer;
   if (search_) search_->setObserver(observer);
 }
@@ -356,8 +353,8 @@ ob::PlannerStatus ForceInformedTrees::solve(const ob::PlannerTerminationConditio
       const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
       return std::vector<double>(v, v + n);
     };
-    context_ = std::make_unique<planning::OmplSearchContext>(*this, si_, pdef_);
-    search_ = std::make_unique<planning::InformedSearch>(*context_, core_, nbr_, n, coords(goal));
+    context_ = std::make_unique<planners::OmplSearchContext>(*this, si_, pdef_);
+    search_ = std::make_unique<planners::InformedSearch>(*context_, core_, nbr_, n, coords(goal));
     search_->setObserver(observer_);
     search_->addStart(coords(start).data());
     search_->addGoal(coords(goal).data());
@@ -376,7 +373,7 @@ void ForceInformedTrees::getPlannerData(ob::PlannerData& data) const {
   const std::size_t n = si_->getStateDimension();
   // PlannerData keeps pointers to states it does not own; these live in `data` once decoupled.
   std::vector<ob::State*> states(g.sampleCount(), nullptr);
-  auto stateOf = [&](planning::VertexId id) {
+  auto stateOf = [&](planners::VertexId id) {
     if (!states[id]) {
       states[id] = si_->allocState();
       double* v = states[id]->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -384,7 +381,7 @@ void ForceInformedTrees::getPlannerData(ob::PlannerData& data) const {
     }
     return states[id];
   };
-  for (planning::VertexId id = 0; id < g.sampleCount(); ++id) {
+  for (planners::VertexId id = 0; id < g.sampleCount(); ++id) {
     if (!g.isAlive(id) || !g.isValidSample(id)) continue;
     const auto& v = g.vertex(id);
     const ob::PlannerDataVertex vertex(stateOf(id), static_cast<int>(id));
@@ -396,10 +393,10 @@ void ForceInformedTrees::getPlannerData(ob::PlannerData& data) const {
       data.addVertex(vertex);
     }
   }
-  for (planning::VertexId id = 0; id < g.sampleCount(); ++id) {
+  for (planners::VertexId id = 0; id < g.sampleCount(); ++id) {
     if (!g.isAlive(id) || !g.isValidSample(id)) continue;
     const auto& v = g.vertex(id);
-    if (v.forward_parent != planning::kNoVertex) {
+    if (v.forward_parent != planners::kNoVertex) {
       data.addEdge(ob::PlannerDataVertex(stateOf(v.forward_parent)),
                    ob::PlannerDataVertex(stateOf(id)));
     }
@@ -422,4 +419,4 @@ std::uint32_t ForceInformedTrees::batchCount() const {
   return search_ ? search_->counters().batches : 0;
 }
 
-}  // namespace fdit
+}  // namespace fdit::planners

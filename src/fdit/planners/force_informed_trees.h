@@ -6,13 +6,14 @@
 
 #include "fdit/planners/informed/core_params.h"
 
-namespace fdit {
-
+namespace fdit::trace {
 class PlannerObserver;
-namespace planning {
+}  // namespace fdit::trace
+
+namespace fdit::planners {
+
 class InformedSearch;
 class OmplSearchContext;
-}  // namespace planning
 
 // The project's EIT*-style planner, and FDIT* when its neighbour search is elliptical. One
 // class, so that EIT* and FDIT* differ only in the parameters a trace records (registered as
@@ -30,10 +31,10 @@ class ForceInformedTrees : public ompl::base::Planner {
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
   // The instrumentation seam; null (the default) costs a pointer test per event.
-  void setObserver(PlannerObserver* observer);
+  void setObserver(trace::PlannerObserver* observer);
 
-  const planning::CoreParams& coreParams() const { return core_; }
-  const planning::NeighbourParams& neighbourParams() const { return nbr_; }
+  const planners::CoreParams& coreParams() const { return core_; }
+  const planners::NeighbourParams& neighbourParams() const { return nbr_; }
   // Sets every parameter of the authors' public implementation ("reference") or back to the
   // paper's reading ("paper").
   void setVariant(const std::string& variant);
@@ -46,12 +47,12 @@ class ForceInformedTrees : public ompl::base::Planner {
  private:
   void declareParameters();
 
-  planning::CoreParams core_;
-  planning::NeighbourParams nbr_;
+  planners::CoreParams core_;
+  planners::NeighbourParams nbr_;
   std::string variant_ = "paper";
-  PlannerObserver* observer_ = nullptr;
-  std::unique_ptr<planning::OmplSearchContext> context_;
-  std::unique_ptr<planning::InformedSearch> search_;
+  trace::PlannerObserver* observer_ = nullptr;
+  std::unique_ptr<planners::OmplSearchContext> context_;
+  std::unique_ptr<planners::InformedSearch> search_;
 };
 
-}  // namespace fdit
+}  // namespace fdit::planners

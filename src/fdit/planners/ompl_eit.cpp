@@ -3,7 +3,7 @@
 
 #include "fdit/planners/baselines.h"
 
-namespace fdit {
+namespace fdit::planners {
 
 std::shared_ptr<ompl::base::Planner> makeOmplEitStar(const ompl::base::SpaceInformationPtr& si) {
   auto p = std::make_shared<ompl::geometric::EITstar>(si);
@@ -15,4 +15,4 @@ std::shared_ptr<ompl::base::Planner> makeOmplEitStar(const ompl::base::SpaceInfo
   return p;
 }
 
-}  // namespace fdit
+}  // namespace fdit::planners

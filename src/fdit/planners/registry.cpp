@@ -11,7 +11,7 @@
 #include "fdit/planners/baselines.h"
 #include "fdit/planners/force_informed_trees.h"
 
-namespace fdit {
+namespace fdit::planners {
 namespace {
 
 using Factory = std::function<std::shared_ptr<ompl::base::Planner>(
@@ -91,7 +91,7 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
   }
 }
 
-bool attachObserver(ompl::base::Planner& planner, PlannerObserver* observer) {
+bool attachObserver(ompl::base::Planner& planner, trace::PlannerObserver* observer) {
   auto* traced = dynamic_cast<ForceInformedTrees*>(&planner);
   if (!traced) return false;
   traced->setObserver(observer);
@@ -105,4 +105,4 @@ std::vector<std::pair<std::string, std::string>> plannerParameters(
   return {values.begin(), values.end()};
 }
 
-}  // namespace fdit
+}  // namespace fdit::planners

@@ -10,9 +10,11 @@ class Planner;
 class SpaceInformation;
 }  // namespace ompl::base
 
-namespace fdit {
-
+namespace fdit::trace {
 class PlannerObserver;
+}  // namespace fdit::trace
+
+namespace fdit::planners {
 
 struct PlannerInfo {
   std::string name;     // what `fdit plan --planner` takes
@@ -35,10 +37,10 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
 
 // Attaches the instrumentation observer to a planner that records traces (eit, fdit) and
 // returns true; returns false for planners that cannot (the OMPL baselines).
-bool attachObserver(ompl::base::Planner& planner, PlannerObserver* observer);
+bool attachObserver(ompl::base::Planner& planner, trace::PlannerObserver* observer);
 
 // Every parameter of the planner with its current value, sorted by name.
 std::vector<std::pair<std::string, std::string>> plannerParameters(
     const ompl::base::Planner& planner);
 
-}  // namespace fdit
+}  // namespace fdit::planners

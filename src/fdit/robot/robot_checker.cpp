@@ -40,7 +40,7 @@ double RobotChecker::distance(const double* q, BodyId a, BodyId b) const {
   return collision_.distance(linkPoses(q), a, b);
 }
 
-std::string describeContacts(const StateChecker& states, const double* q) {
+std::string describeContacts(const validity::StateChecker& states, const double* q) {
   const auto* checker = dynamic_cast<const RobotChecker*>(&states);
   if (!checker) return "";
   const auto contacts = checker->contacts(q);

@@ -14,7 +14,7 @@ namespace fdit::robot {
 // joint bounds and no checked pair of bodies touches (RobotCollision). Also what the 3D view
 // asks for link poses and for the bodies to draw red, so kinematics lives in one place.
 // Not thread-safe (one checker per thread).
-class RobotChecker final : public StateChecker {
+class RobotChecker final : public validity::StateChecker {
  public:
   RobotChecker(std::shared_ptr<const RobotTask> task, std::vector<double> lower,
                std::vector<double> upper);
@@ -39,6 +39,6 @@ class RobotChecker final : public StateChecker {
 
 // " (link 'a' touches 'b', ...)" naming the contacts at q, for messages such as "start ... is in
 // collision"; "" when there are none or `checker` is not a RobotChecker.
-std::string describeContacts(const StateChecker& checker, const double* q);
+std::string describeContacts(const validity::StateChecker& checker, const double* q);
 
 }  // namespace fdit::robot

@@ -41,10 +41,6 @@ struct CarriedBox {
   std::optional<Rgb> color;
 };
 
-}  // namespace fdit::robot
-
-namespace fdit {
-
 // What a robot scene adds to Scene (which forward-declares it here): the robot, with the URDF
 // text it came from so a scene written back needs no other file, the world of boxes and the
 // carried box.
@@ -54,10 +50,6 @@ struct RobotTask {
   std::vector<robot::WorldBox> world;
   std::optional<robot::CarriedBox> carried;
 };
-
-}  // namespace fdit
-
-namespace fdit::robot {
 
 // Where the carried box is, given the link poses of a configuration (task.carried must be set).
 Eigen::Isometry3d carriedPose(const RobotTask& task, const LinkPoses& poses);

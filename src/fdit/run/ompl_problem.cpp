@@ -14,7 +14,7 @@
 
 namespace ob = ompl::base;
 
-namespace fdit {
+namespace fdit::run {
 namespace {
 
 const double* values(const ob::State* s) {
@@ -23,7 +23,8 @@ const double* values(const ob::State* s) {
 
 class ValidityAdapter final : public ob::StateValidityChecker {
  public:
-  ValidityAdapter(const ob::SpaceInformationPtr& si, std::shared_ptr<const StateChecker> checker,
+  ValidityAdapter(const ob::SpaceInformationPtr& si,
+                  std::shared_ptr<const validity::StateChecker> checker,
                   std::shared_ptr<CheckCounters> counters)
       : ob::StateValidityChecker(si),
         checker_(std::move(checker)),
@@ -35,14 +36,15 @@ class ValidityAdapter final : public ob::StateValidityChecker {
   }
 
  private:
-  std::shared_ptr<const StateChecker> checker_;
+  std::shared_ptr<const validity::StateChecker> checker_;
   std::shared_ptr<CheckCounters> counters_;
 };
 
 class MotionAdapter final : public ob::MotionValidator {
  public:
-  MotionAdapter(const ob::SpaceInformationPtr& si, std::shared_ptr<const StateChecker> checker,
-                std::shared_ptr<const MotionChecker> motion,
+  MotionAdapter(const ob::SpaceInformationPtr& si,
+                std::shared_ptr<const validity::StateChecker> checker,
+                std::shared_ptr<const validity::MotionChecker> motion,
                 std::shared_ptr<CheckCounters> counters)
       : ob::MotionValidator(si),
         checker_(std::move(checker)),
@@ -84,18 +86,18 @@ class MotionAdapter final : public ob::MotionValidator {
   }
 
  private:
-  std::shared_ptr<const StateChecker> checker_;
-  std::shared_ptr<const MotionChecker> motion_;
+  std::shared_ptr<const validity::StateChecker> checker_;
+  std::shared_ptr<const validity::MotionChecker> motion_;
   std::shared_ptr<CheckCounters> counters_;
 };
 
 }  // namespace
 
-OmplProblem makeOmplProblem(std::shared_ptr<const Scene> scene) {
+OmplProblem makeOmplProblem(std::shared_ptr<const scene::Scene> scene) {
   OmplProblem p;
   p.scene = scene;
-  p.checker = makeStateChecker(*scene);
-  p.motion = makeMotionChecker(*scene, *p.checker);
+  p.checker = scene::makeStateChecker(*scene);
+  p.motion = scene::makeMotionChecker(*scene, *p.checker);
   p.counters = std::make_shared<CheckCounters>();
   const std::size_t n = scene->dimension;
 
@@ -130,4 +132,4 @@ OmplProblem makeOmplProblem(std::shared_ptr<const Scene> scene) {
   return p;
 }
 
-}  // namespace fdit
+}  // namespace fdit::run

@@ -13,7 +13,7 @@ class SpaceInformation;
 class ProblemDefinition;
 }  // namespace ompl::base
 
-namespace fdit {
+namespace fdit::run {
 
 // Validity work done through OMPL during one run, counted where OMPL calls our checkers.
 struct CheckCounters {
@@ -24,14 +24,14 @@ struct CheckCounters {
 // A scene set up for OMPL: an R^n space with the scene's bounds, our checkers behind OMPL's
 // validity and motion interfaces, start, goal region and the path-length objective.
 struct OmplProblem {
-  std::shared_ptr<const Scene> scene;
-  std::shared_ptr<const StateChecker> checker;
-  std::shared_ptr<const MotionChecker> motion;  // refers to *checker
+  std::shared_ptr<const scene::Scene> scene;
+  std::shared_ptr<const validity::StateChecker> checker;
+  std::shared_ptr<const validity::MotionChecker> motion;  // refers to *checker
   std::shared_ptr<ompl::base::SpaceInformation> si;
   std::shared_ptr<ompl::base::ProblemDefinition> pdef;
   std::shared_ptr<CheckCounters> counters;
 };
 
-OmplProblem makeOmplProblem(std::shared_ptr<const Scene> scene);
+OmplProblem makeOmplProblem(std::shared_ptr<const scene::Scene> scene);
 
-}  // namespace fdit
+}  // namespace fdit::run

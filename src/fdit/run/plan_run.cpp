@@ -11,7 +11,7 @@
 
 namespace ob = ompl::base;
 
-namespace fdit {
+namespace fdit::run {
 
 RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const RunLimits& limits) {
   using Clock = std::chrono::steady_clock;
@@ -77,4 +77,4 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
   return r;
 }
 
-}  // namespace fdit
+}  // namespace fdit::run

@@ -13,7 +13,7 @@ namespace ompl::base {
 class Planner;
 }
 
-namespace fdit {
+namespace fdit::run {
 
 struct RunLimits {
   double time = 1.0;  // seconds of wall time, always a bound
@@ -43,4 +43,4 @@ struct RunResult {
 RunResult runPlanner(const OmplProblem& problem, ompl::base::Planner& planner,
                      const RunLimits& limits);
 
-}  // namespace fdit
+}  // namespace fdit::run

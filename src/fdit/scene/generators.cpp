@@ -8,12 +8,13 @@
 
 #include "fdit/common/rng.h"
 
-namespace fdit {
+namespace fdit::scene {
 namespace {
 
 // A box over [0,1]^n constrained only along axes 0 and 1.
-Box planeBox(std::size_t n, double x0lo, double x0hi, double x1lo, double x1hi, std::string label) {
-  Box b{std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), std::move(label)};
+validity::Box planeBox(std::size_t n, double x0lo, double x0hi, double x1lo, double x1hi,
+                       std::string label) {
+  validity::Box b{std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), std::move(label)};
   b.lower[0] = x0lo;
   b.upper[0] = x0hi;
   b.lower[1] = x1lo;
@@ -21,18 +22,18 @@ Box planeBox(std::size_t n, double x0lo, double x0hi, double x1lo, double x1hi, 
   return b;
 }
 
-bool coversInPlane(const Box& b, const std::vector<double>& p) {
+bool coversInPlane(const validity::Box& b, const std::vector<double>& p) {
   return p[0] >= b.lower[0] && p[0] <= b.upper[0] && p[1] >= b.lower[1] && p[1] <= b.upper[1];
 }
 
 }  // namespace
 
-std::vector<Box> dividingWalls(std::size_t dimension) {
+std::vector<validity::Box> dividingWalls(std::size_t dimension) {
   if (dimension < 2) throw std::invalid_argument("dividing_walls needs at least 2 dimensions");
   const double wall_centre[3] = {0.25, 0.5, 0.75};
   const double wall_thickness[3] = {0.05, 0.10, 0.05};
   const double gap_width[6] = {0.05, 0.03, 0.01, 0.01, 0.03, 0.05};
-  std::vector<Box> boxes;
+  std::vector<validity::Box> boxes;
   for (int w = 0; w < 3; ++w) {
     const double x0lo = wall_centre[w] - wall_thickness[w] / 2;
     const double x0hi = wall_centre[w] + wall_thickness[w] / 2;
@@ -49,13 +50,14 @@ std::vector<Box> dividingWalls(std::size_t dimension) {
   return boxes;
 }
 
-std::vector<Box> randomRectangles(const RandomRectanglesParams& p, const std::vector<double>& start,
-                                  const std::vector<double>& goal) {
+std::vector<validity::Box> randomRectangles(const RandomRectanglesParams& p,
+                                            const std::vector<double>& start,
+                                            const std::vector<double>& goal) {
   if (p.dimension < 2) throw std::invalid_argument("random_rectangles needs at least 2 dimensions");
   StableRng rng(p.seed);
   constexpr int kMaxInstanceDraws = 1000;
   for (int attempt = 0; attempt < kMaxInstanceDraws; ++attempt) {
-    std::vector<Box> boxes;
+    std::vector<validity::Box> boxes;
     while (static_cast<int>(boxes.size()) < p.count) {
       double lo[2], hi[2];
       for (int a = 0; a < 2; ++a) {
@@ -64,8 +66,8 @@ std::vector<Box> randomRectangles(const RandomRectanglesParams& p, const std::ve
         lo[a] = std::max(0.0, centre - side / 2);
         hi[a] = std::min(1.0, centre + side / 2);
       }
-      Box b = planeBox(p.dimension, lo[0], hi[0], lo[1], hi[1],
-                       "rectangle " + std::to_string(boxes.size() + 1));
+      validity::Box b = planeBox(p.dimension, lo[0], hi[0], lo[1], hi[1],
+                                 "rectangle " + std::to_string(boxes.size() + 1));
       if (coversInPlane(b, start) || coversInPlane(b, goal)) continue;
       boxes.push_back(std::move(b));
     }
@@ -75,18 +77,18 @@ std::vector<Box> randomRectangles(const RandomRectanglesParams& p, const std::ve
                            std::to_string(kMaxInstanceDraws) + " draws");
 }
 
-std::vector<Box> corridorWalls(const CorridorParams& p) {
+std::vector<validity::Box> corridorWalls(const CorridorParams& p) {
   const double half = p.corridor_width / 2;
   return {planeBox(2, p.wall_lower, p.wall_upper, 0.0, p.corridor_centre - half, "lower wall"),
           planeBox(2, p.wall_lower, p.wall_upper, p.corridor_centre + half, 1.0, "upper wall")};
 }
 
-bool connectedInPlane(const std::vector<Box>& boxes, const std::vector<double>& start,
+bool connectedInPlane(const std::vector<validity::Box>& boxes, const std::vector<double>& start,
                       const std::vector<double>& goal, double cell) {
   const int n = static_cast<int>(std::ceil(1.0 / cell));
   std::vector<char> blocked(static_cast<std::size_t>(n) * n, 0);
   auto index = [n](int i, int j) { return static_cast<std::size_t>(j) * n + i; };
-  for (const Box& b : boxes) {
+  for (const validity::Box& b : boxes) {
     // Cells [i*cell, (i+1)*cell] that touch the closed box.
     const int i0 = std::max(0, static_cast<int>(std::floor(b.lower[0] / cell)) - 1);
     const int i1 = std::min(n - 1, static_cast<int>(std::floor(b.upper[0] / cell)) + 1);
@@ -126,4 +128,4 @@ bool connectedInPlane(const std::vector<Box>& boxes, const std::vector<double>& 
   return false;
 }
 
-}  // namespace fdit
+}  // namespace fdit::scene

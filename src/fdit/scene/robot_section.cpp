@@ -8,7 +8,7 @@
 
 #include "fdit/robot/robot_task.h"
 
-namespace fdit::robot {
+namespace fdit::scene {
 namespace {
 
 std::string folderOf(const std::string& path) {
@@ -29,7 +29,7 @@ Eigen::Vector3d boxSize(const YamlAccess& y, const YAML::Node& node, const std::
   return {v[0], v[1], v[2]};
 }
 
-Rgb color(const YamlAccess& y, const YAML::Node& node, const std::string& what) {
+robot::Rgb color(const YamlAccess& y, const YAML::Node& node, const std::string& what) {
   const auto c = triple(y, node, what);
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i] < 0 || c[i] > 1) y.fail(node[i], "expected colour channels in [0, 1] for " + what);
@@ -37,8 +37,8 @@ Rgb color(const YamlAccess& y, const YAML::Node& node, const std::string& what) 
   return c;
 }
 
-Pose pose(const YamlAccess& y, const YAML::Node& map, const std::string& what) {
-  Pose p;
+robot::Pose pose(const YamlAccess& y, const YAML::Node& map, const std::string& what) {
+  robot::Pose p;
   p.xyz = triple(y, y.require(map, "xyz", what), what + " xyz");
   if (map["rpy"]) p.rpy = triple(y, map["rpy"], what + " rpy");
   return p;
@@ -52,18 +52,19 @@ std::string readUrdfFile(const YamlAccess& y, const YAML::Node& node, const std:
   return text.str();
 }
 
-void readUrdf(const YamlAccess& y, const YAML::Node& section, RobotTask& task) {
+void readUrdf(const YamlAccess& y, const YAML::Node& section, robot::RobotTask& task) {
   const YAML::Node file = section["urdf"], text = section["urdf_text"];
   if (file && text) y.fail(text, "give either urdf (a file) or urdf_text, not both");
   if (file) {
     const std::string name = y.text(file, "robot urdf");
     const std::string path = !name.empty() && name[0] == '/' ? name : folderOf(y.file()) + name;
     task.urdf_text = readUrdfFile(y, file, path);
-    task.model = RobotModel::fromUrdf(task.urdf_text, path);  // its errors name the URDF file
+    task.model =
+        robot::RobotModel::fromUrdf(task.urdf_text, path);  // its errors name the URDF file
   } else if (text) {
     task.urdf_text = y.text(text, "robot urdf_text");
     try {
-      task.model = RobotModel::fromUrdf(task.urdf_text, y.file());
+      task.model = robot::RobotModel::fromUrdf(task.urdf_text, y.file());
     } catch (const InputError& e) {
       y.fail(text, "in robot.urdf_text: " + e.message());
     }
@@ -72,14 +73,14 @@ void readUrdf(const YamlAccess& y, const YAML::Node& section, RobotTask& task) {
   }
 }
 
-void readWorld(const YamlAccess& y, const YAML::Node& list, RobotTask& task) {
+void readWorld(const YamlAccess& y, const YAML::Node& list, robot::RobotTask& task) {
   if (!list.IsSequence()) y.fail(list, "expected robot.world to be a list of boxes");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node b = list[i];
     const std::string what = "world box " + std::to_string(i + 1);
     y.requireMap(b, what);
     y.checkKeys(b, {"label", "size", "xyz", "rpy", "color"}, what);
-    WorldBox box;
+    robot::WorldBox box;
     box.label = b["label"] ? y.text(b["label"], what + " label") : what;
     box.size = boxSize(y, y.require(b, "size", what), what + " size");
     box.pose = pose(y, b, what);
@@ -88,17 +89,17 @@ void readWorld(const YamlAccess& y, const YAML::Node& list, RobotTask& task) {
   }
 }
 
-std::string linkList(const RobotModel& model) {
+std::string linkList(const robot::RobotModel& model) {
   std::string s;
   for (const auto& l : model.links()) s += (s.empty() ? "" : ", ") + l.name;
   return s;
 }
 
-void readCarried(const YamlAccess& y, const YAML::Node& c, RobotTask& task) {
+void readCarried(const YamlAccess& y, const YAML::Node& c, robot::RobotTask& task) {
   const std::string what = "robot.carried";
   y.requireMap(c, what);
   y.checkKeys(c, {"label", "link", "size", "xyz", "rpy", "color"}, what);
-  CarriedBox box;
+  robot::CarriedBox box;
   if (c["label"]) box.label = y.text(c["label"], what + " label");
   const YAML::Node link = y.require(c, "link", what);
   box.link = y.text(link, what + " link");
@@ -112,7 +113,7 @@ void readCarried(const YamlAccess& y, const YAML::Node& c, RobotTask& task) {
   task.carried = std::move(box);
 }
 
-std::string variableList(const RobotModel& model) {
+std::string variableList(const robot::RobotModel& model) {
   std::string s;
   for (int j : model.variables()) {
     s += (s.empty() ? "" : ", ") + model.joints()[static_cast<std::size_t>(j)].name;
@@ -120,7 +121,8 @@ std::string variableList(const RobotModel& model) {
   return s;
 }
 
-void fitScene(const YamlAccess& y, const YAML::Node& root, const RobotModel& model, Scene& s) {
+void fitScene(const YamlAccess& y, const YAML::Node& root, const robot::RobotModel& model,
+              Scene& s) {
   for (const char* key : {"obstacles", "generators"}) {
     if (root[key]) {
       y.fail(root[key], std::string("a robot scene has no '") + key +
@@ -143,7 +145,7 @@ void fitScene(const YamlAccess& y, const YAML::Node& root, const RobotModel& mod
     s.upper.resize(s.dimension);
   }
   for (std::size_t a = 0; a < s.dimension; ++a) {
-    const Joint& j = model.joints()[static_cast<std::size_t>(model.variables()[a])];
+    const robot::Joint& j = model.joints()[static_cast<std::size_t>(model.variables()[a])];
     if (!given) {
       if (!std::isfinite(j.lower) || !std::isfinite(j.upper)) {
         y.fail(root["robot"],
@@ -161,14 +163,14 @@ void fitScene(const YamlAccess& y, const YAML::Node& root, const RobotModel& mod
   }
 }
 
-void writePose(YAML::Emitter& out, const Pose& p) {
+void writePose(YAML::Emitter& out, const robot::Pose& p) {
   out << YAML::Key << "xyz" << YAML::Value << YAML::Flow
       << std::vector<double>(p.xyz.begin(), p.xyz.end());
   out << YAML::Key << "rpy" << YAML::Value << YAML::Flow
       << std::vector<double>(p.rpy.begin(), p.rpy.end());
 }
 
-void writeColor(YAML::Emitter& out, const std::optional<Rgb>& c) {
+void writeColor(YAML::Emitter& out, const std::optional<robot::Rgb>& c) {
   if (c) {
     out << YAML::Key << "color" << YAML::Value << YAML::Flow
         << std::vector<double>(c->begin(), c->end());
@@ -185,7 +187,7 @@ void readRobotSection(const YamlAccess& y, const YAML::Node& root, Scene& scene)
   const YAML::Node section = root["robot"];
   y.requireMap(section, "the robot section");
   y.checkKeys(section, {"urdf", "urdf_text", "world", "carried"}, "the robot section");
-  auto task = std::make_shared<RobotTask>();
+  auto task = std::make_shared<robot::RobotTask>();
   readUrdf(y, section, *task);
   if (section["world"]) readWorld(y, section["world"], *task);
   if (section["carried"]) readCarried(y, section["carried"], *task);
@@ -193,11 +195,11 @@ void readRobotSection(const YamlAccess& y, const YAML::Node& root, Scene& scene)
   scene.robot = std::move(task);
 }
 
-void writeRobotSection(YAML::Emitter& out, const RobotTask& task) {
+void writeRobotSection(YAML::Emitter& out, const robot::RobotTask& task) {
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "urdf_text" << YAML::Value << YAML::Literal << task.urdf_text;
   if (task.carried) {
-    const CarriedBox& c = *task.carried;
+    const robot::CarriedBox& c = *task.carried;
     out << YAML::Key << "carried" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "label" << YAML::Value << c.label;
     out << YAML::Key << "link" << YAML::Value << c.link;
@@ -207,7 +209,7 @@ void writeRobotSection(YAML::Emitter& out, const RobotTask& task) {
     out << YAML::EndMap;
   }
   out << YAML::Key << "world" << YAML::Value << YAML::BeginSeq;
-  for (const WorldBox& b : task.world) {
+  for (const robot::WorldBox& b : task.world) {
     out << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "label" << YAML::Value << b.label;
     out << YAML::Key << "size" << YAML::Value << YAML::Flow << vec(b.size);
@@ -219,4 +221,4 @@ void writeRobotSection(YAML::Emitter& out, const RobotTask& task) {
   out << YAML::EndMap;
 }
 
-}  // namespace fdit::robot
+}  // namespace fdit::scene

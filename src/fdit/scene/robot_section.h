@@ -3,7 +3,7 @@
 #include "fdit/common/yaml_access.h"
 #include "fdit/scene/scene.h"
 
-namespace fdit::robot {
+namespace fdit::scene {
 
 // Reads the `robot:` section of a scene file (README "Robot scenes") into scene.robot and fits
 // the rest of the scene to it: `dimension` must equal the robot's moving joints; bounds, when
@@ -14,6 +14,6 @@ namespace fdit::robot {
 void readRobotSection(const YamlAccess& y, const YAML::Node& root, Scene& scene);
 
 // Writes `robot:` with the URDF embedded as `urdf_text`, so the scene text stands alone.
-void writeRobotSection(YAML::Emitter& out, const RobotTask& task);
+void writeRobotSection(YAML::Emitter& out, const robot::RobotTask& task);
 
-}  // namespace fdit::robot
+}  // namespace fdit::scene

@@ -7,9 +7,11 @@
 
 #include "fdit/validity/box.h"
 
-namespace fdit {
-
+namespace fdit::robot {
 struct RobotTask;
+}  // namespace fdit::robot
+
+namespace fdit::scene {
 
 // How straight motions are validated. Box worlds default to exact segment tests, so paths are
 // collision-free everywhere; `discrete` tests states `resolution` apart, as OMPL and PDT do, and
@@ -38,13 +40,13 @@ struct Scene {
   MotionCheck motion_check = MotionCheck::kExact;
   double time_limit = 1.0;  // default planning time in seconds (`fdit plan --time` overrides)
 
-  std::vector<Box> obstacles;
+  std::vector<validity::Box> obstacles;
   int instance = 0;        // the generator instance in use; 0 when the scene has none
   int instance_count = 0;  // instances the scene offers (`--instance 1..instance_count`)
 
   // Set for robot scenes: then the state space is the robot's joint space and `obstacles` is
   // unused (the world lives in the task).
-  std::shared_ptr<const RobotTask> robot;
+  std::shared_ptr<const robot::RobotTask> robot;
 };
 
-}  // namespace fdit
+}  // namespace fdit::scene

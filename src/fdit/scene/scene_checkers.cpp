@@ -7,13 +7,13 @@
 #include "fdit/validity/box_world.h"
 #include "fdit/validity/discrete_motion.h"
 
-namespace fdit {
+namespace fdit::scene {
 
-std::unique_ptr<StateChecker> makeStateChecker(const Scene& scene) {
+std::unique_ptr<validity::StateChecker> makeStateChecker(const Scene& scene) {
   if (scene.robot) {
     return std::make_unique<robot::RobotChecker>(scene.robot, scene.lower, scene.upper);
   }
-  return std::make_unique<BoxWorld>(scene.lower, scene.upper, scene.obstacles);
+  return std::make_unique<validity::BoxWorld>(scene.lower, scene.upper, scene.obstacles);
 }
 
 robot::RobotChecker makeRobotChecker(const Scene& scene) {
@@ -21,13 +21,14 @@ robot::RobotChecker makeRobotChecker(const Scene& scene) {
   return robot::RobotChecker(scene.robot, scene.lower, scene.upper);
 }
 
-std::unique_ptr<MotionChecker> makeMotionChecker(const Scene& scene, const StateChecker& states) {
+std::unique_ptr<validity::MotionChecker> makeMotionChecker(const Scene& scene,
+                                                           const validity::StateChecker& states) {
   if (scene.motion_check == MotionCheck::kExact) {
-    const auto* world = dynamic_cast<const BoxWorld*>(&states);
+    const auto* world = dynamic_cast<const validity::BoxWorld*>(&states);
     if (!world) throw std::logic_error("exact motion checks need a box world");
-    return std::make_unique<BoxMotionChecker>(*world, scene.resolution);
+    return std::make_unique<validity::BoxMotionChecker>(*world, scene.resolution);
   }
-  return std::make_unique<DiscreteMotionChecker>(states, scene.resolution);
+  return std::make_unique<validity::DiscreteMotionChecker>(states, scene.resolution);
 }
 
-}  // namespace fdit
+}  // namespace fdit::scene

@@ -13,7 +13,7 @@
 #include "fdit/scene/robot_section.h"
 #include "fdit/scene/scene_checkers.h"
 
-namespace fdit {
+namespace fdit::scene {
 namespace {
 
 std::string vecStr(const std::vector<double>& v) {
@@ -69,7 +69,7 @@ class SceneParser {
       }
     }
     if (root["time_limit"]) s.time_limit = y_.positive(root["time_limit"], "time_limit");
-    if (root["robot"]) robot::readRobotSection(y_, root, s);
+    if (root["robot"]) readRobotSection(y_, root, s);
     if (root["obstacles"]) parseObstacles(root["obstacles"], s);
     if (root["generators"]) parseGenerators(root["generators"], root, s);
     if (options_.instance != 0 && s.instance_count == 0) {
@@ -109,7 +109,7 @@ class SceneParser {
       const std::string what = "obstacle " + std::to_string(i + 1);
       y_.requireMap(b, what);
       y_.checkKeys(b, {"lower", "upper", "span", "label"}, what);
-      Box box;
+      validity::Box box;
       box.label = b["label"] ? y_.text(b["label"], what + " label") : what;
       if (b["span"]) {
         if (b["lower"] || b["upper"])
@@ -130,7 +130,8 @@ class SceneParser {
   }
 
   // span: {axis: [lo, hi], ...}; unnamed axes span the bounds, which keeps R^16 walls short.
-  void parseSpan(const YAML::Node& span, const std::string& what, const Scene& s, Box& box) {
+  void parseSpan(const YAML::Node& span, const std::string& what, const Scene& s,
+                 validity::Box& box) {
     y_.requireMap(span, what + " span");
     box.lower = s.lower;
     box.upper = s.upper;
@@ -231,7 +232,7 @@ class SceneParser {
     }
   }
 
-  static void append(Scene& s, std::vector<Box> boxes) {
+  static void append(Scene& s, std::vector<validity::Box> boxes) {
     for (auto& b : boxes) s.obstacles.push_back(std::move(b));
   }
 
@@ -316,7 +317,7 @@ std::string sceneToYaml(const Scene& s) {
   out << YAML::Key << "time_limit" << YAML::Value << s.time_limit;
   if (!s.obstacles.empty()) {
     out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-    for (const Box& b : s.obstacles) {
+    for (const validity::Box& b : s.obstacles) {
       out << YAML::Flow << YAML::BeginMap;
       out << YAML::Key << "label" << YAML::Value << b.label;
       out << YAML::Key << "lower" << YAML::Value << YAML::Flow << b.lower;
@@ -325,9 +326,9 @@ std::string sceneToYaml(const Scene& s) {
     }
     out << YAML::EndSeq;
   }
-  if (s.robot) robot::writeRobotSection(out, *s.robot);
+  if (s.robot) writeRobotSection(out, *s.robot);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 
-}  // namespace fdit
+}  // namespace fdit::scene

@@ -4,7 +4,7 @@
 
 #include "fdit/scene/scene.h"
 
-namespace fdit {
+namespace fdit::scene {
 
 struct SceneLoadOptions {
   int instance = 0;  // 0: the scene's default (instance 1 where it has instances)
@@ -22,4 +22,4 @@ Scene loadSceneText(const std::string& text, const std::string& file_label,
 // so it reads back exactly. loadSceneText(sceneToYaml(s)) rebuilds s (a trace embeds this).
 std::string sceneToYaml(const Scene& scene);
 
-}  // namespace fdit
+}  // namespace fdit::scene

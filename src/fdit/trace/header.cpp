@@ -17,13 +17,13 @@ const char* gitCommit() {
   return FDIT_GIT_COMMIT;
 }
 
-Header makeHeader(const Scene& scene, const RunSettings& run) {
+Header makeHeader(const scene::Scene& scene, const RunSettings& run) {
   Header h;
   h.tool_version = toolVersion();
   h.git_commit = gitCommit();
   h.scene_path = scene.source_path;
   h.scene_hash = scene.source_hash;
-  h.scene_yaml = sceneToYaml(scene);
+  h.scene_yaml = scene::sceneToYaml(scene);
   h.scene_instance = scene.instance;
   h.planner = run.planner;
   h.parameters = run.parameters;

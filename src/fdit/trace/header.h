@@ -23,7 +23,7 @@ struct RunSettings {
 // Everything but `detail` (the writer sets it): tool version, the git commit this build was
 // configured from (empty when unknown), the scene's path, hash and expanded YAML, bounds, and
 // the start time (now, UTC, ISO 8601).
-Header makeHeader(const Scene& scene, const RunSettings& run);
+Header makeHeader(const scene::Scene& scene, const RunSettings& run);
 
 // This build's version and commit, as makeHeader writes them.
 const char* toolVersion();

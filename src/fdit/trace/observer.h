@@ -2,7 +2,7 @@
 
 #include "fdit/trace/events.h"
 
-namespace fdit {
+namespace fdit::trace {
 
 // The planner's instrumentation seam. A planner with no observer only tests a pointer; with
 // one it fills the event records and calls these in planner order. Implementations must not
@@ -19,4 +19,4 @@ class PlannerObserver {
   virtual void onEnd(const trace::EndEvent& e) = 0;
 };
 
-}  // namespace fdit
+}  // namespace fdit::trace

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace fdit {
+namespace fdit::validity {
 
 // An axis-aligned box obstacle. Boxes are closed: a state on a face is in collision.
 struct Box {
@@ -12,4 +12,4 @@ struct Box {
   std::string label;  // which generator or file entry made it, for figures and messages
 };
 
-}  // namespace fdit
+}  // namespace fdit::validity

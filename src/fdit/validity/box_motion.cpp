@@ -1,6 +1,6 @@
 #include "fdit/validity/box_motion.h"
 
-namespace fdit {
+namespace fdit::validity {
 
 bool BoxMotionChecker::isValid(const double* a, const double* b,
                                std::uint64_t* state_checks) const {
@@ -8,4 +8,4 @@ bool BoxMotionChecker::isValid(const double* a, const double* b,
   return world_.isValid(b) && world_.segmentIsFree(a, b);
 }
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -3,7 +3,7 @@
 #include "fdit/validity/box_world.h"
 #include "fdit/validity/motion_checker.h"
 
-namespace fdit {
+namespace fdit::validity {
 
 // Exact motion validation in a box world: the segment is tested against every box with the slab
 // method, so an accepted motion touches no obstacle anywhere — not only at sampled states. A
@@ -20,4 +20,4 @@ class BoxMotionChecker final : public MotionChecker {
   const BoxWorld& world_;
 };
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace fdit {
+namespace fdit::validity {
 
 BoxWorld::BoxWorld(std::vector<double> lower, std::vector<double> upper,
                    const std::vector<Box>& boxes)
@@ -74,4 +74,4 @@ bool BoxWorld::isValid(const double* q) const {
   return boxContaining(q) < 0;
 }
 
-}  // namespace fdit
+}  // namespace fdit::validity

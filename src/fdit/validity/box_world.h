@@ -6,7 +6,7 @@
 #include "fdit/validity/box.h"
 #include "fdit/validity/state_checker.h"
 
-namespace fdit {
+namespace fdit::validity {
 
 // Validity in an R^n box world. Each box keeps only the axes along which it is narrower than
 // the bounds, so a dividing-walls or random-rectangles box in R^16 costs two comparisons.
@@ -32,4 +32,4 @@ class BoxWorld final : public StateChecker {
   std::vector<int> box_index_;            // the given index of each kept box
 };
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -1,6 +1,6 @@
 #include "fdit/validity/discrete_motion.h"
 
-namespace fdit {
+namespace fdit::validity {
 
 DiscreteMotionChecker::DiscreteMotionChecker(const StateChecker& states, double resolution)
     : MotionChecker(resolution), states_(states), scratch_(states.dimension()) {}
@@ -29,4 +29,4 @@ bool DiscreteMotionChecker::isValid(const double* a, const double* b,
   return valid;
 }
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -5,7 +5,7 @@
 #include "fdit/validity/motion_checker.h"
 #include "fdit/validity/state_checker.h"
 
-namespace fdit {
+namespace fdit::validity {
 
 // A motion is valid when b and every state at most `resolution` apart along it are valid.
 // States are tested coarse to fine (bisection order), so a blocked motion is usually rejected
@@ -22,4 +22,4 @@ class DiscreteMotionChecker final : public MotionChecker {
   mutable std::vector<double> scratch_;  // one planner thread per checker
 };
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace fdit {
+namespace fdit::validity {
 
 MotionChecker::MotionChecker(double resolution) : resolution_(resolution) {
   if (!(resolution > 0)) throw std::invalid_argument("MotionChecker: resolution must be positive");
@@ -18,4 +18,4 @@ std::uint64_t MotionChecker::segments(const double* a, const double* b,
       1, static_cast<std::uint64_t>(std::ceil(std::sqrt(d2) / resolution_)));
 }
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace fdit {
+namespace fdit::validity {
 
 // Validation of straight motions a→b. `a` is assumed valid (it is already in a tree).
 // Every checker also measures a segment in `segments()` — the number of states a discrete check
@@ -23,4 +23,4 @@ class MotionChecker {
   double resolution_;
 };
 
-}  // namespace fdit
+}  // namespace fdit::validity

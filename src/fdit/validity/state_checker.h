@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-namespace fdit {
+namespace fdit::validity {
 
 // The validity seam: everything that plans asks this whether a state is free. Box worlds and
 // the robot scene (FCL) sit behind it; planners, motion checks and tests need nothing else.
@@ -14,4 +14,4 @@ class StateChecker {
   virtual bool isValid(const double* q) const = 0;
 };
 
-}  // namespace fdit
+}  // namespace fdit::validity

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // The EIT* core's settings (OMPL ParamSet names in brackets). Defaults are the paper's.
 struct CoreParams {
@@ -55,4 +55,4 @@ struct NeighbourParams {
                                          // intersected with the plain k-NN of valid samples
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

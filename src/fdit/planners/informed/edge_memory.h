@@ -5,7 +5,7 @@
 
 #include "fdit/planners/informed/vertex.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // What collision checking has learnt about undirected edges: fully valid (whitelisted),
 // invalid (blacklisted), or how many sparse reverse-search checks found nothing yet.
@@ -44,4 +44,4 @@ class EdgeMemory {
   std::unordered_map<std::uint64_t, Memo> memo_;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

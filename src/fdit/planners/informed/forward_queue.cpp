@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 void ForwardQueue::insertOrUpdate(const Edge& e, const ForwardKeys& k) {
   if (updateIfQueued(e, k)) return;
@@ -87,4 +87,4 @@ std::vector<Edge> ForwardQueue::edges() const {
   return out;
 }
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -8,7 +8,7 @@
 
 #include "fdit/planners/informed/vertex.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 struct Edge {
   VertexId source = kNoVertex;
@@ -54,4 +54,4 @@ class ForwardQueue {
   std::set<ByEffort> by_effort_;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

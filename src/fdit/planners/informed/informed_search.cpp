@@ -5,7 +5,7 @@
 
 #include "fdit/force/rgg_parameters.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 InformedSearch::InformedSearch(SearchContext& context, const CoreParams& core,
                                const NeighbourParams& neighbours, std::size_t dimension,
@@ -603,4 +603,4 @@ void InformedSearch::improveApproximation() {
   for (VertexId s : graph_.starts()) expandIntoForwardQueue(s, kNoVertex);
 }
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

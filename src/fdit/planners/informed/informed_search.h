@@ -12,7 +12,7 @@
 #include "fdit/planners/informed/search_graph.h"
 #include "fdit/trace/observer.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // Counters a run reports (OMPL progress properties and the trace's end record).
 struct SearchCounters {
@@ -38,7 +38,7 @@ class InformedSearch {
   InformedSearch(SearchContext& context, const CoreParams& core, const NeighbourParams& neighbours,
                  std::size_t dimension, std::vector<double> goal_for_pull);
 
-  void setObserver(PlannerObserver* observer) { observer_ = observer; }
+  void setObserver(trace::PlannerObserver* observer) { observer_ = observer; }
 
   // Starts and goals, before the first run().
   void addStart(const double* x);
@@ -96,7 +96,7 @@ class InformedSearch {
   NeighbourFinder finder_;
   ForwardQueue forward_;
   ReverseQueue reverse_;
-  PlannerObserver* observer_ = nullptr;
+  trace::PlannerObserver* observer_ = nullptr;
 
   bool initialised_ = false;
   std::string stop_reason_;
@@ -119,4 +119,4 @@ class InformedSearch {
   trace::TreeEvent tree_record_;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -8,7 +8,7 @@
 #include "fdit/force/coulomb.h"
 #include "fdit/force/search_shape.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 NeighbourFinder::NeighbourFinder(SearchGraph& graph, const NeighbourParams& params,
                                  std::vector<double> goal)
@@ -288,4 +288,4 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
   }
 }
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -9,7 +9,7 @@
 #include "fdit/planners/informed/search_graph.h"
 #include "fdit/trace/events.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // A vertex's neighbours for one batch: EIT*'s plain k-nearest (or r-nearest) valid samples,
 // or FDIT*'s force-directed elliptical search (paper Alg. 1-4, DESIGN.md points 1-6): the k
@@ -79,4 +79,4 @@ class NeighbourFinder {
   std::vector<trace::RefinementStep> record_pool_;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 void ReverseQueue::insertOrUpdate(const Edge& e, const ReverseKeys& k) {
   const auto [it, inserted] = keys_.emplace(code(e), k);
@@ -34,4 +34,4 @@ void ReverseQueue::clear() {
   order_.clear();
 }
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -7,7 +7,7 @@
 
 #include "fdit/planners/informed/forward_queue.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // Keys of an edge (s, t) in the reverse search (s is in the reverse tree, t its candidate
 // child): the admissible solution cost h~(s) + c^(t,s) + g_lb(t), the admissible cost-to-go
@@ -40,4 +40,4 @@ class ReverseQueue {
   std::set<Entry> order_;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

@@ -4,7 +4,7 @@
 
 #include "fdit/planners/informed/vertex.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // What the search needs from the world around it: collision checking, informed sampling, the
 // goal region, the clock and where solutions go. The OMPL planner provides it; tests can fake
@@ -29,4 +29,4 @@ class SearchContext {
                           const class SearchGraph& graph) = 0;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

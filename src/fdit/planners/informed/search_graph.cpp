@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 SearchGraph::SearchGraph(std::size_t dimension, nn::Structure structure)
     : dimension_(dimension),
@@ -119,4 +119,4 @@ double SearchGraph::distanceTo(VertexId a, const double* x) const {
   return std::sqrt(d2);
 }
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

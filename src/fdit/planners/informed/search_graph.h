@@ -9,7 +9,7 @@
 #include "fdit/planners/informed/edge_memory.h"
 #include "fdit/planners/informed/vertex.h"
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // The implicit random geometric graph: every sample drawn (valid ones are vertices, invalid
 // ones are kept only as FDIT*'s negative charges), their nearest-neighbour indices, what is
@@ -77,4 +77,4 @@ class SearchGraph {
   std::uint64_t tag_ = 1;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

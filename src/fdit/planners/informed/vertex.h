@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-namespace fdit::planning {
+namespace fdit::planners {
 
 // Vertices are the planner's sample ids (trace::SampleId): dense, never reused.
 using VertexId = std::uint32_t;
@@ -55,4 +55,4 @@ struct Vertex {
   std::vector<VertexId> reverse_neighbours;
 };
 
-}  // namespace fdit::planning
+}  // namespace fdit::planners

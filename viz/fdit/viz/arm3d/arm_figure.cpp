@@ -63,8 +63,8 @@ Eigen::AlignedBox3d worldBox(const robot::Primitive& p, const Eigen::Isometry3d&
 
 class FigureBuilder {
  public:
-  FigureBuilder(const Scene& scene, const ArmFigureSpec& spec)
-      : scene_(scene), spec_(spec), checker_(makeRobotChecker(scene)), task_(*scene.robot) {}
+  FigureBuilder(const scene::Scene& scene, const ArmFigureSpec& spec)
+      : scene_(scene), spec_(spec), checker_(scene::makeRobotChecker(scene)), task_(*scene.robot) {}
 
   ArmFigure build() {
     for (const Configuration& q : spec_.solid) {
@@ -182,16 +182,16 @@ class FigureBuilder {
     figure_.robot_focus.extend(worldBox(p, at));
   }
 
-  const Scene& scene_;
+  const scene::Scene& scene_;
   const ArmFigureSpec& spec_;
   robot::RobotChecker checker_;
-  const RobotTask& task_;
+  const robot::RobotTask& task_;
   ArmFigure figure_;
 };
 
 }  // namespace
 
-ArmFigure buildArmFigure(const Scene& scene, const ArmFigureSpec& spec) {
+ArmFigure buildArmFigure(const scene::Scene& scene, const ArmFigureSpec& spec) {
   if (!scene.robot) throw std::invalid_argument("buildArmFigure needs a robot scene");
   return FigureBuilder(scene, spec).build();
 }
@@ -224,7 +224,7 @@ std::vector<Configuration> evenlySpaced(const std::vector<Configuration>& path, 
 }
 
 Eigen::Vector3d endEffector(const robot::RobotChecker& checker, const double* q) {
-  const RobotTask& task = checker.task();
+  const robot::RobotTask& task = checker.task();
   const robot::LinkPoses poses = checker.linkPoses(q);
   if (task.carried) return robot::carriedPose(task, poses).translation();
   return poses.back().translation();

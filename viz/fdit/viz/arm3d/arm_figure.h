@@ -29,7 +29,7 @@ struct ArmFigure {
 
 // Builds the drawing from the scene (scene.robot must be set). Link poses and contacts come
 // from robot::RobotChecker; this never computes kinematics itself.
-ArmFigure buildArmFigure(const Scene& scene, const ArmFigureSpec& spec);
+ArmFigure buildArmFigure(const scene::Scene& scene, const ArmFigureSpec& spec);
 
 // The configuration a `fraction` (clamped to [0, 1]) of the way along the path by joint-space
 // length: 0 the first waypoint, 1 the last, 0.5 the middle. Throws std::invalid_argument for an

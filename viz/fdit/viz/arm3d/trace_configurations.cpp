@@ -9,7 +9,7 @@
 namespace fdit::viz {
 namespace {
 
-std::string describeBoxWorld(const Scene& scene) {
+std::string describeBoxWorld(const scene::Scene& scene) {
   return "'" + scene.name + "' (an R^" + std::to_string(scene.dimension) + " box world)";
 }
 

@@ -44,7 +44,7 @@ class TraceConfigurations {
 
   const std::string& path() const { return path_; }
   const trace::Header& header() const { return header_; }
-  const Scene& scene() const { return scene_; }
+  const scene::Scene& scene() const { return scene_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   bool truncated() const { return truncated_; }
 
@@ -63,7 +63,7 @@ class TraceConfigurations {
 
   std::string path_;
   trace::Header header_;
-  Scene scene_;
+  scene::Scene scene_;
   trace::ReplayState state_;
   std::vector<std::string> warnings_;
   bool truncated_ = false;

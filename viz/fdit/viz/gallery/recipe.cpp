@@ -43,7 +43,7 @@ RunSpec parseRun(const YamlAccess& y, const YAML::Node& node, const fs::path& re
     r.instance = static_cast<int>(i);
   }
   if (!fs::exists(r.scene)) y.fail(scene, "no scene file " + r.scene);
-  loadSceneFile(r.scene, {r.instance});  // its own mistakes, at its own lines
+  scene::loadSceneFile(r.scene, {r.instance});  // its own mistakes, at its own lines
   if (node["planner"]) r.planner = y.text(node["planner"], "run.planner");
   if (r.planner != "fdit" && r.planner != "eit") {
     y.fail(node["planner"], "expected planner fdit or eit (the planners that write traces)");

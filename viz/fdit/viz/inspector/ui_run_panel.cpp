@@ -16,7 +16,7 @@ std::string withTime(const std::string& what, double seconds) {
 void drawRunPanel(UiFrame& ui) {
   const trace::Header& h = ui.session.header();
   const RunSummary& run = ui.session.run();
-  const Scene& scene = ui.session.frames().scene();
+  const scene::Scene& scene = ui.session.frames().scene();
   if (!ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) return;
 
   ImGui::PushFont(ui.fonts.ui_bold);

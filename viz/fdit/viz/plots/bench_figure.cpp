@@ -42,18 +42,18 @@ std::string decadeLabel(double t) {
 
 }  // namespace
 
-std::vector<BenchSeries> benchSeries(const std::vector<BenchRun>& runs,
+std::vector<BenchSeries> benchSeries(const std::vector<bench::BenchRun>& runs,
                                      const std::string& problem) {
   std::vector<BenchSeries> series;
   std::map<std::string, std::size_t> at;
-  for (const BenchRun& r : runs) {
+  for (const bench::BenchRun& r : runs) {
     if (r.problem != problem) continue;
     auto it = at.find(r.planner);
     if (it == at.end()) {
       it = at.emplace(r.planner, series.size()).first;
       series.push_back({r.planner, {}});
     }
-    series[it->second].runs.push_back(r.solved ? r.solutions : SolutionHistory{});
+    series[it->second].runs.push_back(r.solved ? r.solutions : bench::SolutionHistory{});
   }
   return series;
 }
@@ -73,18 +73,18 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
   double first = time_limit_;
   std::vector<double> costs;
   for (const BenchSeries& s : series_) {
-    curves_.push_back(costCurve(s.runs, time_limit_, options_.confidence));
+    curves_.push_back(bench::costCurve(s.runs, time_limit_, options_.confidence));
     std::vector<double> t_init, c_init;
-    for (const SolutionHistory& run : s.runs) {
+    for (const bench::SolutionHistory& run : s.runs) {
       if (run.empty() || run.front().first > time_limit_) continue;
       t_init.push_back(run.front().first);
       c_init.push_back(run.front().second);
       first = std::min(first, run.front().first);
     }
     solved_.push_back(t_init.size());
-    t_init_.push_back(medianWithInterval(t_init, options_.confidence));
-    c_init_.push_back(medianWithInterval(c_init, options_.confidence));
-    for (const CurvePoint& p : curves_.back()) {
+    t_init_.push_back(bench::medianWithInterval(t_init, options_.confidence));
+    c_init_.push_back(bench::medianWithInterval(c_init, options_.confidence));
+    for (const bench::CurvePoint& p : curves_.back()) {
       for (double c : {p.cost.median, p.cost.lower, p.cost.upper}) {
         if (std::isfinite(c)) costs.push_back(c);
       }
@@ -185,7 +185,7 @@ void BenchFigure::drawSuccess(Canvas& canvas) const {
   canvas.pushClip({p.x - 2, p.y - 2, p.width + 4, p.height + 4});
   for (std::size_t s = 0; s < series_.size(); ++s) {
     std::vector<Vec2> line{successPixel(t_lo_, 0)};
-    for (const CurvePoint& c : curves_[s]) {
+    for (const bench::CurvePoint& c : curves_[s]) {
       line.push_back({timeX(c.time), line.back().y});
       line.push_back(successPixel(c.time, c.solved));
     }
@@ -213,7 +213,7 @@ void BenchFigure::drawCost(Canvas& canvas) const {
   for (std::size_t s = 0; s < series_.size(); ++s) {
     std::vector<Vec2> upper, lower;
     for (std::size_t i = 0; i < curves_[s].size(); ++i) {
-      const CurvePoint& c = curves_[s][i];
+      const bench::CurvePoint& c = curves_[s][i];
       if (!std::isfinite(c.cost.median)) continue;
       const double until = i + 1 < curves_[s].size() ? curves_[s][i + 1].time : c.time;
       // An infinite upper end (the interval's rank not yet solved) draws at the plot's top.
@@ -232,7 +232,7 @@ void BenchFigure::drawCost(Canvas& canvas) const {
   for (std::size_t s = 0; s < series_.size(); ++s) {
     std::vector<Vec2> line;
     for (std::size_t i = 0; i < curves_[s].size(); ++i) {
-      const CurvePoint& c = curves_[s][i];
+      const bench::CurvePoint& c = curves_[s][i];
       if (!std::isfinite(c.cost.median)) continue;
       const double until = i + 1 < curves_[s].size() ? curves_[s][i + 1].time : c.time;
       line.push_back(costPixel(c.time, c.cost.median));

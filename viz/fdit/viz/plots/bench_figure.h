@@ -18,11 +18,12 @@ namespace fdit::viz {
 
 struct BenchSeries {
   std::string label;
-  std::vector<SolutionHistory> runs;  // every run, solved or not
+  std::vector<bench::SolutionHistory> runs;  // every run, solved or not
 };
 
 // The series of `problem`'s runs, one per planner label in first-seen order.
-std::vector<BenchSeries> benchSeries(const std::vector<BenchRun>& runs, const std::string& problem);
+std::vector<BenchSeries> benchSeries(const std::vector<bench::BenchRun>& runs,
+                                     const std::string& problem);
 
 struct BenchFigureOptions {
   PageSize page{900, 860};
@@ -61,9 +62,9 @@ class BenchFigure {
   int flowLegend(double left, double width);  // places legend_items_; returns the rows
 
   std::vector<BenchSeries> series_;
-  std::vector<std::vector<CurvePoint>> curves_;  // per series
-  std::vector<MedianEstimate> t_init_, c_init_;  // per series, over its solved runs
-  std::vector<std::size_t> solved_;              // per series, by the time limit
+  std::vector<std::vector<bench::CurvePoint>> curves_;  // per series
+  std::vector<bench::MedianEstimate> t_init_, c_init_;  // per series, over its solved runs
+  std::vector<std::size_t> solved_;                     // per series, by the time limit
   double time_limit_;
   BenchFigureOptions options_;
   double font_ = 12;

@@ -16,15 +16,15 @@ namespace {
 using trace::EventType;
 using trace::RecordKey;
 
-Scene rebuildScene(const std::string& path, const trace::Header& h) {
+scene::Scene rebuildScene(const std::string& path, const trace::Header& h) {
   if (h.scene_yaml.empty()) {
     throw InputError({path},
                      "the trace embeds no scene (its header's scene_yaml is empty), so "
                      "there is nothing to draw its samples against");
   }
-  Scene scene;
+  scene::Scene scene;
   try {
-    scene = loadSceneText(h.scene_yaml, path + " (embedded scene)");
+    scene = scene::loadSceneText(h.scene_yaml, path + " (embedded scene)");
   } catch (const InputError& e) {
     throw InputError({path},
                      "the scene embedded in the trace cannot be rebuilt: " + std::string(e.what()));

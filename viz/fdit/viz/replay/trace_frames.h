@@ -29,7 +29,7 @@ class TraceFrames {
   const trace::Header& header() const { return trace_.header(); }
   const trace::TraceIndex& index() const { return trace_.index(); }
   trace::IndexedTrace& trace() { return trace_; }
-  const Scene& scene() const { return scene_; }
+  const scene::Scene& scene() const { return scene_; }
   // Things the reader should know (a truncated trace, samples or edges left out), each once.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -47,7 +47,7 @@ class TraceFrames {
 
   std::string path_;
   trace::IndexedTrace trace_;
-  Scene scene_;
+  scene::Scene scene_;
   std::vector<std::string> warnings_;
 };
 

@@ -93,7 +93,7 @@ void drawMeasures(Canvas& canvas, const FigurePlan& plan) {
   canvas.beginGroup("measures");
   canvas.pushClip(plan.plot);
   std::map<ColumnKey, std::vector<PlaneBox>> columns;
-  for (const Box& box : f.obstacles) {
+  for (const validity::Box& box : f.obstacles) {
     if (const auto section = boxSection(box.lower, box.upper, plan.slice)) {
       columns[keyOf(*section)].push_back(*section);
     }

@@ -28,7 +28,7 @@ bool visible(const FigurePlan& plan, Vec2 at, double margin) {
 
 void drawObstacles(Canvas& canvas, const FigurePlan& plan) {
   canvas.beginGroup("obstacles");
-  for (const Box& box : plan.frame->obstacles) {
+  for (const validity::Box& box : plan.frame->obstacles) {
     if (const auto section = boxSection(box.lower, box.upper, plan.slice)) {
       canvas.rect(pixelRect(plan, *section), Style::filled(palette::kObstacle));
     }

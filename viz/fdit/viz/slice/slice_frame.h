@@ -26,7 +26,7 @@ struct TreeEdge {
 struct SliceFrame {
   // The problem: bounds and obstacles of the scene, start and goal.
   std::vector<double> lower, upper;
-  std::vector<Box> obstacles;
+  std::vector<validity::Box> obstacles;
   std::vector<double> start, goal;
   std::vector<std::string> axis_names;  // empty: x0, x1, ... (a robot scene: joint names)
 

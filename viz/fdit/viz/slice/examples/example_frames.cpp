@@ -22,7 +22,8 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
   return std::sqrt(sum);
 }
 
-void addSamples(SliceFrame& f, const BoxWorld& world, std::size_t count, std::uint64_t seed) {
+void addSamples(SliceFrame& f, const validity::BoxWorld& world, std::size_t count,
+                std::uint64_t seed) {
   StableRng rng(seed);
   const std::size_t n = f.dimension();
   for (std::size_t s = 0; s < count; ++s) {
@@ -118,8 +119,8 @@ trace::QueryEvent refinedQuery(const SliceFrame& f, SampleId vertex, std::uint32
   return q;
 }
 
-bool edgeFree(const BoxWorld& world, const std::vector<double>& a, const std::vector<double>& b,
-              double resolution) {
+bool edgeFree(const validity::BoxWorld& world, const std::vector<double>& a,
+              const std::vector<double>& b, double resolution) {
   const int checks = static_cast<int>(std::ceil(distance(a, b) / resolution));
   std::vector<double> q(a.size());
   for (int c = 1; c < checks; ++c) {
@@ -132,7 +133,7 @@ bool edgeFree(const BoxWorld& world, const std::vector<double>& a, const std::ve
 
 // The shortest-path tree from the start over the r-disc graph of the valid samples, and the
 // path to the goal in it when the goal is reached.
-void addTree(SliceFrame& f, const BoxWorld& world, double radius, double resolution) {
+void addTree(SliceFrame& f, const validity::BoxWorld& world, double radius, double resolution) {
   const std::size_t count = f.samples.size();
   std::vector<double> cost(count, std::numeric_limits<double>::infinity());
   std::vector<SampleId> parent(count, trace::kNoSample);
@@ -163,8 +164,9 @@ void addTree(SliceFrame& f, const BoxWorld& world, double radius, double resolut
   f.best_cost = cost[1];
 }
 
-SliceFrame problemFrame(std::size_t n, std::vector<Box> obstacles, std::vector<double> start,
-                        std::vector<double> goal, std::vector<double> vertex) {
+SliceFrame problemFrame(std::size_t n, std::vector<validity::Box> obstacles,
+                        std::vector<double> start, std::vector<double> goal,
+                        std::vector<double> vertex) {
   SliceFrame f;
   f.lower.assign(n, 0.0);
   f.upper.assign(n, 1.0);
@@ -181,7 +183,7 @@ SliceFrame problemFrame(std::size_t n, std::vector<Box> obstacles, std::vector<d
 
 SliceFrame finish(SliceFrame f, const ExampleParams& p, std::uint64_t default_seed,
                   double tree_radius, double resolution) {
-  const BoxWorld world(f.lower, f.upper, f.obstacles);
+  const validity::BoxWorld world(f.lower, f.upper, f.obstacles);
   addSamples(f, world, p.samples, p.seed != 0 ? p.seed : default_seed);
   if (p.tree) addTree(f, world, tree_radius, resolution);
   if (p.query) {
@@ -194,8 +196,9 @@ SliceFrame finish(SliceFrame f, const ExampleParams& p, std::uint64_t default_se
 }  // namespace
 
 SliceFrame corridorFrame(const ExampleParams& p) {
-  SliceFrame f = problemFrame(2, corridorWalls({0.35, 0.65, 0.5, 0.1}), {0.1, 0.15}, {0.9, 0.85},
-                              p.vertex.empty() ? std::vector<double>{0.36, 0.5} : p.vertex);
+  SliceFrame f =
+      problemFrame(2, scene::corridorWalls({0.35, 0.65, 0.5, 0.1}), {0.1, 0.15}, {0.9, 0.85},
+                   p.vertex.empty() ? std::vector<double>{0.36, 0.5} : p.vertex);
   return finish(std::move(f), p, 3, 0.1, 0.002);
 }
 
@@ -206,7 +209,7 @@ SliceFrame dividingWallsFrame(std::size_t n, const ExampleParams& p) {
   vertex[0] = 0.2;
   vertex[1] = 4.0 / 7.0;
   if (!p.vertex.empty()) vertex = p.vertex;
-  SliceFrame f = problemFrame(n, dividingWalls(n), start, goal, vertex);
+  SliceFrame f = problemFrame(n, scene::dividingWalls(n), start, goal, vertex);
   return finish(std::move(f), p, 7, 0.35, 0.01);
 }
 
