@@ -2,7 +2,7 @@
 
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/scene_checkers.h"
-#include "robot_fixture.h"
+#include "support/robot_fixture.h"
 
 namespace fdit::robot {
 namespace {

@@ -2,7 +2,7 @@
 
 #include "fdit/common/rng.h"
 #include "fdit/robot/motion_bound.h"
-#include "robot_fixture.h"
+#include "support/robot_fixture.h"
 
 namespace fdit::robot {
 namespace {

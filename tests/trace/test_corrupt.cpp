@@ -5,7 +5,7 @@
 #include "fdit/common/rng.h"
 #include "fdit/trace/binary_codec.h"
 #include "fdit/trace/replay.h"
-#include "trace_fixture.h"
+#include "support/trace_fixture.h"
 
 namespace fdit::trace {
 namespace {

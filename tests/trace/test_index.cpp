@@ -1,7 +1,7 @@
 // Random access through the index returns exactly what a front-to-back read returns.
 
 #include "fdit/trace/trace_index.h"
-#include "trace_fixture.h"
+#include "support/trace_fixture.h"
 
 namespace fdit::trace {
 namespace {

@@ -2,7 +2,7 @@
 
 #include "fdit/trace/replay.h"
 #include "fdit/trace/trace_index.h"
-#include "trace_fixture.h"
+#include "support/trace_fixture.h"
 
 namespace fdit::trace {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "trace_fixture.h"
+#include "support/trace_fixture.h"
 
 namespace fdit::trace {
 namespace {

@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "fdit/common/input_error.h"
-#include "trace_fixture.h"
+#include "support/trace_fixture.h"
 
 namespace fdit::trace {
 namespace {

@@ -1,0 +1,13 @@
+# Test suites of the executables (fdit_add_test: ../CMakeLists.txt).
+# Each runs `fdit` (and `fdit-inspect` when it is built) as a user does and checks what it
+# printed and wrote.
+fdit_add_test(fdit_test_apps
+  SOURCES test_cli.cpp test_trace_cli.cpp test_render_cli.cpp test_gallery_cli.cpp
+          test_render3d_cli.cpp test_inspect_cli.cpp
+  LIBS fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
+       fdit_test_support_viz nlohmann_json::nlohmann_json)
+add_dependencies(fdit_test_apps fdit)
+if(TARGET fdit-inspect)
+  target_compile_definitions(fdit_test_apps PRIVATE FDIT_INSPECT_BINARY="$<TARGET_FILE:fdit-inspect>")
+  add_dependencies(fdit_test_apps fdit-inspect)
+endif()

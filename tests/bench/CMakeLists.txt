@@ -1,0 +1,2 @@
+# Test suites of this stage (fdit_add_test: ../CMakeLists.txt).
+fdit_add_test(fdit_test_bench SOURCES test_cost_curves.cpp LIBS fdit::bench fdit::common)

@@ -1,0 +1,88 @@
+// What a benchmark plot (the paper's Fig. 6) shows: each planner's success and median-cost
+// curves as one line each in its colour, its band, its initial-solution cross, where the
+// statistics put them.
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "fdit/viz/plots/bench_figure.h"
+#include "fdit/viz/slice/svg_canvas.h"
+#include "support/known_trace.h"
+#include "support/png_pixels.h"
+#include "support/svg_scan.h"
+
+namespace fdit::viz {
+namespace {
+
+// Planner "fast": 20 runs, the first solution (cost 3) between 10 and 20 ms, improving to 2 at
+// 0.1 s. Planner "slow": only runs 0-9 solve, at 50 ms with cost 2.5.
+std::vector<BenchSeries> knownSeries() {
+  BenchSeries fast{"fast", {}}, slow{"slow", {}};
+  for (int i = 0; i < 20; ++i) {
+    fast.runs.push_back({{0.01 * (1 + i / 20.0), 3.0}, {0.1, 2.0}});
+    slow.runs.push_back(i < 10 ? bench::SolutionHistory{{0.05, 2.5}} : bench::SolutionHistory{});
+  }
+  return {fast, slow};
+}
+
+std::size_t polylinesOf(const test::SvgDocument& doc, const Rgba& colour) {
+  std::size_t n = 0;
+  for (const auto& p : doc.paths) {
+    n += p.element == "polyline" && p.stroke && !p.fill && test::sameColour(*p.stroke, colour);
+  }
+  return n;
+}
+
+TEST(BenchFigure, DrawsASuccessAndAMedianLinePerPlannerAndOneLegend) {
+  const BenchFigure figure(knownSeries(), 1.0, {});
+  std::ostringstream out;
+  writeSvg(out, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
+  const test::SvgDocument doc = test::scanSvg(out.str());
+  // "fast": success and median. "slow": success only; its median is never finite (10 of 20).
+  EXPECT_EQ(polylinesOf(doc, BenchFigure::colourOf(0)), 2u);
+  EXPECT_EQ(polylinesOf(doc, BenchFigure::colourOf(1)), 1u);
+  for (const char* group : {"success", "cost", "legend"}) {
+    EXPECT_EQ(std::count(doc.groups.begin(), doc.groups.end(), group), 1) << group;
+  }
+  auto hasText = [&doc](const std::string& text) {
+    return std::any_of(doc.texts.begin(), doc.texts.end(),
+                       [&](const test::SvgText& t) { return t.text == text; });
+  };
+  EXPECT_TRUE(hasText("fast (20/20 solved)"));
+  EXPECT_TRUE(hasText("slow (10/20 solved)"));
+  EXPECT_TRUE(hasText("10 ms"));  // a decade of the log time axis
+  EXPECT_EQ(figure.timeAxisStart(), 0.001);
+}
+
+TEST(BenchFigure, APngHasTheCurvesWhereTheStatisticsPutThem) {
+  const BenchFigure figure(knownSeries(), 1.0, {});
+  const std::string path = test::outputPath("bench.png");
+  writeBenchFigure(figure, path);
+  const test::PngPixels image(path);
+  const Rgba fast = BenchFigure::colourOf(0), slow = BenchFigure::colourOf(1);
+  // Every "fast" run has solved by 0.5 s; half the "slow" ones have.
+  EXPECT_TRUE(test::near(image.at(figure.successPixel(0.5, 1.0)), fast, 0.05))
+      << test::describe(image.at(figure.successPixel(0.5, 1.0)));
+  EXPECT_TRUE(test::near(image.at(figure.successPixel(0.5, 0.5)), slow, 0.05))
+      << test::describe(image.at(figure.successPixel(0.5, 0.5)));
+  // The median cost of "fast" is 3 until 0.1 s and 2 after.
+  EXPECT_TRUE(test::near(image.at(figure.costPixel(0.05, 3.0)), fast, 0.05));
+  EXPECT_TRUE(test::near(image.at(figure.costPixel(0.5, 2.0)), fast, 0.05));
+  // Nothing of "fast" at cost 2 before it gets there; the free plot is white.
+  EXPECT_TRUE(test::near(image.at(figure.costPixel(0.03, 2.3)), {1, 1, 1}, 0.02))
+      << test::describe(image.at(figure.costPixel(0.03, 2.3)));
+}
+
+TEST(BenchFigure, RefusesWhatItCannotDraw) {
+  EXPECT_THROW(BenchFigure({}, 1.0, {}), std::invalid_argument);
+  EXPECT_THROW(BenchFigure(knownSeries(), 0, {}), std::invalid_argument);
+  BenchFigureOptions tiny;
+  tiny.page = {60, 60};
+  EXPECT_THROW(BenchFigure(knownSeries(), 1.0, tiny), std::invalid_argument);
+  EXPECT_THROW(writeBenchFigure(BenchFigure(knownSeries(), 1.0, {}), "x.jpg"),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace fdit::viz

@@ -1,0 +1,164 @@
+// Frames rebuilt from a trace: the moments (batch, time, query, final) hold exactly the state
+// the records describe, and a trace that lacks a moment, or whose scene cannot be rebuilt, is
+// one clear message. A truncated trace still gives frames, with a warning.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "fdit/common/input_error.h"
+#include "fdit/common/usage_error.h"
+#include "fdit/viz/replay/query_pick.h"
+#include "fdit/viz/replay/trace_frames.h"
+#include "support/known_frames.h"
+#include "support/known_trace.h"
+#include "support/read_file.h"
+
+namespace fdit::viz {
+namespace {
+
+bool holds(const SliceFrame& f, trace::SampleId id) {
+  return std::any_of(f.samples.begin(), f.samples.end(),
+                     [id](const trace::Sample& s) { return s.id == id; });
+}
+
+template <class E>
+std::string messageOf(const std::function<void()>& work) {
+  try {
+    work();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+class TraceFramesTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    path_ = test::outputPath("known" + GetParam());
+    records_ = test::writeKnownTrace(path_);
+  }
+  std::string path_;
+  std::uint64_t records_ = 0;
+};
+
+TEST_P(TraceFramesTest, AQueryMomentIsTheStateBeforeItPlusTheQuery) {
+  TraceFrames frames(path_);
+  EXPECT_TRUE(frames.warnings().empty());
+  const SliceFrame f = frames.frame(Moment::atQuery(test::kKnownQuery, 0));
+  const SliceFrame known = test::knownCorridor();
+  EXPECT_EQ(f.samples.size(), known.samples.size());
+  for (const auto& s : known.samples) EXPECT_TRUE(holds(f, s.id)) << s.id;
+  ASSERT_TRUE(f.query);
+  EXPECT_EQ(f.query->vertex, 2u);
+  EXPECT_EQ(f.query->steps[0].charges.size(), test::kValidCharges + test::kInvalidCharges);
+  EXPECT_TRUE(f.tree.empty());  // the tree grows after this query
+  EXPECT_TRUE(f.path.empty());
+  EXPECT_EQ(f.batch, 1u);
+  // The scene's walls and ends come from the trace's embedded scene.
+  EXPECT_EQ(f.obstacles.size(), 2u);
+  EXPECT_EQ(f.start, known.start);
+  EXPECT_EQ(f.goal, known.goal);
+}
+
+TEST_P(TraceFramesTest, BatchMomentsPruneAndAdd) {
+  TraceFrames frames(path_);
+  const SliceFrame after1 = frames.frame(Moment::afterBatch(1));
+  EXPECT_TRUE(holds(after1, test::kPrunedInBatch2));
+  EXPECT_FALSE(holds(after1, test::kAddedInBatch2));
+  EXPECT_EQ(after1.tree.size(), 4u);
+  EXPECT_EQ(after1.path, (std::vector<trace::SampleId>{0, 2, 23, 1}));
+  EXPECT_TRUE(std::isfinite(after1.best_cost));
+  const SliceFrame after2 = frames.frame(Moment::afterBatch(2));
+  EXPECT_FALSE(holds(after2, test::kPrunedInBatch2));
+  EXPECT_TRUE(holds(after2, test::kAddedInBatch2));
+  EXPECT_EQ(after2.batch, 2u);
+  const SliceFrame start = frames.frame(Moment::afterBatch(0));
+  EXPECT_EQ(start.samples.size(), 2u);  // start and goal only
+}
+
+TEST_P(TraceFramesTest, TimeMomentsStopBeforeTheFirstLaterTimedRecord) {
+  TraceFrames frames(path_);
+  const SliceFrame before_solution = frames.frame(Moment::atTime(0.02));
+  EXPECT_TRUE(before_solution.path.empty());
+  EXPECT_EQ(before_solution.tree.size(), 4u);  // tree adds carry no time: they precede 0.03
+  EXPECT_EQ(before_solution.time, 0.02);
+  const SliceFrame solved = frames.frame(Moment::atTime(0.04));
+  EXPECT_EQ(solved.path.size(), 4u);
+  EXPECT_TRUE(holds(solved, test::kPrunedInBatch2));
+  const SliceFrame last = frames.frame(Moment::final());
+  EXPECT_FALSE(holds(last, test::kPrunedInBatch2));
+  EXPECT_EQ(last.time, 0.06);
+}
+
+TEST_P(TraceFramesTest, MissingMomentsNameWhatTheTraceHas) {
+  TraceFrames frames(path_);
+  const std::string no_query = messageOf<UsageError>([&] { frames.frame(Moment::atQuery(9, 0)); });
+  EXPECT_NE(no_query.find("has no query 9"), std::string::npos) << no_query;
+  EXPECT_NE(no_query.find("5..6"), std::string::npos) << no_query;
+  const std::string no_step =
+      messageOf<UsageError>([&] { frames.frame(Moment::atQuery(test::kLaterQuery, 2)); });
+  EXPECT_NE(no_step.find("2 refinement steps (0..1), so no step 2"), std::string::npos) << no_step;
+  const std::string no_batch = messageOf<UsageError>([&] { frames.frame(Moment::afterBatch(3)); });
+  EXPECT_NE(no_batch.find("no batch 3; its batches are 0..2"), std::string::npos) << no_batch;
+  const std::string negative = messageOf<UsageError>([&] { frames.frame(Moment::atTime(-1)); });
+  EXPECT_NE(negative.find("0 or more seconds"), std::string::npos) << negative;
+}
+
+TEST_P(TraceFramesTest, PickRulesFindTheRefinedQuery) {
+  TraceFrames frames(path_);
+  EXPECT_EQ(pickQuery(frames.trace(), PickRule::kFirstRefined), test::kLaterQuery);
+  EXPECT_EQ(pickQuery(frames.trace(), PickRule::kMostSteps), test::kLaterQuery);
+  EXPECT_EQ(pickQuery(frames.trace(), PickRule::kMaxPhiDrop), test::kLaterQuery);
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, TraceFramesTest,
+                         ::testing::Values(".jsonl", ".fdtrace", ".fdtrace.zst"),
+                         [](const ::testing::TestParamInfo<std::string>& p) {
+                           std::string n = p.param.substr(1);
+                           std::replace(n.begin(), n.end(), '.', '_');
+                           return n;
+                         });
+
+TEST(TraceFramesTruncated, DrawsWhatTheWholeRecordsHoldAndWarns) {
+  const std::string whole = test::outputPath("whole.jsonl"), cut = test::outputPath("cut.jsonl");
+  test::writeKnownTrace(whole);
+  const std::string bytes = slurp(whole);
+  // Cut inside the second batch's record: batch 2 and what follows are gone.
+  const auto at = bytes.find("\"batch\",\"seq\":8");
+  ASSERT_NE(at, std::string::npos);
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, at + 40);
+  TraceFrames frames(cut);
+  ASSERT_EQ(frames.warnings().size(), 1u);
+  EXPECT_NE(frames.warnings()[0].find("truncated"), std::string::npos);
+  const SliceFrame last = frames.frame(Moment::final());
+  EXPECT_TRUE(holds(last, test::kPrunedInBatch2));  // the pruning batch was cut off
+  EXPECT_EQ(last.path.size(), 4u);
+  const std::string later =
+      messageOf<UsageError>([&] { frames.frame(Moment::atQuery(test::kLaterQuery, 0)); });
+  EXPECT_NE(later.find("(the trace is truncated)"), std::string::npos) << later;
+}
+
+TEST(TraceFramesScene, ATraceWhoseSceneCannotBeRebuiltSaysSo) {
+  const std::string whole = test::outputPath("scene.jsonl"), bad = test::outputPath("bad.jsonl");
+  test::writeKnownTrace(whole);
+  std::string bytes = slurp(whole);
+  // The embedded scene loses its dimension: it no longer loads.
+  const auto at = bytes.find("dimension: 2");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 12, "dimensions: 2");
+  std::ofstream(bad, std::ios::binary) << bytes;
+  const std::string message = messageOf<InputError>([&] { TraceFrames frames(bad); });
+  EXPECT_NE(message.find(bad), std::string::npos) << message;
+  EXPECT_NE(message.find("the scene embedded in the trace cannot be rebuilt"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("dimensions"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace fdit::viz
