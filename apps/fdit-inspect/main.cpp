@@ -1,6 +1,6 @@
 // fdit-inspect: the inspector in a window (GLFW and ImGui's prebuilt OpenGL 3 backend). A
-// program of its own because it links libGL, which must stay out of `fdit` (TOOLCHAIN.md:
-// with OSMesa in the same process, glvnd's libGL swallows every gl* call).
+// program of its own because it links libGL, which must stay out of `fdit` (docs/design.md,
+// "Toolchain facts": with OSMesa in the same process, glvnd's libGL swallows every gl* call).
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>

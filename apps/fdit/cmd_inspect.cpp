@@ -23,8 +23,8 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// `fdit` links OSMesa and so must never link libGL (TOOLCHAIN.md); the window is the separate
-// fdit-inspect beside it. Without --screenshot, hand over to it.
+// `fdit` links OSMesa and so must never link libGL (docs/design.md, "Toolchain facts"); the window
+// is the separate fdit-inspect beside it. Without --screenshot, hand over to it.
 [[noreturn]] void openWindow(const InspectOptions& o) {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);

@@ -4,7 +4,7 @@
 
 namespace fdit::force {
 
-// The paper's axis scales from a force (DESIGN point 3): v_i = max(|F_i| / max_j |F_j|,
+// The paper's axis scales from a force (docs/design.md, reading 3): v_i = max(|F_i| / max_j |F_j|,
 // v_min), then divided by their geometric mean so that prod v_i = 1 (the ellipsoid keeps the
 // ball's volume; done in logs, a product of 16 small numbers underflows). F = 0 gives v = 1.
 // After the rescaling min v / max v >= v_min still holds. Writes n doubles to `v`. Throws

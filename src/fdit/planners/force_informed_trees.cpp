@@ -298,7 +298,7 @@ void ForceInformedTrees::setVariant(const std::string& variant) {
   parseChoice(variant, {"paper", "reference"}, "variant");
   variant_ = variant;
   const bool ref = variant == "reference";
-  // The authors' public implementation (facts from reading it, see DESIGN.md): Phi as
+  // The authors' public implementation (docs/design.md, "The authors' code"): Phi as
   // invalid/valid, stop as soon as Phi rises, at most three passes, a widened final query
   // intersected with the plain k-NN, 1/r falloff plus a unit pull to the goal, normalised.
   nbr_.phi_definition = ref ? "ratio" : "share";

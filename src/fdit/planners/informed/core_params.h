@@ -24,7 +24,7 @@ struct CoreParams {
 
 // How a vertex's neighbours are found. `knn` is EIT*'s plain (Euclidean) neighbour set;
 // `elliptical` is FDIT*'s force-directed search over valid and invalid samples
-// (DESIGN.md "FDIT*, as this project reads the paper").
+// (docs/design.md, "How the project reads the paper").
 struct NeighbourParams {
   bool elliptical = false;  // [neighbours] knn | elliptical
   // [invalid_charges] keep in-collision samples as negative charges (FDIT*); when off the
@@ -42,8 +42,8 @@ struct NeighbourParams {
   std::string keep = "last";       // [keep] last (paper) | best (lowest Phi)
   bool reverse_elliptical = true;  // [reverse_elliptical] the reverse search uses it too
   // [neighbour_set] which samples become neighbours once the metric is chosen: `charges`, the
-  // valid members of the kept charge set (DESIGN point 4), or `valid_k`, the k nearest valid
-  // samples under the kept metric (Alg. 3's output read literally: as many as EIT* gets).
+  // valid members of the kept charge set (docs/design.md, reading 4), or `valid_k`, the k nearest
+  // valid samples under the kept metric (Alg. 3's output read literally: as many as EIT* gets).
   std::string neighbour_set = "charges";
   // The authors' public implementation, as parameters of the same loop ([variant] sets all):
   std::string phi_definition = "share";  // [phi_definition] share: invalid/k | ratio: invalid/valid

@@ -12,7 +12,7 @@
 namespace fdit::planners {
 
 // A vertex's neighbours for one batch: EIT*'s plain k-nearest (or r-nearest) valid samples,
-// or FDIT*'s force-directed elliptical search (paper Alg. 1-4, DESIGN.md points 1-6): the k
+// or FDIT*'s force-directed elliptical search (paper Alg. 1-4, docs/design.md, readings 1-6): the k
 // nearest samples of either kind under an ellipsoidal metric are the charge set; while the
 // invalid share Phi of that set is at least phi_max, their resultant Coulomb force reshapes
 // the ellipsoid and the search runs again. The valid members of the kept set are the

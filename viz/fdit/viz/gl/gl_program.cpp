@@ -1,6 +1,7 @@
 #include "fdit/viz/gl/gl_program.h"
 
-// The gl* entry points come straight from libOSMesa (TOOLCHAIN.md: no libGL in the process).
+// The gl* entry points come straight from libOSMesa (docs/design.md, "Toolchain facts": no libGL in
+// the process).
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>

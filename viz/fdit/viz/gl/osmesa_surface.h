@@ -3,7 +3,7 @@
 // An OpenGL 3.3 core context drawing into memory (OSMesa, Mesa's software renderer): no
 // display, no GPU. The 3D view and the offscreen inspector draw into it and read the picture
 // back. The gl* entry points come straight from libOSMesa: an executable using this must not
-// link libGL (TOOLCHAIN.md), or glvnd takes every call.
+// link libGL (docs/design.md, "Toolchain facts"), or glvnd takes every call.
 
 #include <cstdint>
 #include <vector>

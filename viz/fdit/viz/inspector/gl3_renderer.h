@@ -2,8 +2,8 @@
 
 // Draws ImGui's draw data with OpenGL 3.3 core: a small renderer of our own for the offscreen
 // inspector. ImGui's prebuilt OpenGL 3 backend cannot be used there: its loader looks for
-// libGL, which must not enter an OSMesa process (TOOLCHAIN.md); this one calls the gl*
-// functions libOSMesa exports. The windowed fdit-inspect uses ImGui's own backend.
+// libGL, which must not enter an OSMesa process (docs/design.md, "Toolchain facts"); this one calls
+// the gl* functions libOSMesa exports. The windowed fdit-inspect uses ImGui's own backend.
 
 #include <cstdint>
 

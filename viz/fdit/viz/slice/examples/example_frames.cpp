@@ -36,8 +36,8 @@ void addSamples(SliceFrame& f, const validity::BoxWorld& world, std::size_t coun
   }
 }
 
-// One refinement step (DESIGN.md items 2-4): the k nearest samples to x under the metric of
-// `direction` (v_i = max(|F_i| / max |F|, 0.1), scaled to unit product), their Coulomb forces
+// One refinement step (docs/design.md, readings 2-4): the k nearest samples to x under the metric
+// of `direction` (v_i = max(|F_i| / max |F|, 0.1), scaled to unit product), their Coulomb forces
 // with distances divided by the nearest, and Phi.
 trace::RefinementStep refine(const SliceFrame& f, SampleId vertex, std::uint32_t k,
                              std::uint32_t number, const std::vector<double>& direction) {

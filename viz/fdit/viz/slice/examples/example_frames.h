@@ -2,7 +2,7 @@
 
 // Hand-built frames for the slice figure's tests, its benchmark and for looking at: real
 // scene geometry (the project's own generators), seeded uniform samples, and queries refined
-// the way DESIGN.md's "FDIT*, as this project reads the paper" (items 2-5) describes. They are
+// the way docs/design.md's "How the project reads the paper" (readings 2-5) describes. They are
 // stand-ins until the planner writes traces, not the planner: nothing here is fast or general.
 
 #include <cstddef>
