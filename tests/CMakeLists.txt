@@ -1,5 +1,8 @@
 include(GoogleTest)
 
+set(FDIT_TEST_TMPDIR ${PROJECT_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${FDIT_TEST_TMPDIR})
+
 # fdit_add_test(<name> SOURCES <files...> [LIBS <targets...>]): one GoogleTest executable whose
 # cases ctest discovers. Tests run from the source tree so they can read scenes/ and fixtures.
 function(fdit_add_test name)
@@ -9,7 +12,9 @@ function(fdit_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FDIT_BINARY="$<TARGET_FILE:fdit>")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Scratch files go to the build tree, so two checkouts testing at once never share a file.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "TMPDIR=${FDIT_TEST_TMPDIR}")
 endfunction()
 
 # One folder a stage, as in src/ and viz/; each suite links only the libraries it tests.

@@ -85,7 +85,11 @@ TEST_F(KnownCorridorPng, AHigherDpiScalesPixelsNotLayoutAndIsRecorded) {
   EXPECT_EQ(image.width(), 2400);
   EXPECT_EQ(image.height(), 2400);
   EXPECT_EQ(test::pngPixelsPerMetre(path), 7559u);  // 192 / 0.0254
-  EXPECT_EQ(test::pngPixelsPerMetre(outputPath("known-corridor.png")), 3780u);
+  // The default 96 dpi, written here rather than read from another test's file: ctest runs
+  // each test in a process of its own, in any order.
+  const std::string at96 = outputPath("known-corridor-96dpi.png");
+  writeSlicePng(frame, options, at96);
+  EXPECT_EQ(test::pngPixelsPerMetre(at96), 3780u);
   auto doubled = [&figure](std::vector<double> q) { return figure.toPixel(q) * 2.0; };
   EXPECT_TRUE(shows(image, doubled({0.5, 0.2}), palette::kObstacle));
   EXPECT_TRUE(shows(image, doubled({0.15, 0.8}), palette::kValidSample));
