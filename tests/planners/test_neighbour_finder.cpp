@@ -103,7 +103,7 @@ TEST(NeighbourFinder, WhenPhiRisesTheStopRuleAndKeepRuleDecide) {
   }
   {
     NeighbourParams p = fdit();
-    p.stop_rule = "rise";
+    p.stop_rule = StopRule::kRise;
     NeighbourFinder finder(m.graph, p, {1.0, 0.0});
     finder.setNeighbourhood(12, 0);
     trace::QueryEvent rec;
@@ -114,7 +114,7 @@ TEST(NeighbourFinder, WhenPhiRisesTheStopRuleAndKeepRuleDecide) {
   }
   {
     NeighbourParams p = fdit();
-    p.keep = "best";
+    p.keep = KeepRule::kBest;
     NeighbourFinder finder(m.graph, p, {1.0, 0.0});
     finder.setNeighbourhood(12, 0);
     trace::QueryEvent rec;
@@ -128,7 +128,7 @@ TEST(NeighbourFinder, WhenPhiRisesTheStopRuleAndKeepRuleDecide) {
 TEST(NeighbourFinder, StretchingAcrossTheForceLowersPhiWhereAlongRaisesIt) {
   Mouth m(0.005);
   NeighbourParams p = fdit();
-  p.stretch = "across";
+  p.stretch = Stretch::kAcross;
   NeighbourFinder finder(m.graph, p, {1.0, 0.0});
   finder.setNeighbourhood(12, 0);
   std::vector<VertexId> out;

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "fdit/common/infinity.h"
+
 namespace fdit::bench {
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // P(B <= j) for B ~ Binomial(n, 1/2), summed in logs so that n in the thousands is fine.
 double binomialHalfCdf(std::size_t n, std::size_t j) {

@@ -6,12 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "fdit/common/infinity.h"
 #include "fdit/nn/block_kernels.h"
 
 namespace fdit::nn {
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 [[noreturn]] void fail(const std::string& message) {
   throw std::invalid_argument("nn::PointIndex: " + message);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "fdit/planners/informed/informed_search.h"
+#include "fdit/planners/parameter_table.h"
 
 namespace ob = ompl::base;
 
@@ -100,20 +101,6 @@ class OmplSearchContext final : public SearchContext {
   std::chrono::steady_clock::time_point t0_;
 };
 
-namespace {
-
-bool parseChoice(const std::string& value, std::initializer_list<const char*> choices,
-                 const char* what) {
-  for (const char* c : choices) {
-    if (value == c) return true;
-  }
-  std::string list;
-  for (const char* c : choices) list += (list.empty() ? "" : "|") + std::string(c);
-  throw std::invalid_argument(std::string(what) + " must be one of " + list);
-}
-
-}  // namespace
-
 ForceInformedTrees::ForceInformedTrees(const ob::SpaceInformationPtr& si, bool elliptical,
                                        const std::string& name)
     : ob::Planner(si, name) {
@@ -146,168 +133,18 @@ ForceInformedTrees::ForceInformedTrees(const ob::SpaceInformationPtr& si, bool e
 ForceInformedTrees::~ForceInformedTrees() = default;
 
 void ForceInformedTrees::declareParameters() {
-  auto& p = params_;
-  p.declareParam<unsigned int>(
-      "samples_per_batch",
-      [this](unsigned int v) {
-        if (v == 0) throw std::invalid_argument("samples_per_batch must be positive");
-        core_.batch_size = v;
-      },
-      [this] { return core_.batch_size; });
-  p.declareParam<double>(
-      "rewire_factor",
-      [this](double v) {
-        if (!(v > 0)) throw std::invalid_argument("rewire_factor must be positive");
-        core_.rewire_factor = v;
-      },
-      [this] { return core_.rewire_factor; });
-  p.declareParam<bool>(
-      "use_k_nearest", [this](bool v) { core_.use_k_nearest = v; },
-      [this] { return core_.use_k_nearest; });
-  p.declareParam<bool>(
-      "use_graph_pruning", [this](bool v) { core_.pruning = v; }, [this] { return core_.pruning; });
-  p.declareParam<unsigned int>(
-      "initial_sparse_checks",
-      [this](unsigned int v) {
-        if (v == 0) throw std::invalid_argument("initial_sparse_checks must be positive");
-        core_.initial_sparse_checks = v;
-      },
-      [this] { return static_cast<unsigned int>(core_.initial_sparse_checks); });
-  p.declareParam<double>(
-      "suboptimality_factor",
-      [this](double v) {
-        if (!(v >= 1))
-          throw std::invalid_argument("suboptimality_factor must be >= 1 (inf allowed)");
-        core_.suboptimality_factor = v;
-      },
-      [this] { return core_.suboptimality_factor; });
-  p.declareParam<unsigned int>(
-      "max_batches", [this](unsigned int v) { core_.max_batches = v; },
-      [this] { return core_.max_batches; });
-
-  p.declareParam<std::string>(
-      "nn_index",
-      [this](const std::string& v) {
-        parseChoice(v, {"auto", "kdtree", "scan", "gnat"}, "nn_index");
-        core_.nn_index = v;
-      },
-      [this] { return core_.nn_index; });
-  p.declareParam<std::string>(
-      "neighbours",
-      [this](const std::string& v) {
-        parseChoice(v, {"knn", "elliptical"}, "neighbours");
-        nbr_.elliptical = v == "elliptical";
-      },
-      [this] { return std::string(nbr_.elliptical ? "elliptical" : "knn"); });
-  p.declareParam<bool>(
-      "invalid_charges", [this](bool v) { nbr_.invalid_charges = v; },
-      [this] { return nbr_.invalid_charges; });
-  p.declareParam<bool>(
-      "force", [this](bool v) { nbr_.force = v; }, [this] { return nbr_.force; });
-  p.declareParam<std::string>(
-      "ellipse",
-      [this](const std::string& v) {
-        parseChoice(v, {"axis", "oriented"}, "ellipse");
-        nbr_.ellipse = v;
-      },
-      [this] { return nbr_.ellipse; });
-  p.declareParam<std::string>(
-      "stretch",
-      [this](const std::string& v) {
-        parseChoice(v, {"along", "across"}, "stretch");
-        nbr_.stretch = v;
-      },
-      [this] { return nbr_.stretch; });
-  p.declareParam<double>(
-      "v_min",
-      [this](double v) {
-        if (!(v > 0 && v <= 1)) throw std::invalid_argument("v_min must be in (0, 1]");
-        nbr_.v_min = v;
-      },
-      [this] { return nbr_.v_min; });
-  p.declareParam<double>(
-      "phi_max",
-      [this](double v) {
-        if (!(v >= 0)) throw std::invalid_argument("phi_max must be >= 0");
-        nbr_.phi_max = v;
-      },
-      [this] { return nbr_.phi_max; });
-  p.declareParam<unsigned int>(
-      "max_steps", [this](unsigned int v) { nbr_.max_steps = v; },
-      [this] { return nbr_.max_steps; });
-  p.declareParam<std::string>(
-      "keep",
-      [this](const std::string& v) {
-        parseChoice(v, {"last", "best"}, "keep");
-        nbr_.keep = v;
-      },
-      [this] { return nbr_.keep; });
-  p.declareParam<bool>(
-      "reverse_elliptical", [this](bool v) { nbr_.reverse_elliptical = v; },
-      [this] { return nbr_.reverse_elliptical; });
-  p.declareParam<std::string>(
-      "neighbour_set",
-      [this](const std::string& v) {
-        parseChoice(v, {"charges", "valid_k"}, "neighbour_set");
-        nbr_.neighbour_set = v;
-      },
-      [this] { return nbr_.neighbour_set; });
-  p.declareParam<std::string>(
-      "phi_definition",
-      [this](const std::string& v) {
-        parseChoice(v, {"share", "ratio"}, "phi_definition");
-        nbr_.phi_definition = v;
-      },
-      [this] { return nbr_.phi_definition; });
-  p.declareParam<std::string>(
-      "stop_rule",
-      [this](const std::string& v) {
-        parseChoice(v, {"threshold", "rise"}, "stop_rule");
-        nbr_.stop_rule = v;
-      },
-      [this] { return nbr_.stop_rule; });
-  p.declareParam<double>(
-      "falloff",
-      [this](double v) {
-        if (!(v >= 0 || v == -1))
-          throw std::invalid_argument("falloff must be >= 0, or -1 for n - 1");
-        nbr_.falloff = v;
-      },
-      [this] { return nbr_.falloff; });
-  p.declareParam<bool>(
-      "goal_pull", [this](bool v) { nbr_.goal_pull = v; }, [this] { return nbr_.goal_pull; });
-  p.declareParam<bool>(
-      "normalise", [this](bool v) { nbr_.normalise = v; }, [this] { return nbr_.normalise; });
-  p.declareParam<bool>(
-      "widen_final_query", [this](bool v) { nbr_.widen_final_query = v; },
-      [this] { return nbr_.widen_final_query; });
-  p.declareParam<std::string>(
-      "variant", [this](const std::string& v) { setVariant(v); }, [this] { return variant_; });
-  p["neighbours"].setRangeSuggestion("knn,elliptical");
-  p["nn_index"].setRangeSuggestion("auto,kdtree,scan,gnat");
-  p["ellipse"].setRangeSuggestion("axis,oriented");
-  p["stretch"].setRangeSuggestion("along,across");
-  p["keep"].setRangeSuggestion("last,best");
-  p["phi_definition"].setRangeSuggestion("share,ratio");
-  p["neighbour_set"].setRangeSuggestion("charges,valid_k");
-  p["stop_rule"].setRangeSuggestion("threshold,rise");
-  p["variant"].setRangeSuggestion("paper,reference");
+  for (ParameterRow& row : parameterTable(core_, nbr_, variant_)) {
+    params_.declareParam<std::string>(row.name, row.set, row.get);
+    params_[row.name].setRangeSuggestion(row.allowed);
+    rows_.push_back(std::move(row));
+  }
 }
 
-void ForceInformedTrees::setVariant(const std::string& variant) {
-  parseChoice(variant, {"paper", "reference"}, "variant");
-  variant_ = variant;
-  const bool ref = variant == "reference";
-  // The authors' public implementation (docs/design.md, "The authors' code"): Phi as
-  // invalid/valid, stop as soon as Phi rises, at most three passes, a widened final query
-  // intersected with the plain k-NN, 1/r falloff plus a unit pull to the goal, normalised.
-  nbr_.phi_definition = ref ? "ratio" : "share";
-  nbr_.stop_rule = ref ? "rise" : "threshold";
-  nbr_.max_steps = ref ? 3 : 8;
-  nbr_.widen_final_query = ref;
-  nbr_.falloff = ref ? 1 : -1;
-  nbr_.goal_pull = ref;
-  nbr_.normalise = ref;
+void ForceInformedTrees::setParameter(const std::string& name, const std::string& text) {
+  for (const ParameterRow& row : rows_) {
+    if (row.name == name) return row.set(text);
+  }
+  throw std::invalid_argument("no parameter '" + name + "'");
 }
 
 void ForceInformedTrees::setObserver(trace::PlannerObserver* observer) {

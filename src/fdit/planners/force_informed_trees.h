@@ -3,8 +3,11 @@
 #include <ompl/base/Planner.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "fdit/planners/informed/core_params.h"
+#include "fdit/planners/parameter_table.h"
 
 namespace fdit::trace {
 class PlannerObserver;
@@ -35,10 +38,10 @@ class ForceInformedTrees : public ompl::base::Planner {
 
   const planners::CoreParams& coreParams() const { return core_; }
   const planners::NeighbourParams& neighbourParams() const { return nbr_; }
-  // Sets every parameter of the authors' public implementation ("reference") or back to the
-  // paper's reading ("paper").
-  void setVariant(const std::string& variant);
-  std::string variant() const { return variant_; }
+  // Sets a parameter from its text as ParamSet does, but a value it refuses throws
+  // std::invalid_argument with a message naming the parameter, the text and what it allows
+  // (ParamSet only returns false).
+  void setParameter(const std::string& name, const std::string& text);
 
   double bestCost() const;
   std::uint64_t queryCount() const;
@@ -49,7 +52,8 @@ class ForceInformedTrees : public ompl::base::Planner {
 
   planners::CoreParams core_;
   planners::NeighbourParams nbr_;
-  std::string variant_ = "paper";
+  Variant variant_ = Variant::kPaper;
+  std::vector<ParameterRow> rows_;
   trace::PlannerObserver* observer_ = nullptr;
   std::unique_ptr<planners::OmplSearchContext> context_;
   std::unique_ptr<planners::InformedSearch> search_;

@@ -78,6 +78,14 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
     throw UsageError("unknown parameter '" + name + "' for planner " + planner.getName() +
                      "; its parameters are: " + list);
   }
+  if (auto* ours = dynamic_cast<ForceInformedTrees*>(&planner)) {
+    try {
+      ours->setParameter(name, value);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("planner " + planner.getName() + ": " + e.what());
+    }
+    return;
+  }
   // OMPL logs its own warning for a value it cannot parse; ours below says it better.
   const auto level = ompl::msg::getLogLevel();
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);

@@ -2,7 +2,8 @@
 
 #include <cstdint>
 #include <limits>
-#include <string>
+
+#include "fdit/nn/point_index.h"
 
 namespace fdit::planners {
 
@@ -19,8 +20,25 @@ struct CoreParams {
   std::uint32_t max_batches = 0;  // [max_batches] 0: no limit; else stop before batch N + 1
   // [nn_index] the nearest-neighbour structure: auto (k-d tree up to R^12, else a scan),
   // kdtree, scan, or gnat (OMPL's, as OMPL's EIT* uses; for comparisons).
-  std::string nn_index = "auto";
+  nn::Structure nn_index = nn::Structure::kAuto;
 };
+
+// [ellipse] axis: Definition 1's axis-aligned scales | oriented: a spheroid along the force.
+enum class EllipseModel : std::uint8_t { kAxis, kOriented };
+// [stretch] along: long where the force is strong (the paper) | across: the reciprocal shape,
+// short along the force (an ablation: near a wall the force is the wall's push, so `along`
+// reaches into the wall and `across` runs beside it).
+enum class Stretch : std::uint8_t { kAlong, kAcross };
+// [keep] which step's charge set is kept: last (the paper) | best (lowest Phi).
+enum class KeepRule : std::uint8_t { kLast, kBest };
+// [neighbour_set] which samples become neighbours once the metric is chosen: charges, the
+// valid members of the kept charge set (docs/design.md, reading 4) | valid_k, the k nearest
+// valid samples under the kept metric (Alg. 3's output read literally: as many as EIT* gets).
+enum class NeighbourSet : std::uint8_t { kCharges, kValidK };
+// [phi_definition] share: invalid/k | ratio: invalid/valid (the authors' code).
+enum class PhiDefinition : std::uint8_t { kShare, kRatio };
+// [stop_rule] threshold: refine while Phi >= phi_max | rise: also stop when Phi rises.
+enum class StopRule : std::uint8_t { kThreshold, kRise };
 
 // How a vertex's neighbours are found. `knn` is EIT*'s plain (Euclidean) neighbour set;
 // `elliptical` is FDIT*'s force-directed search over valid and invalid samples
@@ -30,29 +48,26 @@ struct NeighbourParams {
   // [invalid_charges] keep in-collision samples as negative charges (FDIT*); when off the
   // charge set holds only valid samples and Phi is always 0.
   bool invalid_charges = true;
-  bool force = true;             // [force] off: every step uses the ball (v = 1)
-  std::string ellipse = "axis";  // [ellipse] axis (Definition 1) | oriented (spheroid on F)
-  // [stretch] along: long where the force is strong (the paper); across: the reciprocal shape,
-  // short along the force (an ablation: near a wall the force is the wall's push, so `along`
-  // reaches into the wall and `across` runs beside it).
-  std::string stretch = "along";
-  double v_min = 0.1;              // [v_min] floor of the axis scales before volume normalisation
-  double phi_max = 0.1;            // [phi_max] refine while Phi >= phi_max
-  std::uint32_t max_steps = 8;     // [max_steps] refinement steps after the initial ball
-  std::string keep = "last";       // [keep] last (paper) | best (lowest Phi)
+  bool force = true;  // [force] off: every step uses the ball (v = 1)
+  EllipseModel ellipse = EllipseModel::kAxis;
+  Stretch stretch = Stretch::kAlong;
+  double v_min = 0.1;           // [v_min] floor of the axis scales before volume normalisation
+  double phi_max = 0.1;         // [phi_max] refine while Phi >= phi_max
+  std::uint32_t max_steps = 8;  // [max_steps] refinement steps after the initial ball
+  KeepRule keep = KeepRule::kLast;
   bool reverse_elliptical = true;  // [reverse_elliptical] the reverse search uses it too
-  // [neighbour_set] which samples become neighbours once the metric is chosen: `charges`, the
-  // valid members of the kept charge set (docs/design.md, reading 4), or `valid_k`, the k nearest
-  // valid samples under the kept metric (Alg. 3's output read literally: as many as EIT* gets).
-  std::string neighbour_set = "charges";
+  NeighbourSet neighbour_set = NeighbourSet::kCharges;
   // The authors' public implementation, as parameters of the same loop ([variant] sets all):
-  std::string phi_definition = "share";  // [phi_definition] share: invalid/k | ratio: invalid/valid
-  std::string stop_rule = "threshold";   // [stop_rule] threshold | rise (also stop when Phi rises)
-  double falloff = -1;                   // [falloff] p in 1/r^p; -1: n - 1 (Coulomb in R^n)
-  bool goal_pull = false;                // [goal_pull] add a unit pull toward the goal
-  bool normalise = false;                // [normalise] unit-length resultant
-  bool widen_final_query = false;        // [widen_final_query] final query with k^(log2 n) samples,
-                                         // intersected with the plain k-NN of valid samples
+  PhiDefinition phi_definition = PhiDefinition::kShare;
+  StopRule stop_rule = StopRule::kThreshold;
+  double falloff = -1;             // [falloff] p in 1/r^p; -1: n - 1 (Coulomb in R^n)
+  bool goal_pull = false;          // [goal_pull] add a unit pull toward the goal
+  bool normalise = false;          // [normalise] unit-length resultant
+  bool widen_final_query = false;  // [widen_final_query] final query with k^(log2 n) samples,
+                                   // intersected with the plain k-NN of valid samples
 };
+
+// [variant] which reading of FDIT* the switches above start from.
+enum class Variant : std::uint8_t { kPaper, kReference };
 
 }  // namespace fdit::planners

@@ -1,6 +1,7 @@
 #include "fdit/planners/informed/informed_search.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "fdit/force/rgg_parameters.h"
@@ -13,10 +14,7 @@ InformedSearch::InformedSearch(SearchContext& context, const CoreParams& core,
     : ctx_(context),
       core_(core),
       nbr_(neighbours),
-      graph_(dimension, core.nn_index == "gnat"     ? nn::Structure::kGnat
-                        : core.nn_index == "kdtree" ? nn::Structure::kKdTree
-                        : core.nn_index == "scan"   ? nn::Structure::kScan
-                                                    : nn::Structure::kAuto),
+      graph_(dimension, core.nn_index),
       finder_(graph_, neighbours, std::move(goal_for_pull)),
       suboptimality_(core.suboptimality_factor),
       sparse_checks_(core.initial_sparse_checks),
@@ -144,6 +142,7 @@ bool InformedSearch::continueReverse() {
   // tree (EIT*'s three conditions).
   const Edge best = forward_.front(suboptimality());
   const bool c1 = closed(best.target) && forward_.minLowerBound() < reverse_.minSolutionCost();
+  assert(open_targets_ == countOpenTargets());
   const bool c2 = open_targets_ == 0;
   const bool c3 = std::isinf(suboptimality()) && graph_.vertex(best.target).inReverseTree();
   return !(c1 || c2 || c3);
@@ -217,7 +216,10 @@ Edge InformedSearch::popForward() {
   auto& sources = graph_.vertex(e.target).forward_queue_sources;
   const auto at = std::find(sources.begin(), sources.end(), e.source);
   if (at != sources.end()) sources.erase(at);
-  if (!closed(e.target)) --open_targets_;
+  if (!closed(e.target)) {
+    assert(open_targets_ > 0);
+    --open_targets_;
+  }
   return e;
 }
 
@@ -225,6 +227,12 @@ void InformedSearch::clearForwardQueue() {
   for (const Edge& e : forward_.edges()) graph_.vertex(e.target).forward_queue_sources.clear();
   forward_.clear();
   open_targets_ = 0;
+}
+
+std::uint64_t InformedSearch::countOpenTargets() const {
+  std::uint64_t open = 0;
+  for (const Edge& e : forward_.edges()) open += closed(e.target) ? 0 : 1;
+  return open;
 }
 
 void InformedSearch::rekeyForwardQueue() {
@@ -243,6 +251,7 @@ void InformedSearch::closeVertex(VertexId v) {
   Vertex& vx = graph_.vertex(v);
   if (vx.closed_tag == reverse_tag_) return;
   vx.closed_tag = reverse_tag_;
+  assert(open_targets_ >= vx.forward_queue_sources.size());
   open_targets_ -= vx.forward_queue_sources.size();
 }
 
@@ -347,8 +356,7 @@ void InformedSearch::iterateForward() {
     const bool in_reverse_tree = sv.reverse_parent == t || tv.reverse_parent == s;
     if (in_reverse_tree) {
       // The reverse search relied on this edge: check more densely and search again.
-      sparse_checks_previous_ = sparse_checks_;
-      sparse_checks_ = 2 * sparse_checks_previous_ + 1;
+      sparse_checks_ = 2 * sparse_checks_ + 1;
       restartReverse();
       rekeyForwardQueue();
     }
@@ -376,16 +384,9 @@ void InformedSearch::setForwardParent(VertexId child, VertexId parent, double ed
   cv.cost_to_come = graph_.vertex(parent).cost_to_come + edge_cost;
   graph_.vertex(parent).forward_children.push_back(child);
   if (observer_) {
-    tree_record_.iteration = counters_.iterations;
-    tree_record_.batch = counters_.batches;
-    tree_record_.kind =
-        old_parent == kNoVertex ? trace::TreeEvent::Kind::kAdd : trace::TreeEvent::Kind::kRewire;
-    tree_record_.parent = parent;
-    tree_record_.child = child;
-    tree_record_.old_parent = old_parent;
-    tree_record_.edge_cost = edge_cost;
-    tree_record_.cost_to_come = cv.cost_to_come;
-    observer_->onTree(tree_record_);
+    emitTree(
+        old_parent == kNoVertex ? trace::TreeEvent::Kind::kAdd : trace::TreeEvent::Kind::kRewire,
+        counters_.batches, parent, child, old_parent, edge_cost, cv.cost_to_come);
   }
   // The descendants' costs follow; goals among them may now hold a better solution.
   std::vector<VertexId> stack(cv.forward_children.begin(), cv.forward_children.end());
@@ -398,6 +399,20 @@ void InformedSearch::setForwardParent(VertexId child, VertexId parent, double ed
     if (ux.goal) updateSolution(u);
     stack.insert(stack.end(), ux.forward_children.begin(), ux.forward_children.end());
   }
+}
+
+void InformedSearch::emitTree(trace::TreeEvent::Kind kind, std::uint32_t batch, VertexId parent,
+                              VertexId child, VertexId old_parent, double edge_cost,
+                              double cost_to_come) {
+  tree_record_.iteration = counters_.iterations;
+  tree_record_.batch = batch;
+  tree_record_.kind = kind;
+  tree_record_.parent = parent;
+  tree_record_.child = child;
+  tree_record_.old_parent = old_parent;
+  tree_record_.edge_cost = edge_cost;
+  tree_record_.cost_to_come = cost_to_come;
+  observer_->onTree(tree_record_);
 }
 
 void InformedSearch::updateSolution(VertexId goal) {
@@ -420,21 +435,6 @@ void InformedSearch::updateSolution(VertexId goal) {
     e.path = path;
     observer_->onSolution(e);
   }
-}
-
-std::vector<VertexId> InformedSearch::solutionPath() const {
-  VertexId best = kNoVertex;
-  for (VertexId g : graph_.goals()) {
-    const Vertex& gv = graph_.vertex(g);
-    if (gv.inForwardTree() &&
-        (best == kNoVertex || gv.cost_to_come < graph_.vertex(best).cost_to_come)) {
-      best = g;
-    }
-  }
-  std::vector<VertexId> path;
-  for (VertexId v = best; v != kNoVertex; v = graph_.vertex(v).forward_parent) path.push_back(v);
-  std::reverse(path.begin(), path.end());
-  return path;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -500,15 +500,8 @@ void InformedSearch::registerInvalid(VertexId s, VertexId t) {
         ax.reverse_neighbours.end());
   }
   if (observer_) {
-    tree_record_.iteration = counters_.iterations;
-    tree_record_.batch = counters_.batches;
-    tree_record_.kind = trace::TreeEvent::Kind::kInvalidEdge;
-    tree_record_.parent = s;
-    tree_record_.child = t;
-    tree_record_.old_parent = kNoVertex;
-    tree_record_.edge_cost = graph_.distance(s, t);
-    tree_record_.cost_to_come = kInfinity;
-    observer_->onTree(tree_record_);
+    emitTree(trace::TreeEvent::Kind::kInvalidEdge, counters_.batches, s, t, kNoVertex,
+             graph_.distance(s, t), kInfinity);
   }
 }
 
@@ -550,15 +543,8 @@ void InformedSearch::improveApproximation() {
   if (observer_) {
     event.pruned = pruned.samples;
     for (const auto& [parent, child] : pruned.edges) {
-      tree_record_.iteration = counters_.iterations;
-      tree_record_.batch = counters_.batches + 1;
-      tree_record_.kind = trace::TreeEvent::Kind::kPrune;
-      tree_record_.parent = parent;
-      tree_record_.child = child;
-      tree_record_.old_parent = kNoVertex;
-      tree_record_.edge_cost = 0;
-      tree_record_.cost_to_come = kInfinity;
-      observer_->onTree(tree_record_);
+      emitTree(trace::TreeEvent::Kind::kPrune, counters_.batches + 1, parent, child, kNoVertex, 0,
+               kInfinity);
     }
   }
   const double unit = ctx_.segmentLength();
@@ -597,7 +583,6 @@ void InformedSearch::improveApproximation() {
   }
 
   sparse_checks_ = core_.initial_sparse_checks;
-  sparse_checks_previous_ = 0;
   clearForwardQueue();
   restartReverse();
   for (VertexId s : graph_.starts()) expandIntoForwardQueue(s, kNoVertex);

@@ -50,10 +50,8 @@ class InformedSearch {
   std::string run();
 
   double solutionCost() const { return solution_cost_; }
-  std::vector<VertexId> solutionPath() const;
   const SearchCounters& counters() const;
   const SearchGraph& graph() const { return graph_; }
-  std::size_t neighbourCount() const { return finder_.k(); }
 
  private:
   bool closed(VertexId v) const { return graph_.vertex(v).closed_tag == reverse_tag_; }
@@ -78,6 +76,9 @@ class InformedSearch {
   void queueForward(VertexId s, VertexId t);
   Edge popForward();
   void clearForwardQueue();
+  // open_targets_ recomputed from the queue, for the debug-build check that the counter, updated
+  // at five places, stays right.
+  std::uint64_t countOpenTargets() const;
   void rekeyForwardQueue();
   void expandIntoForwardQueue(VertexId v, VertexId except);
   void closeVertex(VertexId v);
@@ -88,6 +89,9 @@ class InformedSearch {
   void registerInvalid(VertexId s, VertexId t);
   void updateSolution(VertexId goal);
   void setForwardParent(VertexId child, VertexId parent, double edge_cost);
+  // Fills the reused tree record and hands it to the observer (which must be set).
+  void emitTree(trace::TreeEvent::Kind kind, std::uint32_t batch, VertexId parent, VertexId child,
+                VertexId old_parent, double edge_cost, double cost_to_come);
 
   SearchContext& ctx_;
   CoreParams core_;
@@ -104,7 +108,7 @@ class InformedSearch {
   double min_possible_cost_ = kInfinity;
   double suboptimality_;
   std::uint64_t reverse_tag_ = 1;
-  std::uint64_t sparse_checks_ = 1, sparse_checks_previous_ = 0;
+  std::uint64_t sparse_checks_ = 1;
   std::uint64_t open_targets_ = 0;  // forward-queue edges whose target is not closed
   std::vector<VertexId> reverse_touched_;
   std::vector<double> pending_coords_;

@@ -68,7 +68,7 @@ void NeighbourFinder::score(Step& step) const {
     graph_.isValidSample(m.id) ? ++step.positives : ++step.negatives;
   }
   const double total = static_cast<double>(step.members.size());
-  if (params_.phi_definition == "ratio") {
+  if (params_.phi_definition == PhiDefinition::kRatio) {
     step.phi = step.positives ? step.negatives / static_cast<double>(step.positives)
                               : (step.negatives ? std::numeric_limits<double>::infinity() : 0.0);
   } else {
@@ -100,10 +100,10 @@ void NeighbourFinder::resultant(const double* x, Step& step) {
 
 nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double coherence,
                                   trace::Ellipsoid* out) {
-  if (params_.ellipse == "oriented") {
+  if (params_.ellipse == EllipseModel::kOriented) {
     auto s = force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min,
                                      shape_direction_.data());
-    if (params_.stretch == "across") {  // oblate: the same volume, short along the force
+    if (params_.stretch == Stretch::kAcross) {  // oblate: the same volume, short along the force
       s.along = 1 / s.along;
       s.across = 1 / s.across;
     }
@@ -117,7 +117,7 @@ nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double c
     return nn::Metric::oriented(shape_direction_.data(), n_, s.along, s.across);
   }
   force::axisScales(direction.data(), n_, params_.v_min, v_.data());
-  if (params_.stretch == "across") {  // prod v = 1 still holds for the reciprocals
+  if (params_.stretch == Stretch::kAcross) {  // prod v = 1 still holds for the reciprocals
     for (double& vi : v_) vi = 1 / vi;
   }
   if (out) {
@@ -169,10 +169,105 @@ void NeighbourFinder::keepValid(VertexId v, const std::vector<nn::Neighbour>& me
   }
 }
 
+void NeighbourFinder::recordStep(const double* x, Step& step, bool with_charges) {
+  if (record_pool_.size() <= recorded_) record_pool_.emplace_back();
+  trace::RefinementStep& slot = record_pool_[recorded_];
+  slot.step = static_cast<std::uint32_t>(recorded_++);
+  record(x, step, direction_, ellipsoid_, with_charges, slot);
+}
+
+NeighbourFinder::Step& NeighbourFinder::ball(const double* x, VertexId v, bool with_invalid) {
+  // The paper's initial force direction of all ones: the ball, as the Euclidean metric itself,
+  // so that a search that never refines finds exactly what EIT*'s plain k-NN finds.
+  direction_.assign(ones_.begin(), ones_.end());
+  Step& step = steps_[0];
+  step.metric = nn::Metric::euclidean(n_);
+  ellipsoid_.model = "axis";
+  ellipsoid_.v.assign(ones_.begin(), ones_.end());
+  ellipsoid_.axis_direction.clear();
+  gather(x, v, step.metric, with_invalid, k_, step.members);
+  score(step);
+  return step;
+}
+
+std::size_t NeighbourFinder::refine(const double* x, VertexId v, bool with_invalid, bool recording,
+                                    bool with_charges) {
+  std::size_t chosen = 0;
+  std::size_t taken = 1;
+  Step* current = &steps_[0];
+  while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
+    // The previous set's resultant shapes the next ellipsoid.
+    resultant(x, *current);
+    direction_.assign(current->force.begin(), current->force.end());
+    Step& next = steps_[taken];
+    next.metric = shape(direction_, current->coherence, recording ? &ellipsoid_ : nullptr);
+    gather(x, v, next.metric, with_invalid, k_, next.members);
+    score(next);
+    ++refinement_steps_;
+    if (recording) recordStep(x, next, with_charges);
+    const bool rose = next.phi > current->phi;
+    // The same members in the same order give the same force to the last bit, so every
+    // further step would repeat this one: a fixed point ends the loop.
+    const bool repeated = sameMembers(next, *current);
+    current = &next;
+    ++taken;
+    if (params_.stop_rule == StopRule::kRise && rose) break;  // keep the set before the rise
+    chosen = taken - 1;
+    if (repeated) break;
+  }
+  if (params_.keep == KeepRule::kBest) {
+    chosen = 0;
+    for (std::size_t s = 1; s < taken; ++s) {
+      if (steps_[s].phi < steps_[chosen].phi) chosen = s;
+    }
+  }
+  return chosen;
+}
+
+void NeighbourFinder::widenedNeighbours(const double* x, VertexId v, std::size_t chosen,
+                                        bool with_invalid, bool recording,
+                                        std::vector<VertexId>& out) {
+  // The authors' final query: far more samples under the kept metric, then only those that are
+  // also among the plain k nearest valid samples.
+  const double wide =
+      std::ceil(std::pow(static_cast<double>(k_), std::log2(static_cast<double>(n_))));
+  const std::size_t k_wide =
+      static_cast<std::size_t>(std::min(wide, static_cast<double>(graph_.sampleCount())));
+  Step& widened = steps_[params_.max_steps + 1];
+  widened.metric = steps_[chosen].metric;
+  gather(x, v, widened.metric, with_invalid, k_wide, widened.members);
+  score(widened);
+  gather(x, v, nn::Metric::euclidean(n_), false, k_, plain_neighbours_);
+  plain_ids_.clear();
+  for (const auto& m : plain_neighbours_) plain_ids_.push_back(m.id);
+  std::sort(plain_ids_.begin(), plain_ids_.end());
+  auto& members = widened.members;
+  members.erase(std::remove_if(members.begin(), members.end(),
+                               [&](const nn::Neighbour& m) {
+                                 return !std::binary_search(plain_ids_.begin(), plain_ids_.end(),
+                                                            m.id);
+                               }),
+                members.end());
+  keepValid(v, members, out);
+  if (!recording) return;
+  // Counts only: the widened set can hold every sample of the graph.
+  if (record_pool_.size() <= recorded_) record_pool_.emplace_back();
+  trace::RefinementStep& s = record_pool_[recorded_];
+  s.step = static_cast<std::uint32_t>(recorded_++);
+  s.direction = record_pool_[chosen].direction;
+  s.ellipsoid = record_pool_[chosen].ellipsoid;
+  s.resultant.clear();
+  s.charges.clear();
+  s.negatives = widened.negatives;
+  s.positives = widened.positives;
+  s.phi = widened.phi;
+}
+
 void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& out,
                            trace::QueryEvent* rec, bool with_charges) {
   out.clear();
   const double* x = graph_.coordinates(v);
+  const bool recording = rec != nullptr;
   if (rec) {
     rec->vertex = v;
     rec->centre.assign(x, x + n_);
@@ -183,97 +278,18 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
     steps_.resize(params_.max_steps + 2,
                   Step{nn::Metric::euclidean(n_), {}, 0, 0, 0, false, {}, 0});
   }
-  // Record steps are filled in place, so their vectors keep their capacity between queries.
-  std::size_t recorded = 0;
-  auto recordStep = [&](Step& step) {
-    if (record_pool_.size() <= recorded) record_pool_.emplace_back();
-    trace::RefinementStep& slot = record_pool_[recorded];
-    slot.step = static_cast<std::uint32_t>(recorded++);
-    record(x, step, direction_, ellipsoid_, with_charges, slot);
-  };
+  recorded_ = 0;
 
-  // Step 0: the ball (the paper's initial force direction of all ones).
   const bool with_invalid = elliptical && params_.invalid_charges;
-  direction_.assign(ones_.begin(), ones_.end());
-  Step* current = &steps_[0];
-  // The ball is the Euclidean metric itself, so that a search that never refines finds exactly
-  // what EIT*'s plain k-NN finds.
-  current->metric = nn::Metric::euclidean(n_);
-  ellipsoid_.model = "axis";
-  ellipsoid_.v.assign(ones_.begin(), ones_.end());
-  ellipsoid_.axis_direction.clear();
-  gather(x, v, current->metric, with_invalid, k_, current->members);
-  score(*current);
-  if (rec) recordStep(*current);
-
-  std::size_t chosen = 0;
-  std::size_t taken = 1;
-  if (elliptical && params_.force) {
-    while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
-      // The previous set's resultant shapes the next ellipsoid.
-      resultant(x, *current);
-      direction_.assign(current->force.begin(), current->force.end());
-      Step& next = steps_[taken];
-      next.metric = shape(direction_, current->coherence, rec ? &ellipsoid_ : nullptr);
-      gather(x, v, next.metric, with_invalid, k_, next.members);
-      score(next);
-      ++refinement_steps_;
-      if (rec) recordStep(next);
-      const bool rose = next.phi > current->phi;
-      // The same members in the same order give the same force to the last bit, so every
-      // further step would repeat this one: a fixed point ends the loop.
-      const bool repeated = sameMembers(next, *current);
-      current = &next;
-      ++taken;
-      if (params_.stop_rule == "rise" && rose) break;  // keep the set before the rise
-      chosen = taken - 1;
-      if (repeated) break;
-    }
-    if (params_.keep == "best") {
-      chosen = 0;
-      for (std::size_t s = 1; s < taken; ++s) {
-        if (steps_[s].phi < steps_[chosen].phi) chosen = s;
-      }
-    }
-  }
+  Step& first = ball(x, v, with_invalid);
+  if (recording) recordStep(x, first, with_charges);
+  const std::size_t chosen =
+      elliptical && params_.force ? refine(x, v, with_invalid, recording, with_charges) : 0;
   if (rec) rec->chosen_step = static_cast<std::uint32_t>(chosen);
 
   if (elliptical && params_.widen_final_query && k_ > 0) {
-    // The authors' final query: far more samples under the kept metric, then only those
-    // that are also among the plain k nearest valid samples.
-    const double wide =
-        std::ceil(std::pow(static_cast<double>(k_), std::log2(static_cast<double>(n_))));
-    const std::size_t k_wide =
-        static_cast<std::size_t>(std::min(wide, static_cast<double>(graph_.sampleCount())));
-    Step& widened = steps_[params_.max_steps + 1];
-    widened.metric = steps_[chosen].metric;
-    gather(x, v, widened.metric, with_invalid, k_wide, widened.members);
-    score(widened);
-    gather(x, v, nn::Metric::euclidean(n_), false, k_, plain_neighbours_);
-    std::vector<VertexId> plain;
-    for (const auto& m : plain_neighbours_) plain.push_back(m.id);
-    std::sort(plain.begin(), plain.end());
-    auto& members = widened.members;
-    members.erase(std::remove_if(members.begin(), members.end(),
-                                 [&](const nn::Neighbour& m) {
-                                   return !std::binary_search(plain.begin(), plain.end(), m.id);
-                                 }),
-                  members.end());
-    keepValid(v, members, out);
-    if (rec) {
-      // Counts only: the widened set can hold every sample of the graph.
-      if (record_pool_.size() <= recorded) record_pool_.emplace_back();
-      trace::RefinementStep& s = record_pool_[recorded];
-      s.step = static_cast<std::uint32_t>(recorded++);
-      s.direction = record_pool_[chosen].direction;
-      s.ellipsoid = record_pool_[chosen].ellipsoid;
-      s.resultant.clear();
-      s.charges.clear();
-      s.negatives = widened.negatives;
-      s.positives = widened.positives;
-      s.phi = widened.phi;
-    }
-  } else if (elliptical && params_.neighbour_set == "valid_k") {
+    widenedNeighbours(x, v, chosen, with_invalid, recording, out);
+  } else if (elliptical && params_.neighbour_set == NeighbourSet::kValidK) {
     gather(x, v, steps_[chosen].metric, false, k_, plain_neighbours_);
     keepValid(v, plain_neighbours_, out);
   } else {
@@ -283,7 +299,7 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
     // The record borrows the pool's steps (moved, so their buffers travel along) until
     // reclaim() gives them back: charge lists keep their capacity from query to query.
     rec->steps.clear();
-    for (std::size_t i = 0; i < recorded; ++i) rec->steps.push_back(std::move(record_pool_[i]));
+    for (std::size_t i = 0; i < recorded_; ++i) rec->steps.push_back(std::move(record_pool_[i]));
     rec->neighbours.assign(out.begin(), out.end());
   }
 }

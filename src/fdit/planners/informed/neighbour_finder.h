@@ -50,6 +50,16 @@ class NeighbourFinder {
     double coherence = 0;
   };
 
+  // The stages of find(): the ball, the refinement loop (returns the kept step), and the
+  // authors' widened final query.
+  Step& ball(const double* x, VertexId v, bool with_invalid);
+  std::size_t refine(const double* x, VertexId v, bool with_invalid, bool recording,
+                     bool with_charges);
+  void widenedNeighbours(const double* x, VertexId v, std::size_t chosen, bool with_invalid,
+                         bool recording, std::vector<VertexId>& out);
+  // Fills the next record slot from a step.
+  void recordStep(const double* x, Step& step, bool with_charges);
+
   void gather(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
               std::size_t k, std::vector<nn::Neighbour>& out);
   void score(Step& step) const;
@@ -77,6 +87,8 @@ class NeighbourFinder {
   std::vector<std::int8_t> signs_;
   trace::Ellipsoid ellipsoid_;
   std::vector<trace::RefinementStep> record_pool_;
+  std::size_t recorded_ = 0;  // record slots filled by the current query
+  std::vector<VertexId> plain_ids_;
 };
 
 }  // namespace fdit::planners

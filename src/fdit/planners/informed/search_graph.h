@@ -41,7 +41,6 @@ class SearchGraph {
   nn::PointIndex& validIndex() { return valid_index_; }
   nn::PointIndex& invalidIndex() { return invalid_index_; }
   std::size_t aliveValidCount() const { return valid_index_.size(); }
-  std::size_t aliveInvalidCount() const { return invalid_index_.size(); }
 
   EdgeMemory& edges() { return edges_; }
   const EdgeMemory& edges() const { return edges_; }

@@ -4,12 +4,13 @@
 #include <limits>
 #include <vector>
 
+#include "fdit/common/infinity.h"
+
 namespace fdit::planners {
 
 // Vertices are the planner's sample ids (trace::SampleId): dense, never reused.
 using VertexId = std::uint32_t;
 constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t kInfiniteEffort = std::numeric_limits<std::uint64_t>::max();
 
 // Saturating sum of efforts: unknown (infinite) effort stays infinite.

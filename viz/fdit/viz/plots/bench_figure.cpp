@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fdit/common/infinity.h"
 #include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/plane_to_pixel.h"
 #include "fdit/viz/slice/svg_canvas.h"
@@ -14,8 +15,6 @@
 
 namespace fdit::viz {
 namespace {
-
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Distinguishable on white and for the common colour blindnesses (Okabe and Ito's set).
 constexpr Rgba kSeriesColours[] = {

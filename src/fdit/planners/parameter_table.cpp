@@ -1,0 +1,114 @@
+#include "fdit/planners/parameter_table.h"
+
+#include <initializer_list>
+#include <utility>
+
+#include "fdit/common/value_text.h"
+
+namespace fdit::planners {
+namespace {
+
+// Upper limits that keep one run's memory and time bounded; the paper's values are far below.
+constexpr std::uint64_t kMaxBatchSize = 1'000'000;
+constexpr std::uint64_t kMaxSparseChecks = 1'000'000;
+constexpr std::uint64_t kMaxRefinementSteps = 100;
+
+ParameterRow flag(const char* name, bool& field) {
+  return {name, "0,1", [name, &field](const std::string& t) { field = readFlag(name, t); },
+          [&field] { return std::string(field ? "1" : "0"); }};
+}
+
+template <class T>
+ParameterRow count(const char* name, T& field, std::uint64_t min, std::uint64_t max) {
+  return {name, "a whole number from " + std::to_string(min) + " to " + std::to_string(max),
+          [name, &field, min, max](const std::string& t) {
+            field = static_cast<T>(readCount(name, t, min, max));
+          },
+          [&field] { return std::to_string(field); }};
+}
+
+ParameterRow real(const char* name, double& field, RealRange range) {
+  return {name, range.describe(),
+          [name, &field, range](const std::string& t) { field = readReal(name, t, range); },
+          [&field] { return formatReal(field); }};
+}
+
+template <class E>
+ParameterRow choice(const char* name, E& field,
+                    std::initializer_list<std::pair<const char*, E>> words) {
+  std::vector<std::pair<const char*, E>> list(words);
+  std::string allowed;
+  for (const auto& w : list) allowed += (allowed.empty() ? "" : ",") + std::string(w.first);
+  return {name, allowed,
+          [name, &field, list](const std::string& t) { field = readChoice(name, t, list); },
+          [&field, list] {
+            for (const auto& [word, value] : list) {
+              if (value == field) return std::string(word);
+            }
+            return std::string();
+          }};
+}
+
+}  // namespace
+
+void setVariant(Variant variant, NeighbourParams& n) {
+  const bool ref = variant == Variant::kReference;
+  // The authors' public implementation: Phi as invalid/valid, stop as soon as Phi rises, at
+  // most three passes, a widened final query intersected with the plain k-NN, 1/r falloff
+  // plus a unit pull to the goal, normalised.
+  n.phi_definition = ref ? PhiDefinition::kRatio : PhiDefinition::kShare;
+  n.stop_rule = ref ? StopRule::kRise : StopRule::kThreshold;
+  n.max_steps = ref ? 3 : 8;
+  n.widen_final_query = ref;
+  n.falloff = ref ? 1 : -1;
+  n.goal_pull = ref;
+  n.normalise = ref;
+}
+
+std::vector<ParameterRow> parameterTable(CoreParams& c, NeighbourParams& n, Variant& variant) {
+  std::vector<ParameterRow> rows{
+      count("samples_per_batch", c.batch_size, 1, kMaxBatchSize),
+      real("rewire_factor", c.rewire_factor, RealRange::above(0)),
+      flag("use_k_nearest", c.use_k_nearest),
+      flag("use_graph_pruning", c.pruning),
+      count("initial_sparse_checks", c.initial_sparse_checks, 1, kMaxSparseChecks),
+      real("suboptimality_factor", c.suboptimality_factor, RealRange::atLeast(1).orInfinity()),
+      count("max_batches", c.max_batches, 0, std::numeric_limits<std::uint32_t>::max()),
+      choice("nn_index", c.nn_index,
+             {{"auto", nn::Structure::kAuto},
+              {"kdtree", nn::Structure::kKdTree},
+              {"scan", nn::Structure::kScan},
+              {"gnat", nn::Structure::kGnat}}),
+      choice("neighbours", n.elliptical, {{"knn", false}, {"elliptical", true}}),
+      flag("invalid_charges", n.invalid_charges),
+      flag("force", n.force),
+      choice("ellipse", n.ellipse,
+             {{"axis", EllipseModel::kAxis}, {"oriented", EllipseModel::kOriented}}),
+      choice("stretch", n.stretch, {{"along", Stretch::kAlong}, {"across", Stretch::kAcross}}),
+      real("v_min", n.v_min, {0, 1, true, false}),
+      real("phi_max", n.phi_max, RealRange::atLeast(0)),
+      count("max_steps", n.max_steps, 0, kMaxRefinementSteps),
+      choice("keep", n.keep, {{"last", KeepRule::kLast}, {"best", KeepRule::kBest}}),
+      flag("reverse_elliptical", n.reverse_elliptical),
+      choice("neighbour_set", n.neighbour_set,
+             {{"charges", NeighbourSet::kCharges}, {"valid_k", NeighbourSet::kValidK}}),
+      choice("phi_definition", n.phi_definition,
+             {{"share", PhiDefinition::kShare}, {"ratio", PhiDefinition::kRatio}}),
+      choice("stop_rule", n.stop_rule,
+             {{"threshold", StopRule::kThreshold}, {"rise", StopRule::kRise}}),
+      real("falloff", n.falloff, RealRange::atLeast(0).orValue(-1)),
+      flag("goal_pull", n.goal_pull),
+      flag("normalise", n.normalise),
+      flag("widen_final_query", n.widen_final_query),
+  };
+  ParameterRow v =
+      choice("variant", variant, {{"paper", Variant::kPaper}, {"reference", Variant::kReference}});
+  v.set = [set = v.set, &variant, &n](const std::string& t) {
+    set(t);
+    setVariant(variant, n);
+  };
+  rows.push_back(std::move(v));
+  return rows;
+}
+
+}  // namespace fdit::planners

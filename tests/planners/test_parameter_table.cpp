@@ -1,0 +1,95 @@
+// The planner's parameters, declared from one table: every value reads back as written, and
+// refusals name the parameter.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "fdit/planners/parameter_table.h"
+
+namespace fdit::planners {
+namespace {
+
+struct Settings {
+  CoreParams core;
+  NeighbourParams neighbours;
+  Variant variant = Variant::kPaper;
+  std::vector<ParameterRow> rows = parameterTable(core, neighbours, variant);
+
+  const ParameterRow& row(const std::string& name) const {
+    for (const auto& r : rows) {
+      if (r.name == name) return r;
+    }
+    throw std::out_of_range(name);
+  }
+};
+
+TEST(ParameterTable, EveryValueReadsBackAsItIsWritten) {
+  Settings s;
+  for (const ParameterRow& r : s.rows) {
+    const std::string text = r.get();
+    r.set(text);
+    EXPECT_EQ(r.get(), text) << r.name;
+    EXPECT_FALSE(r.allowed.empty()) << r.name;
+  }
+}
+
+TEST(ParameterTable, DefaultsAreThePapersSettingsInTheirUsualWords) {
+  Settings s;
+  std::map<std::string, std::string> expected{{"samples_per_batch", "200"},
+                                              {"rewire_factor", "1.001"},
+                                              {"use_k_nearest", "1"},
+                                              {"suboptimality_factor", "inf"},
+                                              {"nn_index", "auto"},
+                                              {"ellipse", "axis"},
+                                              {"stretch", "along"},
+                                              {"v_min", "0.1"},
+                                              {"phi_max", "0.1"},
+                                              {"max_steps", "8"},
+                                              {"keep", "last"},
+                                              {"falloff", "-1"},
+                                              {"variant", "paper"},
+                                              {"neighbours", "knn"}};
+  for (const auto& [name, text] : expected) EXPECT_EQ(s.row(name).get(), text) << name;
+}
+
+TEST(ParameterTable, TypedValuesFollowTheText) {
+  Settings s;
+  s.row("ellipse").set("oriented");
+  s.row("stop_rule").set("rise");
+  s.row("nn_index").set("gnat");
+  s.row("neighbours").set("elliptical");
+  s.row("max_steps").set("100");
+  EXPECT_EQ(s.neighbours.ellipse, EllipseModel::kOriented);
+  EXPECT_EQ(s.neighbours.stop_rule, StopRule::kRise);
+  EXPECT_EQ(s.core.nn_index, nn::Structure::kGnat);
+  EXPECT_TRUE(s.neighbours.elliptical);
+  EXPECT_EQ(s.neighbours.max_steps, 100u);
+  EXPECT_THROW(s.row("max_steps").set("101"), std::invalid_argument);
+  EXPECT_EQ(s.neighbours.max_steps, 100u);  // a refused value changes nothing
+}
+
+TEST(ParameterTable, TheVariantSetsTheAuthorsSwitchesAndBack) {
+  Settings s;
+  s.row("variant").set("reference");
+  EXPECT_EQ(s.variant, Variant::kReference);
+  EXPECT_EQ(s.neighbours.phi_definition, PhiDefinition::kRatio);
+  EXPECT_TRUE(s.neighbours.widen_final_query);
+  EXPECT_EQ(s.row("falloff").get(), "1");
+  s.row("variant").set("paper");
+  EXPECT_EQ(s.neighbours.phi_definition, PhiDefinition::kShare);
+  EXPECT_FALSE(s.neighbours.widen_final_query);
+  EXPECT_EQ(s.row("falloff").get(), "-1");
+}
+
+TEST(ParameterTable, RefusalsNameTheParameterTheTextAndTheRange) {
+  Settings s;
+  try {
+    s.row("v_min").set("1.5");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "v_min: expected a number in (0, 1], got '1.5'");
+  }
+}
+
+}  // namespace
+}  // namespace fdit::planners
