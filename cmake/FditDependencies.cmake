@@ -1,5 +1,5 @@
 # Every dependency is a Debian bookworm package; the names below are the ones that work there
-# (see README "Dependencies").
+# (docs/design.md, "Toolchain facts").
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ompl REQUIRED)
