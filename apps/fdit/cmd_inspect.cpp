@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "fdit/cli/inspect_cli.h"
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/common/rgb_image.h"
 #include "fdit/viz/inspector/inspector_fonts.h"
@@ -49,6 +50,7 @@ void runInspect(const InspectOptions& o) {
   if (!endsWith(o.screenshot, ".png")) {
     throw UsageError("--screenshot " + o.screenshot + ": the screenshot must be a .png file");
   }
+  refuseOutputsOverInputs({{"--screenshot", o.screenshot}}, {{"the input trace", o.trace}});
   const PageSize size = inspectSize(o);
   InspectorSession session(o.trace);
   InspectorState state = initialState(o, session);

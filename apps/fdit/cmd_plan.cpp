@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "fdit/common/output_file.h"
+#include "fdit/common/signal_note.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/planners/registry.h"
 #include "fdit/run/plan_run.h"
@@ -72,14 +73,22 @@ void printHuman(const scene::Scene& scene, const run::RunResult& r, double time_
   if (r.solved) std::cout << "path            " << r.path.size() << " waypoints\n";
 }
 
-void writePath(const std::string& file, const run::RunResult& r) {
-  OutputFile out(file);
+void writePath(OutputFile& out, const run::RunResult& r) {
   out.stream() << std::setprecision(17);
   for (const auto& q : r.path) {
     for (std::size_t i = 0; i < q.size(); ++i) out.stream() << (i ? " " : "") << q[i];
     out.stream() << "\n";
   }
   out.commit();
+}
+
+// No output may replace a file the run reads, nor two outputs share a name.
+void refuseOverwrites(const PlanOptions& o, const scene::Scene& scene) {
+  std::vector<NamedFile> inputs;
+  for (std::size_t i = 0; i < scene.files.size(); ++i) {
+    inputs.push_back({i == 0 ? "the --scene file" : "the URDF the scene reads", scene.files[i]});
+  }
+  refuseOutputsOverInputs({{"--trace", o.trace}, {"--path", o.path_out}}, inputs);
 }
 
 // Checks everything about --trace first, so a mistake leaves no file behind, then creates the
@@ -124,27 +133,42 @@ void runPlan(const PlanOptions& o) {
     return;
   }
   const double time_limit = o.time > 0 ? o.time : scene->time_limit;
+  refuseOverwrites(o, *scene);
+  // Both outputs exist as temporaries from here on and replace their targets only when the
+  // run has finished well; whatever happens, a file already at either name stays as it was.
+  std::unique_ptr<OutputFile> path_file;
+  if (!o.path_out.empty()) path_file = std::make_unique<OutputFile>(o.path_out);
   std::unique_ptr<trace::TraceWriter> trace_writer;
-  if (!o.trace.empty()) trace_writer = openTrace(o, *scene, *planner, time_limit);
+  std::unique_ptr<SignalNote> note;
+  if (!o.trace.empty()) {
+    trace_writer = openTrace(o, *scene, *planner, time_limit);
+    note = std::make_unique<SignalNote>("the trace so far is in " + trace_writer->partialPath() +
+                                        " (it reads up to its last batch)");
+  }
   run::RunResult r;
   try {
     r = run::runPlanner(problem, *planner, {time_limit});
   } catch (...) {
-    if (trace_writer) {  // a run that never ran leaves no trace behind
-      trace_writer.reset();
-      std::remove(o.trace.c_str());
+    if (trace_writer) {
+      planners::attachObserver(*planner, nullptr);
+      if (trace_writer->events() == 0) {
+        trace_writer->discard();  // a run that never ran leaves no trace behind
+      } else {
+        std::cerr << "fdit: the trace so far is in " << trace_writer->keepPartial() << "\n";
+      }
     }
     throw;
   }
   if (trace_writer) {
     planners::attachObserver(*planner, nullptr);
     trace_writer->close();
+    note.reset();
   }
   r.planner = o.planner;
-  if (!o.path_out.empty()) {
+  if (path_file) {
     if (!r.solved)
       throw std::runtime_error("no exact solution, so no path for --path " + o.path_out);
-    writePath(o.path_out, r);
+    writePath(*path_file, r);
   }
   if (o.json) {
     nlohmann::json j = {{"planner", r.planner},

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/scene_checkers.h"
@@ -236,6 +237,11 @@ void runRender3d(const Render3dOptions& o) {
   }
   size.supersample = o.supersample;
   const Inputs in = loadInputs(o);
+  std::vector<NamedFile> inputs{{"the input trace", o.trace}, {"the --path file", o.path_file}};
+  for (std::size_t i = 0; i < in.scene.files.size(); ++i) {
+    inputs.push_back({i == 0 ? "the --scene file" : "the URDF the scene reads", in.scene.files[i]});
+  }
+  refuseOutputsOverInputs({{"--out", o.out}}, inputs);
   if (in.trace) {
     for (const std::string& w : in.trace->warnings()) std::cerr << "fdit: warning: " << w << "\n";
   }

@@ -1,7 +1,6 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +8,7 @@
 
 #include "commands.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/trace/json_codec.h"
 #include "fdit/trace/replay.h"
@@ -229,10 +229,7 @@ struct ConvertOptions {
 
 void runConvert(const ConvertOptions& o) {
   traceFormatForPath(o.out);  // a bad extension is a usage error before anything is written
-  std::error_code ec;
-  if (std::filesystem::equivalent(o.in, o.out, ec)) {
-    throw UsageError("convert would overwrite its input " + o.in + "; choose another output");
-  }
+  refuseOutputsOverInputs({{"the output", o.out}}, {{"the input trace", o.in}});
   TraceReader reader(o.in);
   TraceWriterOptions options;
   options.detail = parseDetail(o.detail.empty() ? reader.header().detail : o.detail);
@@ -241,17 +238,17 @@ void runConvert(const ConvertOptions& o) {
   }
   Record r;
   std::uint64_t n = 0;
+  TraceWriter writer(o.out, reader.header(), options);
   try {
-    TraceWriter writer(o.out, reader.header(), options);
     while (reader.next(r)) {
       writer.write(r.event);
       ++n;
     }
-    writer.close();
   } catch (...) {
-    std::remove(o.out.c_str());  // a damaged input leaves no half-converted output
+    writer.discard();  // a damaged input leaves no half-converted output, and OUT as it was
     throw;
   }
+  writer.close();
   std::cout << "wrote " << o.out << ": " << n << " records";
   if (reader.truncated()) {
     std::cout << " (the input is truncated after byte " << reader.truncatedAt()

@@ -6,11 +6,28 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <filesystem>
+
 #include "fdit/common/input_error.h"
 #include "support/trace_fixture.h"
 
 namespace fdit::trace {
 namespace {
+
+// The one temporary "<path>.<random>.partial" a writer left beside `path`; "" if not one.
+std::string partialBeside(const std::string& path) {
+  const std::filesystem::path target(path);
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::directory_iterator(target.parent_path())) {
+    const std::string name = e.path().filename().string();
+    const std::string stem = target.filename().string() + ".";
+    if (name.rfind(stem, 0) == 0 && name.size() > stem.size() + 8 &&
+        name.compare(name.size() - 8, 8, ".partial") == 0) {
+      found.push_back(e.path().string());
+    }
+  }
+  return found.size() == 1 ? found[0] : "";
+}
 
 class Truncation : public TraceTest, public ::testing::WithParamInterface<std::string> {};
 
@@ -82,7 +99,8 @@ TEST_F(TraceTest, AWholeTraceIsNotTruncated) {
 }
 
 // The child writes a batch (flushed), then queries (buffered, never flushed), then dies by
-// SIGKILL: the file must hold exactly the header and the batch.
+// SIGKILL: the trace's name is still free, and the .partial beside it holds exactly the header
+// and the batch.
 TEST_F(TraceTest, AWriterKilledBySigkillLeavesItsFlushedRecords) {
   for (const auto& ext : allExtensions()) {
     const std::string path = file("killed" + ext);
@@ -102,8 +120,11 @@ TEST_F(TraceTest, AWriterKilledBySigkillLeavesItsFlushedRecords) {
     int status = 0;
     waitpid(child, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << ext;
+    EXPECT_FALSE(std::filesystem::exists(path)) << ext;
+    const std::string partial = partialBeside(path);
+    ASSERT_FALSE(partial.empty()) << ext;
     bool truncated = false;
-    const auto got = readAll(path, &truncated);
+    const auto got = readAll(partial, &truncated);
     ASSERT_EQ(got.size(), 1u) << ext;
     EXPECT_TRUE(std::holds_alternative<BatchEvent>(got[0].event));
     EXPECT_TRUE(truncated) << ext;
@@ -155,8 +176,9 @@ TEST_F(TraceTest, AWriteErrorOnTheWriterThreadReachesTheCaller) {
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_FALSE(std::filesystem::exists(path));  // never renamed into place
   bool truncated = false;
-  EXPECT_GT(readAll(path, &truncated).size(), 0u);  // what was written still reads
+  EXPECT_GT(readAll(partialBeside(path), &truncated).size(), 0u);  // what was written reads
   EXPECT_TRUE(truncated);
 }
 

@@ -1,13 +1,27 @@
 #pragma once
 
+// Writing a user's output so that no failure loses a file (README, "Limits and safety"):
+// the bytes go to a temporary of a name no other run uses, beside the target (so the final
+// rename stays in one file system), and only a complete file is renamed over the target. A
+// failure removes nothing but that temporary; the file that was there before stays as it was.
+
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace fdit {
 
-// An output file that appears under its name only when complete: the bytes go to
-// "<path>.partial", commit() renames that onto <path>, and an OutputFile destroyed without
-// commit() (an error, an exception) removes the partial file. A failed run leaves nothing behind.
+// Creates a new, empty file "<target>.<random>.partial" beside `target` (exclusively: two runs
+// never share one) and returns its name. Throws UsageError when it cannot be created (no such
+// folder, no permission) or when `target` is a folder.
+std::string claimTemporaryBeside(const std::string& target);
+
+// Renames `temporary` over `target`; throws UsageError naming both when that fails.
+void renameOver(const std::string& temporary, const std::string& target);
+
+// An output file that appears under its name only when complete: the bytes go to a temporary
+// beside it (claimTemporaryBeside), commit() renames that onto the target, and an OutputFile
+// destroyed without commit() (an error, an exception) removes the temporary.
 class OutputFile {
  public:
   explicit OutputFile(std::string path);
@@ -17,7 +31,8 @@ class OutputFile {
 
   std::ostream& stream() { return out_; }
   const std::string& path() const { return path_; }
-  // Flushes, closes and renames; throws std::runtime_error when any of it fails.
+  const std::string& temporaryPath() const { return partial_; }
+  // Flushes, closes and renames; throws UsageError when any of it fails (a full disk, ...).
   void commit();
 
  private:
@@ -26,5 +41,20 @@ class OutputFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+// A file a command reads or writes and what it is to the user: for outputs the option that
+// names it ("--out"), for inputs a phrase ("the --scene file", "the URDF the scene reads").
+struct NamedFile {
+  std::string role;
+  std::string path;
+};
+
+// Throws UsageError when an output is one of the inputs — the same file by device and inode,
+// so through symbolic and hard links too — or when two outputs name the same file, e.g.
+// "--path corridor.yaml would replace the --scene file; an output never replaces an input, so
+// choose another name". Empty paths
+// are skipped. Call it before any work, with every file the command reads and writes.
+void refuseOutputsOverInputs(const std::vector<NamedFile>& outputs,
+                             const std::vector<NamedFile>& inputs);
 
 }  // namespace fdit

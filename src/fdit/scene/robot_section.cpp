@@ -52,13 +52,15 @@ std::string readUrdfFile(const YamlAccess& y, const YAML::Node& node, const std:
   return text.str();
 }
 
-void readUrdf(const YamlAccess& y, const YAML::Node& section, robot::RobotTask& task) {
+void readUrdf(const YamlAccess& y, const YAML::Node& section, robot::RobotTask& task,
+              std::vector<std::string>& files) {
   const YAML::Node file = section["urdf"], text = section["urdf_text"];
   if (file && text) y.fail(text, "give either urdf (a file) or urdf_text, not both");
   if (file) {
     const std::string name = y.text(file, "robot urdf");
     const std::string path = !name.empty() && name[0] == '/' ? name : folderOf(y.file()) + name;
     task.urdf_text = readUrdfFile(y, file, path);
+    files.push_back(path);
     task.model =
         robot::RobotModel::fromUrdf(task.urdf_text, path);  // its errors name the URDF file
   } else if (text) {
@@ -188,7 +190,7 @@ void readRobotSection(const YamlAccess& y, const YAML::Node& root, Scene& scene)
   y.requireMap(section, "the robot section");
   y.checkKeys(section, {"urdf", "urdf_text", "world", "carried"}, "the robot section");
   auto task = std::make_shared<robot::RobotTask>();
-  readUrdf(y, section, *task);
+  readUrdf(y, section, *task, scene.files);
   if (section["world"]) readWorld(y, section["world"], *task);
   if (section["carried"]) readCarried(y, section["carried"], *task);
   fitScene(y, root, task->model, scene);

@@ -28,6 +28,9 @@ struct Scene {
   std::string description;
   std::string source_path;  // the file it was loaded from; empty when built in code
   std::string source_hash;  // contentHash() of that file's bytes
+  // Every file the scene was read from: the scene file, a URDF it names. Commands refuse to
+  // write an output over any of them.
+  std::vector<std::string> files;
 
   std::size_t dimension = 0;
   std::vector<double> lower;  // bounds, one per axis

@@ -292,7 +292,9 @@ Scene loadSceneFile(const std::string& path, const SceneLoadOptions& options) {
                      std::string("cannot read the scene file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
-  return loadSceneText(text.str(), path, options);
+  Scene s = loadSceneText(text.str(), path, options);
+  s.files.insert(s.files.begin(), path);
+  return s;
 }
 
 std::string sceneToYaml(const Scene& s) {

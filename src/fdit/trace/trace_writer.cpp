@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/trace/binary_codec.h"
 #include "fdit/trace/json_codec.h"
@@ -22,8 +23,11 @@ namespace fdit::trace {
 // system before it returns (no stdio buffering left behind), so SIGKILL loses nothing written.
 class TraceSink {
  public:
-  TraceSink(const std::string& path, const TraceFormat& format, int level) : path_(path) {
-    file_ = std::fopen(path.c_str(), "wb");
+  // Writes into `temporary`; `path` (the trace's final name) is what messages name.
+  TraceSink(const std::string& path, const std::string& temporary, const TraceFormat& format,
+            int level)
+      : path_(path) {
+    file_ = std::fopen(temporary.c_str(), "wb");
     if (!file_) {
       throw UsageError("cannot write trace " + path + ": " + std::strerror(errno));
     }
@@ -55,7 +59,7 @@ class TraceSink {
       size = n;
     }
     if (std::fwrite(data, 1, size, file_) != size || std::fflush(file_) != 0) {
-      throw std::runtime_error("error writing trace " + path_ + ": " + std::strerror(errno));
+      throw UsageError("error writing trace " + path_ + ": " + std::strerror(errno));
     }
   }
 
@@ -63,8 +67,7 @@ class TraceSink {
     if (!file_) return;
     const int r = std::fclose(file_);
     file_ = nullptr;
-    if (r != 0)
-      throw std::runtime_error("error closing trace " + path_ + ": " + std::strerror(errno));
+    if (r != 0) throw UsageError("error closing trace " + path_ + ": " + std::strerror(errno));
   }
 
  private:
@@ -106,12 +109,12 @@ TraceFormat traceFormatForPath(const std::string& path) {
 // ask for one and whenever the buffer passes flush_bytes. Used by one thread at a time.
 class RecordEncoder {
  public:
-  RecordEncoder(const std::string& path, const TraceFormat& format,
+  RecordEncoder(const std::string& path, const std::string& temporary, const TraceFormat& format,
                 const TraceWriterOptions& options, const Header& header)
       : format_(format),
         flush_bytes_(options.flush_bytes),
         encode_{options.detail == TraceDetail::kFull},
-        sink_(path, format, options.zstd_level) {
+        sink_(path, temporary, format, options.zstd_level) {
     if (format_.encoding == Encoding::kJsonLines) {
       appendJson(buffer_, header);
     } else {
@@ -245,16 +248,28 @@ TraceWriter::TraceWriter(const std::string& path, Header header, const TraceWrit
     : path_(path),
       header_(std::move(header)),
       options_(options),
-      format_(traceFormatForPath(path)) {
+      format_(traceFormatForPath(path)),
+      partial_(claimTemporaryBeside(path)),
+      exceptions_at_start_(std::uncaught_exceptions()) {
   header_.schema = kSchema;
   header_.detail = detailName(options_.detail);
-  encoder_ = std::make_unique<RecordEncoder>(path, format_, options_, header_);
+  try {
+    encoder_ = std::make_unique<RecordEncoder>(path_, partial_, format_, options_, header_);
+  } catch (...) {
+    std::remove(partial_.c_str());
+    throw;
+  }
   if (options_.background) worker_ = std::make_unique<EncoderThread>(*encoder_);
 }
 
 TraceWriter::~TraceWriter() {
   try {
-    close();
+    // Unwinding an exception: the run failed, so the trace stays a .partial beside the target.
+    if (std::uncaught_exceptions() > exceptions_at_start_) {
+      keepPartial();
+    } else {
+      close();
+    }
   } catch (const std::exception&) {
     // Destructors must not throw; close() is there for callers who want to know.
   }
@@ -262,7 +277,7 @@ TraceWriter::~TraceWriter() {
 
 template <class E>
 void TraceWriter::add(const E& e, bool flush_now) {
-  if (!encoder_) throw std::runtime_error("trace " + path_ + " is already closed");
+  if (state_ != State::kOpen) throw std::runtime_error("trace " + path_ + " is already closed");
   const std::uint64_t seq = seq_++;
   if (worker_) {
     Record r;
@@ -298,13 +313,12 @@ void TraceWriter::write(const Event& e) {
 }
 
 void TraceWriter::flush() {
-  if (!encoder_) return;
+  if (state_ != State::kOpen) return;
   if (worker_) worker_->drain();
   encoder_->flush();
 }
 
-void TraceWriter::close() {
-  if (!encoder_) return;
+void TraceWriter::finish() {
   std::exception_ptr failure;
   try {
     if (worker_) worker_->drain();
@@ -319,6 +333,38 @@ void TraceWriter::close() {
   }
   encoder_.reset();
   if (failure) std::rethrow_exception(failure);
+}
+
+void TraceWriter::close() {
+  if (state_ != State::kOpen) return;
+  try {
+    finish();
+    renameOver(partial_, path_);
+  } catch (...) {
+    state_ = State::kKept;  // what reached the file still reads, under the temporary's name
+    throw;
+  }
+  state_ = State::kCommitted;
+}
+
+const std::string& TraceWriter::keepPartial() {
+  if (state_ == State::kOpen) {
+    state_ = State::kKept;
+    finish();
+  }
+  return partial_;
+}
+
+void TraceWriter::discard() {
+  if (state_ == State::kOpen) {
+    try {
+      finish();
+    } catch (const std::exception&) {
+      // Being thrown away: a write error no longer matters.
+    }
+  }
+  if (state_ != State::kCommitted) std::remove(partial_.c_str());
+  state_ = State::kDiscarded;
 }
 
 }  // namespace fdit::trace

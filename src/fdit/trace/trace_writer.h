@@ -4,8 +4,8 @@
 // the file name: .jsonl (JSON Lines), .jsonl.zst (the same, zstd-compressed), .fdtrace (fdit
 // binary), .fdtrace.zst. Records are buffered and handed to the operating system at every
 // batch, solution and end record and whenever the buffer passes `flush_bytes`, so a run killed
-// with SIGKILL leaves a file that reads up to its last flush. Compressed files end a zstd frame
-// at every flush, which is also where a reader can start decompressing. Optionally encoding,
+// with SIGKILL leaves a .partial file that reads up to its last flush. Compressed files end a zstd
+// frame at every flush, which is also where a reader can start decompressing. Optionally encoding,
 // compression and writing run on the writer's own thread, beside the planner.
 
 #include <cstdint>
@@ -43,13 +43,19 @@ struct TraceWriterOptions {
 class RecordEncoder;
 class EncoderThread;
 
+// The trace is written into a temporary beside its name ("<path>.<random>.partial", never the
+// same for two runs) and renamed onto `path` only by close(): a file already there stays as it
+// was until the run is complete, and a run that crashes or is killed leaves the readable
+// .partial (up to its last flush) instead.
 class TraceWriter : public PlannerObserver {
  public:
-  // Creates (or replaces) the file and writes the header; its `schema` and `detail` are set
-  // from this build and `options`. Throws UsageError for an unknown extension or a file that
-  // cannot be created, std::runtime_error when writing fails later.
+  // Creates the temporary and writes the header; its `schema` and `detail` are set from this
+  // build and `options`. Throws UsageError for an unknown extension or a file that cannot be
+  // created, UsageError naming the trace when writing fails later.
   TraceWriter(const std::string& path, Header header, const TraceWriterOptions& options = {});
-  ~TraceWriter() override;  // flushes; errors there are dropped (call close() to see them)
+  // Destroyed normally, it close()s (errors there are dropped: call close() to see them);
+  // destroyed while an exception unwinds, it keepPartial()s.
+  ~TraceWriter() override;
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
@@ -62,23 +68,35 @@ class TraceWriter : public PlannerObserver {
   // Any event, numbered like the others (what `fdit trace convert` uses).
   void write(const Event& e);
 
-  // Hands everything buffered to the operating system. Throws std::runtime_error on failure.
+  // Hands everything buffered to the operating system. Throws on failure.
   void flush();
-  // flush() and close the file; later events throw. Rethrows a write error of the encoder
-  // thread.
+  // Flushes, closes and renames the temporary onto the trace's name; later events throw.
+  // Rethrows a write error (of the encoder thread too); the temporary then stays.
   void close();
+  // Flushes and closes but leaves the trace under its temporary name, which it returns.
+  const std::string& keepPartial();
+  // Closes and removes the temporary (unless close() already renamed it).
+  void discard();
 
+  const std::string& path() const { return path_; }
+  const std::string& partialPath() const { return partial_; }
   const Header& header() const { return header_; }
   std::uint64_t events() const { return seq_; }
 
  private:
+  enum class State { kOpen, kCommitted, kKept, kDiscarded };
+
   template <class E>
   void add(const E& e, bool flush_now);
+  void finish();  // drains the thread, flushes and closes the file
 
   std::string path_;
   Header header_;
   TraceWriterOptions options_;
   TraceFormat format_;
+  std::string partial_;
+  int exceptions_at_start_;
+  State state_ = State::kOpen;
   std::unique_ptr<RecordEncoder> encoder_;
   std::unique_ptr<EncoderThread> worker_;  // set when options.background
   std::uint64_t seq_ = 0;

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/render/html_stepper.h"
 #include "fdit/viz/render/option_text.h"
@@ -41,6 +42,7 @@ void write(const std::string& path, Draw draw) {
 }
 
 void write(const SliceFrame& frame, const RenderRequest& r, const std::string& path) {
+  refuseOutputsOverInputs({{"--out", path}}, {{"the input trace", r.trace}});  // FILE-step0.png too
   write(path, [&](bool png) {
     png ? writeSlicePng(frame, r.figure, path, r.dpi) : writeSliceSvg(frame, r.figure, path);
   });
@@ -176,6 +178,7 @@ SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
 
 RenderResult renderTrace(const RenderRequest& r) {
   const ImageFormat format = imageFormatOf(r.out);  // before the trace is read
+  refuseOutputsOverInputs({{"--out", r.out}}, {{"the input trace", r.trace}});
   if (format == ImageFormat::kHtml && r.row) {
     throw UsageError(
         "--row draws one image; write it as .png or .svg (an .html page steps "

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fdit/common/output_file.h"
+#include "fdit/common/usage_error.h"
+
+namespace fdit {
+namespace {
+
+namespace fs = std::filesystem;
+
+class OutputFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fdit-output-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::size_t entries() const {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+  fs::path dir_;
+};
+
+TEST_F(OutputFileTest, AppearsOnlyWhenCommittedAndReplacesTheOldFileWhole) {
+  const std::string path = file("out.txt");
+  std::ofstream(path) << "old";
+  {
+    OutputFile out(path);
+    out.stream() << "new";
+    EXPECT_EQ(slurp(path), "old");
+    EXPECT_EQ(fs::path(out.temporaryPath()).parent_path(), dir_);
+    out.commit();
+  }
+  EXPECT_EQ(slurp(path), "new");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(OutputFileTest, AFailureLeavesTheOldFileAndRemovesOnlyItsTemporary) {
+  const std::string path = file("out.txt");
+  std::ofstream(path) << "old";
+  {
+    OutputFile out(path);
+    out.stream() << "half";
+  }
+  EXPECT_EQ(slurp(path), "old");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(OutputFileTest, TwoWritersOfOneNameUseTwoTemporaries) {
+  OutputFile a(file("x")), b(file("x"));
+  EXPECT_NE(a.temporaryPath(), b.temporaryPath());
+}
+
+TEST_F(OutputFileTest, AFolderOrAMissingFolderIsAUsageError) {
+  EXPECT_THROW(OutputFile(dir_.string()), UsageError);
+  EXPECT_THROW(OutputFile(file("no/such/x.txt")), UsageError);
+}
+
+TEST_F(OutputFileTest, AnOutputThatIsAnInputIsRefusedThroughLinksToo) {
+  const std::string scene = file("scene.yaml");
+  std::ofstream(scene) << "x";
+  fs::create_symlink(scene, file("soft.yaml"));
+  fs::create_hard_link(scene, file("hard.yaml"));
+  const std::vector<NamedFile> in{{"the --scene file", scene}};
+  for (const std::string& out :
+       {scene, file("soft.yaml"), file("hard.yaml"), (dir_ / "." / "scene.yaml").string()}) {
+    try {
+      refuseOutputsOverInputs({{"--path", out}}, in);
+      FAIL() << out;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("--path " + out + " would replace the --scene file"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_NO_THROW(refuseOutputsOverInputs({{"--path", file("other.txt")}}, in));
+  EXPECT_NO_THROW(refuseOutputsOverInputs({{"--path", ""}}, in));
+}
+
+TEST_F(OutputFileTest, TwoOutputsOfOneNameAreRefusedEvenBeforeTheyExist) {
+  try {
+    refuseOutputsOverInputs({{"--trace", file("a")}, {"--path", (dir_ / "." / "a").string()}}, {});
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("is also the --trace file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace fdit
