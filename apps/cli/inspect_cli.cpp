@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "fdit/cli/number_checks.h"
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/replay/query_pick.h"
 
@@ -11,10 +12,14 @@ void addInspectOptions(CLI::App& app, viz::InspectOptions& o) {
   app.add_option("trace", o.trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();
   auto* moments = app.add_option_group("moment", "Where to start (default: the end of the run)");
-  auto* query = moments->add_option("--query", o.query, "Query N, at its chosen step");
-  auto* pick = moments->add_option("--pick", o.pick, "The query a rule finds: " + viz::pickRuleNames());
-  moments->add_option("--step", o.step, "Refinement step S of the query, 0-based");
-  auto* batch = moments->add_option("--batch", o.batch, "The state once batch B is done");
+  auto* query =
+      moments->add_option("--query", o.query, "Query N, at its chosen step")->check(wholeNumber(0));
+  auto* pick =
+      moments->add_option("--pick", o.pick, "The query a rule finds: " + viz::pickRuleNames());
+  moments->add_option("--step", o.step, "Refinement step S of the query, 0-based")
+      ->check(wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));
+  auto* batch = moments->add_option("--batch", o.batch, "The state once batch B is done")
+                    ->check(wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));
   query->excludes(pick)->excludes(batch);
   pick->excludes(batch);
 
@@ -34,7 +39,7 @@ void addInspectOptions(CLI::App& app, viz::InspectOptions& o) {
   app.add_option("--frames", o.frames,
                  "Frames to draw before the screenshot or exit (default: 3 for a screenshot; "
                  "a window runs until closed)")
-      ->check(CLI::Range(1, 100000));
+      ->check(wholeNumber(1, 100000));
 }
 
 }  // namespace fdit::cli

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/signal_note.h"
 #include "fdit/common/usage_error.h"
@@ -205,17 +206,20 @@ void addPlanCommand(CLI::App& app) {
       app.add_subcommand("plan", "Plan on a scene with one planner and print the result");
   cmd->add_option("--scene", o->scene, "Scene file (scenes/*.yaml)")->required();
   cmd->add_option("--instance", o->instance, "Generator instance, 1..N (random_rectangles scenes)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, std::numeric_limits<int>::max()));
   std::string names;
   for (const auto& p : planners::plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
   cmd->add_option("--planner", o->planner, "Planner, one of:" + names)->capture_default_str();
   cmd->add_option("--time", o->time, "Time limit in seconds (default: the scene's)")
-      ->check(CLI::PositiveNumber);
+      ->check(realNumber({0, kMaxSeconds, true, false}));
   cmd->add_option("--batches", o->batches,
                   "Stop after this many batches whatever the time (the reproducible mode; "
                   "--time still bounds the run)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Random seed; same seed and inputs, same run")
+      ->check(wholeNumber(1, std::numeric_limits<std::uint32_t>::max()));
+  cmd->add_option("--seed", o->seed,
+                  "Random seed, 1 to 4294967295 (OMPL reads 0 as 'no seed'); same seed and "
+                  "inputs, same run")
+      ->check(wholeNumber(1, std::numeric_limits<std::uint32_t>::max()))
       ->capture_default_str();
   cmd->add_option("--set", o->sets, "Planner parameter name=value (repeatable; see --list-params)");
   cmd->add_option("--path", o->path_out, "Write the solution path, one waypoint per line");

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/render/render_request.h"
@@ -85,12 +86,15 @@ void addRenderCommand(CLI::App& app) {
       ->required();
 
   auto* moments = cmd->add_option_group("moment", "Which moment (default: --final)");
-  auto* query = moments->add_option("--query", o->query, "Query N, with one of its steps");
+  auto* query = moments->add_option("--query", o->query, "Query N, with one of its steps")
+                    ->check(cli::wholeNumber(0));
   auto* pick =
       moments->add_option("--pick", o->pick, "Find the query by a rule: " + pickRuleNames());
-  moments->add_option("--step", o->step,
-                      "Refinement step S of the query, 0-based (default: "
-                      "the chosen step, whose charges became the neighbours)");
+  moments
+      ->add_option("--step", o->step,
+                   "Refinement step S of the query, 0-based (default: "
+                   "the chosen step, whose charges became the neighbours)")
+      ->check(cli::wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));
   moments->add_flag("--all-steps", o->all_steps,
                     "One image per step of the query: FILE-step0.png, FILE-step1.png, ...");
   moments->add_flag("--row", o->row,
@@ -98,12 +102,14 @@ void addRenderCommand(CLI::App& app) {
                     "scale (the paper's Fig. 3); --size is each panel's");
   moments->add_option("--steps", o->steps,
                       "With --row or --all-steps: these steps only, e.g. 0,2,4 (default: all)");
-  auto* batch = moments->add_option("--batch", o->batch, "The state once batch B is done");
+  auto* batch = moments->add_option("--batch", o->batch, "The state once batch B is done")
+                    ->check(cli::wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));
   auto* all_batches =
       moments->add_flag("--all-batches", o->all_batches,
                         "The state after every batch: FILE-batch1.png, ... (or one .html page)");
   auto* time =
-      moments->add_option("--time", o->time, "The state at T seconds (batch and solution times)");
+      moments->add_option("--time", o->time, "The state at T seconds (batch and solution times)")
+          ->check(cli::realNumber(RealRange::atLeast(0).orInfinity()));
   auto* final = moments->add_flag("--final", o->final, "The state at the end of the trace");
   query->excludes(pick);
   for (CLI::Option* a : {query, pick}) a->excludes(batch)->excludes(time)->excludes(final);
@@ -120,7 +126,8 @@ void addRenderCommand(CLI::App& app) {
                    "else the start)");
   look->add_option("--slab", o->slab,
                    "Half-width of the slab drawn in full (default: 5 % of "
-                   "the mean extent)");
+                   "the mean extent)")
+      ->check(cli::realNumber(RealRange::atLeast(0)));
   look->add_option("--off-slab", o->off_slab, "fade or hide samples off the slab");
   look->add_option("--zoom", o->zoom,
                    "bounds (default), query (the step's ellipse and charges) or steps (those of "
@@ -129,7 +136,8 @@ void addRenderCommand(CLI::App& app) {
                    "Plot window x0,y0,x1,y1 in plane coordinates (--window=-1,... for a "
                    "negative first number)");
   look->add_option("--arrows", o->arrows, "Charge arrow lengths: log (default) or linear");
-  look->add_option("--arrow-decades", o->arrow_decades, "Decades the log arrow scale spans");
+  look->add_option("--arrow-decades", o->arrow_decades, "Decades the log arrow scale spans")
+      ->check(cli::realNumber({0, 300, true, false}));
   std::string names;
   for (const std::string& n : layerNames()) names += (names.empty() ? "" : ", ") + n;
   look->add_option("--layers", o->layers,
@@ -137,8 +145,10 @@ void addRenderCommand(CLI::App& app) {
                    "not read as an option); names alone switch on exactly those. Layers: " +
                        names + " (measures is off by default)");
   look->add_option("--size", o->size, "Page WIDTHxHEIGHT in px (default 1200x1200)");
-  look->add_option("--font-scale", o->font_scale, "Text size factor (default 1)");
-  look->add_option("--dpi", o->dpi, "PNG resolution: 96 is one pixel a px (default)");
+  look->add_option("--font-scale", o->font_scale, "Text size factor (default 1)")
+      ->check(cli::realNumber({0, 100, true, false}));
+  look->add_option("--dpi", o->dpi, "PNG resolution: 96 is one pixel a px (default)")
+      ->check(cli::realNumber({10, 2400}));
   look->add_option("--title", o->title, "A first caption line");
   cmd->callback([o] { runRender(*o); });
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
@@ -288,7 +289,9 @@ void addRender3dCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--solution", o->solution,
                   "Which of the trace's solutions gives the path: 1 the first, ... (default: "
-                  "the last)");
+                  "the last)")
+      ->check(cli::wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));  // 0: checkOptions
+  // --along is checked in checkOptions, which also refuses NaN.
   cmd->add_option("--along", o->along,
                   "Where the transition lies along the path by joint-space length, 0 (start) "
                   "to 1 (goal); default 0.5");
@@ -303,10 +306,10 @@ void addRender3dCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--supersample", o->supersample, "Anti-aliasing: render N times larger, average")
-      ->check(CLI::Range(1, 8))
+      ->check(cli::wholeNumber(1, 8))
       ->capture_default_str();
   cmd->add_option("--ghosts", o->ghosts, "Translucent copies along the path (--config path)")
-      ->check(CLI::Range(2, 200))
+      ->check(cli::wholeNumber(2, 200))
       ->capture_default_str();
   cmd->add_flag("--no-highlight", o->no_highlight, "Do not draw colliding bodies red");
   cmd->add_flag("--no-grid", o->no_grid, "Leave out the ground grid");

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/rng.h"
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/scene/scene_file.h"
@@ -57,9 +58,9 @@ void addSceneCommand(CLI::App& app) {
   CLI::App* check = scene->add_subcommand("check", "Load and check a scene, print a summary");
   check->add_option("file", o->file, "Scene file")->required();
   check->add_option("--instance", o->instance, "Generator instance, 1..N")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::wholeNumber(1, std::numeric_limits<int>::max()));
   check->add_option("--samples", o->samples, "Samples for the free-fraction estimate")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::wholeNumber(1, 100'000'000))
       ->capture_default_str();
   check->callback([o] { runSceneCheck(*o); });
 }

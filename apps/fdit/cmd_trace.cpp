@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
@@ -339,9 +340,11 @@ void addTraceCommand(CLI::App& app) {
   CLI::App* q =
       trace->add_subcommand("query", "Print one neighbour query (or one of its steps) as JSON");
   q->add_option("file", query->file, "Trace file")->required();
-  q->add_option("--query", query->query, "Query number (as in the query field)")->required();
+  q->add_option("--query", query->query, "Query number (as in the query field)")
+      ->check(wholeNumber(0))
+      ->required();
   q->add_option("--step", query->step, "Only this refinement step, 0-based")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber(0, std::numeric_limits<int>::max()));
   q->callback([query] { runQuery(*query); });
 }
 

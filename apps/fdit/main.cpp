@@ -21,9 +21,11 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0 and a command's own exit code (CLI::RuntimeError, e.g.
-    // `trace validate`) stands; CLI11's parse errors (codes 100 and up) are usage errors: 2.
-    const int code = app.exit(e);
-    return code >= 100 ? 2 : code;
+    // `trace validate`) stands; CLI11's parse errors (codes 100 and up) are usage errors: one
+    // line, exit code 2.
+    if (e.get_exit_code() < 100) return app.exit(e);
+    std::cerr << "fdit: error: " << e.what() << " (--help lists the options)\n";
+    return 2;
   } catch (const fdit::InputError& e) {
     std::cerr << "fdit: error: " << e.what() << "\n";
     return 2;

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 
 #include "fdit/common/usage_error.h"
+#include "fdit/common/value_text.h"
 #include "fdit/planners/baselines.h"
 #include "fdit/planners/force_informed_trees.h"
 
@@ -44,6 +46,45 @@ std::string knownNames() {
   std::string s;
   for (const auto& e : entries()) s += (s.empty() ? "" : ", ") + e.info.name;
   return s;
+}
+
+// An OMPL parameter's range suggestion "lo:step:hi" as [lo, hi]; false if it is not one.
+bool suggestedRange(const std::string& suggestion, double& lo, double& hi) {
+  const auto first = suggestion.find(':'), last = suggestion.rfind(':');
+  if (first == std::string::npos || first == last) return false;
+  try {
+    lo = std::stod(suggestion.substr(0, first));
+    hi = std::stod(suggestion.substr(last + 1));
+  } catch (const std::exception&) {
+    return false;
+  }
+  return lo <= hi;
+}
+
+// An OMPL baseline's value read as strictly as ours (fdit/common/value_text.h), by the
+// parameter's type and within the range OMPL declares for it, before OMPL's own lexical cast
+// (which reads "nan", "2" as true and wraps "-5"). Returns the text to give OMPL.
+std::string strictOmplValue(ompl::base::GenericParam& param, const std::string& name,
+                            const std::string& value) {
+  namespace ob = ompl::base;
+  if (dynamic_cast<ob::SpecificParam<bool>*>(&param)) return readFlag(name, value) ? "1" : "0";
+  double lo = 0, hi = 0;
+  const bool ranged = suggestedRange(param.getRangeSuggestion(), lo, hi);
+  const auto whole = [&](std::uint64_t max) {
+    const auto min = ranged && lo > 0 ? static_cast<std::uint64_t>(lo) : 0;
+    if (ranged && hi >= 0 && hi < static_cast<double>(max)) max = static_cast<std::uint64_t>(hi);
+    return std::to_string(readCount(name, value, min, max));
+  };
+  if (dynamic_cast<ob::SpecificParam<unsigned int>*>(&param)) {
+    return whole(std::numeric_limits<unsigned int>::max());
+  }
+  if (dynamic_cast<ob::SpecificParam<std::size_t>*>(&param)) {
+    return whole(std::numeric_limits<std::uint32_t>::max());
+  }
+  if (dynamic_cast<ob::SpecificParam<double>*>(&param)) {
+    return formatReal(readReal(name, value, ranged ? RealRange::between(lo, hi) : RealRange{}));
+  }
+  return value;  // a type our baselines do not have: OMPL's own reading
 }
 
 std::vector<std::string> parameterNames(const ompl::base::Planner& planner) {
@@ -86,10 +127,16 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
     }
     return;
   }
+  std::string text;
+  try {
+    text = strictOmplValue(planner.params()[name], name, value);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("planner " + planner.getName() + ": " + e.what());
+  }
   // OMPL logs its own warning for a value it cannot parse; ours below says it better.
   const auto level = ompl::msg::getLogLevel();
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  const bool accepted = planner.params().setParam(name, value);
+  const bool accepted = planner.params().setParam(name, text);
   ompl::msg::setLogLevel(level);
   if (!accepted) {
     const std::string range = planner.params()[name].getRangeSuggestion();
