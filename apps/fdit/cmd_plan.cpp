@@ -14,6 +14,7 @@
 #include "fdit/common/output_file.h"
 #include "fdit/common/signal_note.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/nn/metric.h"
 #include "fdit/planners/registry.h"
 #include "fdit/run/plan_run.h"
 #include "fdit/scene/scene_file.h"
@@ -22,6 +23,9 @@
 
 namespace fdit::cli {
 namespace {
+
+static_assert(scene::kMaxDimension <= nn::kMaxDimension,
+              "a scene the loader accepts must fit the planners' nearest-neighbour index");
 
 struct PlanOptions {
   std::string scene;

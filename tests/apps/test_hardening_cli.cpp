@@ -172,5 +172,42 @@ TEST_F(Hardening, AnInterruptedRunLeavesItsTraceAsAPartialAndNamesIt) {
   EXPECT_TRUE(truncated);
 }
 
+// Finding 4: the time limit bounds one motion check, however fine the resolution the scene
+// may have (the finest allowed here: 1.5e-6 on the corridor's diagonal, discrete checking).
+TEST_F(Hardening, TheTimeLimitBoundsAFineDiscreteMotionCheck) {
+  std::string text = slurp(kCorridor);
+  text.replace(text.find("resolution: "), std::string("resolution: ").size(),
+               "motion_check: discrete\nresolution: 0.0000015 #");
+  spit(file("fine.yaml"), text);
+  for (const char* planner : {"fdit", "rrtconnect"}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r =
+        fdit("plan --scene " + file("fine.yaml") + " --planner " + planner + " --time 0.3");
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_LT(s, 3.0) << planner;  // 0.3 s and the start-up, with room for a loaded machine
+  }
+}
+
+// Finding 6: scene values the planner cannot handle are refused when the scene is read.
+TEST_F(Hardening, SceneValuesThePlannerCannotHandleAreOneLine) {
+  const std::string scene_text = slurp(kCorridor);
+  const auto variant = [&](const std::string& from, const std::string& to) {
+    std::string t = scene_text;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  spit(file("d65.yaml"), variant("dimension: 2", "dimension: 65"));
+  expectRefused("scene check " + file("d65.yaml"), "expected a dimension from 1 to 64");
+  spit(file("wide.yaml"),
+       "dimension: 2\nbounds: [-1e308, 1e308]\nstart: [0, 0]\ngoal: {state: [1, 1]}\n");
+  expectRefused("plan --scene " + file("wide.yaml"), "beyond what a double holds");
+  spit(file("dup.yaml"), scene_text + "time_limit: 5\n");
+  expectRefused("scene check " + file("dup.yaml"), "duplicate key 'time_limit' (first at line");
+  expectRefused("scene check " + dir_.string(), "cannot read the scene file: it is a folder");
+  expectRefused("scene check /dev/zero", "larger than the limit of 4 MiB");
+}
+
 }  // namespace
 }  // namespace fdit::trace

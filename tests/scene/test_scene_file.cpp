@@ -127,8 +127,59 @@ INSTANTIATE_TEST_SUITE_P(
                 "lower must be below upper"},
         BadCase{"unknown_generator", kValid + "generators:\n  - type: mountains\n", 14,
                 "unknown generator type"},
-        BadCase{"not_a_map", "just text\n", 1, "mapping"}, BadCase{"empty", "", 0, "empty"}),
+        BadCase{"not_a_map", "just text\n", 1, "mapping"}, BadCase{"empty", "", 0, "empty"},
+        // Issue 12: values the planners cannot handle, named with the limit and why.
+        BadCase{"dimension_above_the_index", replaced(kValid, "dimension: 2", "dimension: 65"), 2,
+                "expected a dimension from 1 to 64 (the planners' nearest-neighbour index"},
+        BadCase{"duplicate_key", kValid + "resolution: 0.5\n", 13,
+                "duplicate key 'resolution' (first at line 8)"},
+        BadCase{"duplicate_nested_key",
+                replaced(kValid, "  tolerance: 0.01\n", "  tolerance: 0.01\n  tolerance: 0.1\n"), 8,
+                "duplicate key 'tolerance' (first at line 7)"},
+        BadCase{"resolution_too_fine", replaced(kValid, "resolution: 0.01", "resolution: 1e-9"), 8,
+                "would test 1.41e+09 states, above the limit of 1000000"},
+        BadCase{"resolution_denormal", replaced(kValid, "resolution: 0.01", "resolution: 1e-300"),
+                8, "use a resolution of at least 1.41421e-06"},
+        BadCase{"resolution_too_coarse", replaced(kValid, "resolution: 0.01", "resolution: 5"), 8,
+                "is not below the bounds' diagonal 1.41421"},
+        BadCase{"bounds_too_wide", replaced(kValid, "bounds: [0, 1]", "bounds: [-1e308, 1e308]"), 3,
+                "the bounds' volume (the product of the extents) is beyond what a double holds"},
+        BadCase{"time_limit_too_long", replaced(kValid, "time_limit: 0.5", "time_limit: 1e300"), 9,
+                "at most 1000000 s"},
+        BadCase{"long_key_not_echoed", kValid + std::string(500, 'k') + ": 1\n", 13,
+                "unknown key 'kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk...'"}),
     [](const auto& p) { return std::string(p.param.name); });
+
+TEST(SceneFile, MoreBoxesThanTheLimitAreRefused) {
+  std::string text = validSceneText();
+  for (int i = 0; i < 10000; ++i) text += "  - {lower: [0.8, 0.8], upper: [0.81, 0.81]}\n";
+  const InputError e = loadError(text);
+  EXPECT_EQ(e.where().line, 11) << e.what();
+  EXPECT_NE(std::string(e.what()).find("the scene lists 10001 obstacles, above the limit of 10000 "
+                                       "obstacle boxes in a scene (FDIT_MAX_SCENE_BOXES=<boxes> "
+                                       "raises it)"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(SceneFile, AFileThatIsNoSceneIsNotEchoed) {
+  const InputError e = loadError("root:x:0:0:root:/root:/bin/bash\nsecond line of it\n");
+  EXPECT_EQ(std::string(e.what()).find("root:x"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("got plain text; is this a scene file?"), std::string::npos);
+}
+
+TEST(SceneFile, AFolderOrADeviceIsNamedAsSuch) {
+  for (const auto& [path, expected] :
+       {std::pair<std::string, std::string>{"/tmp", "cannot read the scene file: it is a folder"},
+        {"/dev/zero", "the scene file is larger than the limit of 4 MiB"}}) {
+    try {
+      scene::loadSceneFile(path);
+      ADD_FAILURE() << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
 
 TEST(SceneFile, UnreadableFileIsAnInputError) {
   try {

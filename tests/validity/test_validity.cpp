@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "fdit/common/rng.h"
 #include "fdit/validity/box_motion.h"
@@ -192,6 +194,27 @@ TEST(BoxMotionChecker, HighDimensionalBoxesOnlyConstrainTheirAxes) {
   EXPECT_TRUE(m.isValid(a.data(), b.data(), nullptr));
   b[1] = 0.4;  // crosses x0 = 0.5 at x1 = 0.5 exactly: touches the box's top face
   EXPECT_FALSE(m.isValid(a.data(), b.data(), nullptr));
+}
+
+// A run's time limit bounds one motion check too (issue 12): past its deadline a check reports
+// the motion invalid, as it was not shown free; before it, the deadline changes nothing.
+TEST(DiscreteMotionChecker, GivesUpOnceItsDeadlinePasses) {
+  const validity::BoxWorld w({0, 0}, {1, 1}, {});
+  CountingChecker counting(w);
+  validity::DiscreteMotionChecker m(counting, 1e-6);
+  auto deadline = std::make_shared<validity::Deadline>();
+  m.watch(deadline);
+  const double a[2] = {0.0, 0.0}, b[2] = {1.0, 1.0};  // 1.4 million states
+  std::uint64_t checks = 0;
+  deadline->set(validity::Deadline::Clock::now() + std::chrono::hours(1));
+  EXPECT_TRUE(m.isValid(a, b, &checks));
+  EXPECT_EQ(checks, m.segments(a, b, 2));
+  deadline->set(validity::Deadline::Clock::now());
+  checks = 0;
+  EXPECT_FALSE(m.isValid(a, b, &checks));
+  EXPECT_LE(checks, 257u);  // the clock is read every 256 states
+  deadline->clear();
+  EXPECT_TRUE(m.isValid(a, b, nullptr));
 }
 
 }  // namespace

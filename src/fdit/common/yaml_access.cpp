@@ -3,16 +3,25 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 
 namespace fdit {
 namespace {
+
+// A user's text in a message: only its start, so a file read by mistake is not echoed.
+std::string quoted(const std::string& text) {
+  constexpr std::size_t kShown = 40;
+  std::string s = text.size() > kShown ? text.substr(0, kShown) + "..." : text;
+  for (char& c : s) c = c == '\n' || c == '\r' || c == '\t' ? ' ' : c;
+  return "'" + s + "'";
+}
 
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
       return "nothing";
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return quoted(node.Scalar());
     case YAML::NodeType::Sequence:
       return "a list of " + std::to_string(node.size());
     case YAML::NodeType::Map:
@@ -34,12 +43,42 @@ void YamlAccess::fail(const YAML::Node& node, const std::string& message) const 
   throw InputError(at(node), message);
 }
 
+// Every mapping in the document holds each key once; yaml-cpp would keep the first silently.
+// Nodes reached again through an alias are walked once (by their position in the text), so
+// nested aliases cannot make the walk exponential.
+void YamlAccess::checkDuplicateKeys(const YAML::Node& node, std::set<std::size_t>& seen) const {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  if (!node.Mark().is_null() && !seen.insert(static_cast<std::size_t>(node.Mark().pos)).second) {
+    return;
+  }
+  if (node.IsSequence()) {
+    for (const auto& item : node) checkDuplicateKeys(item, seen);
+    return;
+  }
+  std::map<std::string, YAML::Node> keys;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar()) {
+      const auto [it, fresh] = keys.emplace(kv.first.Scalar(), kv.first);
+      if (!fresh) {
+        fail(kv.first, "duplicate key " + quoted(kv.first.Scalar()) + " (first at line " +
+                           std::to_string(at(it->second).line) + "): give each key once");
+      }
+    }
+    checkDuplicateKeys(kv.first, seen);
+    checkDuplicateKeys(kv.second, seen);
+  }
+}
+
 YAML::Node YamlAccess::parse(const std::string& text) const {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
+  std::set<std::size_t> seen;
+  checkDuplicateKeys(root, seen);
+  return root;
 }
 
 void YamlAccess::requireMap(const YAML::Node& node, const std::string& what) const {
@@ -50,13 +89,14 @@ void YamlAccess::requireMap(const YAML::Node& node, const std::string& what) con
 void YamlAccess::checkKeys(const YAML::Node& map, std::initializer_list<const char*> allowed,
                            const std::string& what) const {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, "expected a plain key in " + what);
+    const std::string key = kv.first.Scalar();
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (!known) {
       std::string list;
       for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail(kv.first, "unknown key '" + key + "' in " + what + "; expected one of: " + list);
+      fail(kv.first, "unknown key " + quoted(key) + " in " + what + "; expected one of: " + list);
     }
   }
 }

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,8 @@ class YamlAccess {
   SourceLocation at(const YAML::Node& node) const;
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const;
 
-  // Parses text; a syntax error becomes an InputError at the parser's position.
+  // Parses text; a syntax error becomes an InputError at the parser's position, and so does a
+  // key given twice in one mapping (naming both lines).
   YAML::Node parse(const std::string& text) const;
 
   void requireMap(const YAML::Node& node, const std::string& what) const;
@@ -41,6 +43,8 @@ class YamlAccess {
                               const std::string& what) const;
 
  private:
+  void checkDuplicateKeys(const YAML::Node& node, std::set<std::size_t>& seen) const;
+
   std::string file_;
 };
 

@@ -45,11 +45,13 @@ class MotionAdapter final : public ob::MotionValidator {
   MotionAdapter(const ob::SpaceInformationPtr& si,
                 std::shared_ptr<const validity::StateChecker> checker,
                 std::shared_ptr<const validity::MotionChecker> motion,
-                std::shared_ptr<CheckCounters> counters)
+                std::shared_ptr<CheckCounters> counters,
+                std::shared_ptr<const validity::Deadline> deadline)
       : ob::MotionValidator(si),
         checker_(std::move(checker)),
         motion_(std::move(motion)),
-        counters_(std::move(counters)) {}
+        counters_(std::move(counters)),
+        deadline_(std::move(deadline)) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     ++counters_->motion_checks;
@@ -70,8 +72,8 @@ class MotionAdapter final : public ob::MotionValidator {
     for (; j <= m; ++j) {
       si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(j) / m, probe);
       ++counters_->state_checks;
-      if (!checker_->isValid(values(probe))) {
-        ok = false;
+      if (!checker_->isValid(values(probe)) || (j % 256 == 0 && deadline_->passed())) {
+        ok = false;  // in collision, or not shown free before the time limit
         break;
       }
     }
@@ -89,6 +91,7 @@ class MotionAdapter final : public ob::MotionValidator {
   std::shared_ptr<const validity::StateChecker> checker_;
   std::shared_ptr<const validity::MotionChecker> motion_;
   std::shared_ptr<CheckCounters> counters_;
+  std::shared_ptr<const validity::Deadline> deadline_;
 };
 
 }  // namespace
@@ -97,7 +100,10 @@ OmplProblem makeOmplProblem(std::shared_ptr<const scene::Scene> scene) {
   OmplProblem p;
   p.scene = scene;
   p.checker = scene::makeStateChecker(*scene);
-  p.motion = scene::makeMotionChecker(*scene, *p.checker);
+  p.deadline = std::make_shared<validity::Deadline>();
+  auto motion = scene::makeMotionChecker(*scene, *p.checker);
+  motion->watch(p.deadline);
+  p.motion = std::move(motion);
   p.counters = std::make_shared<CheckCounters>();
   const std::size_t n = scene->dimension;
 
@@ -114,7 +120,8 @@ OmplProblem makeOmplProblem(std::shared_ptr<const scene::Scene> scene) {
 
   p.si = std::make_shared<ob::SpaceInformation>(space);
   p.si->setStateValidityChecker(std::make_shared<ValidityAdapter>(p.si, p.checker, p.counters));
-  p.si->setMotionValidator(std::make_shared<MotionAdapter>(p.si, p.checker, p.motion, p.counters));
+  p.si->setMotionValidator(
+      std::make_shared<MotionAdapter>(p.si, p.checker, p.motion, p.counters, p.deadline));
   p.si->setup();
 
   p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);

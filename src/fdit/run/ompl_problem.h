@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fdit/scene/scene.h"
+#include "fdit/validity/deadline.h"
 #include "fdit/validity/motion_checker.h"
 #include "fdit/validity/state_checker.h"
 
@@ -30,6 +31,9 @@ struct OmplProblem {
   std::shared_ptr<ompl::base::SpaceInformation> si;
   std::shared_ptr<ompl::base::ProblemDefinition> pdef;
   std::shared_ptr<CheckCounters> counters;
+  // When motion checks give up (runPlanner sets it from the time limit): the limit bounds a
+  // single check too, whatever the resolution.
+  std::shared_ptr<validity::Deadline> deadline;
 };
 
 OmplProblem makeOmplProblem(std::shared_ptr<const scene::Scene> scene);

@@ -34,6 +34,7 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
                                                     const ob::Cost cost) { note(cost.value()); });
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.time));
+  if (problem.deadline) problem.deadline->set(deadline);
   const ob::PlannerTerminationCondition ptc([&] {
     if (!r.t_init && problem.pdef->hasExactSolution()) {
       note(problem.pdef->getSolutionPath()->cost(opt).value());
@@ -46,6 +47,7 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
   planner.solve(ptc);
   r.wall_time = seconds();
   problem.pdef->setIntermediateSolutionCallback({});
+  if (problem.deadline) problem.deadline->clear();
 
   r.planner = planner.getName();
   r.solved = problem.pdef->hasExactSolution();

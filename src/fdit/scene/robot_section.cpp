@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fdit/common/limits.h"
 #include "fdit/robot/robot_task.h"
 
 namespace fdit::scene {
@@ -45,11 +46,11 @@ robot::Pose pose(const YamlAccess& y, const YAML::Node& map, const std::string& 
 }
 
 std::string readUrdfFile(const YamlAccess& y, const YAML::Node& node, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) y.fail(node, "cannot read the URDF file '" + path + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return readBoundedFile(path, "the URDF file '" + path + "'");
+  } catch (const InputError& e) {
+    y.fail(node, e.message());  // at the scene's urdf key
+  }
 }
 
 void readUrdf(const YamlAccess& y, const YAML::Node& section, robot::RobotTask& task,

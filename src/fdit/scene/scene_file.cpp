@@ -3,10 +3,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "fdit/common/content_hash.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/yaml_access.h"
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/generators.h"
@@ -42,7 +43,14 @@ class SceneParser {
   Scene parse(const std::string& text) {
     const YAML::Node root = y_.parse(text);
     if (!root || root.IsNull()) throw InputError({y_.file(), 0, 0}, "the scene file is empty");
-    y_.requireMap(root, "the scene");
+    if (!root.IsMap()) {
+      // Not echoed: a file named by mistake (a trace, /etc/passwd) is not printed back.
+      throw InputError(y_.at(root),
+                       std::string("expected a scene: a mapping of keys (dimension, bounds, ...), "
+                                   "got ") +
+                           (root.IsSequence() ? "a list" : "plain text") +
+                           "; is this a scene file?");
+    }
     y_.checkKeys(root,
                  {"name", "description", "dimension", "bounds", "start", "goal", "resolution",
                   "motion_check", "time_limit", "obstacles", "generators", "robot"},
@@ -52,7 +60,11 @@ class SceneParser {
     if (root["description"]) s.description = y_.text(root["description"], "description");
     const YAML::Node dim = y_.require(root, "dimension", "the scene");
     const long n = y_.integer(dim, "dimension");
-    if (n < 1 || n > 1024) y_.fail(dim, "expected a dimension between 1 and 1024");
+    if (n < 1 || n > static_cast<long>(kMaxDimension)) {
+      y_.fail(dim, "expected a dimension from 1 to " + std::to_string(kMaxDimension) +
+                       " (the planners' nearest-neighbour index holds at most " +
+                       std::to_string(kMaxDimension) + " coordinates)");
+    }
     s.dimension = static_cast<std::size_t>(n);
     // A robot scene may leave out bounds: they default to its joint limits.
     if (root["bounds"] || !root["robot"]) parseBounds(y_.require(root, "bounds", "the scene"), s);
@@ -68,10 +80,23 @@ class SceneParser {
                 "expected motion_check to be exact or discrete, got '" + m + "'");
       }
     }
-    if (root["time_limit"]) s.time_limit = y_.positive(root["time_limit"], "time_limit");
+    if (root["time_limit"]) {
+      s.time_limit = y_.positive(root["time_limit"], "time_limit");
+      if (s.time_limit > kMaxTimeLimit) {
+        y_.fail(root["time_limit"], "expected a time_limit of at most " +
+                                        std::to_string(static_cast<long>(kMaxTimeLimit)) +
+                                        " s (a deadline beyond it overflows the clock)");
+      }
+    }
     if (root["robot"]) readRobotSection(y_, root, s);
     if (root["obstacles"]) parseObstacles(root["obstacles"], s);
     if (root["generators"]) parseGenerators(root["generators"], root, s);
+    if (s.obstacles.size() > limitValue(Limit::kSceneBoxes)) {
+      throw InputError({y_.file(), 0, 0}, "the scene has " + std::to_string(s.obstacles.size()) +
+                                              " obstacle boxes, above " +
+                                              describeLimit(Limit::kSceneBoxes));
+    }
+    checkScale(root, s);
     if (options_.instance != 0 && s.instance_count == 0) {
       throw InputError({y_.file(), 0, 0}, "--instance " + std::to_string(options_.instance) +
                                               " given, but this scene has no instances");
@@ -102,8 +127,48 @@ class SceneParser {
     }
   }
 
+  // What OMPL and the planners can work with: OMPL's motion resolution is resolution / diagonal
+  // and must lie in (0, 1); one discrete motion check tests up to diagonal / resolution states;
+  // the neighbourhood radius r(q) needs the bounds' volume as a double.
+  void checkScale(const YAML::Node& root, const Scene& s) const {
+    double diagonal2 = 0, volume = 1;
+    for (std::size_t a = 0; a < s.dimension; ++a) {
+      const double extent = s.upper[a] - s.lower[a];
+      diagonal2 += extent * extent;
+      volume *= extent;
+    }
+    const double diagonal = std::sqrt(diagonal2);
+    const YAML::Node where = root["bounds"] ? root["bounds"] : root["robot"];
+    if (!std::isfinite(diagonal) || !std::isnormal(volume)) {
+      y_.fail(where,
+              "the bounds' volume (the product of the extents) is beyond what a double "
+              "holds; the planners' neighbourhood radius needs it: rescale the problem");
+    }
+    const YAML::Node res = root["resolution"] ? root["resolution"] : where;
+    const double states = diagonal / s.resolution;
+    std::ostringstream m;
+    m << std::setprecision(6) << "resolution " << s.resolution;
+    if (!(states > 1)) {
+      m << " is not below the bounds' diagonal " << diagonal
+        << ": a motion would be checked at its ends only";
+      y_.fail(res, m.str());
+    }
+    if (states > kMaxMotionStates) {
+      m << " is too fine: checking a motion along the bounds' diagonal (" << diagonal
+        << ") would test " << std::setprecision(3) << states << " states, above the limit of "
+        << static_cast<long>(kMaxMotionStates)
+        << " that keeps one motion check bounded; use a resolution of at least "
+        << std::setprecision(6) << diagonal / kMaxMotionStates;
+      y_.fail(res, m.str());
+    }
+  }
+
   void parseObstacles(const YAML::Node& list, Scene& s) {
     if (!list.IsSequence()) y_.fail(list, "expected obstacles to be a list of boxes");
+    if (list.size() > limitValue(Limit::kSceneBoxes)) {
+      y_.fail(list, "the scene lists " + std::to_string(list.size()) + " obstacles, above " +
+                        describeLimit(Limit::kSceneBoxes));
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node b = list[i];
       const std::string what = "obstacle " + std::to_string(i + 1);
@@ -286,13 +351,7 @@ Scene loadSceneText(const std::string& text, const std::string& file_label,
 }
 
 Scene loadSceneFile(const std::string& path, const SceneLoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError({path, 0, 0},
-                     std::string("cannot read the scene file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  Scene s = loadSceneText(text.str(), path, options);
+  Scene s = loadSceneText(readBoundedFile(path, "the scene file"), path, options);
   s.files.insert(s.files.begin(), path);
   return s;
 }

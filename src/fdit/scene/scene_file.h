@@ -6,6 +6,16 @@
 
 namespace fdit::scene {
 
+// The largest dimension a scene may have: the planners' nearest-neighbour index (nn) holds
+// points of at most this many coordinates.
+constexpr std::size_t kMaxDimension = 64;
+// The longest time_limit, in seconds (a deadline beyond it would overflow the clock).
+constexpr double kMaxTimeLimit = 1e6;
+// The most states one discrete check of the longest motion (the bounds' diagonal) may test:
+// resolution >= diagonal / kMaxMotionStates. It also keeps OMPL's motion resolution, the
+// fraction resolution / diagonal, well above the smallest OMPL takes (machine epsilon).
+constexpr double kMaxMotionStates = 1e6;
+
 struct SceneLoadOptions {
   int instance = 0;  // 0: the scene's default (instance 1 where it has instances)
 };

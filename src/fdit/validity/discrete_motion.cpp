@@ -19,7 +19,8 @@ bool DiscreteMotionChecker::isValid(const double* a, const double* b,
       const double t = static_cast<double>(j) / static_cast<double>(m);
       for (std::size_t i = 0; i < n; ++i) scratch_[i] = a[i] + t * (b[i] - a[i]);
       ++tested;
-      if (!states_.isValid(scratch_.data())) {
+      // The clock every 256 states: a fine resolution cannot outlast the run's time limit.
+      if (!states_.isValid(scratch_.data()) || (tested % 256 == 0 && pastDeadline())) {
         valid = false;
         break;
       }

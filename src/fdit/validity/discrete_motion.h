@@ -10,7 +10,8 @@ namespace fdit::validity {
 // A motion is valid when b and every state at most `resolution` apart along it are valid.
 // States are tested coarse to fine (bisection order), so a blocked motion is usually rejected
 // after a few tests. Works for any StateChecker (the robot's FCL model); it can step over an
-// obstacle thinner than the resolution, or clip a corner by less than one step.
+// obstacle thinner than the resolution, or clip a corner by less than one step. A check still
+// running when its deadline passes (watch()) reports the motion invalid.
 class DiscreteMotionChecker final : public MotionChecker {
  public:
   DiscreteMotionChecker(const StateChecker& states, double resolution);

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+
+#include "fdit/validity/deadline.h"
 
 namespace fdit::validity {
 
@@ -19,8 +22,16 @@ class MotionChecker {
   // Adds the single-state validity tests it made to *state_checks (when not null).
   virtual bool isValid(const double* a, const double* b, std::uint64_t* state_checks) const = 0;
 
+  // A check still testing states when `deadline` passes gives up and reports the motion invalid
+  // (it was not shown valid), so a run's time limit bounds each check.
+  void watch(std::shared_ptr<const Deadline> deadline) { deadline_ = std::move(deadline); }
+
+ protected:
+  bool pastDeadline() const { return deadline_ && deadline_->passed(); }
+
  private:
   double resolution_;
+  std::shared_ptr<const Deadline> deadline_;
 };
 
 }  // namespace fdit::validity

@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fdit/common/input_error.h"
+#include "fdit/common/limits.h"
+
+namespace fdit {
+namespace {
+
+TEST(Limits, SayTheLimitAndHowToRaiseIt) {
+  EXPECT_EQ(describeLimit(Limit::kInputBytes),
+            "the limit of 4 MiB for a scene, URDF, recipe or path file "
+            "(FDIT_MAX_INPUT_BYTES=<bytes> raises it)");
+  EXPECT_EQ(describeLimit(Limit::kRecordBytes),
+            "the limit of 16 MiB for one trace record (FDIT_MAX_RECORD_BYTES=<bytes> raises it)");
+  EXPECT_EQ(formatBytes(17), "17 bytes");
+  EXPECT_EQ(formatBytes(1536), "1.5 KiB");
+  EXPECT_EQ(formatBytes(std::uint64_t(3) << 30), "3 GiB");
+}
+
+TEST(Limits, ABoundedReadStopsAtTheLimitEvenOnAnEndlessDevice) {
+  try {
+    readBoundedFile("/dev/zero", "the scene file");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "/dev/zero");
+    EXPECT_NE(std::string(e.what()).find("the scene file is larger than the limit of 4 MiB"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Limits, AFolderOrAMissingFileIsNamed) {
+  const auto dir = std::filesystem::temp_directory_path();
+  try {
+    readBoundedFile(dir.string(), "the recipe");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read the recipe: it is a folder"),
+              std::string::npos);
+  }
+  EXPECT_THROW(readBoundedFile((dir / "no-such-file").string(), "x"), InputError);
+  const auto f = dir / "fdit-limits-small.txt";
+  std::ofstream(f) << "dimension: 2\n";
+  EXPECT_EQ(readBoundedFile(f.string(), "x"), "dimension: 2\n");
+  std::filesystem::remove(f);
+}
+
+}  // namespace
+}  // namespace fdit
