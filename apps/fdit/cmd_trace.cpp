@@ -34,8 +34,8 @@ std::string number(double v) {
   return s.str();
 }
 
-// What `trace info` reports, gathered in one pass that decodes only batch, solution and end
-// records (queries and tree records are counted from their first bytes).
+// What `trace info` reports, gathered in one pass that decodes and checks every record as
+// `trace validate` does (so info does not call a damaged trace fine).
 struct TraceSummary {
   std::uint64_t counts[kEventTypeCount] = {};
   std::uint64_t records = 0;
@@ -54,6 +54,7 @@ TraceSummary summarize(TraceReader& reader) {
   TraceSummary s;
   RecordKey key;
   Record r;
+  ReplayState state;
   auto noteTime = [&](double t) {
     if (!s.have_time) s.first_time = t;
     s.have_time = true;
@@ -67,9 +68,10 @@ TraceSummary summarize(TraceReader& reader) {
       if (!s.have_query) s.first_query = key.query;
       s.have_query = true;
       s.last_query = key.query;
-    } else if (key.type == EventType::kBatch || key.type == EventType::kSolution ||
-               key.type == EventType::kEnd) {
-      reader.decode(r);
+    }
+    decodeChecked(reader, state, r);
+    if (key.type == EventType::kBatch || key.type == EventType::kSolution ||
+        key.type == EventType::kEnd) {
       std::visit(
           [&](const auto& e) {
             using E = std::decay_t<decltype(e)>;
@@ -199,14 +201,9 @@ void runValidate(const std::string& file) {
   ReplayState state;
   Record r;
   std::uint64_t counts[kEventTypeCount] = {};
-  while (reader.next(r)) {
-    try {
-      state.apply(r);
-    } catch (const ReplayError& e) {
-      throw InputError({file}, "record " + std::to_string(r.seq) + " at byte " +
-                                   std::to_string(reader.location().offset) + " (a " +
-                                   typeName(typeOf(r.event)) + " record): " + e.what());
-    }
+  RecordKey key;
+  while (reader.advance(key)) {
+    decodeChecked(reader, state, r);
     ++counts[static_cast<int>(typeOf(r.event))];
   }
   std::ostringstream what;

@@ -209,5 +209,52 @@ TEST_F(Hardening, SceneValuesThePlannerCannotHandleAreOneLine) {
   expectRefused("scene check /dev/zero", "larger than the limit of 4 MiB");
 }
 
+// Finding 9: validate, info and render agree on what is valid, and validate checks values.
+TEST_F(Hardening, ValidateInfoAndRenderAgreeOnADamagedTrace) {
+  const std::string good = slurp(plannedTrace("t.jsonl"));
+  const auto q = good.find("\"type\":\"query\"");
+  ASSERT_NE(q, std::string::npos);
+  std::string bad = good;
+  bad.replace(bad.find("\"steps\":", q), 8, "\"stepz\":");
+  spit(file("bad.jsonl"), bad);
+  std::vector<std::string> said;
+  for (const std::string& cmd :
+       {"trace validate " + file("bad.jsonl"), "trace info " + file("bad.jsonl"),
+        "render " + file("bad.jsonl") + " --final --out " + file("x.png"),
+        "inspect " + file("bad.jsonl") + " --screenshot " + file("x.png")}) {
+    const auto r = fdit(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    said.push_back(r.output);
+  }
+  for (const auto& s : said) EXPECT_EQ(s, said[0]);
+  EXPECT_FALSE(fs::exists(file("x.png")));
+
+  std::string nan = good;
+  const auto x = nan.find("\"x\":[", nan.find('\n')) + 5;
+  nan.replace(x, nan.find(',', x) - x, "\"NaN\"");
+  spit(file("nan.jsonl"), nan);
+  expectRefused("trace validate " + file("nan.jsonl"), "is not a finite number");
+}
+
+// Finding 5: a record beyond the limit says the limit and how to raise it; a bad value for the
+// variable is named too.
+TEST_F(Hardening, RecordLimitIsNamedWithItsVariable) {
+  const std::string t = plannedTrace("t.jsonl");
+  auto r = runCommand("FDIT_MAX_RECORD_BYTES=1000 " + fditCommand("trace validate " + t));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("(line 1): a line longer than the limit of 1000 bytes for one trace "
+                          "record (FDIT_MAX_RECORD_BYTES=<bytes> raises it)"),
+            std::string::npos)
+      << r.output;
+  r = runCommand("FDIT_MAX_RECORD_BYTES=lots " + fditCommand("trace validate " + t));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("environment: FDIT_MAX_RECORD_BYTES: expected a whole number"),
+            std::string::npos)
+      << r.output;
+  r = runCommand("FDIT_MAX_RECORD_BYTES=100000000 " + fditCommand("trace validate " + t));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 }  // namespace
 }  // namespace fdit::trace

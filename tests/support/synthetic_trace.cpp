@@ -194,7 +194,14 @@ Header syntheticHeader(const SyntheticRunSpec& spec) {
   h.lower.assign(spec.dimension, 0.0);
   h.upper.assign(spec.dimension, 1.0);
   h.batch_limit = spec.batches;
-  h.scene_yaml = "name: synthetic\n";
+  // A scene of the run's dimension (the reader checks that it reads back): the unit cube.
+  std::string start, goal;
+  for (std::size_t i = 0; i < spec.dimension; ++i) {
+    start += (i ? ", " : "") + std::string("0.1");
+    goal += (i ? ", " : "") + std::string("0.9");
+  }
+  h.scene_yaml = "name: synthetic\ndimension: " + std::to_string(spec.dimension) +
+                 "\nbounds: [0, 1]\nstart: [" + start + "]\ngoal: {state: [" + goal + "]}\n";
   return h;
 }
 

@@ -138,16 +138,21 @@ Header fullHeader() {
   Header h;
   h.tool_version = "9.8.7";
   h.git_commit = "0123456789abcdef0123456789abcdef01234567";
-  h.scene_path = "scenes/narrow \"corridor\".yaml";
+  // Strings carry quotes, control characters and UTF-8; scene_yaml must also read back as a
+  // scene of the header's dimension (the reader checks it).
+  h.scene_path = "scenes/narrow \"corridor\".yaml \t\\end \x01 caf\xc3\xa9 \xe2\x82\xac";
   h.scene_hash = "00ff00ff00ff00ff";
-  h.scene_yaml = "name: x\nobstacles:\n\t- {lower: [0, 0]}\n\\end \x01 caf\xc3\xa9 \xe2\x82\xac\n";
+  h.scene_yaml =
+      "name: \"x \\t \\\\end caf\xc3\xa9 \xe2\x82\xac\"\ndimension: 2\nbounds: {lower: [-1.5, 0], "
+      "upper: "
+      "[1e30, 0.1]}\nstart: [0, 0.05]\ngoal: {state: [1, 0.05]}\nresolution: 1e25\n";
   h.scene_instance = -7;
   h.planner = "fdit";
   h.parameters = {{"rewire_factor", "1.001"}, {"batch_size", "200"}, {"a_first", "x y"}};
   h.seed = 4294967295u;
   h.dimension = 2;
   h.lower = {-1.5, 0};
-  h.upper = {1e300, 0.1};
+  h.upper = {1e30, 0.1};
   h.detail = "full";
   h.time_limit = 0.3;
   h.batch_limit = 12;

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "fdit/common/input_error.h"
+#include "fdit/common/limits.h"
 
 namespace fdit::trace {
 namespace {
@@ -49,7 +50,8 @@ class ZstdSource : public ByteSource {
   ZstdSource(std::string path, std::FILE* file, std::uint64_t size)
       : ByteSource(std::move(path), file, size),
         dctx_(ZSTD_createDCtx()),
-        in_buf_(ZSTD_DStreamInSize()) {
+        in_buf_(ZSTD_DStreamInSize()),
+        max_decoded_(decodedLimit(size)) {
     if (!dctx_) throw std::bad_alloc();
   }
   ~ZstdSource() override { ZSTD_freeDCtx(dctx_); }
@@ -73,6 +75,11 @@ class ZstdSource : public ByteSource {
       between_frames_ = r == 0;
     }
     decoded_ += out.pos;
+    if (decoded_ > max_decoded_) {
+      throw InputError({path_}, "decompresses to more than " + formatBytes(max_decoded_) +
+                                    " from a file of " + formatBytes(file_size_) + ", above " +
+                                    describeLimit(Limit::kTraceExpansion));
+    }
     return out.pos;
   }
 
@@ -107,8 +114,18 @@ class ZstdSource : public ByteSource {
     return n > 0;
   }
 
+  // Traces fdit writes compress 2-7 times (random doubles); a zstd bomb expands thousands of
+  // times. The limit holds from 64 MiB of decoded data on.
+  static std::uint64_t decodedLimit(std::uint64_t file_size) {
+    const std::uint64_t ratio = limitValue(Limit::kTraceExpansion);
+    const std::uint64_t floor = std::uint64_t(64) << 20;
+    if (file_size > 0 && ratio > (std::uint64_t(1) << 63) / file_size) return UINT64_MAX;
+    return std::max(floor, ratio * file_size);
+  }
+
   ZSTD_DCtx* dctx_;
   std::vector<char> in_buf_;
+  std::uint64_t max_decoded_;
   ZSTD_inBuffer in_{nullptr, 0, 0};
   std::uint64_t in_file_offset_ = 0;  // file offset of in_buf_[0]
   std::uint64_t decoded_ = 0;         // decoded bytes before the next read()

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "fdit/common/input_error.h"
+
 namespace fdit::trace {
 namespace {
 
@@ -44,6 +46,17 @@ SampleState& ReplayState::alive(SampleId id, const char* role) {
                       std::to_string(s.batch_pruned));
   }
   return s;
+}
+
+void decodeChecked(TraceReader& reader, ReplayState& state, Record& out) {
+  reader.decode(out);
+  try {
+    state.apply(out);
+  } catch (const ReplayError& e) {
+    throw InputError({reader.path()}, "record " + std::to_string(out.seq) + " at byte " +
+                                          std::to_string(reader.location().offset) + " (a " +
+                                          typeName(typeOf(out.event)) + " record): " + e.what());
+  }
 }
 
 void ReplayState::apply(const Record& record) {

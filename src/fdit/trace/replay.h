@@ -92,6 +92,12 @@ class ReplayState {
   std::size_t tree_size_ = 0;
 };
 
+// Decodes the record `reader` has just advanced to into `out` and applies it to `state`: every
+// check `fdit trace validate` makes, a ReplayError turned into the InputError every command
+// reports for it ("record 7 at byte 1234 (a tree record): ..."). validate, info and the index
+// that render and inspect use all read a trace through it, so they agree on what is valid.
+void decodeChecked(TraceReader& reader, ReplayState& state, Record& out);
+
 // Replays `reader` from where it stands until `stop(key)` is true for the next record (which
 // is left unread for the caller) or the trace ends. Query records are skipped without decoding
 // unless `decode_queries` (ReplayState needs only their numbers). Returns the records applied.

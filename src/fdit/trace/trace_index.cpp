@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "fdit/common/input_error.h"
+#include "fdit/trace/replay.h"
 
 namespace fdit::trace {
 
@@ -11,10 +12,13 @@ TraceIndex TraceIndex::build(TraceReader& reader) {
   TraceIndex ix;
   ix.compressed_ = reader.compressed();
   RecordKey key;
+  Record record;
+  ReplayState state;  // every record is checked, as `fdit trace validate` checks it
   bool have_batch = false;
   std::uint32_t last_batch = 0;
   while (reader.advance(key)) {
     const std::uint64_t offset = reader.location().offset;
+    decodeChecked(reader, state, record);
     if (key.seq % kStride == 0) ix.checkpoints_.push_back(offset);
     ++ix.counts_[static_cast<int>(key.type)];
     ++ix.records_;

@@ -1,10 +1,12 @@
 #pragma once
 
-// Random access into a trace: one streaming scan (reading only each record's first fields)
-// records where every 32nd record, every query and every batch begins, and which zstd frames
-// exist; IndexedTrace then jumps to query N, the first record of batch B or record S and
-// decodes just that. The index costs 24 bytes a query and batch plus 8 bytes every 32 records,
-// whatever the file's size; reading never holds more than one record and a 64 KiB buffer.
+// Random access into a trace: one streaming scan records where every 32nd record, every query
+// and every batch begins, and which zstd frames exist; IndexedTrace then jumps to query N, the
+// first record of batch B or record S and decodes just that. The scan decodes and checks every
+// record as `fdit trace validate` does (decodeChecked), so whatever reads a trace through an
+// index refuses what validate refuses. The index costs 24 bytes a query and batch plus 8 bytes
+// every 32 records, whatever the file's size; reading never holds more than one record and a 64 KiB
+// buffer.
 
 #include <array>
 #include <cstdint>

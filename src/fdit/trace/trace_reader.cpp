@@ -1,9 +1,12 @@
 #include "fdit/trace/trace_reader.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 #include "fdit/common/input_error.h"
+#include "fdit/common/limits.h"
+#include "fdit/scene/scene_file.h"
 #include "fdit/trace/binary_codec.h"
 #include "fdit/trace/json_codec.h"
 
@@ -11,7 +14,6 @@ namespace fdit::trace {
 namespace {
 
 constexpr std::size_t kChunk = 1 << 16;
-constexpr std::size_t kMaxLine = kMaxFrameBody;  // the same bound for both encodings
 
 std::string hexBytes(std::string_view s) {
   std::string out;
@@ -27,9 +29,17 @@ bool sizeIsDimOrEmpty(std::size_t size, std::size_t dim) {
   return size == 0 || size == dim;
 }
 
+bool allFinite(const std::vector<double>& v) {
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-TraceReader::TraceReader(const std::string& path) : source_(ByteSource::open(path)) {
+TraceReader::TraceReader(const std::string& path)
+    : source_(ByteSource::open(path)), max_record_(limitValue(Limit::kRecordBytes)) {
   while (buf_.size() < kBinaryMagic.size() && fill()) {
   }
   if (buf_.empty()) throw InputError({path}, "the file is empty; it is not a fdit trace");
@@ -68,6 +78,26 @@ TraceReader::TraceReader(const std::string& path) : source_(ByteSource::open(pat
   }
   if (h.detail != "full" && h.detail != "summary") {
     fail(record_offset_, "header: detail is '" + h.detail + "'; expected full or summary");
+  }
+  for (std::uint32_t a = 0; a < h.dimension; ++a) {
+    if (!(std::isfinite(h.lower[a]) && std::isfinite(h.upper[a]) && h.lower[a] < h.upper[a])) {
+      fail(record_offset_, "header: the bounds of axis " + std::to_string(a) +
+                               " are not finite numbers with lower below upper");
+    }
+  }
+  // The embedded scene is what renderers draw against: it must read back, as the run's.
+  if (!h.scene_yaml.empty()) {
+    try {
+      const scene::Scene s = scene::loadSceneText(h.scene_yaml, "the embedded scene");
+      if (s.dimension != h.dimension) {
+        fail(record_offset_, "header: the embedded scene is " + std::to_string(s.dimension) +
+                                 "-D but the header says " + std::to_string(h.dimension) + "-D");
+      }
+    } catch (const InputError& e) {
+      if (e.where().file != "the embedded scene") throw;
+      fail(record_offset_,
+           std::string("header: the scene embedded in the trace cannot be rebuilt: ") + e.what());
+    }
   }
   whole_end_ = buf_offset_ + pos_;
 }
@@ -111,6 +141,9 @@ TraceReader::Frame TraceReader::nextFrame() {
       const void* nl = std::memchr(from, '\n', avail - scan_);
       if (nl) {
         const std::size_t end = static_cast<const char*>(nl) - buf_.data();
+        if (end - pos_ > max_record_) {
+          fail(buf_offset_ + pos_, "a line longer than " + describeLimit(Limit::kRecordBytes));
+        }
         record_ = std::string_view(buf_.data() + pos_, end - pos_);
         record_offset_ = buf_offset_ + pos_;
         pos_ = end + 1;
@@ -118,12 +151,18 @@ TraceReader::Frame TraceReader::nextFrame() {
         return Frame::kRecord;
       }
       scan_ = avail;
-      if (scan_ > kMaxLine) fail(buf_offset_ + pos_, "a line longer than 256 MiB");
+      if (scan_ > max_record_) {
+        fail(buf_offset_ + pos_, "a line longer than " + describeLimit(Limit::kRecordBytes));
+      }
     } else if (avail >= kFrameHeaderSize) {
       const FrameHeader fh = readFrameHeader(buf_.data() + pos_);
       if (fh.body_size > kMaxFrameBody) {
         fail(buf_offset_ + pos_,
              "frame length " + std::to_string(fh.body_size) + " is beyond any record's (damaged)");
+      }
+      if (fh.body_size > max_record_) {
+        fail(buf_offset_ + pos_, "a record of " + formatBytes(fh.body_size) + ", above " +
+                                     describeLimit(Limit::kRecordBytes));
       }
       if (avail >= kFrameHeaderSize + fh.body_size) {
         const std::string_view body(buf_.data() + pos_ + kFrameHeaderSize, fh.body_size);
@@ -228,10 +267,13 @@ void TraceReader::checkRecord(const Record& r) const {
       need(b->added[i].x.size() == n, "added[" + std::to_string(i) + "].x has " +
                                           std::to_string(b->added[i].x.size()) +
                                           " coordinates; the trace's dimension is " + dim);
+      need(allFinite(b->added[i].x),
+           "added[" + std::to_string(i) + "].x has a coordinate that is not a finite number");
     }
   } else if (const auto* q = std::get_if<QueryEvent>(&r.event)) {
     need(q->centre.size() == n, "centre has " + std::to_string(q->centre.size()) +
                                     " coordinates; the trace's dimension is " + dim);
+    need(allFinite(q->centre), "centre has a coordinate that is not a finite number");
     need(q->steps.empty() || q->chosen_step < q->steps.size(),
          "chosen_step " + std::to_string(q->chosen_step) + " but only " +
              std::to_string(q->steps.size()) + " steps");

@@ -68,6 +68,7 @@ class TraceReader {
   void checkRecord(const Record& r) const;
 
   std::unique_ptr<ByteSource> source_;
+  std::uint64_t max_record_;  // Limit::kRecordBytes
   Header header_;
   Encoding encoding_ = Encoding::kJsonLines;
 
