@@ -1,8 +1,10 @@
 # Benchmarks: programs that print ratios measured in one run (not timed tests).
 
-# Time per 1200x1200 slice frame, PNG and SVG (viz/slice).
+# Time per 1200x1200 slice frame, PNG and SVG (viz/slice), on frames of short FDIT* runs
+# (planned in-process, traced, replayed as `fdit render` replays them).
 add_executable(fdit_bench_render render_bench.cpp)
-target_link_libraries(fdit_bench_render PRIVATE fdit_viz_examples fdit_warnings)
+target_link_libraries(fdit_bench_render PRIVATE fdit::viz_render fdit::viz_replay fdit::viz_slice
+  fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit_warnings)
 
 # Exact k-NN: PointIndex (k-d tree, scan) vs OMPL's GNAT and nanoflann (src/nn).
 find_package(nanoflann REQUIRED)

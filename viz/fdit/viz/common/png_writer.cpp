@@ -12,9 +12,11 @@
 namespace fdit::viz {
 namespace {
 
-// libdeflate at level 2, no PNG filter: on fdit_bench_render's busy 1200x1200 frame it took
-// ~12.5 ms and 647 kB, against ~17 ms and 651 kB for zlib at level 1 through libpng (which
-// held half the PNG frame's time). A figure is mostly flat white, where filters only add work.
+// libdeflate at level 2, no PNG filter: on the busy 1200x1200 frame fdit_bench_render timed
+// then (3000 uniform samples and a 2185-edge tree, built by hand before the planner wrote
+// traces) it took ~12.5 ms and 647 kB, against ~17 ms and 651 kB for zlib at level 1 through
+// libpng (which held half the PNG frame's time). A figure is mostly flat white, where filters
+// only add work.
 constexpr int kCompressionLevel = 2;
 
 using Compressor = std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)>;
