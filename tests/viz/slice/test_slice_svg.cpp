@@ -77,10 +77,13 @@ TEST(SliceSvg, HasOneCirclePerSampleAndOneArrowPerCharge) {
   EXPECT_EQ(countFilled(less, palette::kResultantForce, isArrow), 1u);
 }
 
+// Every layer on: the caption, axes and tree add no sample circles, the legend one of each kind.
 TEST(SliceSvg, TheLegendAddsOneSymbolPerKind) {
   const SliceFrame frame = test::knownCorridor();
   const SvgDocument doc = test::scanSvg(svgOf(frame, FigureOptions{}));
-  EXPECT_EQ(countFilled(doc, palette::kValidSample, isRound), validSamples(frame) + 1);
+  const std::size_t valid = validSamples(frame), invalid = frame.samples.size() - valid;
+  EXPECT_EQ(countFilled(doc, palette::kValidSample, isRound), valid + 1);
+  EXPECT_EQ(countFilled(doc, palette::kInvalidSample, isRound), invalid + 1);
   EXPECT_EQ(countFilled(doc, palette::kResultantForce, isArrow), 2u);
   EXPECT_EQ(countFilled(doc, palette::kAttraction, isArrow), test::kValidCharges + 1);
   EXPECT_EQ(countFilled(doc, palette::kRepulsion, isArrow), test::kInvalidCharges + 1);

@@ -8,7 +8,3 @@ fdit_add_library(viz_slice FOLDER fdit/viz/slice
           svg_canvas.cpp
   PUBLIC fdit::scene fdit::trace fdit::viz_common
   PRIVATE fdit::common PkgConfig::CAIRO)
-
-# Hand-built frames for the tests, the benchmark and for looking at (not part of the library).
-add_library(fdit_viz_examples STATIC examples/example_frames.cpp)
-target_link_libraries(fdit_viz_examples PUBLIC fdit::viz_slice PRIVATE fdit_warnings)
