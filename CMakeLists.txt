@@ -21,6 +21,7 @@ include(FditLibrary)
 add_subdirectory(src)   # the core: scene -> plan -> trace -> bench records
 add_subdirectory(viz)   # everything that draws, from traces and records
 add_subdirectory(apps)  # the executables: fdit, fdit-inspect
+include(FditInstall)
 if(FDIT_BUILD_TESTS OR FDIT_BUILD_BENCH)
   add_subdirectory(tests/support)  # fixtures the tests and the benchmarks share
 endif()

@@ -7,6 +7,8 @@
 # that holds only a link to its own folder, so a header is reachable only by the targets that
 # link its library: an include against the data flow (a planner including a drawing header, a
 # renderer reaching into the planner) fails to compile instead of quietly working.
+include(GNUInstallDirs)
+
 function(fdit_add_library name)
   cmake_parse_arguments(L "" "FOLDER" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   if(NOT L_FOLDER OR NOT L_SOURCES)
@@ -22,4 +24,11 @@ function(fdit_add_library name)
                                                  $<INSTALL_INTERFACE:include>)
   target_link_libraries(fdit_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE} fdit_warnings)
   set_target_properties(fdit_${name} PROPERTIES EXPORT_NAME ${name})
+  # The core libraries (src/CMakeLists.txt sets FDIT_INSTALL) are installed with their headers
+  # and exported as the CMake package `fdit` (cmake/FditInstall.cmake); the drawing ones are not.
+  if(FDIT_INSTALL)
+    install(TARGETS fdit_${name} EXPORT fditTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${L_FOLDER}
+            FILES_MATCHING PATTERN "*.h")
+  endif()
 endfunction()

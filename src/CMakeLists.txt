@@ -1,5 +1,6 @@
 # The core stages, one library each, in data-flow order: scene -> plan -> trace -> bench.
-# Nothing here draws; viz/ reads what these produce.
+# Nothing here draws; viz/ reads what these produce. They are what `cmake --install` installs.
+set(FDIT_INSTALL ON)
 add_subdirectory(fdit/common)    # errors with file:line, output files, RNG, YAML access
 add_subdirectory(fdit/nn)        # exact k-NN / r-NN under Euclidean and ellipsoidal metrics
 add_subdirectory(fdit/force)     # Coulomb force, ellipsoid shaping, k(q) and r(q)

@@ -29,3 +29,4 @@ add_subdirectory(planners)
 add_subdirectory(bench)
 add_subdirectory(viz)
 add_subdirectory(apps)  # the executables, run as a user runs them
+add_subdirectory(install)  # the installed package, used by an outside OMPL program

@@ -31,6 +31,7 @@ class ForceInformedTrees : public ompl::base::Planner {
   void setup() override;
   void clear() override;
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  using ompl::base::Planner::solve;  // solve(seconds) and the other overloads stay callable
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
   // The instrumentation seam; null (the default) costs a pointer test per event.

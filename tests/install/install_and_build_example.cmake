@@ -1,0 +1,35 @@
+# Installs this build into a fresh prefix, builds examples/ompl-user against that prefix alone
+# (find_package(fdit)), runs it and checks its trace with the fdit of this build. Run by ctest:
+#   cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DWORK=<scratch dir> -DFDIT=<fdit> -P this
+foreach(var BUILD SOURCE WORK FDIT)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "${var} is not set")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK})
+
+function(step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${code}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+step("install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
+if(EXISTS ${WORK}/prefix/include/fdit/viz)
+  message(FATAL_ERROR "the drawing libraries' headers were installed")
+endif()
+step("configure the example" ${CMAKE_COMMAND} -S ${SOURCE}/examples/ompl-user -B ${WORK}/build
+     -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
+step("build the example" ${CMAKE_COMMAND} --build ${WORK}/build)
+step("run the example" ${WORK}/build/ompl-user ${WORK}/run.fdtrace 3)
+message(STATUS "${step_output}")
+if(NOT step_output MATCHES "Exact solution")
+  message(FATAL_ERROR "the example found no solution: ${step_output}")
+endif()
+step("validate its trace" ${FDIT} trace validate ${WORK}/run.fdtrace)
+step("summarise its trace" ${FDIT} trace info ${WORK}/run.fdtrace)
+if(NOT step_output MATCHES "planner +fdit +seed 3" OR NOT step_output MATCHES "batches 5")
+  message(FATAL_ERROR "trace info does not name the planner and scene:\n${step_output}")
+endif()
