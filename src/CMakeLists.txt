@@ -1,6 +1,7 @@
 # The core stages, one library each, in data-flow order: scene -> plan -> trace -> bench.
 # Nothing here draws; viz/ reads what these produce.
 add_subdirectory(fdit/common)    # errors with file:line, output files, RNG, YAML access
+add_subdirectory(fdit/process)   # own path, child processes (time-outs, a pool), shell quoting
 add_subdirectory(fdit/nn)        # exact k-NN / r-NN under Euclidean and ellipsoidal metrics
 add_subdirectory(fdit/force)     # Coulomb force, ellipsoid shaping, k(q) and r(q)
 add_subdirectory(fdit/validity)  # the StateChecker seam, box worlds, motion checks

@@ -14,6 +14,7 @@ endfunction()
 
 # One folder a stage, as in src/ and viz/; each suite links only the libraries it tests.
 add_subdirectory(common)
+add_subdirectory(process)
 add_subdirectory(nn)
 add_subdirectory(force)
 add_subdirectory(validity)
