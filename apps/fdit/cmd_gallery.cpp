@@ -1,25 +1,12 @@
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <thread>
 
 #include "commands.h"
+#include "fdit/process/self_executable.h"
 #include "fdit/viz/gallery/gallery.h"
 
 namespace fdit::cli {
-namespace {
-
-// The running binary, so the gallery's children are this very build.
-std::string selfExecutable() {
-  char path[4096];
-  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) throw std::runtime_error("cannot find this program's own file (/proc/self/exe)");
-  return std::string(path, static_cast<std::size_t>(n));
-}
-
-}  // namespace
-
 void addGalleryCommand(CLI::App& app) {
   auto o = std::make_shared<viz::gallery::GalleryOptions>();
   o->jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -35,7 +22,7 @@ void addGalleryCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--replan", o->replan, "Plan every run again, even with a cached trace");
   cmd->callback([o, cmd] {
-    o->executable = selfExecutable();
+    o->executable = process::selfExecutable();  // the children are this very build
     // Commands in index.html name fdit the way it was called here.
     o->program = cmd->get_parent()->get_name().empty() ? "fdit" : cmd->get_parent()->get_name();
     const auto report = viz::gallery::runGallery(*o, std::cout);

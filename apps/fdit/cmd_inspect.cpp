@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "fdit/cli/inspect_cli.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/process/self_executable.h"
 #include "fdit/viz/common/rgb_image.h"
 #include "fdit/viz/inspector/inspector_fonts.h"
 #include "fdit/viz/inspector/inspector_session.h"
@@ -26,10 +27,9 @@ bool endsWith(const std::string& s, const std::string& tail) {
 // `fdit` links OSMesa and so must never link libGL (docs/design.md, "Toolchain facts"); the window
 // is the separate fdit-inspect beside it. Without --screenshot, hand over to it.
 [[noreturn]] void openWindow(const InspectOptions& o) {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const auto program = self.parent_path() / "fdit-inspect";
-  if (ec || !std::filesystem::is_regular_file(program)) {
+  const auto program =
+      std::filesystem::path(process::selfExecutable()).parent_path() / "fdit-inspect";
+  if (!std::filesystem::is_regular_file(program)) {
     throw UsageError(
         "fdit inspect draws offscreen and needs --screenshot OUT.png; the interactive window "
         "is the fdit-inspect program, which this build does not have (it needs GLFW: "

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fdit/common/content_hash.h"
+#include "fdit/process/shell_quote.h"
 #include "fdit/trace/trace_index.h"
 #include "fdit/viz/gallery/index_html.h"
 #include "fdit/viz/gallery/job_pool.h"
@@ -210,11 +211,11 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
       if (p.run) {
         std::vector<std::string> plan = planArguments(all.runs[*p.run], run);
         plan.insert(plan.begin(), o.program);
-        ip.commands.push_back(shellLine(plan));
+        ip.commands.push_back(process::shellLine(plan));
       }
       for (std::vector<std::string> c : p.panel->commands(run, o.out)) {
         c.insert(c.begin(), o.program);
-        ip.commands.push_back(shellLine(c));
+        ip.commands.push_back(process::shellLine(c));
       }
       for (const std::string& file : p.panel->files(o.out)) {
         if (ip.error.empty() && !fs::is_regular_file(file)) {
@@ -240,8 +241,8 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   report.index = (out / "index.html").string();
   std::ostringstream footer;
-  footer << "Made by " << shellLine({o.program, "gallery", o.recipes, "--out", o.out}) << " in "
-         << seconds(report.seconds) << " with " << o.jobs << " jobs (" << report.planned
+  footer << "Made by " << process::shellLine({o.program, "gallery", o.recipes, "--out", o.out})
+         << " in " << seconds(report.seconds) << " with " << o.jobs << " jobs (" << report.planned
          << " runs planned, " << report.reused << " reused).";
   writeIndexHtml(report.index, figures, footer.str());
   return report;

@@ -30,24 +30,6 @@ pre { white-space: pre-wrap; word-break: break-all; background: #f4f4f4; padding
 
 }  // namespace
 
-std::string shellLine(const std::vector<std::string>& args) {
-  std::string line;
-  for (const std::string& a : args) {
-    const bool plain = !a.empty() && a.find_first_not_of(
-                                         "abcdefghijklmnopqrstuvwxyz"
-                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                         "0123456789_./=,:+-@%") == std::string::npos;
-    std::string word = a;
-    if (!plain) {
-      word = "'";
-      for (char c : a) word += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      word += "'";
-    }
-    line += (line.empty() ? "" : " ") + word;
-  }
-  return line;
-}
-
 void writeIndexHtml(const std::string& path, const std::vector<IndexFigure>& figures,
                     const std::string& footer) {
   OutputFile file(path);

@@ -26,7 +26,4 @@ struct IndexFigure {
 void writeIndexHtml(const std::string& path, const std::vector<IndexFigure>& figures,
                     const std::string& footer);
 
-// `args` as one POSIX shell line: words quoted only where the shell needs it.
-std::string shellLine(const std::vector<std::string>& args);
-
 }  // namespace fdit::viz::gallery

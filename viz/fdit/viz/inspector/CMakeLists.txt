@@ -10,7 +10,7 @@ fdit_add_library(viz_inspector FOLDER fdit/viz/inspector
           trace_navigator.cpp ui_dimension_panel.cpp ui_query_panel.cpp ui_run_panel.cpp
           ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view_panel.cpp
   PUBLIC fdit::viz_common fdit::viz_render fdit::viz_replay fdit::viz_slice PkgConfig::IMGUI
-  PRIVATE fdit::common PkgConfig::FONTCONFIG)
+  PRIVATE fdit::common fdit::process PkgConfig::FONTCONFIG)
 
 # Offscreen: OSMesa and our own GL 3 renderer, nothing that asks for libGL. A library of its
 # own so that the window program never links it.

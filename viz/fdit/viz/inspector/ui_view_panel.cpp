@@ -1,22 +1,12 @@
 #include <imgui.h>
 
+#include "fdit/process/shell_quote.h"
 #include "fdit/viz/inspector/inspector_fonts.h"
 #include "fdit/viz/inspector/ui_parts.h"
 #include "fdit/viz/render/option_text.h"
 
 namespace fdit::viz {
 namespace {
-
-// A word as a shell reads it: quoted when it holds anything but the characters of paths,
-// numbers and option lists.
-std::string shellWord(const std::string& word) {
-  const std::string plain =
-      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./,=+-:";
-  if (!word.empty() && word.find_first_not_of(plain) == std::string::npos) return word;
-  std::string quoted = "'";
-  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
 
 void drawLayers(UiFrame& ui) {
   if (!ImGui::BeginTable("layers", 3, ImGuiTableFlags_SizingStretchSame)) return;
@@ -85,8 +75,9 @@ void drawSliceChoice(UiFrame& ui) {
 void drawRenderLine(UiFrame& ui, const Rect& page) {
   const RenderRequest request =
       ui.session.renderRequest(ui.shown, {page.width, page.height}, "figure.png");
-  std::string line = "fdit render";
-  for (const std::string& a : renderArguments(request)) line += " " + shellWord(a);
+  std::vector<std::string> words = renderArguments(request);
+  words.insert(words.begin(), {"fdit", "render"});
+  const std::string line = process::shellLine(words);
   ImGui::PushFont(ui.fonts.mono);
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%s", line.c_str());
