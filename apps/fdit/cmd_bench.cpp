@@ -1,21 +1,18 @@
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "commands.h"
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/benchmark.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/process/child_process.h"
+#include "fdit/process/self_executable.h"
+#include "fdit/process/shell_quote.h"
 #include "fdit/scene/scene_file.h"
 #include "fdit/viz/plots/bench_figure.h"
 
@@ -43,40 +40,36 @@ struct Job {
   double time;
 };
 
-std::string selfPath() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw std::runtime_error("cannot find the fdit executable (/proc/self/exe)");
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // Each run is its own `fdit plan` process: OMPL seeds its generators once per process, so
 // that is what makes a run's seed mean the same thing as on the command line.
-std::string runOne(const std::string& exe, const Job& j) {
-  std::string cmd = quote(exe) + " plan --json --scene " + quote(j.scene_file) + " --planner " +
-                    quote(j.planner.planner) + " --seed " + std::to_string(j.seed) + " --time " +
-                    std::to_string(j.time);
-  if (j.instance) cmd += " --instance " + std::to_string(j.instance);
-  for (const auto& [k, v] : j.planner.parameters) cmd += " --set " + quote(k + "=" + v);
-  cmd += " 2>&1 </dev/null";
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-    if (pclose(p) != 0) throw std::runtime_error("run failed: " + cmd + "\n" + out);
+process::Command planCommand(const std::string& exe, const Job& j) {
+  process::Command c;
+  c.argv = {exe, "plan", "--json", "--scene", j.scene_file, "--planner", j.planner.planner};
+  c.argv.insert(c.argv.end(), {"--seed", std::to_string(j.seed), "--time", std::to_string(j.time)});
+  if (j.instance) c.argv.insert(c.argv.end(), {"--instance", std::to_string(j.instance)});
+  for (const auto& [k, v] : j.planner.parameters) {
+    c.argv.insert(c.argv.end(), {"--set", k + "=" + v});
   }
-  // The JSON line is the last line; OMPL may have warned before it.
+  // The planner stops itself at --time, but only between batches, and before it come loading
+  // the scene and its robot and after it the JSON, all on a machine busy with --jobs runs. 30 s
+  // more is far beyond what any of that takes, so only a run that hangs is stopped by it.
+  c.timeout = j.time + 30;
+  return c;
+}
+
+// The run's JSON line, the last one it printed (OMPL may have warned before it). Throws,
+// naming the command and how it ended, when the run failed or printed no result.
+std::string resultLine(const process::Command& c, const process::Result& r) {
+  const std::string cmd = process::shellLine(c.argv);
+  if (!r.ok()) {
+    throw std::runtime_error("run failed (" + r.describe() + "): " + cmd + "\n" + r.output);
+  }
+  std::string out = r.output;
   while (!out.empty() && out.back() == '\n') out.pop_back();
   const auto start = out.rfind('\n') + 1;  // npos + 1 == 0: a single line
-  if (out.compare(start, 1, "{") != 0)
+  if (out.compare(start, 1, "{") != 0) {
     throw std::runtime_error("no result from: " + cmd + "\n" + out);
+  }
   return out.substr(start);
 }
 
@@ -153,36 +146,21 @@ void runBench(const BenchOptions& o) {
       }
     }
   }
-  const std::string exe = selfPath();
+  const std::string exe = process::selfExecutable();
+  std::vector<process::Job> children;
+  for (const Job& j : jobs) children.push_back({planCommand(exe, j), {}});
   std::vector<std::string> lines(jobs.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex print;
   std::map<std::pair<std::string, std::string>, int> left;
   for (const Job& j : jobs) ++left[{j.problem, j.planner.label}];
-  std::string failure;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      std::string line;
-      try {
-        line = runOne(exe, jobs[i]);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(print);
-        failure = e.what();
-        next = jobs.size();
-        return;
-      }
-      std::lock_guard<std::mutex> lock(print);
-      lines[i] = line;
-      if (--left[{jobs[i].problem, jobs[i].planner.label}] == 0) {
-        std::cerr << "fdit bench: " << jobs[i].problem << " / " << jobs[i].planner.label << ": "
-                  << o.runs << " runs done\n";
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, o.jobs); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (!failure.empty()) throw std::runtime_error(failure);
+  // A failed run throws out of the pool, which ends the runs still going.
+  process::runJobs(children, static_cast<unsigned>(std::max(1, o.jobs)),
+                   [&](std::size_t i, const process::Result& r) {
+                     lines[i] = resultLine(children[i].command, r);
+                     if (--left[{jobs[i].problem, jobs[i].planner.label}] == 0) {
+                       std::cerr << "fdit bench: " << jobs[i].problem << " / "
+                                 << jobs[i].planner.label << ": " << o.runs << " runs done\n";
+                     }
+                   });
 
   std::vector<bench::BenchRun> runs;
   std::unique_ptr<OutputFile> out;
