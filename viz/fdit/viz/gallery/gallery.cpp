@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "fdit/common/content_hash.h"
+#include "fdit/process/child_process.h"
 #include "fdit/process/shell_quote.h"
 #include "fdit/trace/trace_index.h"
 #include "fdit/viz/gallery/index_html.h"
-#include "fdit/viz/gallery/job_pool.h"
 #include "fdit/viz/gallery/read_file.h"
 #include "fdit/viz/gallery/recipe.h"
 
@@ -87,6 +87,16 @@ std::string seconds(double s) {
   return text;
 }
 
+// `args` run by the gallery's fdit, its stdout and stderr into `log`.
+process::Command command(const GalleryOptions& o, std::vector<std::string> args,
+                         const fs::path& log) {
+  process::Command c;
+  c.argv = std::move(args);
+  c.argv.insert(c.argv.begin(), o.executable);
+  c.output_file = log.string();
+  return c;
+}
+
 struct PanelWork {
   const Recipe* recipe;
   const RecipePanel* panel;
@@ -109,7 +119,7 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   // The runs, each planned unless this build already made a whole trace of it.
   std::vector<RunFiles> files_of(all.runs.size());
   std::vector<std::optional<std::size_t>> plan_job(all.runs.size());
-  std::vector<Job> jobs;
+  std::vector<process::Job> jobs;
   std::vector<std::string> job_label;
   std::map<std::size_t, std::size_t> run_of_job;
   for (std::size_t i = 0; i < all.runs.size(); ++i) {
@@ -127,9 +137,9 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
     fs::remove(buildStamp(trace));  // until this build has planned it
     plan_job[i] = jobs.size();
     run_of_job[jobs.size()] = i;
-    jobs.push_back({planArguments(all.runs[i], files_of[i]),
-                    {},
-                    (logs / (fs::path(trace).stem().string() + ".log")).string()});
+    jobs.push_back({command(o, planArguments(all.runs[i], files_of[i]),
+                            logs / (fs::path(trace).stem().string() + ".log")),
+                    {}});
     job_label.push_back(what);
   }
 
@@ -141,7 +151,8 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
       const RunFiles run = p.run ? files_of[*p.run] : RunFiles{};
       const auto commands = p.panel->commands(run, o.out);
       for (std::size_t c = 0; c < commands.size(); ++c) {
-        Job job{commands[c], {}, (logs / (p.stem + "-" + std::to_string(c) + ".log")).string()};
+        process::Job job{
+            command(o, commands[c], logs / (p.stem + "-" + std::to_string(c) + ".log")), {}};
         if (p.run && plan_job[*p.run]) job.after.push_back(*plan_job[*p.run]);
         if (c > 0) job.after.push_back(jobs.size() - 1);  // a panel's commands run in order
         w.jobs.push_back(jobs.size());
@@ -156,12 +167,13 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
 
   std::size_t panels_done = 0;
   const std::size_t panel_count = work.size();
-  auto done = [&](std::size_t j, const JobOutcome& outcome) {
+  auto done = [&](std::size_t j, const process::Result& outcome) {
     if (const auto run = run_of_job.find(j); run != run_of_job.end()) {
       const std::size_t i = run->second;
-      if (!outcome.ok) {
+      if (!outcome.ok()) {
         ++report.failed;
-        progress << "run   " << job_label[j] << ": FAILED: " << logTail(jobs[j].log) << "\n";
+        progress << "run   " << job_label[j] << ": FAILED: " << logTail(jobs[j].command.output_file)
+                 << "\n";
         return;
       }
       ++report.planned;
@@ -178,8 +190,8 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
     PanelWork& w = work[panel_of_job.at(j)];
     if (!outcome.ran) {
       w.error = "not drawn: its run failed";
-    } else if (!outcome.ok) {
-      w.error = logTail(jobs[j].log);
+    } else if (!outcome.ok()) {
+      w.error = logTail(jobs[j].command.output_file);
     }
     if (--w.pending > 0) return;
     ++panels_done;
@@ -195,7 +207,7 @@ GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
     for (std::size_t f = 0; f < files.size(); ++f) progress << (f ? ", " : "") << files[f];
     progress << " (" << seconds(outcome.seconds) << ")\n";
   };
-  runJobs(o.executable, jobs, o.jobs, done);
+  process::runJobs(jobs, o.jobs, done);
 
   // The page: every figure with its panels, captions filled from the traces.
   std::vector<IndexFigure> figures;
