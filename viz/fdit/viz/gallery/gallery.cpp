@@ -71,13 +71,7 @@ std::string logTail(const std::string& log) {
 }
 
 std::string fill(std::string text, const std::map<std::string, std::string>& values) {
-  for (const auto& [key, value] : values) {
-    const std::string token = "{" + key + "}";
-    for (auto at = text.find(token); at != std::string::npos;
-         at = text.find(token, at + value.size())) {
-      text.replace(at, token.size(), value);
-    }
-  }
+  for (const auto& [key, value] : values) text = substitute(text, key, value);
   return text;
 }
 
@@ -87,12 +81,17 @@ std::string seconds(double s) {
   return text;
 }
 
+// `args` after `program`, as a command's words.
+std::vector<std::string> commandLine(const std::string& program, std::vector<std::string> args) {
+  args.insert(args.begin(), program);
+  return args;
+}
+
 // `args` run by the gallery's fdit, its stdout and stderr into `log`.
 process::Command command(const GalleryOptions& o, std::vector<std::string> args,
                          const fs::path& log) {
   process::Command c;
-  c.argv = std::move(args);
-  c.argv.insert(c.argv.begin(), o.executable);
+  c.argv = commandLine(o.executable, std::move(args));
   c.output_file = log.string();
   return c;
 }
@@ -120,6 +119,11 @@ struct GalleryPlan {
   std::vector<JobPurpose> purpose;   // by job
   std::size_t reused = 0;            // runs whose cached trace is used
 };
+
+// The files of the run a panel draws (none for a panel that draws no run).
+RunFiles runOf(const GalleryPlan& plan, const RecipePanel& p) {
+  return p.run ? plan.run_files[*p.run] : RunFiles{};
+}
 
 // Phase 1, plan: the runs, each to be planned unless this build already made a whole trace of
 // it (a "reusing" line says so), and the commands of every panel, each to run after the plan of
@@ -154,8 +158,7 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
 
   for (const Recipe& r : all.recipes) {
     for (const RecipePanel& p : r.panels) {
-      const RunFiles run = p.run ? plan.run_files[*p.run] : RunFiles{};
-      const auto commands = p.panel->commands(run, o.out);
+      const auto commands = p.panel->commands(runOf(plan, p), o.out);
       for (std::size_t c = 0; c < commands.size(); ++c) {
         process::Job job{
             command(o, commands[c], logs / (p.stem + "-" + std::to_string(c) + ".log")), {}};
@@ -238,15 +241,13 @@ IndexPanel collectPanel(const GalleryOptions& o, const Recipes& all, const Galle
   IndexPanel ip;
   ip.stem = p.stem;
   ip.error = error;
-  const RunFiles run = p.run ? plan.run_files[*p.run] : RunFiles{};
+  const RunFiles run = runOf(plan, p);
   if (p.run) {
-    std::vector<std::string> args = planArguments(all.runs[*p.run], run);
-    args.insert(args.begin(), o.program);
-    ip.commands.push_back(process::shellLine(args));
+    ip.commands.push_back(
+        process::shellLine(commandLine(o.program, planArguments(all.runs[*p.run], run))));
   }
-  for (std::vector<std::string> c : p.panel->commands(run, o.out)) {
-    c.insert(c.begin(), o.program);
-    ip.commands.push_back(process::shellLine(c));
+  for (const std::vector<std::string>& c : p.panel->commands(run, o.out)) {
+    ip.commands.push_back(process::shellLine(commandLine(o.program, c)));
   }
   for (const std::string& file : p.panel->files(o.out)) {
     if (ip.error.empty() && !fs::is_regular_file(file)) {

@@ -81,16 +81,6 @@ struct Expansion {
   std::vector<YAML::Node> values;
 };
 
-std::string substitute(const std::string& text, const std::string& key, const std::string& value) {
-  std::string out = text;
-  const std::string token = "{" + key + "}";
-  for (auto at = out.find(token); at != std::string::npos;
-       at = out.find(token, at + value.size())) {
-    out.replace(at, token.size(), value);
-  }
-  return out;
-}
-
 // Every {name} in `text`.
 std::vector<std::string> placeholdersIn(const std::string& text) {
   std::vector<std::string> names;
@@ -236,6 +226,16 @@ class RecipeLoader {
 };
 
 }  // namespace
+
+std::string substitute(const std::string& text, const std::string& key, const std::string& value) {
+  std::string out = text;
+  const std::string token = "{" + key + "}";
+  for (auto at = out.find(token); at != std::string::npos;
+       at = out.find(token, at + value.size())) {
+    out.replace(at, token.size(), value);
+  }
+  return out;
+}
 
 Recipes loadRecipes(const std::string& path, const std::vector<std::string>& only) {
   std::vector<std::string> files;

@@ -37,6 +37,10 @@ struct Recipes {
   std::vector<Recipe> recipes;
 };
 
+// `text` with every {key} in it replaced by `value`: a panel name's for_each key, a caption's
+// placeholders.
+std::string substitute(const std::string& text, const std::string& key, const std::string& value);
+
 // `path` is a recipe file or a folder of them (*.yaml, in name order). Scene paths in a recipe
 // are relative to its file; the specs hold them relative to the working directory. `only`
 // keeps the figures named (UsageError for a name no recipe has).
