@@ -7,12 +7,21 @@
 
 namespace fdit::cli {
 
+void printInspectWarnings(std::ostream& out, const std::string& program,
+                          const viz::TraceFrames& frames, const viz::InspectorFonts& fonts) {
+  for (const std::string& w : frames.warnings()) {
+    out << program << ": warning: " << w << "\n";
+  }
+  if (!fonts.warning.empty()) out << program << ": warning: " << fonts.warning << "\n";
+}
+
 void addInspectOptions(CLI::App& app, viz::InspectOptions& o) {
   app.add_option("trace", o.trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();
   auto* moments = app.add_option_group("moment", "Where to start (default: the end of the run)");
   auto* query = moments->add_option("--query", o.query, "Query N, at its chosen step");
-  auto* pick = moments->add_option("--pick", o.pick, "The query a rule finds: " + viz::pickRuleNames());
+  auto* pick =
+      moments->add_option("--pick", o.pick, "The query a rule finds: " + viz::pickRuleNames());
   moments->add_option("--step", o.step, "Refinement step S of the query, 0-based");
   auto* batch = moments->add_option("--batch", o.batch, "The state once batch B is done");
   query->excludes(pick)->excludes(batch);

@@ -97,12 +97,7 @@ void run(const InspectOptions& o) {
   InspectorContext context;
   Backends backends(window.handle);
   InspectorUi ui(context.fonts());
-  for (const std::string& w : session.frames().warnings()) {
-    std::cerr << "fdit-inspect: warning: " << w << "\n";
-  }
-  if (!context.fonts().warning.empty()) {
-    std::cerr << "fdit-inspect: warning: " << context.fonts().warning << "\n";
-  }
+  cli::printInspectWarnings(std::cerr, "fdit-inspect", session.frames(), context.fonts());
 
   const int frames = o.frames > 0 ? o.frames : o.screenshot.empty() ? 0 : 3;
   int drawn = 0, settle = 2;

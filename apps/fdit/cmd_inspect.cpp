@@ -55,12 +55,7 @@ void runInspect(const InspectOptions& o) {
   OffscreenInspector inspector(static_cast<int>(size.width), static_cast<int>(size.height));
   const InspectorScreenshot shot = inspector.capture(session, state, o.frames > 0 ? o.frames : 3);
   writePng(shot.image, o.screenshot);
-  for (const std::string& w : session.frames().warnings()) {
-    std::cerr << "fdit: warning: " << w << "\n";
-  }
-  if (!inspector.fonts().warning.empty()) {
-    std::cerr << "fdit: warning: " << inspector.fonts().warning << "\n";
-  }
+  printInspectWarnings(std::cerr, "fdit", session.frames(), inspector.fonts());
   std::cout << "wrote " << o.screenshot << " (" << shot.image.width << "x" << shot.image.height
             << "): set-up " << static_cast<long>(shot.setup_ms) << " ms, first frame "
             << static_cast<long>(shot.first_frame_ms) << " ms, then " << shot.frame_ms
