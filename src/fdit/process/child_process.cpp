@@ -52,7 +52,7 @@ struct Child {
   pid_t pid = -1;
   int pidfd = -1;
   int out = -1;  // the read end of its output pipe, or -1 (a file, or the pipe is closed)
-  double timeout = 0, grace = 0;
+  double grace = 0;
   Clock::time_point started, due = kNever;  // due: when it gets its next signal
   int next_signal = 0;                      // SIGTERM, then SIGKILL, then none (0)
   Result result;
@@ -116,7 +116,6 @@ std::unique_ptr<Child> spawn(std::size_t job, const Command& c) {
   const std::string what = shellQuote(c.argv.front());
   auto child = std::make_unique<Child>();
   child->job = job;
-  child->timeout = c.timeout;
   child->grace = c.grace;
 
   int output = -1;  // the child's stdout and stderr, in us
