@@ -1,14 +1,15 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/trace/json_codec.h"
 #include "fdit/trace/replay.h"
@@ -229,10 +230,7 @@ struct ConvertOptions {
 
 void runConvert(const ConvertOptions& o) {
   traceFormatForPath(o.out);  // a bad extension is a usage error before anything is written
-  std::error_code ec;
-  if (std::filesystem::equivalent(o.in, o.out, ec)) {
-    throw UsageError("convert would overwrite its input " + o.in + "; choose another output");
-  }
+  refuseOutputsOverInputs({{"the output", o.out}}, {{"the input trace", o.in}});
   TraceReader reader(o.in);
   TraceWriterOptions options;
   options.detail = parseDetail(o.detail.empty() ? reader.header().detail : o.detail);
@@ -241,17 +239,17 @@ void runConvert(const ConvertOptions& o) {
   }
   Record r;
   std::uint64_t n = 0;
+  TraceWriter writer(o.out, reader.header(), options);
   try {
-    TraceWriter writer(o.out, reader.header(), options);
     while (reader.next(r)) {
       writer.write(r.event);
       ++n;
     }
-    writer.close();
   } catch (...) {
-    std::remove(o.out.c_str());  // a damaged input leaves no half-converted output
+    writer.discard();  // a damaged input leaves no half-converted output, and OUT as it was
     throw;
   }
+  writer.close();
   std::cout << "wrote " << o.out << ": " << n << " records";
   if (reader.truncated()) {
     std::cout << " (the input is truncated after byte " << reader.truncatedAt()
@@ -342,9 +340,11 @@ void addTraceCommand(CLI::App& app) {
   CLI::App* q =
       trace->add_subcommand("query", "Print one neighbour query (or one of its steps) as JSON");
   q->add_option("file", query->file, "Trace file")->required();
-  q->add_option("--query", query->query, "Query number (as in the query field)")->required();
+  q->add_option("--query", query->query, "Query number (as in the query field)")
+      ->check(wholeNumber(0))
+      ->required();
   q->add_option("--step", query->step, "Only this refinement step, 0-based")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber(0, std::numeric_limits<int>::max()));
   q->callback([query] { runQuery(*query); });
 }
 
