@@ -3,7 +3,10 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -47,6 +50,20 @@ std::pair<std::string, std::string> splitSetting(const std::string& s) {
 
 nlohmann::json optionalJson(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// An OMPL progress property's text as JSON: a whole number or a real one as a number, a value
+// JSON has no number for (inf, nan: "no solution yet") as null, anything else as the text.
+nlohmann::json progressValue(const std::string& text) {
+  if (text.empty()) return text;
+  char* end = nullptr;
+  errno = 0;
+  const long long whole = std::strtoll(text.c_str(), &end, 10);
+  if (end == text.c_str() + text.size() && errno == 0) return whole;
+  const double real = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return text;
+  if (!std::isfinite(real)) return nullptr;
+  return real;
 }
 
 void printHuman(const scene::Scene& scene, const run::RunResult& r, double time_limit) {
@@ -106,17 +123,9 @@ void runPlan(const PlanOptions& o) {
   ompl::RNG::setSeed(o.seed);
   auto scene = std::make_shared<const scene::Scene>(scene::loadSceneFile(o.scene, {o.instance}));
   run::OmplProblem problem = run::makeOmplProblem(scene);
-  auto planner = planners::makePlanner(o.planner, problem.si);
-  for (const auto& s : o.sets) {
-    const auto [name, value] = splitSetting(s);
-    planners::setPlannerParameter(*planner, name, value);
-  }
-  if (o.batches > 0) {
-    if (!planner->params().hasParam("max_batches")) {
-      throw UsageError("planner " + o.planner + " has no batch limit; --batches needs eit or fdit");
-    }
-    planners::setPlannerParameter(*planner, "max_batches", std::to_string(o.batches));
-  }
+  std::vector<std::pair<std::string, std::string>> settings;
+  for (const auto& s : o.sets) settings.push_back(splitSetting(s));
+  auto planner = planners::makeConfiguredPlanner(o.planner, problem.si, settings, o.batches);
   if (o.list_params) {
     for (const auto& [name, value] : planners::plannerParameters(*planner)) {
       std::cout << name << " = " << value << "\n";
@@ -161,12 +170,18 @@ void runPlan(const PlanOptions& o) {
                         {"states", r.states},
                         {"state_checks", r.state_checks},
                         {"motion_checks", r.motion_checks}};
-    // Whatever else the planner reports (batches, queries, ...), by OMPL progress property name.
+    // Whatever else the planner reports (batches, queries, ...) at the end, by OMPL progress
+    // property name without its type; numbers as numbers.
     nlohmann::json progress = nlohmann::json::object();
     for (const auto& [name, property] : planner->getPlannerProgressProperties()) {
-      progress[name.substr(0, name.rfind(' '))] = property();
+      progress[name.substr(0, name.rfind(' '))] = progressValue(property());
     }
     j["progress"] = progress;
+    // Every parameter's value in this run, the defaults and the --set ones alike.
+    nlohmann::json parameters = nlohmann::json::object();
+    for (const auto& [name, value] : planners::plannerParameters(*planner))
+      parameters[name] = value;
+    j["parameters"] = parameters;
     std::cout << j.dump() << "\n";
   } else {
     printHuman(*scene, r, time_limit);

@@ -57,6 +57,7 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_TRUE(j["t_init"].is_number());
   EXPECT_TRUE(j["c_init"].is_number());
   EXPECT_TRUE(j["c_final"].is_number());
+  EXPECT_EQ(j["parameters"]["range"].type(), nlohmann::json::value_t::string);  // every one
   std::ifstream in(path);
   std::string first;
   std::getline(in, first);
@@ -78,6 +79,11 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
     EXPECT_GT(s[i][0].get<double>(), s[i - 1][0].get<double>());  // later
     EXPECT_LT(s[i][1].get<double>(), s[i - 1][1].get<double>());  // and better
   }
+  // The planner's own counters are numbers, its parameters every value it ran with.
+  EXPECT_TRUE(j["progress"]["batches"].is_number_integer()) << j["progress"];
+  EXPECT_NEAR(j["progress"]["best cost"].get<double>(), j["c_final"].get<double>(), 1e-6);
+  EXPECT_EQ(j["parameters"]["neighbours"], "elliptical");
+  EXPECT_EQ(j["parameters"]["samples_per_batch"], "200");
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {

@@ -172,7 +172,7 @@ TEST_F(TraceTest, APlannerRunsTraceHoldsWhatThePlannerReported) {
     replayUntil(trace.reader(), state, [](const RecordKey&) { return false; });
     ASSERT_TRUE(state.end());
     EXPECT_EQ(state.end()->reason, "batch limit");
-    EXPECT_EQ(std::to_string(state.queries()), plan["progress"]["nearest neighbour calls"]);
+    EXPECT_EQ(state.queries(), plan["progress"]["nearest neighbour calls"].get<std::uint64_t>());
     EXPECT_EQ(state.queries(), state.end()->queries);
     if (plan["solved"].get<bool>()) {
       ASSERT_TRUE(state.best()) << planner;

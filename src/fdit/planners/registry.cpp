@@ -99,6 +99,20 @@ void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
   }
 }
 
+std::shared_ptr<ompl::base::Planner> makeConfiguredPlanner(
+    const std::string& name, const std::shared_ptr<ompl::base::SpaceInformation>& si,
+    const std::vector<std::pair<std::string, std::string>>& settings, unsigned batches) {
+  auto planner = makePlanner(name, si);
+  for (const auto& [parameter, value] : settings) setPlannerParameter(*planner, parameter, value);
+  if (batches > 0) {
+    if (!planner->params().hasParam("max_batches")) {
+      throw UsageError("planner " + name + " has no batch limit; --batches needs eit or fdit");
+    }
+    setPlannerParameter(*planner, "max_batches", std::to_string(batches));
+  }
+  return planner;
+}
+
 bool attachObserver(ompl::base::Planner& planner, trace::PlannerObserver* observer) {
   auto* traced = dynamic_cast<ForceInformedTrees*>(&planner);
   if (!traced) return false;

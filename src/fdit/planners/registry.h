@@ -35,6 +35,13 @@ std::shared_ptr<ompl::base::Planner> makePlanner(
 void setPlannerParameter(ompl::base::Planner& planner, const std::string& name,
                          const std::string& value);
 
+// makePlanner, then each setting in order (setPlannerParameter), then, when `batches` > 0, the
+// batch limit max_batches (UsageError for a planner without one). `fdit plan` builds its planner
+// so, and `fdit bench` builds every spec once so before its first run.
+std::shared_ptr<ompl::base::Planner> makeConfiguredPlanner(
+    const std::string& name, const std::shared_ptr<ompl::base::SpaceInformation>& si,
+    const std::vector<std::pair<std::string, std::string>>& settings, unsigned batches = 0);
+
 // Attaches the instrumentation observer to a planner that records traces (eit, fdit) and
 // returns true; returns false for planners that cannot (the OMPL baselines).
 bool attachObserver(ompl::base::Planner& planner, trace::PlannerObserver* observer);
