@@ -10,9 +10,11 @@
 #include "fdit/bench/benchmark.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/planners/registry.h"
 #include "fdit/process/child_process.h"
 #include "fdit/process/self_executable.h"
 #include "fdit/process/shell_quote.h"
+#include "fdit/run/ompl_problem.h"
 #include "fdit/scene/scene_file.h"
 #include "fdit/viz/plots/bench_figure.h"
 
@@ -135,6 +137,19 @@ void runBench(const BenchOptions& o) {
   }
   std::vector<bench::PlannerSpec> planners;
   for (const auto& p : o.planners) planners.push_back(bench::parsePlannerSpec(p));
+  // Every spec is built once, on the first scene, so that an unknown planner or parameter is one
+  // error before anything runs, not a failed run.
+  {
+    auto first = std::make_shared<const scene::Scene>(scene::loadSceneFile(o.scenes.front()));
+    const run::OmplProblem problem = run::makeOmplProblem(first);
+    for (const auto& p : planners) {
+      try {
+        planners::makeConfiguredPlanner(p.planner, problem.si, p.parameters);
+      } catch (const UsageError& e) {
+        throw UsageError("planner spec '" + p.label + "': " + e.what());
+      }
+    }
+  }
   std::vector<Job> jobs;
   for (const auto& file : o.scenes) {
     const scene::Scene scene = scene::loadSceneFile(file);  // bad scenes fail here, before any run

@@ -184,7 +184,14 @@ INSTANTIATE_TEST_SUITE_P(
                "--set expects name=value"},
         BadRun{"bad_instance", "plan --scene scenes/rr-r4.yaml --instance 12 --path OUT",
                "outside this scene's instances 1..10"},
-        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"}),
+        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"},
+        // bench builds every planner spec before its first run.
+        BadRun{"bench_unknown_planner",
+               "bench --scene scenes/dw-r4.yaml --planner eit --planner xx --out OUT",
+               "planner spec 'xx': unknown planner 'xx'"},
+        BadRun{"bench_unknown_parameter",
+               "bench --scene scenes/dw-r4.yaml --planner k=fdit:force=0,colour=red --out OUT",
+               "planner spec 'k': unknown parameter 'colour'"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST_F(Cli, SceneCheckSummarisesAScene) {
