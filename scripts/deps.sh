@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
+# --tests: also what only the tests use (pandas for the README's Python example).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -8,6 +9,9 @@ packages=(
   libnanoflann-dev libdeflate-dev
   libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(python3 python3-pandas)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/trace/csv_export.h"
 #include "fdit/trace/json_codec.h"
 #include "fdit/trace/replay.h"
 #include "fdit/trace/trace_diff.h"
@@ -299,6 +300,19 @@ void runQuery(const QueryOptions& o) {
   std::cout << stepJson(q, at->seq, static_cast<std::size_t>(o.step)) << "\n";
 }
 
+struct ExportOptions {
+  std::string file, csv;
+};
+
+void runExport(const ExportOptions& o) {
+  const CsvExport e = exportCsv(o.file, o.csv);
+  for (const CsvTable& t : e.tables) std::cout << t.path << "  " << t.rows << " rows\n";
+  if (e.truncated) {
+    std::cerr << "fdit: warning: " << o.file
+              << " is truncated; the tables hold its records up to the cut\n";
+  }
+}
+
 }  // namespace
 
 void addTraceCommand(CLI::App& app) {
@@ -346,6 +360,16 @@ void addTraceCommand(CLI::App& app) {
   q->add_option("--step", query->step, "Only this refinement step, 0-based")
       ->check(CLI::NonNegativeNumber);
   q->callback([query] { runQuery(*query); });
+
+  auto exp = std::make_shared<ExportOptions>();
+  CLI::App* x = trace->add_subcommand(
+      "export",
+      "Write the trace as tidy CSV tables (run, batches, samples, queries, steps, charges, "
+      "neighbours, tree, solutions), one row per thing, for pandas, R or a spreadsheet");
+  x->add_option("file", exp->file, "Trace file")->required();
+  x->add_option("--csv", exp->csv, "Folder to write the .csv files into (created if missing)")
+      ->required();
+  x->callback([exp] { runExport(*exp); });
 }
 
 }  // namespace fdit::cli

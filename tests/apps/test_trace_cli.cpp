@@ -1,5 +1,6 @@
 // `fdit trace ...` and `fdit plan --trace`, driven the way a user drives them.
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -196,6 +197,49 @@ TEST_F(TraceTest, SameSeedAndBatchesGiveTheSameTraceButForClocks) {
     for (std::size_t i = 0; i < a.size(); ++i)
       ASSERT_EQ(a[i], b[i]) << planner << " line " << i + 1;
   }
+}
+
+// A Python that has pandas, or "" (Debian's python3-pandas serves /usr/bin/python3, which
+// need not be the first python3 on PATH).
+std::string pythonWithPandas() {
+  for (const std::string python : {"python3", "/usr/bin/python3"}) {
+    if (runCommand(python + " -c 'import pandas'").exit_code == 0) return python;
+  }
+  return "";
+}
+
+TEST_F(TraceTest, ExportWritesTidyTablesThatTheReadmesPandasExampleReads) {
+  ASSERT_EQ(fdit("plan --scene " + scene("corridor-2d.yaml") +
+                 " --planner fdit --seed 2 --batches 2 --time 60 --trace " + file("c.fdtrace"))
+                .exit_code,
+            0);
+  auto r = fdit("trace export " + file("c.fdtrace") + " --csv " + file("tables"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* table : {"run", "batches", "samples", "queries", "steps", "charges",
+                            "neighbours", "tree", "solutions"}) {
+    const std::string path = file("tables") + "/" + table + ".csv";
+    EXPECT_NE(r.output.find(path + "  "), std::string::npos) << table << "\n" << r.output;
+    EXPECT_TRUE(std::filesystem::is_regular_file(path)) << path;
+  }
+  r = fdit("trace export " + file("c.fdtrace"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // --csv is required
+
+  // The README shows examples/python/trace_tables.py as it is, and it runs on these tables.
+  const std::string example =
+      slurp(std::string(FDIT_SOURCE_DIR) + "/examples/python/trace_tables.py");
+  ASSERT_FALSE(example.empty());
+  EXPECT_NE(slurp(std::string(FDIT_SOURCE_DIR) + "/README.md").find(example), std::string::npos)
+      << "README.md's Python example differs from examples/python/trace_tables.py";
+  const std::string python = pythonWithPandas();
+  if (python.empty()) {
+    if (std::getenv("CI")) FAIL() << "CI must have pandas (scripts/deps.sh --tests)";
+    GTEST_SKIP() << "no python3 with pandas here (Debian: python3-pandas); the example was not run";
+  }
+  r = runCommand(python + " " + FDIT_SOURCE_DIR + "/examples/python/trace_tables.py " +
+                 file("tables"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fdit seed 2 "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Name: phi"), std::string::npos) << r.output;
 }
 
 TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {

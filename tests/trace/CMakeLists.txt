@@ -1,4 +1,5 @@
 # Test suites of this stage (fdit_add_test: ../CMakeLists.txt).
 fdit_add_test(fdit_test_trace
   SOURCES test_round_trip.cpp test_truncation.cpp test_corrupt.cpp test_index.cpp test_replay.cpp
+          test_csv_export.cpp
   LIBS fdit::trace fdit::common fdit_test_support nlohmann_json::nlohmann_json)
