@@ -25,7 +25,7 @@ panels:
     caption: "(a) KNN: the ball of the {k} nearest samples, {negatives} of them invalid (Φ = {phi})."
   - name: b
     caption: >-
-      (b) Elliptical-KNN: step {step} of {steps}, {negatives} invalid of {k} (Φ = {phi}); the
+      (b) Elliptical-KNN: step {step} of 0–{last_step}, {negatives} invalid of {k} (Φ = {phi}); the
       ellipse follows the gap between the walls.
   - name: c
     step: 0

@@ -20,11 +20,11 @@ defaults:
 panels:
   - name: a
     step: 0
-    caption: "(a) Step 1 of {steps}, the ball: {negatives} of {k} charges invalid (Φ = {phi})."
+    caption: "(a) Step 0 of 0–{last_step}, the ball: {negatives} of {k} charges invalid (Φ = {phi})."
   - name: b
     window: [-1.2, -1.6, 2.4, 2.0]
     caption: >-
-      (b) Step {step} of {steps}, the chosen one: {negatives} of {k} invalid. The window
+      (b) Step {step} of 0–{last_step}, the chosen one: {negatives} of {k} invalid. The window
       reaches past the unit cube (dashed) to hold the stretched ellipse.
   - name: c
     dims: [0, 1]

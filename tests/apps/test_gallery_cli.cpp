@@ -66,7 +66,7 @@ panels:
     caption: "Batch {batch}: {samples} samples"
   - name: query
     pick: most-steps
-    caption: "query {query}: {negatives} of {k} invalid at step {step} of {steps}"
+    caption: "query {query}: {negatives} of {k} invalid at step {step} of 0-{last_step}"
 )",
     R"(figure: strip
 run: {scene: SCENE, planner: eit, seed: 2, batches: 2, path: true}

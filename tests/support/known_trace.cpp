@@ -39,10 +39,10 @@ std::string outputPath(const std::string& name) {
   return (base / ("fdit-viz-" + owner + name)).string();
 }
 
-std::uint64_t writeKnownTrace(const std::string& path) {
+std::uint64_t writeKnownTrace(const std::string& path, std::uint32_t batch_limit) {
   SliceFrame f = knownCorridor();
   const scene::Scene scene = scene::loadSceneFile("scenes/corridor-2d.yaml");
-  trace::TraceWriter w(path, trace::makeHeader(scene, {"fdit", {}, 1, 1.0, 2}));
+  trace::TraceWriter w(path, trace::makeHeader(scene, {"fdit", {}, 1, 1.0, batch_limit}));
 
   trace::BatchEvent b0;
   b0.added = {f.samples[0], f.samples[1]};

@@ -18,8 +18,9 @@ namespace fdit::viz::test {
 inline constexpr std::uint64_t kKnownQuery = 5, kLaterQuery = 6;
 inline constexpr trace::SampleId kPrunedInBatch2 = 22, kAddedInBatch2 = 30;
 
-// Writes the trace to `path` (any trace extension); returns the number of records.
-std::uint64_t writeKnownTrace(const std::string& path);
+// Writes the trace to `path` (any trace extension); returns the number of records. The header
+// says the run had a batch limit of 2 (the deterministic mode), or none with 0.
+std::uint64_t writeKnownTrace(const std::string& path, std::uint32_t batch_limit = 2);
 
 // A scratch path for a file of the running test: in FDIT_TEST_OUTPUT_DIR when set (to keep
 // the images), else the test temp folder, named "fdit-viz-<suite>-<test>-<name>" so tests

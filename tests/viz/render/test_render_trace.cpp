@@ -234,8 +234,8 @@ TEST_F(RenderTrace, AnHtmlPageStepsThroughTheQuerysStepsOrTheRunsBatches) {
   ASSERT_EQ(renderTrace(r).files, std::vector<std::string>{r.out});
   const std::vector<PageFrame> steps = pageFrames(slurp(r.out));
   ASSERT_EQ(steps.size(), 2u);
-  EXPECT_EQ(steps[0].label, "query 6, step 1 of 2");
-  EXPECT_EQ(steps[1].label, "query 6, step 2 of 2 (chosen)");
+  EXPECT_EQ(steps[0].label, "query 6, step 0 of 0\u20131");
+  EXPECT_EQ(steps[1].label, "query 6, step 1 of 0\u20131 (chosen)");
   EXPECT_FALSE(steps[0].hidden);  // without the script the page shows the first
   EXPECT_TRUE(steps[1].hidden);
   for (const PageFrame& f : steps) {

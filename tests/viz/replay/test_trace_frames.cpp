@@ -93,7 +93,17 @@ TEST_P(TraceFramesTest, TimeMomentsStopBeforeTheFirstLaterTimedRecord) {
   EXPECT_TRUE(holds(solved, test::kPrunedInBatch2));
   const SliceFrame last = frames.frame(Moment::final());
   EXPECT_FALSE(holds(last, test::kPrunedInBatch2));
-  EXPECT_EQ(last.time, 0.06);
+  // A run with a batch limit repeats on any machine but for its clocks: its figures say none.
+  EXPECT_FALSE(last.time.has_value());
+  EXPECT_FALSE(frames.frame(Moment::afterBatch(1)).time.has_value());
+}
+
+TEST_P(TraceFramesTest, OnlyARunWithoutABatchLimitShowsItsClock) {
+  const std::string timed = test::outputPath("timed" + GetParam());
+  test::writeKnownTrace(timed, 0);
+  TraceFrames frames(timed);
+  EXPECT_EQ(frames.frame(Moment::final()).time, 0.06);
+  EXPECT_EQ(frames.frame(Moment::afterBatch(1)).time, 0.03);  // its solution, the last timed record
 }
 
 TEST_P(TraceFramesTest, MissingMomentsNameWhatTheTraceHas) {

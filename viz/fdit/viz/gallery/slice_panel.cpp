@@ -60,8 +60,8 @@ class SlicePanel final : public Panel {
   std::vector<std::string> placeholders() const override {
     std::vector<std::string> names = {"batch", "samples", "invalid", "edges", "cost"};
     if (request_.moment == Moment::Kind::kQuery) {
-      names.insert(names.end(),
-                   {"query", "vertex", "k", "negatives", "positives", "phi", "step", "steps"});
+      names.insert(names.end(), {"query", "vertex", "k", "negatives", "positives", "phi", "step",
+                                 "steps", "last_step"});
     }
     return names;
   }
@@ -84,7 +84,7 @@ class SlicePanel final : public Panel {
       std::vector<std::string> steps, negatives, positives, phi;
       for (std::size_t s : stepsToDraw(f, r)) {
         const trace::RefinementStep& step = f.query->steps[s];
-        steps.push_back(std::to_string(s + 1));
+        steps.push_back(std::to_string(s));
         negatives.push_back(std::to_string(step.negatives));
         positives.push_back(std::to_string(step.positives));
         phi.push_back(format("%.2f", step.phi));
@@ -97,6 +97,7 @@ class SlicePanel final : public Panel {
       v["positives"] = joined(positives);
       v["phi"] = joined(phi);
       v["steps"] = std::to_string(f.query->steps.size());
+      v["last_step"] = std::to_string(f.query->steps.size() - 1);
     } else if (const trace::RefinementStep* step = f.currentStep()) {
       v["query"] = std::to_string(f.query->query);
       v["vertex"] = std::to_string(f.query->vertex);
@@ -104,8 +105,9 @@ class SlicePanel final : public Panel {
       v["negatives"] = std::to_string(step->negatives);
       v["positives"] = std::to_string(step->positives);
       v["phi"] = format("%.2f", step->phi);
-      v["step"] = std::to_string(f.step + 1);  // as the figure counts: "step 2 of 3"
+      v["step"] = std::to_string(f.step);  // from 0, as the figure counts: "step 1 of 0–2"
       v["steps"] = std::to_string(f.query->steps.size());
+      v["last_step"] = std::to_string(f.query->steps.size() - 1);
     }
     return v;
   }

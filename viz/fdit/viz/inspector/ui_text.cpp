@@ -51,8 +51,7 @@ std::string momentLine(const InspectorState& state, const SliceFrame& frame) {
   const trace::QueryEvent& q = *frame.query;
   std::string line = "query " + std::to_string(q.query) + dot + "vertex " +
                      std::to_string(q.vertex) + dot + "batch " + std::to_string(q.batch) + dot +
-                     "step " + std::to_string(frame.step) + " of 0\xE2\x80\x93" +
-                     std::to_string(q.steps.size() - 1);  // 0-based, as --step
+                     stepName(frame.step, q.steps.size());
   if (frame.step == q.chosen_step) line += " (chosen)";
   return line;
 }

@@ -11,7 +11,7 @@
 namespace fdit::viz {
 
 struct StepperFrame {
-  std::string label;  // shown above the frame, e.g. "step 2 of 3"
+  std::string label;  // shown above the frame, e.g. "query 6, step 1 of 0–2 (chosen)"
   std::string svg;    // a whole SVG document
 };
 

@@ -63,8 +63,8 @@ void writeStepper(const std::vector<std::pair<std::string, SliceFrame>>& frames,
 
 std::string stepLabel(const SliceFrame& f, std::size_t step) {
   const trace::QueryEvent& q = *f.query;
-  return "query " + std::to_string(q.query) + ", step " + std::to_string(step + 1) + " of " +
-         std::to_string(q.steps.size()) + (step == q.chosen_step ? " (chosen)" : "");
+  return "query " + std::to_string(q.query) + ", " + stepName(step, q.steps.size()) +
+         (step == q.chosen_step ? " (chosen)" : "");
 }
 
 // "(a)", "(b)", ... as the paper letters its panels (numbers past "(z)").

@@ -71,6 +71,11 @@ TraceFrames::TraceFrames(const std::string& path)
   }
 }
 
+std::optional<double> TraceFrames::clock(const trace::ReplayState& state) const {
+  if (header().batch_limit > 0) return std::nullopt;  // the same run on any machine: no clock
+  return state.wallTime();
+}
+
 void TraceFrames::warn(const std::string& message) {
   if (std::find(warnings_.begin(), warnings_.end(), message) == warnings_.end()) {
     warnings_.push_back(message);
@@ -110,7 +115,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
     case Moment::Kind::kFinal: {
       replayUntil(reader, state, [](const RecordKey&) { return false; });
       SliceFrame f = frameOf(state);
-      f.time = state.wallTime();
+      f.time = clock(state);
       return f;
     }
     case Moment::Kind::kBatch: {
@@ -129,7 +134,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
       const std::uint32_t b = m.batch;
       replayUntil(reader, state, [b](const RecordKey& k) { return k.batch > b; });
       SliceFrame f = frameOf(state);
-      f.time = state.wallTime();
+      f.time = clock(state);
       return f;
     }
     case Moment::Kind::kTime: {

@@ -5,6 +5,7 @@
 // skipped, not decoded); the index lets a query be read without decoding its neighbours.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ class TraceFrames {
 
  private:
   void warn(const std::string& message);
+  // The replay's wall-clock time for a frame's caption; none for a run with a batch limit.
+  std::optional<double> clock(const trace::ReplayState& state) const;
   void rewind(trace::ReplayState& state);
   SliceFrame frameAt(const Moment& moment, trace::ReplayState& state);
   SliceFrame frameOf(const trace::ReplayState& state);

@@ -61,8 +61,7 @@ std::vector<std::string> captionLines(const FigurePlan& plan) {
     const trace::QueryEvent& q = *f.query;
     std::string where = "batch " + std::to_string(f.batch) + when + dot + "query " +
                         std::to_string(q.query) + " at vertex " + std::to_string(q.vertex) + dot +
-                        "step " + std::to_string(f.step + 1) + " of " +
-                        std::to_string(q.steps.size());
+                        stepName(f.step, q.steps.size());
     if (isBall(plan.step->ellipsoid)) where += " (ball)";
     if (q.steps.size() > 1 && f.step == q.chosen_step) where += " (chosen)";
     lines.push_back(where);

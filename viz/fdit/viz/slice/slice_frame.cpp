@@ -32,6 +32,10 @@ void requireOrdered(const std::vector<double>& lower, const std::vector<double>&
 
 }  // namespace
 
+std::string stepName(std::size_t step, std::size_t count) {
+  return "step " + std::to_string(step) + " of 0\u2013" + std::to_string(count > 0 ? count - 1 : 0);
+}
+
 void validateFrame(const SliceFrame& f) {
   const std::size_t n = f.dimension();
   if (n < 2) fail("the bounds have " + std::to_string(n) + " axes, expected at least 2");

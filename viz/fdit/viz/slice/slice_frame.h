@@ -41,8 +41,10 @@ struct SliceFrame {
   std::optional<trace::QueryEvent> query;
   std::size_t step = 0;
 
-  std::string title;           // optional first line of the caption
-  std::optional<double> time;  // seconds since the run began, shown in the caption when set
+  std::string title;  // optional first line of the caption
+  // Seconds since the run began, shown in the caption when set. A replay leaves it out for a
+  // run with a batch limit (the deterministic mode), whose figures must not differ by machine.
+  std::optional<double> time;
 
   std::size_t dimension() const { return lower.size(); }
   // The shown refinement step, or nullptr without a query.
@@ -53,5 +55,9 @@ struct SliceFrame {
 // length that is not the dimension, a bound or box with lower > upper, a repeated sample id, an
 // id the samples do not hold, a step index past the query's steps.
 void validateFrame(const SliceFrame& frame);
+
+// How every figure, page and caption names a refinement step: counted from 0 as the trace,
+// --step, file names and the inspector count them, "step 1 of 0–2" (of a query with three).
+std::string stepName(std::size_t step, std::size_t count);
 
 }  // namespace fdit::viz
