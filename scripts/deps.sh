@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
-# --tests: also what only the tests use (pandas for the README's Python example).
+# --tests: also what only the tests use: pandas for the README's Python example, Chromium for
+# the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -10,7 +11,7 @@ packages=(
   libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(python3 python3-pandas)
+  packages+=(python3 python3-pandas chromium poppler-utils)
 fi
 missing=()
 for p in "${packages[@]}"; do

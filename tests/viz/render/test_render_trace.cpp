@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -234,8 +235,24 @@ TEST_F(RenderTrace, AnHtmlPageStepsThroughTheQuerysStepsOrTheRunsBatches) {
   ASSERT_EQ(renderTrace(r).files, std::vector<std::string>{r.out});
   const std::vector<PageFrame> steps = pageFrames(slurp(r.out));
   ASSERT_EQ(steps.size(), 2u);
-  EXPECT_EQ(steps[0].label, "query 6, step 0 of 0\u20131");
-  EXPECT_EQ(steps[1].label, "query 6, step 1 of 0\u20131 (chosen)");
+  // Each label says the step and what it found: k, negatives, positives and Φ.
+  TraceFrames known(trace_);
+  const trace::QueryEvent q = known.query(test::kLaterQuery);
+  for (std::size_t s = 0; s < 2; ++s) {
+    char phi[16];
+    std::snprintf(phi, sizeof phi, "%.2f", q.steps[s].phi);
+    EXPECT_EQ(steps[s].label, "query 6 \u00B7 step " + std::to_string(s) + " of 0\u20131" +
+                                  (s == q.chosen_step ? " (chosen)" : "") +
+                                  " \u00B7 k = " + std::to_string(q.k) + " \u00B7 negatives " +
+                                  std::to_string(q.steps[s].negatives) + " \u00B7 positives " +
+                                  std::to_string(q.steps[s].positives) + " \u00B7 \u03A6 = " + phi);
+  }
+  // The title names the run and the query.
+  const std::string page = slurp(r.out);
+  EXPECT_NE(page.find("<title>corridor-2d \u00B7 fdit \u00B7 seed 1 \u00B7 query 6: its refinement "
+                      "steps</title>"),
+            std::string::npos)
+      << page.substr(0, 400);
   EXPECT_FALSE(steps[0].hidden);  // without the script the page shows the first
   EXPECT_TRUE(steps[1].hidden);
   for (const PageFrame& f : steps) {
@@ -253,8 +270,12 @@ TEST_F(RenderTrace, AnHtmlPageStepsThroughTheQuerysStepsOrTheRunsBatches) {
   const std::vector<PageFrame> batches = pageFrames(slurp(b.out));
   TraceFrames frames(trace_);
   ASSERT_EQ(batches.size(), frames.index().batchNumbers().size());
-  EXPECT_EQ(batches.back().label,
-            "after batch " + std::to_string(frames.index().batchNumbers().back()));
+  EXPECT_EQ(
+      batches.back().label.rfind(
+          "after batch " + std::to_string(frames.index().batchNumbers().back()) + " \u00B7 ", 0),
+      0u)
+      << batches.back().label;
+  EXPECT_NE(batches.back().label.find(" tree edges"), std::string::npos);
 
   // The same batches as separate images.
   b.out = test::outputPath("batch.png");

@@ -31,66 +31,96 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// Shows frame i of n, keeps the slider, the label and the buttons in step; arrow keys, Home
-// and End move too.
+// Shows frame i, keeps the slider, the label and the buttons in step; the arrow keys, Home
+// and End move too (not with a modifier: Alt+Left is the browser's Back).
 constexpr const char* kScript = R"(
-const frames = document.querySelectorAll('figure');
+const frames = document.querySelectorAll('main figure');
 const slider = document.getElementById('at');
 const label = document.getElementById('label');
+const prev = document.getElementById('prev'), next = document.getElementById('next');
 function show(i) {
   i = Math.max(0, Math.min(frames.length - 1, i));
   frames.forEach((f, k) => { f.hidden = k !== i; });
   slider.value = i;
-  label.textContent = (i + 1) + ' / ' + frames.length + ': ' + frames[i].dataset.label;
+  label.textContent = frames[i].dataset.label;
+  prev.disabled = i === 0;
+  next.disabled = i === frames.length - 1;
+  document.body.dataset.frame = i;
 }
-document.getElementById('prev').onclick = () => show(+slider.value - 1);
-document.getElementById('next').onclick = () => show(+slider.value + 1);
+prev.onclick = () => show(+slider.value - 1);
+next.onclick = () => show(+slider.value + 1);
 slider.oninput = () => show(+slider.value);
 document.addEventListener('keydown', (e) => {
+  if (e.altKey || e.ctrlKey || e.metaKey) return;
   const moves = {ArrowLeft: -1, ArrowRight: 1, Home: -Infinity, End: Infinity};
   if (e.key in moves) { show(+slider.value + moves[e.key]); e.preventDefault(); }
 });
 show(0);
 )";
 
+// The header keeps its height; the frame takes the rest of the window and is scaled into it
+// whole (object-fit), so the figure's own caption shows too.
+constexpr const char* kStyle = R"(
+html, body { height: 100%; margin: 0; }
+body { display: flex; flex-direction: column; font-family: "DejaVu Sans", sans-serif;
+       color: #262626; background: #f6f6f6; }
+header { flex: none; padding: 0.5em 1em 0.5em; background: #fff; border-bottom: 1px solid #ddd; }
+h1 { font-size: 1.1em; margin: 0; }
+.sub { font-size: 0.8em; color: #666; margin: 0.2em 0 0.45em; }
+nav { display: flex; flex-wrap: wrap; gap: 0.4em 0.8em; align-items: center; }
+nav button { font-size: 1.05em; min-width: 2.6em; }
+nav input[type=range] { flex: 0 1 22em; min-width: 8em; }
+#label { font-weight: bold; }
+main { flex: 1 1 0; min-height: 0; position: relative; }
+main figure { position: absolute; top: 0.5em; right: 0.5em; bottom: 0.5em; left: 0.5em; margin: 0; }
+main figure[hidden] { display: none; }
+main figure img { display: block; width: 100%; height: 100%; object-fit: contain; }
+)";
+
 }  // namespace
 
-std::string htmlStepper(const std::string& title, const std::vector<StepperFrame>& frames) {
-  if (frames.empty()) throw std::invalid_argument("a stepper page needs at least one frame");
+std::string htmlStepper(const StepperPage& p) {
+  if (p.frames.empty()) throw std::invalid_argument("a stepper page needs at least one frame");
   std::string page =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
-  appendEscaped(page, title);
-  page +=
-      "</title>\n<style>\n"
-      "body { font-family: sans-serif; margin: 1em; color: #222; }\n"
-      "nav { display: flex; gap: 0.6em; align-items: center; margin: 0.5em 0; }\n"
-      "nav input[type=range] { flex: 1; max-width: 40em; }\n"
-      "figure { margin: 0; } figure img { max-width: 100%; height: auto; border: 1px solid #ccc; "
-      "}\n"
-      "</style>\n</head>\n<body>\n<h1>";
-  appendEscaped(page, title);
-  page += "</h1>\n<nav><button id=\"prev\" title=\"previous (left arrow)\">&larr;</button>";
-  page += "<input id=\"at\" type=\"range\" min=\"0\" max=\"" + std::to_string(frames.size() - 1) +
-          "\" value=\"0\"><button id=\"next\" title=\"next (right arrow)\">&rarr;</button>";
-  page += "<span id=\"label\"></span></nav>\n";
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    page += "<figure data-label=\"";
-    appendEscaped(page, frames[i].label);
-    page += "\"";
-    if (i > 0) page += " hidden";  // the page reads without the script: the first frame
-    page += "><img alt=\"";
-    appendEscaped(page, frames[i].label);
-    page += "\" src=\"data:image/svg+xml;base64," + base64(frames[i].svg) + "\"></figure>\n";
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>";
+  appendEscaped(page, p.title);
+  page += "</title>\n<style>";
+  page += kStyle;
+  page += "</style>\n</head>\n<body data-frame=\"0\">\n<header>\n<h1>";
+  appendEscaped(page, p.title);
+  page += "</h1>\n";
+  if (!p.subtitle.empty()) {
+    page += "<p class=\"sub\">";
+    appendEscaped(page, p.subtitle);
+    page += "</p>\n";
   }
-  page += "<script>";
+  page +=
+      "<nav><button id=\"prev\" title=\"previous (left arrow; Home: the first)\">&larr;</button>";
+  page += "<input id=\"at\" type=\"range\" aria-label=\"frame\" min=\"0\" max=\"" +
+          std::to_string(p.frames.size() - 1) +
+          "\" value=\"0\"><button id=\"next\" title=\"next (right arrow; End: the last)\">"
+          "&rarr;</button>";
+  page += "<span id=\"label\">";
+  appendEscaped(page, p.frames.front().label);  // the page reads without the script too
+  page += "</span></nav>\n</header>\n<main>\n";
+  for (std::size_t i = 0; i < p.frames.size(); ++i) {
+    page += "<figure data-label=\"";
+    appendEscaped(page, p.frames[i].label);
+    page += "\"";
+    if (i > 0) page += " hidden";  // without the script: the first frame
+    page += "><img alt=\"";
+    appendEscaped(page, p.frames[i].label);
+    page += "\" src=\"data:image/svg+xml;base64," + base64(p.frames[i].svg) + "\"></figure>\n";
+  }
+  page += "</main>\n<script>";
   page += kScript;
   page += "</script>\n</body>\n</html>\n";
   return page;
 }
 
-void writeHtmlStepper(const std::string& path, const std::string& title,
-                      const std::vector<StepperFrame>& frames) {
-  const std::string page = htmlStepper(title, frames);
+void writeHtmlStepper(const std::string& path, const StepperPage& p) {
+  const std::string page = htmlStepper(p);
   OutputFile out(path);
   out.stream() << page;
   out.commit();

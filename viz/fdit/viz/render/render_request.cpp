@@ -1,5 +1,7 @@
 #include "fdit/viz/render/render_request.h"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "fdit/common/usage_error.h"
@@ -46,25 +48,70 @@ void write(const SliceFrame& frame, const RenderRequest& r, const std::string& p
   });
 }
 
-// The frames as one stepper page: each drawn to SVG text, labelled.
+std::string format(const char* pattern, double v) {
+  char text[48];
+  std::snprintf(text, sizeof text, pattern, v);
+  return text;
+}
+
+const char* const kDot = " \u00B7 ";
+
+// What the stepper says above a frame: a query step with its k, negatives, positives and Φ, or
+// a moment (`head`, e.g. "after batch 3") with the run's counts then.
+std::string frameLabel(const SliceFrame& f, const std::string& head) {
+  if (const trace::RefinementStep* s = f.currentStep()) {
+    const trace::QueryEvent& q = *f.query;
+    return "query " + std::to_string(q.query) + kDot + stepName(f.step, q.steps.size()) +
+           (f.step == q.chosen_step ? " (chosen)" : "") + kDot + "k = " + std::to_string(q.k) +
+           kDot + "negatives " + std::to_string(s->negatives) + kDot + "positives " +
+           std::to_string(s->positives) + kDot + "\u03A6 = " + format("%.2f", s->phi);
+  }
+  std::size_t invalid = 0;
+  for (const trace::Sample& x : f.samples) invalid += x.valid ? 0 : 1;
+  return head + kDot + std::to_string(f.samples.size()) + " samples (" + std::to_string(invalid) +
+         " invalid)" + kDot + std::to_string(f.tree.size()) + " tree edges" + kDot +
+         (std::isfinite(f.best_cost) ? "best cost " + format("%.4g", f.best_cost)
+                                     : std::string("no solution yet"));
+}
+
+// The run a page shows, by what names it: "corridor-2d · fdit · seed 1".
+std::string runName(const TraceFrames& frames) {
+  const trace::Header& h = frames.header();
+  const std::string scene = frames.scene().name.empty() ? h.scene_path : frames.scene().name;
+  return scene + kDot + h.planner + kDot + "seed " + std::to_string(h.seed);
+}
+
+// The frames as one stepper page: each drawn to SVG text, labelled; titled by the run and what
+// the page steps through (`what`), after the request's own title when it has one.
 void writeStepper(const std::vector<std::pair<std::string, SliceFrame>>& frames,
-                  const RenderRequest& r, const std::string& title) {
-  std::vector<StepperFrame> pages;
+                  const RenderRequest& r, const TraceFrames& trace, const std::string& what) {
+  StepperPage page;
+  page.title = runName(trace) + what;
+  if (!r.title.empty()) page.title = r.title + " (" + page.title + ")";
+  page.subtitle = "fdit render " + r.trace +
+                  ": \u2190 \u2192, the buttons or the slider step through the frames; Home and "
+                  "End go to the first and the last";
   write(r.out, [&](bool) {
     for (const auto& [label, frame] : frames) {
       const SliceFigure figure(frame, r.figure);
       std::ostringstream svg;
       writeSvg(svg, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
-      pages.push_back({label, svg.str()});
+      page.frames.push_back({label, svg.str()});
     }
   });
-  writeHtmlStepper(r.out, title, pages);
+  writeHtmlStepper(r.out, page);
 }
 
-std::string stepLabel(const SliceFrame& f, std::size_t step) {
-  const trace::QueryEvent& q = *f.query;
-  return "query " + std::to_string(q.query) + ", " + stepName(step, q.steps.size()) +
-         (step == q.chosen_step ? " (chosen)" : "");
+// A moment that is not a query's, in words: "after batch 3", "the end (batch 6)", "t = 0.2 s".
+std::string momentName(const RenderRequest& r, const SliceFrame& f) {
+  switch (r.moment) {
+    case Moment::Kind::kBatch:
+      return "after batch " + std::to_string(r.batch);
+    case Moment::Kind::kTime:
+      return "t = " + formatNumber(r.time) + " s (batch " + std::to_string(f.batch) + ")";
+    default:
+      return "the end (batch " + std::to_string(f.batch) + ")";
+  }
 }
 
 // "(a)", "(b)", ... as the paper letters its panels (numbers past "(z)").
@@ -183,7 +230,6 @@ RenderResult renderTrace(const RenderRequest& r) {
   }
   TraceFrames frames(r.trace);
   RenderResult result;
-  const std::string title = r.title.empty() ? r.trace : r.title;
   if (r.all_batches) {
     if (r.moment != Moment::Kind::kBatch || r.row || r.all_steps || r.step || !r.steps.empty() ||
         r.pick || r.query) {
@@ -199,10 +245,14 @@ RenderResult renderTrace(const RenderRequest& r) {
       m.batch = b;
       SliceFrame f = frames.frame(m);
       f.title = r.title;
-      batches.emplace_back("after batch " + std::to_string(b), std::move(f));
+      const std::string label = frameLabel(f, "after batch " + std::to_string(b));
+      batches.emplace_back(label, std::move(f));
     }
     if (format == ImageFormat::kHtml) {
-      writeStepper(batches, r, title);
+      const auto numbers = frames.index().batchNumbers();
+      writeStepper(batches, r, frames,
+                   ": the run batch by batch, " + std::to_string(numbers.front()) + "\u2013" +
+                       std::to_string(numbers.back()));
       result.files.push_back(r.out);
     } else {
       for (std::size_t i = 0; i < batches.size(); ++i) {
@@ -220,13 +270,16 @@ RenderResult renderTrace(const RenderRequest& r) {
     if (r.all_steps) {
       for (std::size_t s : stepsToDraw(frame, r)) {
         frame.step = s;
-        pages.emplace_back(stepLabel(frame, s), frame);
+        pages.emplace_back(frameLabel(frame, ""), frame);
       }
     } else {
-      pages.emplace_back(frame.query ? stepLabel(frame, frame.step) : "the moment asked for",
-                         frame);
+      pages.emplace_back(frameLabel(frame, momentName(r, frame)), frame);
     }
-    writeStepper(pages, r, title);
+    const std::string what = frame.query ? kDot + std::string("query ") +
+                                               std::to_string(frame.query->query) +
+                                               (r.all_steps ? ": its refinement steps" : "")
+                                         : ": " + momentName(r, frame);
+    writeStepper(pages, r, frames, what);
     result.files.push_back(r.out);
   } else if (r.row) {
     const std::vector<SliceFrame> panels = rowFrames(frame, r);
