@@ -14,9 +14,11 @@ namespace {
 
 class BaselineSolves : public ::testing::TestWithParam<PlannerCase> {};
 
-// Each baseline solves the scene within the scene's own time limit on fixed seeds, and the
-// path it returns is collision-free at ten times the scene's resolution.
-TEST_P(BaselineSolves, WithinTheScenesTimeLimitWithAValidPath) {
+// Each baseline solves the scene on fixed seeds, and the path it returns is collision-free at
+// ten times the scene's resolution. The bound is generous and the run ends at its first
+// solution: whether it solves, not how fast on a loaded machine, is what this tests (the
+// benchmarks measure speed).
+TEST_P(BaselineSolves, WithAValidPath) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(42);
   const auto scene = std::make_shared<const scene::Scene>(
@@ -26,7 +28,7 @@ TEST_P(BaselineSolves, WithinTheScenesTimeLimitWithAValidPath) {
   for (int run = 0; run < kRuns; ++run) {
     run::OmplProblem problem = run::makeOmplProblem(scene);
     auto planner = planners::makePlanner(GetParam().planner, problem.si);
-    const run::RunResult r = run::runPlanner(problem, *planner, {scene->time_limit});
+    const run::RunResult r = run::runPlanner(problem, *planner, {20 * scene->time_limit, true});
     if (!r.solved) continue;
     ++solved;
     EXPECT_TRUE(pathIsValid(*scene, *problem.checker, r.path));

@@ -13,7 +13,8 @@ namespace {
 
 class PlannerSolves : public ::testing::TestWithParam<PlannerCase> {};
 
-// On fixed seeds each planner solves the scene within its time limit; the path is valid when
+// On fixed seeds each planner solves the scene within a few batches (a bound in decisions,
+// not in seconds, so the test means the same on a loaded machine); the path is valid when
 // checked at a tenth of the scene's resolution, its length is the reported cost, and the
 // solution cost never increases during the run.
 TEST_P(PlannerSolves, WithAValidPathAndACostThatNeverIncreases) {
@@ -21,7 +22,7 @@ TEST_P(PlannerSolves, WithAValidPathAndACostThatNeverIncreases) {
   const auto scene = shippedScene(GetParam().scene);
   const auto checker = scene::makeStateChecker(*scene);
   for (int run = 0; run < 3; ++run) {
-    const auto traced = tracedRun(scene, GetParam().planner, scene->time_limit);
+    const auto traced = tracedRun(scene, GetParam().planner, 30.0, {{"max_batches", "6"}});
     const run::RunResult& r = traced->result;
     ASSERT_TRUE(r.solved) << "run " << run;
     EXPECT_TRUE(pathIsValid(*scene, *checker, r.path)) << "run " << run;

@@ -35,10 +35,9 @@ RunResult runPlanner(const OmplProblem& problem, ob::Planner& planner, const Run
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.time));
   const ob::PlannerTerminationCondition ptc([&] {
-    if (!r.t_init && problem.pdef->hasExactSolution()) {
-      note(problem.pdef->getSolutionPath()->cost(opt).value());
-    }
-    return Clock::now() >= deadline;
+    const bool solved = problem.pdef->hasExactSolution();
+    if (!r.t_init && solved) note(problem.pdef->getSolutionPath()->cost(opt).value());
+    return Clock::now() >= deadline || (limits.stop_at_first_solution && (solved || r.t_init));
   });
 
   planner.setProblemDefinition(problem.pdef);

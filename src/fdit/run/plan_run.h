@@ -17,6 +17,9 @@ namespace fdit::run {
 
 struct RunLimits {
   double time = 1.0;  // seconds of wall time, always a bound
+  // End at the first exact solution instead of optimising to the time limit (tests that ask
+  // "does it solve at all" on a machine of any speed).
+  bool stop_at_first_solution = false;
 };
 
 struct RunResult {
