@@ -41,6 +41,30 @@ TEST(Metric, HandComputedIn2D) {
   EXPECT_EQ(on_axis.squaredDistance(x, y), on_axis.squaredDistance(y, x));
 }
 
+// The arm's joints: x = (0, 0) puts them at (1, 0) and (2, 0); y = (pi/2, 0) at (0, 1) and
+// (0, 2). The joint gaps are sqrt(2) and sqrt(8), so d = 3 sqrt(2); weights (1, 2) give
+// sqrt(2) + 2 sqrt(8) = 5 sqrt(2). A full turn of the first joint is no distance at all.
+TEST(Metric, PlanarArmHandComputedIn2D) {
+  const double pi = std::acos(-1.0);
+  const double x[] = {0, 0};
+  const double y[] = {pi / 2, 0};
+  const Metric arm = Metric::planarArm(nullptr, 2);
+  EXPECT_EQ(arm.kind(), Metric::Kind::kPlanarArm);
+  EXPECT_NEAR(arm.squaredDistance(x, y), 18.0, 1e-12);
+  EXPECT_NEAR(arm.distance(x, y), 3 * std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(arm.squaredDistance(x, y), arm.squaredDistance(y, x));
+  EXPECT_EQ(arm.squaredDistance(x, x), 0.0);
+  const double w[] = {1, 2};
+  EXPECT_NEAR(Metric::planarArm(w, 2).squaredDistance(x, y), 50.0, 1e-12);
+  const double turned[] = {2 * pi, 0};
+  EXPECT_NEAR(arm.distance(x, turned), 0.0, 1e-12);
+  // The second coordinate bends only the second link: the first joint stays where it was.
+  const double bent[] = {0, pi};  // joints (1, 0) and (0, 0)
+  EXPECT_NEAR(arm.distance(x, bent), 2.0, 1e-12);
+  EXPECT_EQ(arm.lowerFactor(), 0.0);
+  EXPECT_THROW(Metric::planarArm(std::vector<double>{1, 0}.data(), 2), std::invalid_argument);
+}
+
 TEST(Metric, HandComputedIn16D) {
   std::vector<double> zero(16, 0.0), ones(16, 1.0);
   EXPECT_EQ(Metric::euclidean(16).squaredDistance(zero.data(), ones.data()), 16.0);

@@ -53,10 +53,11 @@ std::vector<double> randomPoint(StableRng& rng, std::size_t n) {
 }
 
 // The metrics a planner builds: the ball, v from a random force with v_min 0.1, a strongly
-// elongated v, and oriented spheroids (long, and flattened with along < across).
+// elongated v, oriented spheroids (long, and flattened with along < across), and the planar
+// arm's distance with unit or random link weights (scanned, never pruned).
 Metric randomMetric(StableRng& rng, std::size_t n, std::string& label) {
   std::vector<double> v(n);
-  switch (rng.next() % 5) {
+  switch (rng.next() % 6) {
     case 0:
       label = "euclidean";
       return Metric::euclidean(n);
@@ -71,6 +72,12 @@ Metric randomMetric(StableRng& rng, std::size_t n, std::string& label) {
       for (auto& c : v) c = std::pow(10.0, rng.uniform(-2, 2));
       label = "axis-weighted (v in [0.01, 100])";
       return Metric::axisWeighted(v.data(), n);
+    }
+    case 5: {
+      const bool unit = rng.uniform01() < 0.5;
+      for (auto& c : v) c = std::pow(10.0, rng.uniform(-2, 2));
+      label = unit ? "planar arm" : "planar arm (weights in [0.01, 100])";
+      return Metric::planarArm(unit ? nullptr : v.data(), n);
     }
     default: {
       for (auto& c : v) c = rng.uniform(-1, 1);

@@ -189,4 +189,47 @@ class QueryKernel<Metric::Kind::kOriented> {
   double shrink_ = 0, sum_error_ = 0;
 };
 
+template <>
+class QueryKernel<Metric::Kind::kPlanarArm> {
+ public:
+  // The query arm's joints are walked out once, with the operations squaredDistance uses.
+  QueryKernel(const Metric& m, const double* q, std::size_t n) : w_(m.inverseScales()), n_(n) {
+    double angle = 0, jx = 0, jy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      angle += q[i];
+      jx += std::cos(angle);
+      jy += std::sin(angle);
+      joint_x_[i] = jx;
+      joint_y_[i] = jy;
+    }
+  }
+
+  void distances(const double* block, double* out) const {
+    for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
+      double angle[kChunkLanes] = {}, jx[kChunkLanes] = {}, jy[kChunkLanes] = {};
+      double sum[kChunkLanes] = {};
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double* x = block + i * kBlockLanes + chunk;
+        for (std::size_t j = 0; j < kChunkLanes; ++j) {
+          angle[j] += x[j];
+          jx[j] += std::cos(angle[j]);
+          jy[j] += std::sin(angle[j]);
+          const double gx = jx[j] - joint_x_[i], gy = jy[j] - joint_y_[i];
+          sum[j] += w_[i] * std::sqrt(gx * gx + gy * gy);
+        }
+      }
+      for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = sum[j] * sum[j];
+    }
+  }
+
+  // No bound from a coordinate box (the distance is periodic in every coordinate): every
+  // block is scanned.
+  double lowerBound(const double*, const double*) const { return 0; }
+
+ private:
+  const double* w_;
+  std::size_t n_;
+  double joint_x_[kMaxDimension], joint_y_[kMaxDimension];
+};
+
 }  // namespace fdit::nn

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -81,6 +82,20 @@ Metric Metric::oriented(const double* direction, std::size_t dimension, double a
   return m;
 }
 
+Metric Metric::planarArm(const double* weights, std::size_t dimension) {
+  requireDimension(dimension);
+  Metric m(Kind::kPlanarArm, dimension);
+  if (weights) {
+    for (std::size_t i = 0; i < dimension; ++i) {
+      requireScale(weights[i], "every link weight w_i");
+      m.inverse_scale_[i] = weights[i];
+    }
+  }
+  m.lower_factor_ = 0;
+  m.upper_factor_ = std::numeric_limits<double>::infinity();
+  return m;
+}
+
 // The reference arithmetic. QueryKernel (block_kernels.h) repeats these operations lane by
 // lane in this order; this file is compiled without floating-point contraction so that
 // neither side fuses a multiply-add the other does not.
@@ -114,6 +129,22 @@ double Metric::squaredDistance(const double* x, const double* y) const {
       const double perpendicular = sum_sq - t2;
       return t2 * inverse_along_sq_ +
              (perpendicular > 0 ? perpendicular : 0.0) * inverse_across_sq_;
+    }
+    case Kind::kPlanarArm: {
+      // The joints of both arms walked out together; the sum of weighted joint gaps, squared
+      // so that it ranks like the other metrics' values.
+      double angle_x = 0, angle_y = 0, jx_x = 0, jx_y = 0, jy_x = 0, jy_y = 0, sum = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        angle_x += x[i];
+        angle_y += y[i];
+        jx_x += std::cos(angle_x);
+        jx_y += std::sin(angle_x);
+        jy_x += std::cos(angle_y);
+        jy_y += std::sin(angle_y);
+        const double gx = jx_x - jy_x, gy = jx_y - jy_y;
+        sum += inverse_scale_[i] * std::sqrt(gx * gx + gy * gy);
+      }
+      return sum * sum;
     }
   }
   return 0;

@@ -233,6 +233,9 @@ void PointIndex::search(const double* q, const Metric& metric, Result& result) c
     case Metric::Kind::kOriented:
       searchWith<Metric::Kind::kOriented>(store_, tree_, metric, q, result);
       break;
+    case Metric::Kind::kPlanarArm:
+      searchWith<Metric::Kind::kPlanarArm>(store_, tree_, metric, q, result);
+      break;
   }
   result.finish();
 }
@@ -242,7 +245,10 @@ void PointIndex::nearest(const double* q, std::size_t k, const Metric& metric,
   checkQuery(q, metric);
   out.clear();
   if (k == 0) return;
-  if (gnat_) return gnat_->nearest(q, k, metric, out, exclude_id);
+  // GNAT prunes by Euclidean factors, which the arm's distance does not have: it is scanned.
+  if (gnat_ && metric.kind() != Metric::Kind::kPlanarArm) {
+    return gnat_->nearest(q, k, metric, out, exclude_id);
+  }
   rebuildIfDue();
   KnnResult result(out, k, exclude_id);
   search(q, metric, result);
@@ -252,7 +258,9 @@ void PointIndex::withinRadius(const double* q, double radius, const Metric& metr
                               std::vector<Neighbour>& out, Id exclude_id) {
   checkQuery(q, metric);
   if (!(radius >= 0)) fail("radius " + std::to_string(radius) + " is not >= 0");
-  if (gnat_) return gnat_->withinRadius(q, radius, metric, out, exclude_id);
+  if (gnat_ && metric.kind() != Metric::Kind::kPlanarArm) {
+    return gnat_->withinRadius(q, radius, metric, out, exclude_id);
+  }
   rebuildIfDue();
   RadiusResult result(out, radius * radius, exclude_id);
   search(q, metric, result);
