@@ -116,7 +116,7 @@ TEST(CoulombForce, GoalPullIsInTheChargesUnits) {
   EXPECT_DOUBLE_EQ(r.coherence, 1.0);  // of the charges alone
 
   // Normalised: everything scaled by 1 / |(2, 1)| = 1 / sqrt(5).
-  options.normalise = true;
+  options.normalise = Normalisation::kAfterPull;
   const ForceResult u = coulombForce(x, charges(2, pos, signs), options, f, each, pull);
   EXPECT_DOUBLE_EQ(f[0], 2 / std::sqrt(5.0));
   EXPECT_DOUBLE_EQ(f[1], 1 / std::sqrt(5.0));
@@ -126,7 +126,7 @@ TEST(CoulombForce, GoalPullIsInTheChargesUnits) {
 
   // No charges: the pull alone, of magnitude 1.
   const ChargeSet empty{2, 0, nullptr, nullptr};
-  options.normalise = false;
+  options.normalise = Normalisation::kOff;
   coulombForce(x, empty, options, f);
   EXPECT_DOUBLE_EQ(f[0], 1.0);
   EXPECT_DOUBLE_EQ(f[1], 0.0);
@@ -137,11 +137,84 @@ TEST(CoulombForce, NormalisedToUnitLength) {
   const std::vector<double> pos = {2, 0, 0, 1};
   const std::vector<std::int8_t> signs = {+1, -1};
   ForceOptions options;
-  options.normalise = true;
+  options.normalise = Normalisation::kAfterPull;
   double f[2];
   coulombForce(x, charges(2, pos, signs), options, f);
   EXPECT_DOUBLE_EQ(f[0], 0.5 / std::sqrt(1.25));
   EXPECT_DOUBLE_EQ(f[1], -1 / std::sqrt(1.25));
+}
+
+// The authors' order: the charges' sum to unit length, a unit pull added, the sum to unit
+// length again. One valid charge at (0, 2) and the goal at (3, 0): F / |F| = (0, 1), plus
+// (1, 0), over sqrt(2). After the pull (the other order) the same charge is (0, 1) in r_min
+// units against a pull of (2, 0): the pull counts twice as much.
+TEST(CoulombForce, NormalisedBeforeThePullTheChargesWeighAsMuchAsThePull) {
+  const double x[] = {0, 0};
+  const double goal[] = {3, 0};
+  const std::vector<double> pos = {0, 2};
+  const std::vector<std::int8_t> signs = {+1};
+  ForceOptions options;
+  options.goal = goal;
+  options.normalise = Normalisation::kBeforePull;
+  double f[2], each[2], pull[2];
+  const ForceResult r = coulombForce(x, charges(2, pos, signs), options, f, each, pull);
+  const double h = 1 / std::sqrt(2.0);
+  EXPECT_DOUBLE_EQ(f[0], h);
+  EXPECT_DOUBLE_EQ(f[1], h);
+  EXPECT_DOUBLE_EQ(each[0], 0.0);
+  EXPECT_DOUBLE_EQ(each[1], h);  // the contributions and the pull still add up to f
+  EXPECT_DOUBLE_EQ(pull[0], h);
+  EXPECT_DOUBLE_EQ(r.normalisation, 1.0 * h);  // 1 / |F| = 1 (r_min units), then 1 / sqrt(2)
+
+  // Many charges on one side weigh no more than one: ten at (0, 2) give the same direction.
+  std::vector<double> many;
+  for (int i = 0; i < 10; ++i) many.insert(many.end(), {0.0, 2.0});
+  const std::vector<std::int8_t> plus(10, +1);
+  coulombForce(x, charges(2, many, plus), options, f);
+  EXPECT_DOUBLE_EQ(f[0], h);
+  EXPECT_DOUBLE_EQ(f[1], h);
+
+  // No charges: the pull alone, unit length.
+  const ChargeSet empty{2, 0, nullptr, nullptr};
+  coulombForce(x, empty, options, f);
+  EXPECT_DOUBLE_EQ(f[0], 1.0);
+  EXPECT_DOUBLE_EQ(f[1], 0.0);
+}
+
+// Given distances replace the Euclidean ones in the falloff, not in the vector: with p = 1,
+// F_i = s_i (x_i - x) / d_i^2. A charge at (1, 0) with d = 2 and one at (0, 1) with d = 1:
+// (1, 0) / 4 and (0, 1) / 1, in units of d_min = 1. With d = r it is the plain law, bit for bit.
+TEST(CoulombForce, GivenDistancesWeighTheChargesInstead) {
+  const double x[] = {0, 0};
+  const std::vector<double> pos = {1, 0, 0, 1};
+  const std::vector<std::int8_t> signs = {+1, +1};
+  ForceOptions options;
+  const double d[] = {2, 1};
+  options.distances = d;
+  double f[2], each[4];
+  const ForceResult r = coulombForce(x, charges(2, pos, signs), options, f, each);
+  EXPECT_DOUBLE_EQ(f[0], 0.25);
+  EXPECT_DOUBLE_EQ(f[1], 1.0);
+  EXPECT_DOUBLE_EQ(r.nearest_distance, 1.0);
+  // |F_i| = (x_i - x) / d_i^2 * d_min: 1/4 and 1; coherence |(1/4, 1)| / (5/4).
+  EXPECT_DOUBLE_EQ(r.coherence, std::sqrt(1.0625) / 1.25);
+
+  const std::vector<double> odd = {0.3, -0.7, 1.9, 0.2};
+  const std::vector<std::int8_t> mixed = {+1, -1};
+  const double euclidean[] = {std::sqrt(0.3 * 0.3 + 0.7 * 0.7), std::sqrt(1.9 * 1.9 + 0.2 * 0.2)};
+  options.distances = euclidean;
+  options.falloff = 3;
+  double g[2], h[2];
+  coulombForce(x, charges(2, odd, mixed), options, g);
+  options.distances = nullptr;
+  coulombForce(x, charges(2, odd, mixed), options, h);
+  EXPECT_EQ(g[0], h[0]);
+  EXPECT_EQ(g[1], h[1]);
+
+  const double zero[] = {0, 1};  // a coincident charge adds nothing and is counted
+  options.distances = zero;
+  options.falloff = 1;
+  EXPECT_EQ(coulombForce(x, charges(2, pos, signs), options, f).coincident, 1u);
 }
 
 TEST(CoulombForce, RejectsABadFalloff) {

@@ -28,6 +28,21 @@ TEST(NearestCount, PaperEquation2) {
   EXPECT_THROW(nearestCount(10, 2, 0.0), std::invalid_argument);
 }
 
+// OMPL's integer constant floor(e + e/n): 4 in R^2, 3 in R^4 and R^8, 2 in R^16. At q = 202
+// (the first batch with start and goal): 1.001 * 3 * ln 202 = 15.95 -> 16 in R^4 and R^8,
+// 1.001 * 2 * ln 202 = 10.63 -> 11 in R^16, against the paper's 19 / 17 / 16.
+TEST(NearestCount, OmplsIntegerConstant) {
+  const auto ompl = NearestCountConstant::kOmplInteger;
+  EXPECT_EQ(nearestCount(202, 4, 1.001, ompl), 16u);
+  EXPECT_EQ(nearestCount(202, 8, 1.001, ompl), 16u);
+  EXPECT_EQ(nearestCount(202, 16, 1.001, ompl), 11u);
+  EXPECT_EQ(nearestCount(202, 2, 1.001, ompl), 22u);  // 1.001 * 4 * ln 202 = 21.27
+  EXPECT_EQ(nearestCount(202, 4, 1.001), 19u);
+  EXPECT_EQ(nearestCount(202, 8, 1.001), 17u);
+  EXPECT_EQ(nearestCount(202, 16, 1.001), 16u);
+  EXPECT_EQ(nearestCount(1, 16, 1.001, ompl), 1u);
+}
+
 // By hand: n = 2, q = 200, unit square: 2 * 1.001 * (1.5 / pi * ln 200 / 200)^(1/2)
 //   = 2.002 * (0.4774648 * 0.0264916)^(1/2) = 2.002 * 0.1124669 = 0.2251587.
 TEST(ConnectionRadius, PaperEquation1) {

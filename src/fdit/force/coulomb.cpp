@@ -19,6 +19,12 @@ double norm(const double* v, std::size_t n) {
   return std::sqrt(sum);
 }
 
+void scale(double* v, std::size_t count, double factor) {
+  if (v) {
+    for (std::size_t i = 0; i < count; ++i) v[i] *= factor;
+  }
+}
+
 }  // namespace
 
 ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceOptions& options,
@@ -28,10 +34,14 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
     throw std::invalid_argument("force::coulombForce: falloff must be finite and >= 0");
   }
   const std::size_t n = charges.dimension;
+  const double* given = options.distances;
+  auto distanceOf = [&](std::size_t c) {
+    return given ? given[c] : distanceBetween(charges.positions + c * n, x, n);
+  };
   ForceResult result;
   double r_min = 0;
   for (std::size_t c = 0; c < charges.count; ++c) {
-    const double r = distanceBetween(charges.positions + c * n, x, n);
+    const double r = distanceOf(c);
     if (r > 0 && (r_min == 0 || r < r_min)) r_min = r;
   }
   result.nearest_distance = r_min;
@@ -41,7 +51,7 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
   for (std::size_t c = 0; c < charges.count; ++c) {
     const double* xc = charges.positions + c * n;
     double* out = contributions ? contributions + c * n : nullptr;
-    const double r = distanceBetween(xc, x, n);
+    const double r = distanceOf(c);
     if (r == 0) {
       ++result.coincident;
       if (out) std::fill(out, out + n, 0.0);
@@ -56,18 +66,30 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
       resultant[i] += component;
       if (out) out[i] = component;
     }
-    magnitude_sum += magnitude;
+    // |F_c|: the magnitude itself when r is Euclidean (the direction is a unit vector).
+    magnitude_sum += given ? magnitude * distanceBetween(xc, x, n) / r : magnitude;
   }
   if (magnitude_sum > 0) result.coherence = std::min(1.0, norm(resultant, n) / magnitude_sum);
+
+  const bool before_pull = options.normalise == Normalisation::kBeforePull;
+  if (before_pull) {
+    const double length = norm(resultant, n);
+    if (length > 0) {
+      result.normalisation = 1 / length;
+      scale(resultant, n, result.normalisation);
+      scale(contributions, charges.count * n, result.normalisation);
+    }
+  }
 
   if (goal_pull) std::fill(goal_pull, goal_pull + n, 0.0);
   if (options.goal) {
     const double to_goal = distanceBetween(options.goal, x, n);
     if (to_goal > 0) {
       // r_min^p in logs: the exponent is clamped so the pull stays finite (and then dominates
-      // the charges, whose largest term is 1).
-      const double pull =
-          r_min > 0 ? std::exp(std::clamp(p * std::log(r_min), -745.0, 700.0)) : 1.0;
+      // the charges, whose largest term is 1). Of length 1 against the unit charge sum.
+      const double pull = before_pull || r_min == 0
+                              ? 1.0
+                              : std::exp(std::clamp(p * std::log(r_min), -745.0, 700.0));
       for (std::size_t i = 0; i < n; ++i) {
         const double component = (options.goal[i] - x[i]) / to_goal * pull;
         resultant[i] += component;
@@ -76,19 +98,14 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
     }
   }
 
-  if (options.normalise) {
+  if (options.normalise != Normalisation::kOff) {
     const double length = norm(resultant, n);
     if (length > 0) {
-      result.normalisation = 1 / length;
-      for (std::size_t i = 0; i < n; ++i) resultant[i] *= result.normalisation;
-      if (contributions) {
-        for (std::size_t i = 0; i < charges.count * n; ++i) {
-          contributions[i] *= result.normalisation;
-        }
-      }
-      if (goal_pull) {
-        for (std::size_t i = 0; i < n; ++i) goal_pull[i] *= result.normalisation;
-      }
+      const double factor = 1 / length;
+      result.normalisation *= factor;
+      scale(resultant, n, factor);
+      scale(contributions, charges.count * n, factor);
+      scale(goal_pull, n, factor);
     }
   }
   return result;

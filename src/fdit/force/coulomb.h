@@ -1,20 +1,35 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "fdit/force/charge_set.h"
 
 namespace fdit::force {
 
+// Where the resultant is scaled to unit length.
+// - kOff: never.
+// - kAfterPull: the sum of the charges and the pull (in the charges' units, below).
+// - kBeforePull: the charges' sum first, F / |F|; then a pull of length 1 joins it and that sum
+//   is scaled to unit length again, so the charges together weigh as much as the pull (the
+//   authors' implementation).
+enum class Normalisation : std::uint8_t { kOff, kAfterPull, kBeforePull };
+
 struct ForceOptions {
   // p in |F_i| = 1 / r_i^p. The paper's n-dimensional Coulomb law has p = n - 1; the
   // authors' public implementation uses p = 1.
   double falloff = 1;
-  // When set (dimension() doubles), a unit pull toward this point joins the sum, as in the
-  // authors' implementation. Same units as the charges (below), so the direction is exact.
+  // When set (dimension() doubles), a pull toward this point joins the sum, as in the
+  // authors' implementation: a unit vector times r_min^p (the charges' units, below, so the
+  // direction is exact) or, with kBeforePull, of length 1.
   const double* goal = nullptr;
   // Scale the resultant (and the contributions and pull with it) to unit length.
-  bool normalise = false;
+  Normalisation normalise = Normalisation::kOff;
+  // When set (one per charge), charge i's distance d_i in place of its Euclidean r_i in the
+  // falloff: it contributes s_i * (x_i - x) / d_i / d_i^p, which is the law above when d is
+  // Euclidean (the authors rank and weigh charges by a planar arm's distance, while the
+  // vector stays the coordinate difference). Each d_i >= 0; 0 means coincident.
+  const double* distances = nullptr;
 };
 
 struct ForceResult {
@@ -25,7 +40,8 @@ struct ForceResult {
   // |sum F_i| / sum |F_i| over the charges (goal pull excluded), in [0, 1]: 1 when all push
   // one way, near 0 when they cancel; 0 when no charge contributes.
   double coherence = 0;
-  double normalisation = 1;  // the factor `normalise` applied (1 when off or F = 0)
+  // The factor normalisation applied to the charges' contributions (1 when off or F = 0).
+  double normalisation = 1;
 };
 
 // The resultant Coulomb force on x (Alg. 4): charge i at Euclidean distance r_i, unit vector
@@ -35,7 +51,9 @@ struct ForceResult {
 // r_min^p: F_i * r_min^p = s_i * r_hat_i * (r_min / r_i)^p, which never exceeds 1. The
 // resultant and contributions are therefore "in units where the nearest charge has magnitude
 // 1"; their direction is that of the true force exactly. The goal pull is r_min^p times a
-// unit vector (magnitude 1 when no charge is at r > 0; none when x is at the goal).
+// unit vector (magnitude 1 when no charge is at r > 0; none when x is at the goal). With
+// Normalisation::kBeforePull the charges' sum is first scaled to length 1 and the pull is a
+// unit vector; a zero sum stays zero (then only the pull is left).
 //
 // Writes dimension() doubles to `resultant`, and, when given, count * dimension doubles of
 // per-charge contributions (row-major, zero for a coincident charge) and dimension() of goal

@@ -28,12 +28,16 @@ double unitBallVolume(std::size_t n) {
   return std::exp(half * std::log(kPi) - std::lgamma(half + 1));
 }
 
-std::size_t nearestCount(std::size_t q, std::size_t n, double rewire_factor) {
+std::size_t nearestCount(std::size_t q, std::size_t n, double rewire_factor,
+                         NearestCountConstant constant) {
   requireDimension(n, "force::nearestCount");
   requirePositive(rewire_factor, "rewire_factor");
   if (q < 2) return 1;
-  const double k = std::ceil(rewire_factor * std::exp(1.0) * (1 + 1.0 / static_cast<double>(n)) *
-                             std::log(static_cast<double>(q)));
+  const double e = std::exp(1.0), dn = static_cast<double>(n);
+  const double log_q = std::log(static_cast<double>(q));
+  const double k = constant == NearestCountConstant::kPaper
+                       ? std::ceil(rewire_factor * e * (1 + 1.0 / dn) * log_q)
+                       : std::ceil(rewire_factor * std::floor(e + e / dn) * log_q);
   return k < 1 ? 1 : static_cast<std::size_t>(k);
 }
 

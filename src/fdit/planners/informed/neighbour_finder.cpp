@@ -89,7 +89,8 @@ void NeighbourFinder::resultant(const double* x, Step& step) {
   force::ForceOptions options;
   options.falloff = falloff_;
   options.goal = params_.goal_pull ? goal_.data() : nullptr;
-  options.normalise = params_.normalise;
+  options.normalise =
+      params_.normalise ? force::Normalisation::kAfterPull : force::Normalisation::kOff;
   step.force.resize(n_);
   contributions_.resize(m * n_);
   const force::ChargeSet charges{n_, m, positions_.data(), signs_.data()};
