@@ -108,6 +108,21 @@ TEST(Replay, RefusesEventsThatContradictTheState) {
   EXPECT_THROW(s.apply(rec(3, q)), ReplayError);
 }
 
+// A charge may be a sample the graph pruned (a pool of every drawn sample keeps it); it must
+// still be a sample some batch added. Neighbours must be alive.
+TEST(Replay, ChargesMayNameAPrunedSampleButNotAnUnknownOne) {
+  ReplayState s;
+  s.apply(rec(0, batch(0, {}, {{0, {0}, true}, {1, {1}, true}, {2, {0.5}, true}})));
+  s.apply(rec(1, batch(1, {1}, {})));
+  QueryEvent q;
+  q.vertex = 2;
+  q.steps.emplace_back();
+  q.steps[0].charges.push_back({1, 1, 0.5, 0.5, {}});
+  EXPECT_NO_THROW(s.apply(rec(2, q)));
+  q.steps[0].charges[0].id = 9;
+  EXPECT_THROW(s.apply(rec(3, q)), ReplayError);
+}
+
 TEST_F(TraceTest, ReplayUntilStopsBeforeTheAskedRecord) {
   auto spec = smallSpec();
   spec.batches = 4;

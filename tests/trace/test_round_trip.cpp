@@ -202,7 +202,16 @@ std::vector<Event> fullEvents() {
   s1.negatives = 0;
   s1.positives = 1;
   s1.phi = 0;
-  q.steps = {s0, s1};
+  RefinementStep s2;  // the planar arm's distance, scaled per link
+  s2.step = 2;
+  s2.direction = {0.6, -0.8};
+  s2.ellipsoid.model = "arm";
+  s2.ellipsoid.v = {0.6, 0.8};
+  s2.ellipsoid.radius = 1.5;
+  s2.negatives = 2;
+  s2.positives = 3;
+  s2.phi = 2.0 / 3.0;
+  q.steps = {s0, s1, s2};
   q.chosen_step = 1;
   q.neighbours = {0, 1};
 
@@ -278,8 +287,9 @@ TEST_P(RoundTrip, SummaryKeepsCountsAndShapesButNoCharges) {
   const auto& q = std::get<QueryEvent>(r.event);
   const std::vector<Event> events = fullEvents();
   const auto& want = std::get<QueryEvent>(events[1]);
-  ASSERT_EQ(q.steps.size(), 2u);
-  for (std::size_t i = 0; i < 2; ++i) {
+  ASSERT_EQ(q.steps.size(), want.steps.size());
+  for (std::size_t i = 0; i < q.steps.size(); ++i) {
+    EXPECT_EQ(q.steps[i].ellipsoid.model, want.steps[i].ellipsoid.model);
     EXPECT_TRUE(q.steps[i].charges.empty());
     EXPECT_EQ(q.steps[i].negatives, want.steps[i].negatives);
     EXPECT_EQ(q.steps[i].positives, want.steps[i].positives);

@@ -73,7 +73,9 @@ struct Charge {
 // the coordinate axes. `oriented`: a spheroid with semi-axis radius * along_scale on the unit
 // vector `axis_direction` and radius * across_scale across it. `ball`: v = 1.
 struct Ellipsoid {
-  std::string model = "axis";  // "axis" | "oriented" (the step-0 ball is "axis" with v = 1)
+  // "axis" | "oriented" | "arm" (the planar arm's distance, link i scaled by v[i]; not an
+  // ellipsoid in the coordinates). The step-0 ball is "axis" (or "arm") with v = 1.
+  std::string model = "axis";
   std::vector<double> v;
   std::vector<double> axis_direction;        // oriented only
   double along_scale = 1, across_scale = 1;  // oriented only

@@ -105,7 +105,8 @@ void ReplayState::applyBatch(const BatchEvent& e) {
 void ReplayState::applyQuery(const QueryEvent& e) {
   alive(e.vertex, "query vertex");
   for (const auto& step : e.steps) {
-    for (const auto& c : step.charges) alive(c.id, "charge");
+    // A charge may have left the graph: charge_pool=all_drawn keeps every drawn sample.
+    for (const auto& c : step.charges) known(c.id, "charge");
   }
   for (SampleId n : e.neighbours) alive(n, "neighbour");
   ++queries_;

@@ -40,7 +40,7 @@ struct SampleState {
 class ReplayState {
  public:
   // Rules (docs/trace-format.md, "Consistency"): added ids are new; pruned, tree, query and
-  // path ids name known samples; tree edges, query vertices, charges and neighbours name
+  // path ids and charges name known samples; tree edges, query vertices and neighbours name
   // samples not pruned; an add is for a child outside the tree, a rewire or prune for one in it
   // (a rewire's old_parent being its current parent).
   void apply(const Record& record);

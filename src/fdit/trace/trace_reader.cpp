@@ -244,8 +244,9 @@ void TraceReader::checkRecord(const Record& r) const {
       need(sizeIsDimOrEmpty(s.ellipsoid.v.size(), n), at + "ellipsoid_v" + sizes);
       need(sizeIsDimOrEmpty(s.ellipsoid.axis_direction.size(), n),
            at + "ellipsoid_axis_direction" + sizes);
-      need(s.ellipsoid.model == "axis" || s.ellipsoid.model == "oriented",
-           at + "ellipsoid_model is '" + s.ellipsoid.model + "'; expected axis or oriented");
+      need(s.ellipsoid.model == "axis" || s.ellipsoid.model == "oriented" ||
+               s.ellipsoid.model == "arm",
+           at + "ellipsoid_model is '" + s.ellipsoid.model + "'; expected axis, oriented or arm");
       need(header_.detail == "full" || s.charges.empty(),
            at + "charges: a summary trace holds no charges");
       for (std::size_t c = 0; c < s.charges.size(); ++c) {

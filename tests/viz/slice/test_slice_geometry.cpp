@@ -234,6 +234,21 @@ TEST(EllipsoidOf, RejectsRecordsThatDescribeNoEllipsoid) {
   EXPECT_THROW(ellipsoidOf({0, 0}, r), std::invalid_argument);
 }
 
+// The planar arm's distance (`arm`) shapes no ellipsoid in the coordinates: figures leave it
+// out rather than fail.
+TEST(EllipsoidOf, TheArmsDistanceIsNoEllipsoidToDraw) {
+  trace::Ellipsoid r;
+  r.model = "arm";
+  r.v = {1, 1};
+  r.radius = 0.1;
+  EXPECT_FALSE(drawsAsEllipsoid(r));
+  EXPECT_THROW(ellipsoidOf({0, 0}, r), std::invalid_argument);
+  r.model = "axis";
+  EXPECT_TRUE(drawsAsEllipsoid(r));
+  r.model = "oriented";
+  EXPECT_TRUE(drawsAsEllipsoid(r));
+}
+
 TEST(DefaultAxes, AreTheTwoAlongWhichTheEllipsoidReachesFurthest) {
   const Ellipsoid e = Ellipsoid::axisAligned({0, 0, 0, 0, 0}, {0.1, 0.5, 0.2, 0.7, 0.1});
   EXPECT_EQ(defaultAxes(5, &e, nullptr), (std::pair<std::size_t, std::size_t>{1, 3}));

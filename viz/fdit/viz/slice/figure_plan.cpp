@@ -40,8 +40,10 @@ PlaneBox resolveWindow(const SliceFrame& f, const FigureOptions& o, const Figure
   const Vec2 c = plan.slice.project(f.query->centre);
   double reach = 0;
   auto reachOf = [&](const trace::RefinementStep& step) {
-    const auto section = ellipsoidOf(f.query->centre, step.ellipsoid).section(plan.slice);
-    if (section) reach = std::max(reach, (section->centre - c).length() + section->semi_major);
+    if (drawsAsEllipsoid(step.ellipsoid)) {
+      const auto section = ellipsoidOf(f.query->centre, step.ellipsoid).section(plan.slice);
+      if (section) reach = std::max(reach, (section->centre - c).length() + section->semi_major);
+    }
     for (const trace::Charge& charge : step.charges) {
       reach = std::max(reach, (plan.slice.project(plan.coordinates(charge.id)) - c).length());
     }
@@ -108,7 +110,9 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   for (std::size_t i = 0; i < frame.samples.size(); ++i) plan.sample_index[frame.samples[i].id] = i;
 
   plan.step = frame.currentStep();
-  if (plan.step != nullptr) plan.search = ellipsoidOf(frame.query->centre, plan.step->ellipsoid);
+  if (plan.step != nullptr && drawsAsEllipsoid(plan.step->ellipsoid)) {
+    plan.search = ellipsoidOf(frame.query->centre, plan.step->ellipsoid);
+  }
   plan.slice = resolveSlice(frame, options, plan.search ? &*plan.search : nullptr, plan.step);
   plan.on_slab.resize(frame.samples.size());
   for (std::size_t i = 0; i < frame.samples.size(); ++i) {
@@ -136,7 +140,7 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   placeArrows(plan);
 
   double bottom = h - pad;
-  const bool bars = on.dimension_bars && frame.dimension() > 2 && plan.step != nullptr;
+  const bool bars = on.dimension_bars && frame.dimension() > 2 && plan.search.has_value();
   if (bars) {
     const double height = 4.8 * font;
     plan.bars = {pad, bottom - height, w - 2 * pad, height};

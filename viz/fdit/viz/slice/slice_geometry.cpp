@@ -163,6 +163,10 @@ std::optional<PlaneEllipse> Ellipsoid::section(const Slice& slice) const {
   return e;
 }
 
+bool drawsAsEllipsoid(const trace::Ellipsoid& record) {
+  return record.model != "arm";
+}
+
 Ellipsoid ellipsoidOf(const std::vector<double>& centre, const trace::Ellipsoid& record) {
   requirePositive(record.radius, "the ellipsoid's radius");
   if (record.model == "axis") {

@@ -96,6 +96,9 @@ class Ellipsoid {
 // across_scale across it. Throws std::invalid_argument for an unknown model, a wrong length or
 // a non-positive size.
 Ellipsoid ellipsoidOf(const std::vector<double>& centre, const trace::Ellipsoid& record);
+// False for a step whose search shape is no ellipsoid in the coordinates (model `arm`, the
+// planar arm's distance): figures then draw its charges without a shape.
+bool drawsAsEllipsoid(const trace::Ellipsoid& record);
 
 // The informed set {x : |x - start| + |x - goal| <= best_cost}, a prolate spheroid with foci
 // start and goal; nothing while no solution is known (best_cost infinite) or when it is a
