@@ -3,9 +3,10 @@
 #include <ompl/base/Planner.h>
 #include <ompl/util/Console.h>
 
-#include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fdit/planners/registry.h"
 #include "fdit/run/plan_run.h"
@@ -24,10 +25,13 @@ struct TracedRun {
   RecordingObserver observer;
 };
 
+// Parameters in the order they are set (`variant` sets several rows: what follows it wins).
+using Params = std::vector<std::pair<std::string, std::string>>;
+
 // One run of a registered planner with parameters, observed.
 inline std::unique_ptr<TracedRun> tracedRun(const std::shared_ptr<const scene::Scene>& scene,
                                             const std::string& planner_name, double time,
-                                            const std::map<std::string, std::string>& params = {}) {
+                                            const Params& params = {}) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   auto run = std::make_unique<TracedRun>();
   run::OmplProblem problem = run::makeOmplProblem(scene);

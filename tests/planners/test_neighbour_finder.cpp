@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "fdit/planners/informed/neighbour_finder.h"
 
@@ -198,6 +200,211 @@ TEST(NeighbourFinder, RadiusModeTakesEverySampleInTheEllipsoid) {
   trace::QueryEvent rec;
   finder.find(m.query, false, out, &rec, false);
   EXPECT_EQ(out.size(), 2u);  // (-0.02, 0) and (0.02, 0); (0, +-0.02) are wall samples
+}
+
+// ---------------------------------------------------------------------------------------------
+// The authors' variations (docs/design.md, "The authors' code")
+
+// Every sample other than v, by (squared distance under `metric`, id): what a scan returns.
+std::vector<nn::Neighbour> scan(SearchGraph& g, VertexId v, const nn::Metric& metric,
+                                bool with_invalid) {
+  std::vector<nn::Neighbour> all;
+  for (VertexId id = 0; id < g.sampleCount(); ++id) {
+    if (id == v || !g.isAlive(id) || (!with_invalid && !g.isValidSample(id))) continue;
+    all.push_back({id, metric.squaredDistance(g.coordinates(id), g.coordinates(v))});
+  }
+  std::sort(all.begin(), all.end(), nn::precedes);
+  return all;
+}
+
+std::vector<VertexId> ids(const std::vector<nn::Neighbour>& members, std::size_t count) {
+  std::vector<VertexId> out;
+  for (std::size_t i = 0; i < std::min(count, members.size()); ++i) out.push_back(members[i].id);
+  return out;
+}
+
+TEST(NeighbourFinder, KIncludesSelfLeavesKMinusOneOthersInPlainQueriesOnly) {
+  Mouth m;
+  NeighbourParams p = fdit();
+  p.k_includes_self = true;
+  NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+  finder.setNeighbourhood(12, 0);
+  std::vector<VertexId> out;
+  trace::QueryEvent rec;
+  finder.find(m.query, false, out, &rec, false);
+  const auto plain = scan(m.graph, m.query, nn::Metric::euclidean(2), false);
+  EXPECT_EQ(out, ids(plain, 11));
+  EXPECT_EQ(rec.k, 12u);
+  // A charge set is not a k-NN of the graph: still 12 members.
+  finder.find(m.query, true, out, &rec, false);
+  EXPECT_EQ(rec.steps[0].negatives + rec.steps[0].positives, 12u);
+}
+
+// k_valid: nearest first until 12 valid ones are in. At the mouth's centre the ball's 12
+// nearest are half walls; counting only valid ones reaches further and takes every invalid
+// sample met on the way.
+TEST(NeighbourFinder, KValidTakesInvalidSamplesOnTheWayToKValidOnes) {
+  Mouth m;
+  NeighbourParams p = fdit();
+  p.charge_count = ChargeCount::kValid;
+  p.force = false;
+  NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+  finder.setNeighbourhood(12, 0);
+  std::vector<VertexId> out;
+  trace::QueryEvent rec;
+  finder.find(m.query, true, out, &rec, true);
+  const auto all = scan(m.graph, m.query, nn::Metric::euclidean(2), true);
+  std::vector<VertexId> expected;
+  std::size_t valid = 0;
+  for (const auto& n : all) {
+    if (valid == 12) break;
+    expected.push_back(n.id);
+    valid += m.graph.isValidSample(n.id) ? 1 : 0;
+  }
+  std::vector<VertexId> got;
+  for (const auto& c : rec.steps[0].charges) got.push_back(c.id);
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(rec.steps[0].positives, 12u);
+  EXPECT_GT(rec.steps[0].negatives, 6u);
+  // Fewer valid samples than k in the pool: all of them, and every invalid one.
+  finder.setNeighbourhood(1000, 0);
+  finder.find(m.query, true, out, &rec, false);
+  EXPECT_EQ(rec.steps[0].negatives + rec.steps[0].positives, m.graph.sampleCount() - 1);
+}
+
+// The authors' stop rule: when the first refinement raises Phi (off the axis, stretched into
+// the nearer wall) the neighbours are the plain Euclidean k-NN, recorded as a last step.
+TEST(NeighbourFinder, AuthorsStopRuleFallsBackToThePlainKnnWhenTheFirstStepRaisesPhi) {
+  Mouth m(0.005);
+  NeighbourParams p = fdit();
+  p.stop_rule = StopRule::kAuthors;
+  NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+  finder.setNeighbourhood(12, 0);
+  std::vector<VertexId> out, plain;
+  trace::QueryEvent rec;
+  finder.find(m.query, true, out, &rec, false);
+  ASSERT_EQ(rec.steps.size(), 3u);  // the ball, the first refinement, the plain k-NN
+  EXPECT_GT(rec.steps[1].phi, rec.steps[0].phi);
+  EXPECT_EQ(rec.chosen_step, 2u);
+  EXPECT_EQ(rec.steps[2].negatives, 0u);
+  EXPECT_EQ(rec.steps[2].ellipsoid.v, (std::vector<double>{1, 1}));
+  finder.find(m.query, false, plain, nullptr, false);
+  EXPECT_EQ(out, plain);
+  // On the axis the first refinement lowers Phi: no fallback, the refined set is kept.
+  Mouth centred;
+  NeighbourFinder on_axis(centred.graph, p, {1.0, 0.0});
+  on_axis.setNeighbourhood(12, 0);
+  on_axis.find(centred.query, true, out, &rec, false);
+  EXPECT_LT(rec.steps[1].phi, rec.steps[0].phi);
+  EXPECT_GE(rec.chosen_step, 1u);
+  EXPECT_EQ(rec.chosen_step + 1, rec.steps.size());
+  EXPECT_EQ(out.size(), rec.steps.back().positives);
+}
+
+// elliptical_k=always: with r-nearest neighbours the plain query takes the radius, the
+// elliptical search still counts k.
+TEST(NeighbourFinder, EllipticalKAlwaysCountsByKWhilePlainQueriesTakeTheRadius) {
+  Mouth m;
+  NeighbourParams p = fdit();
+  p.elliptical_k = EllipticalCount::kAlways;
+  p.force = false;
+  NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+  finder.setNeighbourhood({12, 0.021, true});
+  EXPECT_EQ(finder.k(), 12u);
+  EXPECT_EQ(finder.radius(), 0.021);
+  std::vector<VertexId> out;
+  trace::QueryEvent rec;
+  finder.find(m.query, false, out, &rec, false);
+  EXPECT_EQ(out.size(), 2u);
+  EXPECT_EQ(rec.k, 0u);
+  finder.find(m.query, true, out, &rec, false);
+  EXPECT_EQ(rec.k, 12u);
+  EXPECT_EQ(rec.steps[0].negatives + rec.steps[0].positives, 12u);
+  // The rule: by radius too.
+  p.elliptical_k = EllipticalCount::kRule;
+  NeighbourFinder by_rule(m.graph, p, {1.0, 0.0});
+  by_rule.setNeighbourhood({12, 0.021, true});
+  by_rule.find(m.query, true, out, &rec, false);
+  EXPECT_EQ(rec.k, 0u);
+  EXPECT_EQ(rec.steps[0].negatives + rec.steps[0].positives, 4u);  // 2 free, 2 wall samples
+}
+
+// charge_pool=all_drawn: samples the graph pruned stay charges (invalid ones are not pruned
+// at all) but never become neighbours; the start and the goal are no charges.
+TEST(NeighbourFinder, EveryDrawnSampleStaysAChargeButOnlyGraphSamplesAreNeighbours) {
+  Mouth m;
+  m.graph.keepEveryDrawnSample();
+  for (VertexId id = 1; id < m.graph.sampleCount(); ++id) {
+    if (m.graph.isValidSample(id)) m.graph.retainAsCharge(id);
+  }
+  m.graph.markStart(m.query);
+  const double goal_at[2] = {0.16, 0.0};
+  const VertexId goal = m.graph.addSample(goal_at, true, true);
+  m.graph.markGoal(goal);
+  const std::size_t invalid_before = m.graph.invalidIndex().size();
+  const auto pruned = m.graph.prune(0.2);  // keeps a thin ellipse around the corridor's axis
+  ASSERT_GT(pruned.samples.size(), 20u);
+  EXPECT_EQ(m.graph.invalidIndex().size(), invalid_before);
+
+  NeighbourParams p = fdit();
+  p.charge_pool = ChargePool::kAllDrawn;
+  p.force = false;
+  NeighbourFinder finder(m.graph, p, {0.16, 0.0});
+  finder.setNeighbourhood(30, 0);
+  std::vector<VertexId> out;
+  trace::QueryEvent rec;
+  finder.find(m.query, true, out, &rec, true);
+  std::size_t dead = 0;
+  for (const auto& c : rec.steps[0].charges) {
+    dead += m.graph.isAlive(c.id) ? 0 : 1;
+    EXPECT_NE(c.id, goal);
+  }
+  EXPECT_GT(dead, 0u);
+  ASSERT_FALSE(out.empty());
+  for (VertexId n : out) EXPECT_TRUE(m.graph.isAlive(n)) << n;
+}
+
+// metric=planar_arm: the ball ranks by the arm's distance and the force falls off with it;
+// ellipse=arm weighs link i by 1 / |F_i|. With p = 1 every contribution is
+// (x_i - x) / d_arm(x, x_i)^2 up to one common factor.
+TEST(NeighbourFinder, ThePlanarArmMetricRanksTheBallAndWeighsTheForce) {
+  Mouth m(0.005);
+  NeighbourParams p = fdit();
+  p.metric = BaseMetric::kPlanarArm;
+  p.ellipse = EllipseModel::kArm;
+  p.falloff = 1;
+  p.max_steps = 1;
+  p.phi_max = 0;
+  NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+  finder.setNeighbourhood(12, 0);
+  std::vector<VertexId> out;
+  trace::QueryEvent rec;
+  finder.find(m.query, true, out, &rec, true);
+  const nn::Metric arm = nn::Metric::planarArm(nullptr, 2);
+  const auto all = scan(m.graph, m.query, arm, true);
+  std::vector<VertexId> got;
+  for (const auto& c : rec.steps[0].charges) got.push_back(c.id);
+  EXPECT_EQ(got, ids(all, 12));
+  EXPECT_EQ(rec.steps[0].ellipsoid.model, "arm");
+  ASSERT_EQ(rec.steps.size(), 2u);
+  EXPECT_EQ(rec.steps[1].ellipsoid.model, "arm");
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_DOUBLE_EQ(rec.steps[1].ellipsoid.v[i], std::abs(rec.steps[1].direction[i]));
+  }
+  // The shaped step ranks by sum_i |P_i(x) - P_i(y)| / v_i.
+  std::vector<double> w{1 / rec.steps[1].ellipsoid.v[0], 1 / rec.steps[1].ellipsoid.v[1]};
+  const auto shaped = scan(m.graph, m.query, nn::Metric::planarArm(w.data(), 2), true);
+  got.clear();
+  for (const auto& c : rec.steps[1].charges) got.push_back(c.id);
+  EXPECT_EQ(got, ids(shaped, 12));
+  // Contributions: |F_i| * d_i^2 / |x_i - x| is the same for every charge.
+  const double* x = m.graph.coordinates(m.query);
+  std::vector<double> ratio;
+  for (const auto& c : rec.steps[0].charges) {
+    const double d = arm.distance(m.graph.coordinates(c.id), x);
+    ratio.push_back(std::hypot(c.force[0], c.force[1]) * d * d / c.distance);
+  }
+  for (double r : ratio) EXPECT_NEAR(r / ratio[0], 1.0, 1e-9);
 }
 
 }  // namespace

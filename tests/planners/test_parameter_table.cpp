@@ -48,7 +48,16 @@ TEST(ParameterTable, DefaultsAreThePapersSettingsInTheirUsualWords) {
                                               {"keep", "last"},
                                               {"falloff", "-1"},
                                               {"variant", "paper"},
-                                              {"neighbours", "knn"}};
+                                              {"neighbours", "knn"},
+                                              {"k_constant", "paper"},
+                                              {"k_includes_self", "0"},
+                                              {"elliptical_k", "rule"},
+                                              {"neighbour_cache", "per_search"},
+                                              {"charge_count", "k_total"},
+                                              {"charge_pool", "graph"},
+                                              {"normalise", "off"},
+                                              {"metric", "euclidean"},
+                                              {"reverse_when_forward_empty", "1"}};
   for (const auto& [name, text] : expected) EXPECT_EQ(s.row(name).get(), text) << name;
 }
 
@@ -75,10 +84,29 @@ TEST(ParameterTable, TheVariantSetsTheAuthorsSwitchesAndBack) {
   EXPECT_EQ(s.neighbours.phi_definition, PhiDefinition::kRatio);
   EXPECT_TRUE(s.neighbours.widen_final_query);
   EXPECT_EQ(s.row("falloff").get(), "1");
+  EXPECT_EQ(s.row("normalise").get(), "after_pull");
   s.row("variant").set("paper");
   EXPECT_EQ(s.neighbours.phi_definition, PhiDefinition::kShare);
   EXPECT_FALSE(s.neighbours.widen_final_query);
   EXPECT_EQ(s.row("falloff").get(), "-1");
+}
+
+// normalise was a flag: 0 and 1 still read (as off and after_pull) and are written as words.
+TEST(ParameterTable, NormaliseReadsTheOldFlagValues) {
+  Settings s;
+  EXPECT_EQ(s.row("normalise").get(), "off");
+  s.row("normalise").set("1");
+  EXPECT_EQ(s.neighbours.normalise, Normalise::kAfterPull);
+  EXPECT_EQ(s.row("normalise").get(), "after_pull");
+  s.row("normalise").set("0");
+  EXPECT_EQ(s.neighbours.normalise, Normalise::kOff);
+  EXPECT_EQ(s.row("normalise").allowed, "off,after_pull,before_pull");
+  try {
+    s.row("normalise").set("2");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "normalise: expected one of off, after_pull, before_pull, got '2'");
+  }
 }
 
 TEST(ParameterTable, RefusalsNameTheParameterTheTextAndTheRange) {

@@ -7,11 +7,11 @@
 namespace fdit {
 namespace {
 
-std::string decisions(const char* scene, const char* planner,
-                      const std::map<std::string, std::string>& params) {
+std::string decisions(const char* scene, const char* planner, const Params& params,
+                      const char* batches = "5") {
   return runInChild([=] {
     auto p = params;
-    p["max_batches"] = "5";
+    p.emplace_back("max_batches", batches);
     return tracedRun(shippedScene(scene), planner, 60.0, p)->observer.text();
   });
 }

@@ -42,6 +42,24 @@ INSTANTIATE_TEST_SUITE_P(Planners, PlannerSolves,
                                            PlannerCase{"fdit", "rr-r4"}),
                          plannerCaseName<::testing::TestParamInfo<PlannerCase>>);
 
+// With the reverse search's own plain list (per_search) a vertex can be asked twice a batch;
+// with the shared list never.
+TEST(Planner, APerSearchCacheAsksSomeVerticesTwiceASharedOneNever) {
+  ompl::RNG::setSeed(14);
+  auto twice = [](const Params& params) {
+    Params p = params;
+    p.emplace_back("max_batches", "3");
+    const auto traced = tracedRun(shippedScene("rr-r4"), "fdit", 30.0, p);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+    std::size_t repeated = 0;
+    for (const auto& q : traced->observer.queries)
+      repeated += seen.insert({q.vertex, q.batch}).second ? 0 : 1;
+    return repeated;
+  };
+  EXPECT_GT(twice({{"reverse_elliptical", "0"}}), 0u);
+  EXPECT_EQ(twice({{"reverse_elliptical", "0"}, {"neighbour_cache", "shared"}}), 0u);
+}
+
 TEST(Planner, CostImprovesAsBatchesArrive) {
   ompl::RNG::setSeed(3);
   for (const char* planner : {"eit", "fdit"}) {

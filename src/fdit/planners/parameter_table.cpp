@@ -33,14 +33,25 @@ ParameterRow real(const char* name, double& field, RealRange range) {
           [&field] { return formatReal(field); }};
 }
 
+// `aliases` are read too but never written back, nor offered as the range.
 template <class E>
 ParameterRow choice(const char* name, E& field,
-                    std::initializer_list<std::pair<const char*, E>> words) {
+                    std::initializer_list<std::pair<const char*, E>> words,
+                    std::initializer_list<std::pair<const char*, E>> aliases = {}) {
   std::vector<std::pair<const char*, E>> list(words);
   std::string allowed;
   for (const auto& w : list) allowed += (allowed.empty() ? "" : ",") + std::string(w.first);
+  std::vector<std::pair<const char*, E>> alias_list(aliases);
   return {name, allowed,
-          [name, &field, list](const std::string& t) { field = readChoice(name, t, list); },
+          [name, &field, list, alias_list](const std::string& t) {
+            for (const auto& [word, value] : alias_list) {
+              if (t == word) {
+                field = value;
+                return;
+              }
+            }
+            field = readChoice(name, t, list);
+          },
           [&field, list] {
             for (const auto& [word, value] : list) {
               if (value == field) return std::string(word);
@@ -62,7 +73,7 @@ void setVariant(Variant variant, NeighbourParams& n) {
   n.widen_final_query = ref;
   n.falloff = ref ? 1 : -1;
   n.goal_pull = ref;
-  n.normalise = ref;
+  n.normalise = ref ? Normalise::kAfterPull : Normalise::kOff;
 }
 
 std::vector<ParameterRow> parameterTable(CoreParams& c, NeighbourParams& n, Variant& variant) {
@@ -83,7 +94,9 @@ std::vector<ParameterRow> parameterTable(CoreParams& c, NeighbourParams& n, Vari
       flag("invalid_charges", n.invalid_charges),
       flag("force", n.force),
       choice("ellipse", n.ellipse,
-             {{"axis", EllipseModel::kAxis}, {"oriented", EllipseModel::kOriented}}),
+             {{"axis", EllipseModel::kAxis},
+              {"oriented", EllipseModel::kOriented},
+              {"arm", EllipseModel::kArm}}),
       choice("stretch", n.stretch, {{"along", Stretch::kAlong}, {"across", Stretch::kAcross}}),
       real("v_min", n.v_min, {0, 1, true, false}),
       real("phi_max", n.phi_max, RealRange::atLeast(0)),
@@ -95,11 +108,32 @@ std::vector<ParameterRow> parameterTable(CoreParams& c, NeighbourParams& n, Vari
       choice("phi_definition", n.phi_definition,
              {{"share", PhiDefinition::kShare}, {"ratio", PhiDefinition::kRatio}}),
       choice("stop_rule", n.stop_rule,
-             {{"threshold", StopRule::kThreshold}, {"rise", StopRule::kRise}}),
+             {{"threshold", StopRule::kThreshold},
+              {"rise", StopRule::kRise},
+              {"authors", StopRule::kAuthors}}),
       real("falloff", n.falloff, RealRange::atLeast(0).orValue(-1)),
       flag("goal_pull", n.goal_pull),
-      flag("normalise", n.normalise),
+      // 0 and 1 are read as before normalise was a choice (traces and scripts keep working).
+      choice("normalise", n.normalise,
+             {{"off", Normalise::kOff},
+              {"after_pull", Normalise::kAfterPull},
+              {"before_pull", Normalise::kBeforePull}},
+             {{"0", Normalise::kOff}, {"1", Normalise::kAfterPull}}),
       flag("widen_final_query", n.widen_final_query),
+      choice("k_constant", c.k_constant,
+             {{"paper", KConstant::kPaper}, {"ompl", KConstant::kOmpl}}),
+      flag("k_includes_self", n.k_includes_self),
+      choice("elliptical_k", n.elliptical_k,
+             {{"rule", EllipticalCount::kRule}, {"always", EllipticalCount::kAlways}}),
+      choice("neighbour_cache", n.neighbour_cache,
+             {{"per_search", NeighbourCache::kPerSearch}, {"shared", NeighbourCache::kShared}}),
+      choice("charge_count", n.charge_count,
+             {{"k_total", ChargeCount::kTotal}, {"k_valid", ChargeCount::kValid}}),
+      choice("charge_pool", n.charge_pool,
+             {{"graph", ChargePool::kGraph}, {"all_drawn", ChargePool::kAllDrawn}}),
+      choice("metric", n.metric,
+             {{"euclidean", BaseMetric::kEuclidean}, {"planar_arm", BaseMetric::kPlanarArm}}),
+      flag("reverse_when_forward_empty", c.reverse_when_forward_empty),
   };
   ParameterRow v =
       choice("variant", variant, {{"paper", Variant::kPaper}, {"reference", Variant::kReference}});

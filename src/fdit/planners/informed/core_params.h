@@ -7,6 +7,10 @@
 
 namespace fdit::planners {
 
+// [k_constant] k_rgg in k(q) = ceil(eta k_rgg log q): paper: e (1 + 1/n) | ompl: floor(e + e/n),
+// the integer OMPL's EIT* and the authors' code store it in.
+enum class KConstant : std::uint8_t { kPaper, kOmpl };
+
 // The EIT* core's settings (OMPL ParamSet names in brackets). Defaults are the paper's.
 struct CoreParams {
   std::uint32_t batch_size = 200;           // [samples_per_batch] valid samples a batch
@@ -21,14 +25,27 @@ struct CoreParams {
   // [nn_index] the nearest-neighbour structure: auto (k-d tree up to R^12, else a scan),
   // kdtree, scan, or gnat (OMPL's, as OMPL's EIT* uses; for comparisons).
   nn::Structure nn_index = nn::Structure::kAuto;
+  KConstant k_constant = KConstant::kPaper;  // [k_constant]
+  // [reverse_when_forward_empty] the reverse search goes on when the forward queue is empty
+  // (OMPL >= 2.0's EIT*) | 0: it stops then too (the authors' 1.5.2-era tree).
+  bool reverse_when_forward_empty = true;
 };
 
-// [ellipse] axis: Definition 1's axis-aligned scales | oriented: a spheroid along the force.
-enum class EllipseModel : std::uint8_t { kAxis, kOriented };
+// [ellipse] axis: Definition 1's axis-aligned scales | oriented: a spheroid along the force |
+// arm: the planar arm's distance with link i weighted 1 / |F_i| (the authors' code: no floor,
+// no volume normalisation).
+enum class EllipseModel : std::uint8_t { kAxis, kOriented, kArm };
+// [metric] the distance of the ball and of the force's falloff: euclidean | planar_arm (the
+// coordinates read as the joint angles of a planar arm with unit links, as the authors' code
+// does on every problem). Plain k-NN and r-disc queries stay Euclidean.
+enum class BaseMetric : std::uint8_t { kEuclidean, kPlanarArm };
 // [stretch] along: long where the force is strong (the paper) | across: the reciprocal shape,
 // short along the force (an ablation: near a wall the force is the wall's push, so `along`
 // reaches into the wall and `across` runs beside it).
 enum class Stretch : std::uint8_t { kAlong, kAcross };
+// [normalise] off | after_pull: unit-length resultant (after the goal pull) | before_pull:
+// the charges' sum to unit length, the unit pull added, unit length again (the authors').
+enum class Normalise : std::uint8_t { kOff, kAfterPull, kBeforePull };
 // [keep] which step's charge set is kept: last (the paper) | best (lowest Phi).
 enum class KeepRule : std::uint8_t { kLast, kBest };
 // [neighbour_set] which samples become neighbours once the metric is chosen: charges, the
@@ -37,8 +54,23 @@ enum class KeepRule : std::uint8_t { kLast, kBest };
 enum class NeighbourSet : std::uint8_t { kCharges, kValidK };
 // [phi_definition] share: invalid/k | ratio: invalid/valid (the authors' code).
 enum class PhiDefinition : std::uint8_t { kShare, kRatio };
-// [stop_rule] threshold: refine while Phi >= phi_max | rise: also stop when Phi rises.
-enum class StopRule : std::uint8_t { kThreshold, kRise };
+// [stop_rule] threshold: refine while Phi >= phi_max | rise: also stop when Phi rises, keeping
+// the set before the rise | authors: a rise at the first refinement returns the plain
+// Euclidean k-NN; a later rise stops and keeps the risen step (the authors' code).
+enum class StopRule : std::uint8_t { kThreshold, kRise, kAuthors };
+// [elliptical_k] rule: the elliptical search counts by the neighbourhood rule (k, or every
+// sample within r(q) when use_k_nearest=0) | always: by k(q) even with r-nearest neighbours.
+enum class EllipticalCount : std::uint8_t { kRule, kAlways };
+// [neighbour_cache] with reverse_elliptical=0: per_search, each search its own list (a vertex
+// can be queried twice a batch) | shared: one list, filled by whichever search asks first.
+enum class NeighbourCache : std::uint8_t { kPerSearch, kShared };
+// [charge_count] k_total: the k nearest samples of either kind | k_valid: nearest first until
+// k valid ones are in, the invalid ones met on the way with them.
+enum class ChargeCount : std::uint8_t { kTotal, kValid };
+// [charge_pool] graph: the samples alive in the graph (starts and goals included; invalid ones
+// pruned like valid ones) | all_drawn: every sample ever drawn, valid or not, never pruned,
+// without the starts and goals.
+enum class ChargePool : std::uint8_t { kGraph, kAllDrawn };
 
 // How a vertex's neighbours are found. `knn` is EIT*'s plain (Euclidean) neighbour set;
 // `elliptical` is FDIT*'s force-directed search over valid and invalid samples
@@ -60,11 +92,19 @@ struct NeighbourParams {
   // The authors' public implementation, as parameters of the same loop ([variant] sets all):
   PhiDefinition phi_definition = PhiDefinition::kShare;
   StopRule stop_rule = StopRule::kThreshold;
-  double falloff = -1;             // [falloff] p in 1/r^p; -1: n - 1 (Coulomb in R^n)
-  bool goal_pull = false;          // [goal_pull] add a unit pull toward the goal
-  bool normalise = false;          // [normalise] unit-length resultant
+  double falloff = -1;     // [falloff] p in 1/r^p; -1: n - 1 (Coulomb in R^n)
+  bool goal_pull = false;  // [goal_pull] add a unit pull toward the goal
+  Normalise normalise = Normalise::kOff;
   bool widen_final_query = false;  // [widen_final_query] final query with k^(log2 n) samples,
                                    // intersected with the plain k-NN of valid samples
+  BaseMetric metric = BaseMetric::kEuclidean;
+  EllipticalCount elliptical_k = EllipticalCount::kRule;
+  NeighbourCache neighbour_cache = NeighbourCache::kPerSearch;
+  ChargeCount charge_count = ChargeCount::kTotal;
+  ChargePool charge_pool = ChargePool::kGraph;
+  // [k_includes_self] plain Euclidean k-NN queries count the vertex itself among their k, so
+  // return k - 1 others (OMPL's GNAT holds the vertex). Charge sets are not affected.
+  bool k_includes_self = false;
 };
 
 // [variant] which reading of FDIT* the switches above start from.

@@ -18,7 +18,28 @@ InformedSearch::InformedSearch(SearchContext& context, const CoreParams& core,
       finder_(graph_, neighbours, std::move(goal_for_pull)),
       suboptimality_(core.suboptimality_factor),
       sparse_checks_(core.initial_sparse_checks),
-      probe_(dimension) {}
+      probe_(dimension) {
+  if (keepsEveryDrawnSample()) graph_.keepEveryDrawnSample();
+}
+
+bool InformedSearch::keepsEveryDrawnSample() const {
+  return nbr_.elliptical && nbr_.charge_pool == ChargePool::kAllDrawn;
+}
+
+void InformedSearch::updateNeighbourhood(double measure) {
+  const std::size_t q = graph_.aliveValidCount();
+  const std::size_t n = graph_.dimension();
+  Neighbourhood nh{0, 0, !core_.use_k_nearest};
+  // k also where only the elliptical search counts by it (elliptical_k=always).
+  if (core_.use_k_nearest || nbr_.elliptical_k == EllipticalCount::kAlways) {
+    nh.k = force::nearestCount(q, n, core_.rewire_factor,
+                               core_.k_constant == KConstant::kOmpl
+                                   ? force::NearestCountConstant::kOmplInteger
+                                   : force::NearestCountConstant::kPaper);
+  }
+  if (nh.by_radius) nh.radius = force::connectionRadius(q, n, core_.rewire_factor, measure);
+  finder_.setNeighbourhood(nh);
+}
 
 void InformedSearch::addStart(const double* x) {
   const VertexId id = graph_.addSample(x, true, false);
@@ -60,13 +81,7 @@ void InformedSearch::initialise() {
   const double unit = ctx_.segmentLength();
   for (VertexId v : graph_.starts()) graph_.initialiseBounds(v, unit);
   for (VertexId v : graph_.goals()) graph_.initialiseBounds(v, unit);
-  const std::size_t q = graph_.aliveValidCount();
-  if (core_.use_k_nearest) {
-    finder_.setNeighbourhood(force::nearestCount(q, graph_.dimension(), core_.rewire_factor), 0);
-  } else {
-    finder_.setNeighbourhood(0, force::connectionRadius(q, graph_.dimension(), core_.rewire_factor,
-                                                        ctx_.informedMeasure(kInfinity)));
-  }
+  updateNeighbourhood(ctx_.informedMeasure(kInfinity));
   if (observer_) {
     trace::BatchEvent e;
     e.batch = 0;
@@ -135,7 +150,7 @@ bool InformedSearch::continueForward() const {
 
 bool InformedSearch::continueReverse() {
   if (reverse_.empty()) return false;
-  if (forward_.empty()) return true;
+  if (forward_.empty()) return core_.reverse_when_forward_empty;
   // The reverse search may pause when (1) the best forward edge leads to a closed vertex and
   // the forward search's bound is already below the reverse search's, (2) every forward edge
   // leads to a closed vertex, or (3) effort comes first and the best edge reaches the reverse
@@ -153,11 +168,14 @@ bool InformedSearch::continueReverse() {
 
 const std::vector<VertexId>& InformedSearch::neighbours(VertexId v, bool reverse) {
   Vertex& vx = graph_.vertex(v);
-  const bool separate = reverse && nbr_.elliptical && !nbr_.reverse_elliptical;
+  // Without reverse_elliptical the reverse search asks the plain query: into a list of its
+  // own (per_search), or into the one list, whichever search comes first (shared).
+  const bool plain_reverse = reverse && nbr_.elliptical && !nbr_.reverse_elliptical;
+  const bool separate = plain_reverse && nbr_.neighbour_cache == NeighbourCache::kPerSearch;
   std::uint64_t& tag = separate ? vx.reverse_neighbours_tag : vx.neighbours_tag;
   std::vector<VertexId>& cache = separate ? vx.reverse_neighbours : vx.neighbours;
   if (tag != graph_.tag()) {
-    const bool elliptical = nbr_.elliptical && !separate;
+    const bool elliptical = nbr_.elliptical && !plain_reverse;
     trace::QueryEvent* rec = observer_ ? &query_record_ : nullptr;
     finder_.find(v, elliptical, cache, rec, observer_ && observer_->wantsCharges());
     tag = graph_.tag();
@@ -555,6 +573,7 @@ void InformedSearch::improveApproximation() {
     if (valid) {
       if (ctx_.isInGoalRegion(x)) graph_.markGoal(id);
       graph_.initialiseBounds(id, unit);
+      if (keepsEveryDrawnSample()) graph_.retainAsCharge(id);
     }
     if (observer_) event.added.push_back({id, std::vector<double>(x, x + n), valid});
   }
@@ -563,13 +582,8 @@ void InformedSearch::improveApproximation() {
   pending_valid_count_ = 0;
 
   ++counters_.batches;
-  const std::size_t q = graph_.aliveValidCount();
   const double measure = ctx_.informedMeasure(solution_cost_);
-  if (core_.use_k_nearest) {
-    finder_.setNeighbourhood(force::nearestCount(q, n, core_.rewire_factor), 0);
-  } else {
-    finder_.setNeighbourhood(0, force::connectionRadius(q, n, core_.rewire_factor, measure));
-  }
+  updateNeighbourhood(measure);
   graph_.bumpTag();
   if (observer_) {
     event.iteration = counters_.iterations;

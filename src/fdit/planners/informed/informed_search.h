@@ -60,6 +60,10 @@ class InformedSearch {
   std::uint64_t segments(VertexId s, VertexId t) const;
 
   void initialise();
+  // k(q) and r(q) for the graph's current q, handed to the finder.
+  void updateNeighbourhood(double measure);
+  // charge_pool=all_drawn for the elliptical search: pruning spares the charges.
+  bool keepsEveryDrawnSample() const;
   void iterate();
   void iterateForward();
   void iterateReverse();

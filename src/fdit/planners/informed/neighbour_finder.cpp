@@ -17,34 +17,80 @@ NeighbourFinder::NeighbourFinder(SearchGraph& graph, const NeighbourParams& para
       goal_(std::move(goal)),
       n_(graph.dimension()),
       falloff_(params.falloff < 0 ? static_cast<double>(graph.dimension()) - 1 : params.falloff),
+      base_(params.metric == BaseMetric::kPlanarArm
+                ? nn::Metric::planarArm(nullptr, graph.dimension())
+                : nn::Metric::euclidean(graph.dimension())),
       ones_(graph.dimension(), 1.0),
       v_(graph.dimension()),
+      weights_(graph.dimension()),
       direction_(graph.dimension()),
       shape_direction_(graph.dimension()) {}
 
-void NeighbourFinder::setNeighbourhood(std::size_t k, double radius) {
-  k_ = k;
-  radius_ = radius;
+void NeighbourFinder::setNeighbourhood(const Neighbourhood& neighbourhood) {
+  k_ = neighbourhood.k;
+  radius_ = neighbourhood.radius;
+  by_radius_ = neighbourhood.by_radius;
 }
 
-void NeighbourFinder::gather(const double* x, VertexId exclude, const nn::Metric& metric,
-                             bool with_invalid, std::size_t k, std::vector<nn::Neighbour>& out) {
-  const bool by_radius = k == 0;
+std::size_t NeighbourFinder::ellipticalCount() const {
+  return by_radius_ && params_.elliptical_k == EllipticalCount::kRule ? 0 : k_;
+}
+
+nn::PointIndex& NeighbourFinder::validPool() {
+  return params_.charge_pool == ChargePool::kAllDrawn ? graph_.drawnValidIndex()
+                                                      : graph_.validIndex();
+}
+
+void NeighbourFinder::gatherCharges(const double* x, VertexId exclude, const nn::Metric& metric,
+                                    bool with_invalid, std::size_t count,
+                                    std::vector<nn::Neighbour>& out) {
+  nn::PointIndex& valid = validPool();
+  nn::PointIndex& invalid = graph_.invalidIndex();
+  const bool by_radius = count == 0;
   if (by_radius) {
-    graph_.validIndex().withinRadius(x, radius_, metric, out, exclude);
+    valid.withinRadius(x, radius_, metric, out, exclude);
   } else {
-    graph_.validIndex().nearest(x, k, metric, out, exclude);
+    valid.nearest(x, count, metric, out, exclude);
   }
-  if (!with_invalid || graph_.invalidIndex().size() == 0) return;
-  // The k nearest of the union are the k nearest of the two k-nearest lists, merged.
+  if (!with_invalid || invalid.size() == 0) return;
   from_valid_.swap(out);
   if (by_radius) {
-    graph_.invalidIndex().withinRadius(x, radius_, metric, from_invalid_, exclude);
+    invalid.withinRadius(x, radius_, metric, from_invalid_, exclude);
+    nn::mergeNearest(from_valid_, from_invalid_, from_valid_.size() + from_invalid_.size(), out);
+  } else if (params_.charge_count == ChargeCount::kTotal) {
+    // The k nearest of the union are the k nearest of the two k-nearest lists, merged.
+    invalid.nearest(x, count, metric, from_invalid_, exclude);
+    nn::mergeNearest(from_valid_, from_invalid_, count, out);
   } else {
-    graph_.invalidIndex().nearest(x, k, metric, from_invalid_, exclude);
+    // Until `count` valid ones are in: every invalid sample ahead of the last valid one (all
+    // of them when the pool has fewer valid samples). The radius is widened for rounding and
+    // the exact order decides.
+    const bool full = from_valid_.size() == count;
+    const double reach = full ? std::sqrt(from_valid_.back().squared_distance) *
+                                    (1 + 8 * std::numeric_limits<double>::epsilon())
+                              : std::numeric_limits<double>::infinity();
+    invalid.withinRadius(x, reach, metric, from_invalid_, exclude);
+    if (full) {
+      const nn::Neighbour last = from_valid_.back();
+      from_invalid_.erase(
+          std::find_if(from_invalid_.begin(), from_invalid_.end(),
+                       [&](const nn::Neighbour& m) { return !nn::precedes(m, last); }),
+          from_invalid_.end());
+    }
+    nn::mergeNearest(from_valid_, from_invalid_, from_valid_.size() + from_invalid_.size(), out);
   }
-  nn::mergeNearest(from_valid_, from_invalid_,
-                   by_radius ? from_valid_.size() + from_invalid_.size() : k, out);
+}
+
+void NeighbourFinder::plainQuery(const double* x, VertexId exclude, std::size_t count,
+                                 std::vector<nn::Neighbour>& out) {
+  const nn::Metric euclidean = nn::Metric::euclidean(n_);
+  if (count == 0) {
+    graph_.validIndex().withinRadius(x, radius_, euclidean, out, exclude);
+    return;
+  }
+  // OMPL's k nearest of a vertex hold the vertex itself: k - 1 others.
+  graph_.validIndex().nearest(x, params_.k_includes_self ? count - 1 : count, euclidean, out,
+                              exclude);
 }
 
 void NeighbourFinder::reclaim(trace::QueryEvent& record) {
@@ -89,8 +135,25 @@ void NeighbourFinder::resultant(const double* x, Step& step) {
   force::ForceOptions options;
   options.falloff = falloff_;
   options.goal = params_.goal_pull ? goal_.data() : nullptr;
-  options.normalise =
-      params_.normalise ? force::Normalisation::kAfterPull : force::Normalisation::kOff;
+  switch (params_.normalise) {
+    case Normalise::kOff:
+      options.normalise = force::Normalisation::kOff;
+      break;
+    case Normalise::kAfterPull:
+      options.normalise = force::Normalisation::kAfterPull;
+      break;
+    case Normalise::kBeforePull:
+      options.normalise = force::Normalisation::kBeforePull;
+      break;
+  }
+  if (base_.kind() != nn::Metric::Kind::kEuclidean) {
+    // The falloff in the ball's distance; the vectors stay coordinate differences.
+    distances_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      distances_[i] = base_.distance(x, positions_.data() + i * n_);
+    }
+    options.distances = distances_.data();
+  }
   step.force.resize(n_);
   contributions_.resize(m * n_);
   const force::ChargeSet charges{n_, m, positions_.data(), signs_.data()};
@@ -101,6 +164,23 @@ void NeighbourFinder::resultant(const double* x, Step& step) {
 
 nn::Metric NeighbourFinder::shape(const std::vector<double>& direction, double coherence,
                                   trace::Ellipsoid* out) {
+  if (params_.ellipse == EllipseModel::kArm) {
+    // Link i's scale is |F_i| as it is, no floor and no volume normalisation (only ranks are
+    // asked of this metric). A zero component would weigh its link infinitely; the smallest
+    // scale is kept at 1e-300 so that the weight stays finite (a measure-zero case).
+    for (std::size_t i = 0; i < n_; ++i) {
+      v_[i] = std::max(std::abs(direction[i]), 1e-300);
+      if (params_.stretch == Stretch::kAcross) v_[i] = 1 / v_[i];
+      weights_[i] = 1 / v_[i];
+    }
+    if (out) {
+      out->model = "arm";
+      out->v.assign(v_.begin(), v_.end());
+      out->axis_direction.clear();
+      out->along_scale = out->across_scale = 1;
+    }
+    return nn::Metric::planarArm(weights_.data(), n_);
+  }
   if (params_.ellipse == EllipseModel::kOriented) {
     auto s = force::orientedSpheroid(direction.data(), n_, coherence, params_.v_min,
                                      shape_direction_.data());
@@ -163,7 +243,8 @@ void NeighbourFinder::keepValid(VertexId v, const std::vector<nn::Neighbour>& me
                                 std::vector<VertexId>& out) {
   const bool v_goal = graph_.vertex(v).goal;
   for (const auto& m : members) {
-    if (!graph_.isValidSample(m.id)) continue;
+    // Charges from the pool of every drawn sample may have left the graph.
+    if (!graph_.isValidSample(m.id) || !graph_.isAlive(m.id)) continue;
     if (v_goal && graph_.vertex(m.id).goal) continue;
     if (graph_.edges().isBlacklisted(v, m.id)) continue;
     out.push_back(m.id);
@@ -177,32 +258,58 @@ void NeighbourFinder::recordStep(const double* x, Step& step, bool with_charges)
   record(x, step, direction_, ellipsoid_, with_charges, slot);
 }
 
-NeighbourFinder::Step& NeighbourFinder::ball(const double* x, VertexId v, bool with_invalid) {
-  // The paper's initial force direction of all ones: the ball, as the Euclidean metric itself,
-  // so that a search that never refines finds exactly what EIT*'s plain k-NN finds.
-  direction_.assign(ones_.begin(), ones_.end());
-  Step& step = steps_[0];
-  step.metric = nn::Metric::euclidean(n_);
-  ellipsoid_.model = "axis";
+void NeighbourFinder::recordCounts(const Step& step, const std::vector<double>& direction,
+                                   const trace::Ellipsoid& ellipsoid) {
+  if (record_pool_.size() <= recorded_) record_pool_.emplace_back();
+  trace::RefinementStep& s = record_pool_[recorded_];
+  s.step = static_cast<std::uint32_t>(recorded_++);
+  s.direction = direction;
+  s.ellipsoid = ellipsoid;
+  s.resultant.clear();
+  s.charges.clear();
+  s.negatives = step.negatives;
+  s.positives = step.positives;
+  s.phi = step.phi;
+}
+
+void NeighbourFinder::ballEllipsoid(bool elliptical) {
+  ellipsoid_.model = elliptical && base_.kind() == nn::Metric::Kind::kPlanarArm ? "arm" : "axis";
   ellipsoid_.v.assign(ones_.begin(), ones_.end());
   ellipsoid_.axis_direction.clear();
-  gather(x, v, step.metric, with_invalid, k_, step.members);
+}
+
+NeighbourFinder::Step& NeighbourFinder::firstStep(const double* x, VertexId v, bool elliptical,
+                                                  bool with_invalid) {
+  // The paper's initial force direction of all ones: the ball, as the metric itself (the
+  // Euclidean one unless `metric` says otherwise), so that a search that never refines finds
+  // exactly what EIT*'s plain k-NN finds.
+  direction_.assign(ones_.begin(), ones_.end());
+  Step& step = steps_[0];
+  ballEllipsoid(elliptical);
+  if (elliptical) {
+    step.metric = base_;
+    gatherCharges(x, v, step.metric, with_invalid, ellipticalCount(), step.members);
+  } else {
+    step.metric = nn::Metric::euclidean(n_);
+    plainQuery(x, v, plainCount(), step.members);
+  }
   score(step);
   return step;
 }
 
-std::size_t NeighbourFinder::refine(const double* x, VertexId v, bool with_invalid, bool recording,
-                                    bool with_charges) {
-  std::size_t chosen = 0;
+NeighbourFinder::Outcome NeighbourFinder::refine(const double* x, VertexId v, bool with_invalid,
+                                                 bool recording, bool with_charges) {
+  Outcome outcome;
   std::size_t taken = 1;
   Step* current = &steps_[0];
+  const bool authors = params_.stop_rule == StopRule::kAuthors;
   while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
     // The previous set's resultant shapes the next ellipsoid.
     resultant(x, *current);
     direction_.assign(current->force.begin(), current->force.end());
     Step& next = steps_[taken];
     next.metric = shape(direction_, current->coherence, recording ? &ellipsoid_ : nullptr);
-    gather(x, v, next.metric, with_invalid, k_, next.members);
+    gatherCharges(x, v, next.metric, with_invalid, ellipticalCount(), next.members);
     score(next);
     ++refinement_steps_;
     if (recording) recordStep(x, next, with_charges);
@@ -213,16 +320,36 @@ std::size_t NeighbourFinder::refine(const double* x, VertexId v, bool with_inval
     current = &next;
     ++taken;
     if (params_.stop_rule == StopRule::kRise && rose) break;  // keep the set before the rise
-    chosen = taken - 1;
-    if (repeated) break;
+    if (authors && rose && taken == 2) {  // the first refinement made it worse: plain k-NN
+      outcome.plain_fallback = true;
+      return outcome;
+    }
+    outcome.chosen = taken - 1;
+    if (repeated || (authors && rose)) break;  // authors: a later rise keeps the risen step
   }
   if (params_.keep == KeepRule::kBest) {
-    chosen = 0;
+    outcome.chosen = 0;
     for (std::size_t s = 1; s < taken; ++s) {
-      if (steps_[s].phi < steps_[chosen].phi) chosen = s;
+      if (steps_[s].phi < steps_[outcome.chosen].phi) outcome.chosen = s;
     }
   }
-  return chosen;
+  return outcome;
+}
+
+void NeighbourFinder::plainFallback(const double* x, VertexId v, bool recording,
+                                    std::vector<VertexId>& out) {
+  Step& plain = steps_[params_.max_steps + 1];
+  plain.metric = nn::Metric::euclidean(n_);
+  plainQuery(x, v, ellipticalCount(), plain.members);
+  score(plain);
+  keepValid(v, plain.members, out);
+  if (!recording) return;
+  // Counts only, shown as the Euclidean ball it is.
+  trace::Ellipsoid ball;
+  ball.model = "axis";
+  ball.v.assign(ones_.begin(), ones_.end());
+  ball.radius = plain.members.empty() ? 0.0 : plain.members.back().distance();
+  recordCounts(plain, ones_, ball);
 }
 
 void NeighbourFinder::widenedNeighbours(const double* x, VertexId v, std::size_t chosen,
@@ -230,15 +357,16 @@ void NeighbourFinder::widenedNeighbours(const double* x, VertexId v, std::size_t
                                         std::vector<VertexId>& out) {
   // The authors' final query: far more samples under the kept metric, then only those that are
   // also among the plain k nearest valid samples.
+  const std::size_t k = ellipticalCount();
   const double wide =
-      std::ceil(std::pow(static_cast<double>(k_), std::log2(static_cast<double>(n_))));
+      std::ceil(std::pow(static_cast<double>(k), std::log2(static_cast<double>(n_))));
   const std::size_t k_wide =
       static_cast<std::size_t>(std::min(wide, static_cast<double>(graph_.sampleCount())));
   Step& widened = steps_[params_.max_steps + 1];
   widened.metric = steps_[chosen].metric;
-  gather(x, v, widened.metric, with_invalid, k_wide, widened.members);
+  gatherCharges(x, v, widened.metric, with_invalid, k_wide, widened.members);
   score(widened);
-  gather(x, v, nn::Metric::euclidean(n_), false, k_, plain_neighbours_);
+  plainQuery(x, v, k, plain_neighbours_);
   plain_ids_.clear();
   for (const auto& m : plain_neighbours_) plain_ids_.push_back(m.id);
   std::sort(plain_ids_.begin(), plain_ids_.end());
@@ -250,18 +378,12 @@ void NeighbourFinder::widenedNeighbours(const double* x, VertexId v, std::size_t
                                }),
                 members.end());
   keepValid(v, members, out);
-  if (!recording) return;
   // Counts only: the widened set can hold every sample of the graph.
-  if (record_pool_.size() <= recorded_) record_pool_.emplace_back();
-  trace::RefinementStep& s = record_pool_[recorded_];
-  s.step = static_cast<std::uint32_t>(recorded_++);
-  s.direction = record_pool_[chosen].direction;
-  s.ellipsoid = record_pool_[chosen].ellipsoid;
-  s.resultant.clear();
-  s.charges.clear();
-  s.negatives = widened.negatives;
-  s.positives = widened.positives;
-  s.phi = widened.phi;
+  if (recording) {
+    // Grown first: the slot's source is another slot of the same pool.
+    if (record_pool_.size() <= recorded_) record_pool_.emplace_back();
+    recordCounts(widened, record_pool_[chosen].direction, record_pool_[chosen].ellipsoid);
+  }
 }
 
 void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& out,
@@ -272,7 +394,7 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
   if (rec) {
     rec->vertex = v;
     rec->centre.assign(x, x + n_);
-    rec->k = static_cast<std::uint32_t>(k_);
+    rec->k = static_cast<std::uint32_t>(elliptical ? ellipticalCount() : plainCount());
     rec->elliptical = elliptical;
   }
   if (steps_.size() < params_.max_steps + 2) {
@@ -282,21 +404,30 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
   recorded_ = 0;
 
   const bool with_invalid = elliptical && params_.invalid_charges;
-  Step& first = ball(x, v, with_invalid);
+  Step& first = firstStep(x, v, elliptical, with_invalid);
   if (recording) recordStep(x, first, with_charges);
-  const std::size_t chosen =
-      elliptical && params_.force ? refine(x, v, with_invalid, recording, with_charges) : 0;
-  if (rec) rec->chosen_step = static_cast<std::uint32_t>(chosen);
+  const Outcome outcome =
+      elliptical && params_.force ? refine(x, v, with_invalid, recording, with_charges) : Outcome{};
+  std::size_t chosen = outcome.chosen;
 
-  if (elliptical && params_.widen_final_query && k_ > 0) {
+  if (outcome.plain_fallback) {
+    chosen = recorded_;  // the record slot the fallback fills
+    plainFallback(x, v, recording, out);
+  } else if (elliptical && params_.widen_final_query && ellipticalCount() > 0) {
     widenedNeighbours(x, v, chosen, with_invalid, recording, out);
   } else if (elliptical && params_.neighbour_set == NeighbourSet::kValidK) {
-    gather(x, v, steps_[chosen].metric, false, k_, plain_neighbours_);
+    const nn::Metric& kept = steps_[chosen].metric;
+    if (ellipticalCount() == 0) {
+      graph_.validIndex().withinRadius(x, radius_, kept, plain_neighbours_, v);
+    } else {
+      graph_.validIndex().nearest(x, ellipticalCount(), kept, plain_neighbours_, v);
+    }
     keepValid(v, plain_neighbours_, out);
   } else {
     keepValid(v, steps_[chosen].members, out);
   }
   if (rec) {
+    rec->chosen_step = static_cast<std::uint32_t>(chosen);
     // The record borrows the pool's steps (moved, so their buffers travel along) until
     // reclaim() gives them back: charge lists keep their capacity from query to query.
     rec->steps.clear();

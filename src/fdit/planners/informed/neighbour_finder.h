@@ -11,20 +11,31 @@
 
 namespace fdit::planners {
 
+// A batch's neighbourhood size: k(q) and r(q), and which of the two plain queries use.
+struct Neighbourhood {
+  std::size_t k = 1;
+  double radius = 0;
+  bool by_radius = false;  // plain queries take every valid sample within `radius`
+};
+
 // A vertex's neighbours for one batch: EIT*'s plain k-nearest (or r-nearest) valid samples,
-// or FDIT*'s force-directed elliptical search (paper Alg. 1-4, docs/design.md, readings 1-6): the k
-// nearest samples of either kind under an ellipsoidal metric are the charge set; while the
-// invalid share Phi of that set is at least phi_max, their resultant Coulomb force reshapes
-// the ellipsoid and the search runs again. The valid members of the kept set are the
-// neighbours. Fills a trace record of every step when asked.
+// or FDIT*'s force-directed elliptical search (paper Alg. 1-4, docs/design.md, readings 1-6):
+// the k nearest samples of either kind under an ellipsoidal metric are the charge set; while
+// the invalid share Phi of that set is at least phi_max, their resultant Coulomb force
+// reshapes the ellipsoid and the search runs again. The valid members of the kept set are the
+// neighbours. The authors' variations (docs/design.md, "The authors' code") are parameters of
+// the same stages. Fills a trace record of every step when asked.
 class NeighbourFinder {
  public:
   NeighbourFinder(SearchGraph& graph, const NeighbourParams& params, std::vector<double> goal);
 
-  // The batch's neighbourhood size: k (k-nearest) or radius (r-nearest, k = 0).
-  void setNeighbourhood(std::size_t k, double radius);
+  void setNeighbourhood(const Neighbourhood& neighbourhood);
+  // Shorthand: k = 0 means by radius (and then the elliptical search counts by radius too).
+  void setNeighbourhood(std::size_t k, double radius) { setNeighbourhood({k, radius, k == 0}); }
+  // As the trace's batch record has them: k(q) when it was computed (use_k_nearest=1 or
+  // elliptical_k=always; else 0), the radius when plain queries use it (else 0).
   std::size_t k() const { return k_; }
-  double radius() const { return radius_; }
+  double radius() const { return by_radius_ ? radius_ : 0; }
 
   // Writes the neighbours of `v` to `out`: never v itself, never an edge known to be invalid,
   // never goal to goal. `record` (may be null) receives the query's steps; charges are listed
@@ -49,19 +60,40 @@ class NeighbourFinder {
     std::vector<double> force;
     double coherence = 0;
   };
+  // What the refinement loop settled on: the step whose metric is kept, or (the authors' rule
+  // when the first refinement raises Phi) the plain k-NN instead.
+  struct Outcome {
+    std::size_t chosen = 0;
+    bool plain_fallback = false;
+  };
 
-  // The stages of find(): the ball, the refinement loop (returns the kept step), and the
-  // authors' widened final query.
-  Step& ball(const double* x, VertexId v, bool with_invalid);
-  std::size_t refine(const double* x, VertexId v, bool with_invalid, bool recording,
-                     bool with_charges);
+  // Counts: k for the elliptical search (0: by radius), for plain k-NN queries (0: by radius).
+  std::size_t ellipticalCount() const;
+  std::size_t plainCount() const { return by_radius_ ? 0 : k_; }
+
+  // The stages of find(): the first step (the ball, or the plain query), the refinement loop,
+  // and the three ways to the result: the plain k-NN fallback, the authors' widened final
+  // query, or the kept step's valid members.
+  Step& firstStep(const double* x, VertexId v, bool elliptical, bool with_invalid);
+  Outcome refine(const double* x, VertexId v, bool with_invalid, bool recording, bool with_charges);
+  void plainFallback(const double* x, VertexId v, bool recording, std::vector<VertexId>& out);
   void widenedNeighbours(const double* x, VertexId v, std::size_t chosen, bool with_invalid,
                          bool recording, std::vector<VertexId>& out);
   // Fills the next record slot from a step.
   void recordStep(const double* x, Step& step, bool with_charges);
+  // Fills the next record slot with a step's counts only (the widened and fallback queries).
+  void recordCounts(const Step& step, const std::vector<double>& direction,
+                    const trace::Ellipsoid& ellipsoid);
 
-  void gather(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
-              std::size_t k, std::vector<nn::Neighbour>& out);
+  // A charge set: the `count` nearest under `metric` from the charge pool (count 0: every
+  // sample within the radius), invalid samples too when `with_invalid`, by charge_count.
+  void gatherCharges(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
+                     std::size_t count, std::vector<nn::Neighbour>& out);
+  // The plain Euclidean query of the graph's valid samples: `count` nearest (k_includes_self
+  // counts x among them) or, count 0, every one within the radius.
+  void plainQuery(const double* x, VertexId exclude, std::size_t count,
+                  std::vector<nn::Neighbour>& out);
+  nn::PointIndex& validPool();
   void score(Step& step) const;
   static bool sameMembers(const Step& a, const Step& b);
   // Computes the step's resultant force on x (once) and fills contributions_ for it.
@@ -70,20 +102,24 @@ class NeighbourFinder {
   void record(const double* x, Step& step, const std::vector<double>& direction,
               const trace::Ellipsoid& ellipsoid, bool with_charges, trace::RefinementStep& out);
   void keepValid(VertexId v, const std::vector<nn::Neighbour>& members, std::vector<VertexId>& out);
+  void ballEllipsoid(bool elliptical);
 
   SearchGraph& graph_;
   NeighbourParams params_;
   std::vector<double> goal_;
   std::size_t n_;
   double falloff_;
+  nn::Metric base_;  // the ball's metric and the falloff's distance (`metric`)
   std::size_t k_ = 1;
   double radius_ = 0;
+  bool by_radius_ = false;
   std::uint64_t refinement_steps_ = 0;
 
   // Scratch, reused across queries.
   std::vector<Step> steps_;
   std::vector<nn::Neighbour> from_valid_, from_invalid_, plain_neighbours_;
-  std::vector<double> positions_, contributions_, ones_, v_, direction_, shape_direction_;
+  std::vector<double> positions_, contributions_, distances_, ones_, v_, weights_, direction_,
+      shape_direction_;
   std::vector<std::int8_t> signs_;
   trace::Ellipsoid ellipsoid_;
   std::vector<trace::RefinementStep> record_pool_;

@@ -8,7 +8,8 @@ namespace fdit::planners {
 SearchGraph::SearchGraph(std::size_t dimension, nn::Structure structure)
     : dimension_(dimension),
       valid_index_(dimension, structure),
-      invalid_index_(dimension, structure) {}
+      invalid_index_(dimension, structure),
+      drawn_valid_index_(dimension, structure) {}
 
 VertexId SearchGraph::addSample(const double* x, bool valid, bool index_invalid) {
   const auto id = static_cast<VertexId>(valid_.size());
@@ -63,7 +64,7 @@ SearchGraph::PruneResult SearchGraph::prune(double solution_cost) {
   auto& pruned = result.samples;
   if (!std::isfinite(solution_cost)) return result;
   for (VertexId id = 0; id < valid_.size(); ++id) {
-    if (!alive_[id] || vertices_[id].start) continue;
+    if (!alive_[id] || vertices_[id].start || (!valid_[id] && !prune_invalid_)) continue;
     if (canBePruned(coordinates(id), solution_cost)) pruned.push_back(id);
   }
   for (VertexId id : pruned) {

@@ -42,6 +42,12 @@ class SearchGraph {
   nn::PointIndex& invalidIndex() { return invalid_index_; }
   std::size_t aliveValidCount() const { return valid_index_.size(); }
 
+  // The charge pool of `charge_pool=all_drawn`: from now on, invalid samples are never pruned,
+  // and valid samples handed to retainAsCharge() stay in drawnValidIndex() after pruning.
+  void keepEveryDrawnSample() { prune_invalid_ = false; }
+  void retainAsCharge(VertexId id) { drawn_valid_index_.add(id, coordinates(id)); }
+  nn::PointIndex& drawnValidIndex() { return drawn_valid_index_; }
+
   EdgeMemory& edges() { return edges_; }
   const EdgeMemory& edges() const { return edges_; }
 
@@ -54,8 +60,9 @@ class SearchGraph {
     std::vector<VertexId> samples;                     // removed from the graph
     std::vector<std::pair<VertexId, VertexId>> edges;  // (parent, child) left the forward tree
   };
-  // Removes every alive sample (valid and invalid, never a start) that can be pruned and
-  // detaches pruned vertices from the forward tree; their subtrees leave the tree with them.
+  // Removes every alive sample (valid and invalid, invalid ones not once every drawn sample is
+  // kept; never a start) that can be pruned and detaches pruned vertices from the forward
+  // tree; their subtrees leave the tree with them.
   PruneResult prune(double solution_cost);
 
   double distance(VertexId a, VertexId b) const;
@@ -72,6 +79,8 @@ class SearchGraph {
   std::vector<VertexId> starts_, goals_;
   nn::PointIndex valid_index_;
   nn::PointIndex invalid_index_;
+  nn::PointIndex drawn_valid_index_;
+  bool prune_invalid_ = true;
   EdgeMemory edges_;
   std::uint64_t tag_ = 1;
 };
