@@ -183,7 +183,7 @@ TEST_F(TraceTest, APlannerRunsTraceHoldsWhatThePlannerReported) {
 }
 
 TEST_F(TraceTest, SameSeedAndBatchesGiveTheSameTraceButForClocks) {
-  for (const std::string planner : {"fdit", "eit"}) {
+  for (const std::string planner : {"fdit", "eit", "fdit --set variant=reference"}) {
     for (const char* name : {"a.jsonl", "b.jsonl"}) {
       auto r = fdit("plan --scene " + scene("rr-r4.yaml") + " --planner " + planner +
                     " --seed 7 --batches 2 --time 30 --trace " + file(name));
@@ -208,6 +208,7 @@ TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
   plan("fdit", "fdit-again.jsonl.zst");  // the same run in the other encoding
   plan("eit", "eit.fdtrace");
   plan("fdit --set variant=reference", "reference.fdtrace");
+  plan("eit --set variant=reference", "eit-reference.fdtrace");
 
   const auto same = fdit("trace diff " + file("fdit.fdtrace") + " " + file("fdit-again.jsonl.zst"));
   EXPECT_EQ(same.exit_code, 0) << same.output;
@@ -221,13 +222,18 @@ TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
   EXPECT_NE(parted.output.find("header      planner: eit -> fdit"), std::string::npos);
   EXPECT_NE(parted.output.find(": neighbours only in A:"), std::string::npos) << parted.output;
 
-  // The authors'-code reading of FDIT* widens the query and then keeps only the plain k-NN of
-  // the valid samples: exactly EIT*'s neighbours, so every decision is EIT*'s.
+  // The authors' code is their EIT* with r-disc neighbours (eit with variant=reference) except
+  // where the force code runs: the forward expansion of a vertex whose list is stale, first of
+  // all the start's in batch 0, where the charge pool is still empty. That is where the two
+  // runs part.
   const auto reference =
-      fdit("trace diff " + file("eit.fdtrace") + " " + file("reference.fdtrace"));
-  EXPECT_EQ(reference.exit_code, 0) << reference.output;
-  EXPECT_NE(reference.output.find("parameter variant: paper -> reference"), std::string::npos);
-  EXPECT_NE(reference.output.find("mean Jaccard 1.000"), std::string::npos) << reference.output;
+      fdit("trace diff " + file("eit-reference.fdtrace") + " " + file("reference.fdtrace"));
+  EXPECT_EQ(reference.exit_code, 1) << reference.output;
+  EXPECT_NE(reference.output.find("header      planner: eit -> fdit"), std::string::npos);
+  EXPECT_EQ(reference.output.find("parameter variant"), std::string::npos) << reference.output;
+  EXPECT_NE(reference.output.find("first       seq 2 (batch 0): query 1 at vertex 0"),
+            std::string::npos)
+      << reference.output;
 
   // A run cut short is compared as far as it goes.
   std::filesystem::copy_file(file("fdit.fdtrace"), file("cut.fdtrace"));

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <set>
 
+#include "fdit/common/rng.h"
 #include "fdit/planners/informed/neighbour_finder.h"
+#include "fdit/planners/parameter_table.h"
 
 namespace fdit::planners {
 namespace {
@@ -301,6 +303,54 @@ TEST(NeighbourFinder, AuthorsStopRuleFallsBackToThePlainKnnWhenTheFirstStepRaise
   EXPECT_EQ(out.size(), rec.steps.back().positives);
 }
 
+// The rule on random scenes, query by query: a rise at step 1 gives the plain k-NN; otherwise
+// step j runs after step j - 1 did not raise Phi, up to max_steps, and the last step run is
+// kept, risen or not. A later rise must show up at least once.
+TEST(NeighbourFinder, AuthorsStopRuleOnRandomScenes) {
+  NeighbourParams p = fdit();
+  CoreParams core;
+  setVariant(Variant::kReference, core, p);
+  p.charge_pool = ChargePool::kGraph;  // this test fills the graph only
+  p.widen_final_query = false;         // the kept step's valid members are the neighbours
+  p.elliptical = true;
+  std::size_t fallbacks = 0, later_rises = 0, full = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    StableRng rng(seed);
+    SearchGraph g(4);
+    // A slab of obstacle across the middle of the unit box, with a gap.
+    for (int i = 0; i < 600; ++i) {
+      double x[4];
+      for (double& c : x) c = rng.uniform01();
+      const bool wall = std::abs(x[0] - 0.5) < 0.1 && x[1] > 0.3;
+      g.addSample(x, !wall, true);
+    }
+    NeighbourFinder finder(g, p, {1.0, 0.5, 0.5, 0.5});
+    finder.setNeighbourhood(10, 0);
+    for (VertexId v = 0; v < g.sampleCount(); v += 7) {
+      if (!g.isValidSample(v)) continue;
+      std::vector<VertexId> out;
+      trace::QueryEvent rec;
+      finder.find(v, true, out, &rec, false);
+      const auto& st = rec.steps;
+      ASSERT_GE(st.size(), 2u);
+      if (st[1].phi > st[0].phi) {
+        ++fallbacks;
+        ASSERT_EQ(st.size(), 3u);
+        EXPECT_EQ(rec.chosen_step, 2u);
+        continue;
+      }
+      EXPECT_EQ(rec.chosen_step + 1, st.size());
+      EXPECT_LE(st.size(), 4u);  // the ball and max_steps = 3 refinements
+      for (std::size_t j = 2; j < st.size(); ++j) EXPECT_LE(st[j - 1].phi, st[j - 2].phi);
+      if (st.size() == 3 && st[2].phi > st[1].phi) ++later_rises;
+      if (st.size() == 4) ++full;
+    }
+  }
+  EXPECT_GT(fallbacks, 0u);
+  EXPECT_GT(later_rises, 0u);
+  EXPECT_GT(full, 0u);
+}
+
 // elliptical_k=always: with r-nearest neighbours the plain query takes the radius, the
 // elliptical search still counts k.
 TEST(NeighbourFinder, EllipticalKAlwaysCountsByKWhilePlainQueriesTakeTheRadius) {
@@ -405,6 +455,27 @@ TEST(NeighbourFinder, ThePlanarArmMetricRanksTheBallAndWeighsTheForce) {
     ratio.push_back(std::hypot(c.force[0], c.force[1]) * d * d / c.distance);
   }
   for (double r : ratio) EXPECT_NEAR(r / ratio[0], 1.0, 1e-9);
+}
+
+// The whole reference on the mouth: its neighbours are a subset of the plain k - 1 nearest
+// others (the widened query cut down to the plain k-NN).
+TEST(NeighbourFinder, TheReferenceReturnsPartOfThePlainKnn) {
+  for (double offset : {0.0, 0.005}) {
+    Mouth m(offset);
+    NeighbourParams p = fdit();
+    CoreParams core;
+    setVariant(Variant::kReference, core, p);
+    p.charge_pool = ChargePool::kGraph;
+    NeighbourFinder finder(m.graph, p, {1.0, 0.0});
+    finder.setNeighbourhood({12, 0.05, true});
+    std::vector<VertexId> out;
+    trace::QueryEvent rec;
+    finder.find(m.query, true, out, &rec, false);
+    const auto plain = ids(scan(m.graph, m.query, nn::Metric::euclidean(2), false), 11);
+    const std::set<VertexId> allowed(plain.begin(), plain.end());
+    ASSERT_FALSE(out.empty());
+    for (VertexId n : out) EXPECT_TRUE(allowed.count(n)) << "offset " << offset << ": " << n;
+  }
 }
 
 }  // namespace

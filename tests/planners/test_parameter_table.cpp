@@ -77,18 +77,58 @@ TEST(ParameterTable, TypedValuesFollowTheText) {
   EXPECT_EQ(s.neighbours.max_steps, 100u);  // a refused value changes nothing
 }
 
+// Every row the authors' code decides, in its words (docs/design.md, "Point by point").
+const std::map<std::string, std::string> kReference{{"use_k_nearest", "0"},
+                                                    {"k_constant", "ompl"},
+                                                    {"k_includes_self", "1"},
+                                                    {"elliptical_k", "always"},
+                                                    {"reverse_when_forward_empty", "0"},
+                                                    {"reverse_elliptical", "0"},
+                                                    {"neighbour_cache", "shared"},
+                                                    {"invalid_charges", "1"},
+                                                    {"charge_pool", "all_drawn"},
+                                                    {"charge_count", "k_valid"},
+                                                    {"phi_definition", "ratio"},
+                                                    {"phi_max", "0"},
+                                                    {"stop_rule", "authors"},
+                                                    {"max_steps", "3"},
+                                                    {"keep", "last"},
+                                                    {"force", "1"},
+                                                    {"metric", "planar_arm"},
+                                                    {"falloff", "1"},
+                                                    {"goal_pull", "1"},
+                                                    {"normalise", "before_pull"},
+                                                    {"ellipse", "arm"},
+                                                    {"stretch", "along"},
+                                                    {"widen_final_query", "1"},
+                                                    {"neighbour_set", "charges"}};
+
 TEST(ParameterTable, TheVariantSetsTheAuthorsSwitchesAndBack) {
   Settings s;
+  std::map<std::string, std::string> paper;
+  for (const auto& [name, text] : kReference) paper[name] = s.row(name).get();
+  // Set away from both first: `paper` must set every row back, not only the ones that differ.
+  s.row("max_steps").set("5");
+  s.row("ellipse").set("oriented");
   s.row("variant").set("reference");
   EXPECT_EQ(s.variant, Variant::kReference);
-  EXPECT_EQ(s.neighbours.phi_definition, PhiDefinition::kRatio);
-  EXPECT_TRUE(s.neighbours.widen_final_query);
-  EXPECT_EQ(s.row("falloff").get(), "1");
-  EXPECT_EQ(s.row("normalise").get(), "after_pull");
+  for (const auto& [name, text] : kReference) EXPECT_EQ(s.row(name).get(), text) << name;
+  EXPECT_EQ(s.row("neighbours").get(), "knn");  // the planner's identity is left alone
+  EXPECT_EQ(s.row("samples_per_batch").get(), "200");
   s.row("variant").set("paper");
-  EXPECT_EQ(s.neighbours.phi_definition, PhiDefinition::kShare);
-  EXPECT_FALSE(s.neighbours.widen_final_query);
-  EXPECT_EQ(s.row("falloff").get(), "-1");
+  for (const auto& [name, text] : paper) EXPECT_EQ(s.row(name).get(), text) << name;
+  EXPECT_EQ(s.row("max_steps").get(), "8");
+}
+
+// Rows are applied in order: one set after `variant` wins, one set before it is overwritten.
+TEST(ParameterTable, ARowSetAfterTheVariantWins) {
+  Settings s;
+  s.row("use_k_nearest").set("1");
+  s.row("variant").set("reference");
+  EXPECT_FALSE(s.core.use_k_nearest);
+  s.row("use_k_nearest").set("1");
+  EXPECT_TRUE(s.core.use_k_nearest);
+  EXPECT_EQ(s.row("variant").get(), "reference");
 }
 
 // normalise was a flag: 0 and 1 still read (as off and after_pull) and are written as words.

@@ -39,5 +39,37 @@ TEST(PlannerDecisions, AreReproducibleAndTheForceMatters) {
   EXPECT_EQ(a.find("<child failed>"), std::string::npos);
 }
 
+// The reference variant with the switches that change its neighbours turned back (k-nearest,
+// both searches elliptical, the paper's k constant, k others, the reverse search going on
+// alone) has a final set that is a subset of the plain k-NN minus start and goal, not the
+// plain k-NN itself. Without the charge pool of every drawn sample and the k-valid count the
+// widened query still holds every sample in R^8 (k^3 >= the pool), and turning the force off
+// leaves the plain k-NN: then every decision is EIT*'s.
+TEST(PlannerDecisions, TheReferenceWithItsNeighbourSwitchesTurnedBackIsEit) {
+  ompl::RNG::setSeed(23);
+  const Params back = {
+      {"variant", "reference"}, {"use_k_nearest", "1"},      {"k_constant", "paper"},
+      {"k_includes_self", "0"}, {"reverse_elliptical", "1"}, {"reverse_when_forward_empty", "1"},
+      {"charge_pool", "graph"}, {"metric", "euclidean"},     {"ellipse", "axis"},
+      {"force", "0"},           {"invalid_charges", "0"}};
+  const std::string eit = decisions("rr-r8", "eit", {}, "3");
+  EXPECT_EQ(decisions("rr-r8", "fdit", back, "3"), eit);
+  // The reference itself decides differently: r-disc neighbours, from the first batch on.
+  EXPECT_NE(decisions("rr-r8", "fdit", {{"variant", "reference"}}, "3"), eit);
+}
+
+// `variant` sets its rows when it is read: a row set after it wins, one set before it is
+// overwritten.
+TEST(PlannerDecisions, ARowSetAfterTheVariantWinsOneSetBeforeIsOverwritten) {
+  ompl::RNG::setSeed(24);
+  const std::string ref = decisions("dw-r4", "fdit", {{"variant", "reference"}}, "2");
+  const std::string after =
+      decisions("dw-r4", "fdit", {{"variant", "reference"}, {"use_k_nearest", "1"}}, "2");
+  const std::string before =
+      decisions("dw-r4", "fdit", {{"use_k_nearest", "1"}, {"variant", "reference"}}, "2");
+  EXPECT_EQ(before, ref);
+  EXPECT_NE(after, ref);
+}
+
 }  // namespace
 }  // namespace fdit

@@ -42,6 +42,87 @@ INSTANTIATE_TEST_SUITE_P(Planners, PlannerSolves,
                                            PlannerCase{"fdit", "rr-r4"}),
                          plannerCaseName<::testing::TestParamInfo<PlannerCase>>);
 
+// The authors' code as `variant=reference` solves the small problems with valid paths too.
+class ReferenceSolves : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ReferenceSolves, WithAValidPathAndACostThatNeverIncreases) {
+  ompl::RNG::setSeed(12);
+  const auto scene = shippedScene(GetParam());
+  const auto checker = scene::makeStateChecker(*scene);
+  for (int run = 0; run < 3; ++run) {
+    const auto traced = tracedRun(scene, "fdit", scene->time_limit, {{"variant", "reference"}});
+    const run::RunResult& r = traced->result;
+    ASSERT_TRUE(r.solved) << "run " << run;
+    EXPECT_TRUE(pathIsValid(*scene, *checker, r.path)) << "run " << run;
+    EXPECT_NEAR(pathLength(r.path), *r.c_final, 1e-9);
+    const auto& costs = traced->observer.solution_costs;
+    ASSERT_FALSE(costs.empty());
+    EXPECT_DOUBLE_EQ(costs.front(), *r.c_init);
+    for (std::size_t i = 1; i < costs.size(); ++i) EXPECT_LT(costs[i], costs[i - 1]);
+  }
+}
+
+std::string sceneName(const ::testing::TestParamInfo<const char*>& param) {
+  std::string name = param.param;
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceSolves,
+                         ::testing::Values("corridor-2d", "dw-r4", "rr-r4"), sceneName);
+
+// In the reference the force code runs only where the forward search expands a vertex first
+// in a batch (mostly the start): every other query is the reverse search's plain r-disc
+// query, which fills the one list both searches share. The batches report OMPL's integer k.
+TEST(Planner, TheReferenceRunsTheForceOnlyForForwardExpansions) {
+  ompl::RNG::setSeed(10);
+  const auto traced = tracedRun(shippedScene("dw-r8"), "fdit", 30.0,
+                                {{"variant", "reference"}, {"max_batches", "3"}});
+  std::size_t elliptical = 0, start = 0;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+  for (const auto& q : traced->observer.queries) {
+    EXPECT_TRUE(seen.insert({q.vertex, q.batch}).second) << q.vertex << " in batch " << q.batch;
+    if (!q.elliptical) {
+      EXPECT_EQ(q.k, 0u);  // r-disc
+      EXPECT_EQ(q.steps.size(), 1u);
+      continue;
+    }
+    ++elliptical;
+    start += q.vertex == 0 ? 1 : 0;
+    EXPECT_GT(q.k, 0u);
+    EXPECT_LE(q.steps.size(), 5u);  // the ball, three refinements, the widened or plain query
+  }
+  EXPECT_EQ(start, 4u);  // the start, in batch 0 and in each of the three batches
+  EXPECT_LT(elliptical, traced->observer.queries.size() / 10);
+  // k = ceil(1.001 * floor(e + e/8) * ln q) = ceil(3.003 ln q).
+  for (const auto& l : traced->observer.lines) {
+    if (l.rfind("batch 1 ", 0) == 0) {
+      EXPECT_EQ(l.rfind("batch 1 k 16 ", 0), 0u) << l;
+    }
+  }
+}
+
+// In the reference's batch 0 the start has no neighbours (the charge pool is still empty), so
+// the forward queue is empty while the reverse search holds the goal's edge to the start. Their
+// EIT* stops the reverse search then and samples; ours (OMPL >= 2.0) goes on and checks that
+// edge first (on dw-r4 it crosses the wall).
+TEST(Planner, TheReverseSearchStopsWithAnEmptyForwardQueueOnlyWhenAsked) {
+  auto batch0 = [](const char* flag) {
+    ompl::RNG::setSeed(15);
+    const auto traced = tracedRun(
+        shippedScene("dw-r4"), "fdit", 30.0,
+        {{"variant", "reference"}, {"reverse_when_forward_empty", flag}, {"max_batches", "1"}});
+    std::vector<std::string> before_batch1;
+    for (const auto& l : traced->observer.lines) {
+      if (l.rfind("batch 1 ", 0) == 0) break;
+      if (l.rfind("tree ", 0) == 0) before_batch1.push_back(l);
+    }
+    return before_batch1;
+  };
+  EXPECT_TRUE(batch0("0").empty());
+  EXPECT_EQ(batch0("1"), (std::vector<std::string>{"tree invalid_edge 1 0"}));
+}
+
 // With the reverse search's own plain list (per_search) a vertex can be asked twice a batch;
 // with the shared list never.
 TEST(Planner, APerSearchCacheAsksSomeVerticesTwiceASharedOneNever) {

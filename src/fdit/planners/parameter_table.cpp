@@ -62,18 +62,45 @@ ParameterRow choice(const char* name, E& field,
 
 }  // namespace
 
-void setVariant(Variant variant, NeighbourParams& n) {
+void setVariant(Variant variant, CoreParams& c, NeighbourParams& n) {
+  // The paper's reading is the defaults; the authors' public implementation, point by point
+  // (docs/design.md, "The authors' code"), is the other value of every row below.
   const bool ref = variant == Variant::kReference;
-  // The authors' public implementation: Phi as invalid/valid, stop as soon as Phi rises, at
-  // most three passes, a widened final query intersected with the plain k-NN, 1/r falloff
-  // plus a unit pull to the goal, normalised.
-  n.phi_definition = ref ? PhiDefinition::kRatio : PhiDefinition::kShare;
-  n.stop_rule = ref ? StopRule::kRise : StopRule::kThreshold;
-  n.max_steps = ref ? 3 : 8;
-  n.widen_final_query = ref;
-  n.falloff = ref ? 1 : -1;
-  n.goal_pull = ref;
-  n.normalise = ref ? Normalise::kAfterPull : Normalise::kOff;
+  const CoreParams pc;
+  const NeighbourParams pn;
+  auto pick = [ref](auto& field, auto paper, auto reference) { field = ref ? reference : paper; };
+  // The graph: r-disc neighbours, OMPL's integer k constant (k still drives the force code),
+  // k-NN queries that count the vertex, and the reverse search stops with the forward queue.
+  pick(c.use_k_nearest, pc.use_k_nearest, false);
+  pick(c.k_constant, pc.k_constant, KConstant::kOmpl);
+  pick(c.reverse_when_forward_empty, pc.reverse_when_forward_empty, false);
+  pick(n.k_includes_self, pn.k_includes_self, true);
+  pick(n.elliptical_k, pn.elliptical_k, EllipticalCount::kAlways);
+  // Where the force code runs: forward expansions only, into the one cache both searches share.
+  pick(n.reverse_elliptical, pn.reverse_elliptical, false);
+  pick(n.neighbour_cache, pn.neighbour_cache, NeighbourCache::kShared);
+  // Charges: every drawn sample, counted until k valid ones are in.
+  pick(n.invalid_charges, pn.invalid_charges, true);
+  pick(n.charge_pool, pn.charge_pool, ChargePool::kAllDrawn);
+  pick(n.charge_count, pn.charge_count, ChargeCount::kValid);
+  // The loop: Phi as invalid/valid, no threshold, their stop rule, three passes at most.
+  pick(n.phi_definition, pn.phi_definition, PhiDefinition::kRatio);
+  pick(n.phi_max, pn.phi_max, 0.0);
+  pick(n.stop_rule, pn.stop_rule, StopRule::kAuthors);
+  pick(n.max_steps, pn.max_steps, std::uint32_t{3});
+  pick(n.keep, pn.keep, KeepRule::kLast);
+  pick(n.force, pn.force, true);
+  // The force and the shape: 1/r in the planar arm's distance, normalised, a unit goal pull,
+  // normalised again; the arm's distance with links weighted by that direction.
+  pick(n.metric, pn.metric, BaseMetric::kPlanarArm);
+  pick(n.falloff, pn.falloff, 1.0);
+  pick(n.goal_pull, pn.goal_pull, true);
+  pick(n.normalise, pn.normalise, Normalise::kBeforePull);
+  pick(n.ellipse, pn.ellipse, EllipseModel::kArm);
+  pick(n.stretch, pn.stretch, Stretch::kAlong);
+  // The result: a widened query under the last metric, cut down to the plain k-NN.
+  pick(n.widen_final_query, pn.widen_final_query, true);
+  pick(n.neighbour_set, pn.neighbour_set, NeighbourSet::kCharges);
 }
 
 std::vector<ParameterRow> parameterTable(CoreParams& c, NeighbourParams& n, Variant& variant) {
@@ -137,9 +164,9 @@ std::vector<ParameterRow> parameterTable(CoreParams& c, NeighbourParams& n, Vari
   };
   ParameterRow v =
       choice("variant", variant, {{"paper", Variant::kPaper}, {"reference", Variant::kReference}});
-  v.set = [set = v.set, &variant, &n](const std::string& t) {
+  v.set = [set = v.set, &variant, &c, &n](const std::string& t) {
     set(t);
-    setVariant(variant, n);
+    setVariant(variant, c, n);
   };
   rows.push_back(std::move(v));
   return rows;

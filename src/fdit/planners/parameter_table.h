@@ -25,6 +25,10 @@ std::vector<ParameterRow> parameterTable(CoreParams& core, NeighbourParams& neig
 
 // Sets the switches the two readings of FDIT* differ in: the paper's, or what the authors'
 // public code does (docs/design.md, "The authors' code").
-void setVariant(Variant variant, NeighbourParams& neighbours);
+// Every row `reference` sets is set back to its default by `paper`; `neighbours` (the planner's
+// identity, eit or fdit) is left alone. Applied when `variant` is set, so a later --set of one
+// of these rows wins: `variant=reference,use_k_nearest=1` is the reference with k-nearest, the
+// other order is the reference.
+void setVariant(Variant variant, CoreParams& core, NeighbourParams& neighbours);
 
 }  // namespace fdit::planners
