@@ -19,6 +19,7 @@ endfunction()
 
 # One folder a stage, as in src/ and viz/; each suite links only the libraries it tests.
 add_subdirectory(common)
+add_subdirectory(process)
 add_subdirectory(nn)
 add_subdirectory(force)
 add_subdirectory(validity)
@@ -29,3 +30,4 @@ add_subdirectory(planners)
 add_subdirectory(bench)
 add_subdirectory(viz)
 add_subdirectory(apps)  # the executables, run as a user runs them
+add_subdirectory(install)  # the installed package, used by an outside OMPL program

@@ -8,6 +8,14 @@
 
 namespace fdit::cli {
 
+void printInspectWarnings(std::ostream& out, const std::string& program,
+                          const viz::TraceFrames& frames, const viz::InspectorFonts& fonts) {
+  for (const std::string& w : frames.warnings()) {
+    out << program << ": warning: " << w << "\n";
+  }
+  if (!fonts.warning.empty()) out << program << ": warning: " << fonts.warning << "\n";
+}
+
 void addInspectOptions(CLI::App& app, viz::InspectOptions& o) {
   app.add_option("trace", o.trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();

@@ -57,6 +57,7 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_TRUE(j["t_init"].is_number());
   EXPECT_TRUE(j["c_init"].is_number());
   EXPECT_TRUE(j["c_final"].is_number());
+  EXPECT_EQ(j["parameters"]["range"].type(), nlohmann::json::value_t::string);  // every one
   std::ifstream in(path);
   std::string first;
   std::getline(in, first);
@@ -78,6 +79,11 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
     EXPECT_GT(s[i][0].get<double>(), s[i - 1][0].get<double>());  // later
     EXPECT_LT(s[i][1].get<double>(), s[i - 1][1].get<double>());  // and better
   }
+  // The planner's own counters are numbers, its parameters every value it ran with.
+  EXPECT_TRUE(j["progress"]["batches"].is_number_integer()) << j["progress"];
+  EXPECT_NEAR(j["progress"]["best cost"].get<double>(), j["c_final"].get<double>(), 1e-6);
+  EXPECT_EQ(j["parameters"]["neighbours"], "elliptical");
+  EXPECT_EQ(j["parameters"]["samples_per_batch"], "200");
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
@@ -203,7 +209,14 @@ INSTANTIATE_TEST_SUITE_P(
                "--set expects name=value"},
         BadRun{"bad_instance", "plan --scene scenes/rr-r4.yaml --instance 12 --path OUT",
                "outside this scene's instances 1..10"},
-        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"}),
+        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"},
+        // bench builds every planner spec before its first run.
+        BadRun{"bench_unknown_planner",
+               "bench --scene scenes/dw-r4.yaml --planner eit --planner xx --out OUT",
+               "planner spec 'xx': unknown planner 'xx'"},
+        BadRun{"bench_unknown_parameter",
+               "bench --scene scenes/dw-r4.yaml --planner k=fdit:force=0,colour=red --out OUT",
+               "planner spec 'k': unknown parameter 'colour'"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST_F(Cli, SceneCheckSummarisesAScene) {

@@ -1,5 +1,6 @@
 // `fdit trace ...` and `fdit plan --trace`, driven the way a user drives them.
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -172,7 +173,7 @@ TEST_F(TraceTest, APlannerRunsTraceHoldsWhatThePlannerReported) {
     replayUntil(trace.reader(), state, [](const RecordKey&) { return false; });
     ASSERT_TRUE(state.end());
     EXPECT_EQ(state.end()->reason, "batch limit");
-    EXPECT_EQ(std::to_string(state.queries()), plan["progress"]["nearest neighbour calls"]);
+    EXPECT_EQ(state.queries(), plan["progress"]["nearest neighbour calls"].get<std::uint64_t>());
     EXPECT_EQ(state.queries(), state.end()->queries);
     if (plan["solved"].get<bool>()) {
       ASSERT_TRUE(state.best()) << planner;
@@ -183,7 +184,7 @@ TEST_F(TraceTest, APlannerRunsTraceHoldsWhatThePlannerReported) {
 }
 
 TEST_F(TraceTest, SameSeedAndBatchesGiveTheSameTraceButForClocks) {
-  for (const std::string planner : {"fdit", "eit"}) {
+  for (const std::string planner : {"fdit", "eit", "fdit --set variant=reference"}) {
     for (const char* name : {"a.jsonl", "b.jsonl"}) {
       auto r = fdit("plan --scene " + scene("rr-r4.yaml") + " --planner " + planner +
                     " --seed 7 --batches 2 --time 30 --trace " + file(name));
@@ -198,6 +199,49 @@ TEST_F(TraceTest, SameSeedAndBatchesGiveTheSameTraceButForClocks) {
   }
 }
 
+// A Python that has pandas, or "" (Debian's python3-pandas serves /usr/bin/python3, which
+// need not be the first python3 on PATH).
+std::string pythonWithPandas() {
+  for (const std::string python : {"python3", "/usr/bin/python3"}) {
+    if (runCommand(python + " -c 'import pandas'").exit_code == 0) return python;
+  }
+  return "";
+}
+
+TEST_F(TraceTest, ExportWritesTidyTablesThatTheReadmesPandasExampleReads) {
+  ASSERT_EQ(fdit("plan --scene " + scene("corridor-2d.yaml") +
+                 " --planner fdit --seed 2 --batches 2 --time 60 --trace " + file("c.fdtrace"))
+                .exit_code,
+            0);
+  auto r = fdit("trace export " + file("c.fdtrace") + " --csv " + file("tables"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* table : {"run", "batches", "samples", "queries", "steps", "charges",
+                            "neighbours", "tree", "solutions"}) {
+    const std::string path = file("tables") + "/" + table + ".csv";
+    EXPECT_NE(r.output.find(path + "  "), std::string::npos) << table << "\n" << r.output;
+    EXPECT_TRUE(std::filesystem::is_regular_file(path)) << path;
+  }
+  r = fdit("trace export " + file("c.fdtrace"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // --csv is required
+
+  // The README shows examples/python/trace_tables.py as it is, and it runs on these tables.
+  const std::string example =
+      slurp(std::string(FDIT_SOURCE_DIR) + "/examples/python/trace_tables.py");
+  ASSERT_FALSE(example.empty());
+  EXPECT_NE(slurp(std::string(FDIT_SOURCE_DIR) + "/README.md").find(example), std::string::npos)
+      << "README.md's Python example differs from examples/python/trace_tables.py";
+  const std::string python = pythonWithPandas();
+  if (python.empty()) {
+    if (std::getenv("CI")) FAIL() << "CI must have pandas (scripts/deps.sh --tests)";
+    GTEST_SKIP() << "no python3 with pandas here (Debian: python3-pandas); the example was not run";
+  }
+  r = runCommand(python + " " + FDIT_SOURCE_DIR + "/examples/python/trace_tables.py " +
+                 file("tables"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fdit seed 2 "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Name: phi"), std::string::npos) << r.output;
+}
+
 TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
   auto plan = [&](const std::string& planner, const std::string& name) {
     const auto r = fdit("plan --scene " + scene("dw-r4.yaml") + " --planner " + planner +
@@ -208,6 +252,7 @@ TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
   plan("fdit", "fdit-again.jsonl.zst");  // the same run in the other encoding
   plan("eit", "eit.fdtrace");
   plan("fdit --set variant=reference", "reference.fdtrace");
+  plan("eit --set variant=reference", "eit-reference.fdtrace");
 
   const auto same = fdit("trace diff " + file("fdit.fdtrace") + " " + file("fdit-again.jsonl.zst"));
   EXPECT_EQ(same.exit_code, 0) << same.output;
@@ -221,13 +266,18 @@ TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
   EXPECT_NE(parted.output.find("header      planner: eit -> fdit"), std::string::npos);
   EXPECT_NE(parted.output.find(": neighbours only in A:"), std::string::npos) << parted.output;
 
-  // The authors'-code reading of FDIT* widens the query and then keeps only the plain k-NN of
-  // the valid samples: exactly EIT*'s neighbours, so every decision is EIT*'s.
+  // The authors' code is their EIT* with r-disc neighbours (eit with variant=reference) except
+  // where the force code runs: the forward expansion of a vertex whose list is stale, first of
+  // all the start's in batch 0, where the charge pool is still empty. That is where the two
+  // runs part.
   const auto reference =
-      fdit("trace diff " + file("eit.fdtrace") + " " + file("reference.fdtrace"));
-  EXPECT_EQ(reference.exit_code, 0) << reference.output;
-  EXPECT_NE(reference.output.find("parameter variant: paper -> reference"), std::string::npos);
-  EXPECT_NE(reference.output.find("mean Jaccard 1.000"), std::string::npos) << reference.output;
+      fdit("trace diff " + file("eit-reference.fdtrace") + " " + file("reference.fdtrace"));
+  EXPECT_EQ(reference.exit_code, 1) << reference.output;
+  EXPECT_NE(reference.output.find("header      planner: eit -> fdit"), std::string::npos);
+  EXPECT_EQ(reference.output.find("parameter variant"), std::string::npos) << reference.output;
+  EXPECT_NE(reference.output.find("first       seq 2 (batch 0): query 1 at vertex 0"),
+            std::string::npos)
+      << reference.output;
 
   // A run cut short is compared as far as it goes.
   std::filesystem::copy_file(file("fdit.fdtrace"), file("cut.fdtrace"));
