@@ -19,6 +19,7 @@ run:
 defaults:
   query: 187
   size: 800x860
+  format: [png, svg, pdf]
 panels:
   - name: a
     step: 0

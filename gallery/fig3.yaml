@@ -23,7 +23,7 @@ defaults:
   zoom: steps
   layers: [-tree, -path, -informed]
   size: 800x860
-  format: [png, svg]
+  format: [png, svg, pdf]
 panels:
   - name: row
     row: true

@@ -12,7 +12,7 @@ defaults:
   batch: 0
   layers: [+measures, -legend, -caption]
   size: 800x800
-  format: [png, svg]
+  format: [png, svg, pdf]
 panels:
   - name: a
     run: {scene: ../scenes/dw-r2.yaml, planner: fdit, seed: 1, batches: 1}

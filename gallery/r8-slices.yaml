@@ -17,6 +17,7 @@ run:
 defaults:
   query: 434
   size: 800x900
+  format: [png, svg, pdf]
 panels:
   - name: a
     step: 0

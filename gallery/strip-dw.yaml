@@ -12,6 +12,7 @@ run:
   batches: 6
 defaults:
   size: 640x700
+  format: [png, svg, pdf]
 panels:
   - name: "b{batch}"
     for_each: {batch: [1, 2, 3, 4, 5, 6]}

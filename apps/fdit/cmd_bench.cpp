@@ -104,7 +104,7 @@ void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir
     viz::BenchFigureOptions options;
     options.title = problem;
     const viz::BenchFigure figure(viz::benchSeries(runs, problem), limit, options);
-    for (const char* ext : {".png", ".svg"}) {
+    for (const char* ext : {".png", ".svg", ".pdf"}) {
       const std::string path = (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();
       viz::writeBenchFigure(figure, path);
       std::cout << path << "\n";
@@ -210,7 +210,7 @@ void addBenchCommand(CLI::App& app) {
                   "again, no planning)");
   cmd->add_option("--plots", o->plots,
                   "Write the paper's Fig. 6 per problem here: success and median cost over time "
-                  "with 99 % intervals, initial solutions (fig6-PROBLEM.png and .svg)");
+                  "with 99 % intervals, initial solutions (fig6-PROBLEM.png, .svg and .pdf)");
   cmd->callback([o] { runBench(*o); });
 }
 

@@ -80,8 +80,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("trace", o->trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();
   cmd->add_option("--out", o->out,
-                  "Image to write: FILE.png or FILE.svg; FILE.html: one page that steps through "
-                  "the frames (--all-steps, --all-batches)")
+                  "Image to write: FILE.png, FILE.svg or FILE.pdf (vector, for a paper); "
+                  "FILE.html: one page that steps through the frames (--all-steps, --all-batches)")
       ->required();
 
   auto* moments = cmd->add_option_group("moment", "Which moment (default: --final)");

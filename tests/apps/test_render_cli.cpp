@@ -68,6 +68,15 @@ TEST_F(RenderCli, AllStepsWritesAFilePerStep) {
   EXPECT_TRUE(fs::is_regular_file(out("s-step1.svg")));
 }
 
+TEST_F(RenderCli, PdfIsAnOutputAsPngAndSvgAre) {
+  auto r = render("--pick most-steps --row --size 300x320 --out " + out("row.pdf"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(slurp(out("row.pdf")).rfind("%PDF-", 0), 0u);
+  r = render("--batch 1 --out " + out("b1.pdf"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(slurp(out("b1.pdf")).rfind("%PDF-", 0), 0u);
+}
+
 TEST_F(RenderCli, RowWritesOneFileWithEveryStep) {
   const auto r = render("--pick most-steps --row --size 300x320 --out " + out("row.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -90,7 +99,7 @@ TEST_F(RenderCli, BadRequestsAreOneMessageAndExitCodeTwo) {
       {"--final --dims 1 --out " + out("x.png"), "--dims 1: expected two axis indices"},
       {"--final --layers=-trees --out " + out("x.png"), "unknown layer 'trees'"},
       {"--batch 99 --out " + out("x.png"), "has no batch 99; its batches are 0..2"},
-      {"--final --out " + out("x.jpg"), "must end in .png, .svg or .html"},
+      {"--final --out " + out("x.jpg"), "must end in .png, .svg, .pdf or .html"},
       {"--batch 1 --step 2 --out " + out("x.png"), "belong to a query moment"},
       {"--query 0 --row --steps 0,0 --out " + out("x.png"), "step 0 is listed twice"},
       {"--query 0 --row --steps 1,x --out " + out("x.png"), "expected a step number"},

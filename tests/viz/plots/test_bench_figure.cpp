@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "fdit/viz/plots/bench_figure.h"
@@ -72,6 +73,18 @@ TEST(BenchFigure, APngHasTheCurvesWhereTheStatisticsPutThem) {
   // Nothing of "fast" at cost 2 before it gets there; the free plot is white.
   EXPECT_TRUE(test::near(image.at(figure.costPixel(0.03, 2.3)), {1, 1, 1}, 0.02))
       << test::describe(image.at(figure.costPixel(0.03, 2.3)));
+}
+
+TEST(BenchFigure, WritesSvgAndPdfToo) {
+  const BenchFigure figure(knownSeries(), 1.0, {});
+  for (const char* ext : {".svg", ".pdf"}) {
+    const std::string path = test::outputPath(std::string("bench") + ext);
+    writeBenchFigure(figure, path);
+    std::ifstream in(path);
+    std::string head(5, '\0');
+    in.read(head.data(), 5);
+    EXPECT_EQ(head, ext == std::string(".pdf") ? "%PDF-" : "<?xml") << path;
+  }
 }
 
 TEST(BenchFigure, RefusesWhatItCannotDraw) {

@@ -348,7 +348,7 @@ TEST_F(RenderTrace, RequestsTheTraceCannotMeetAreUsageErrors) {
   EXPECT_NE(message(r).find("--all-batches draws the state after every batch"), std::string::npos)
       << message(r);
   r = queryRequest(test::outputPath("render-bad.jpg"));
-  EXPECT_NE(message(r).find("must end in .png, .svg or .html"), std::string::npos);
+  EXPECT_NE(message(r).find("must end in .png, .svg, .pdf or .html"), std::string::npos);
 }
 
 }  // namespace

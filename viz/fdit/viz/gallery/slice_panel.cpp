@@ -230,9 +230,10 @@ std::unique_ptr<Panel> parseSlicePanel(const PanelSource& p) {
     std::string item;
     while (std::getline(items, item, ',')) {
       const std::string ext = "." + item;
-      if ((ext != ".png" && ext != ".svg") ||
+      if ((ext != ".png" && ext != ".svg" && ext != ".pdf") ||
           std::find(extensions.begin(), extensions.end(), ext) != extensions.end()) {
-        y.fail(*n, "expected format png, svg or [png, svg], got '" + item + "'");
+        y.fail(*n, "expected format png, svg, pdf or a list of them ([png, svg, pdf]), got '" +
+                       item + "'");
       }
       extensions.push_back(ext);
     }

@@ -321,8 +321,10 @@ void writeBenchFigure(const BenchFigure& figure, const std::string& path, double
     writePngFile(path, figure.page(), dpi, draw);
   } else if (endsWith(".svg")) {
     writeSvgFile(path, figure.page(), draw);
+  } else if (endsWith(".pdf")) {
+    writePdfFile(path, figure.page(), draw);
   } else {
-    throw std::invalid_argument("a plot file must end in .png or .svg: " + path);
+    throw std::invalid_argument("a plot file must end in .png, .svg or .pdf: " + path);
   }
 }
 

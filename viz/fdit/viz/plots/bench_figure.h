@@ -74,7 +74,7 @@ class BenchFigure {
   std::vector<Vec2> legend_items_;  // per series: x in px, and the row
 };
 
-// By the file's extension: .png (at `dpi`) or .svg; std::invalid_argument for another.
+// By the file's extension: .png (at `dpi`), .svg or .pdf; std::invalid_argument for another.
 void writeBenchFigure(const BenchFigure& figure, const std::string& path, double dpi = 96);
 
 }  // namespace fdit::viz

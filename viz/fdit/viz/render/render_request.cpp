@@ -36,15 +36,17 @@ void checkFits(const FigureOptions& o, std::size_t n) {
 template <class Draw>
 void write(const std::string& path, Draw draw) {
   try {
-    draw(imageFormatOf(path) == ImageFormat::kPng);
+    draw(imageFormatOf(path));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("cannot draw ") + path + ": " + e.what());
   }
 }
 
 void write(const SliceFrame& frame, const RenderRequest& r, const std::string& path) {
-  write(path, [&](bool png) {
-    png ? writeSlicePng(frame, r.figure, path, r.dpi) : writeSliceSvg(frame, r.figure, path);
+  write(path, [&](ImageFormat format) {
+    if (format == ImageFormat::kPng) return writeSlicePng(frame, r.figure, path, r.dpi);
+    if (format == ImageFormat::kPdf) return writeSlicePdf(frame, r.figure, path);
+    writeSliceSvg(frame, r.figure, path);
   });
 }
 
@@ -91,7 +93,7 @@ void writeStepper(const std::vector<std::pair<std::string, SliceFrame>>& frames,
   page.subtitle = "fdit render " + r.trace +
                   ": \u2190 \u2192, the buttons or the slider step through the frames; Home and "
                   "End go to the first and the last";
-  write(r.out, [&](bool) {
+  write(r.out, [&](ImageFormat) {
     for (const auto& [label, frame] : frames) {
       const SliceFigure figure(frame, r.figure);
       std::ostringstream svg;
@@ -124,9 +126,10 @@ std::string panelLabel(std::size_t i) {
 ImageFormat imageFormatOf(const std::string& path) {
   if (endsWith(path, ".png")) return ImageFormat::kPng;
   if (endsWith(path, ".svg")) return ImageFormat::kSvg;
+  if (endsWith(path, ".pdf")) return ImageFormat::kPdf;
   if (endsWith(path, ".html")) return ImageFormat::kHtml;
   throw UsageError("the output " + (path.empty() ? std::string("(none given)") : path) +
-                   " must end in .png, .svg or .html");
+                   " must end in .png, .svg, .pdf or .html");
 }
 
 namespace {
@@ -283,9 +286,10 @@ RenderResult renderTrace(const RenderRequest& r) {
     result.files.push_back(r.out);
   } else if (r.row) {
     const std::vector<SliceFrame> panels = rowFrames(frame, r);
-    write(r.out, [&](bool png) {
-      png ? writeSliceRowPng(panels, r.figure, r.out, r.dpi)
-          : writeSliceRowSvg(panels, r.figure, r.out);
+    write(r.out, [&](ImageFormat f) {
+      if (f == ImageFormat::kPng) return writeSliceRowPng(panels, r.figure, r.out, r.dpi);
+      if (f == ImageFormat::kPdf) return writeSliceRowPdf(panels, r.figure, r.out);
+      writeSliceRowSvg(panels, r.figure, r.out);
     });
     result.files.push_back(r.out);
   } else if (r.all_steps) {

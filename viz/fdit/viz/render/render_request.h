@@ -20,8 +20,8 @@ namespace fdit::viz {
 
 struct RenderRequest {
   std::string trace;
-  // FILE.png or FILE.svg; with all_steps, FILE-stepS.png for each step S (with row, one FILE:
-  // figure.page is then each panel's size). FILE.html: one page that steps through the frames
+  // FILE.png, FILE.svg or FILE.pdf; with all_steps, FILE-stepS.png for each step S (with row, one
+  // FILE: figure.page is then each panel's size). FILE.html: one page that steps through the frames
   // (all_steps, all_batches, or the one moment).
   std::string out;
 
@@ -37,13 +37,13 @@ struct RenderRequest {
   std::vector<std::size_t> steps;  // all_steps or row: these steps, in this order (default: all)
 
   FigureOptions figure;
-  double dpi = 96;    // PNG only: pixels = px * dpi / 96
+  double dpi = 96;    // PNG only: pixels = px * dpi / 96 (a PDF is 72 pt per 96 px)
   std::string title;  // first caption line
 };
 
 // Output formats by the file's extension.
-enum class ImageFormat { kPng, kSvg, kHtml };
-// UsageError unless `path` ends in .png, .svg or .html.
+enum class ImageFormat { kPng, kSvg, kPdf, kHtml };
+// UsageError unless `path` ends in .png, .svg, .pdf or .html.
 ImageFormat imageFormatOf(const std::string& path);
 // FILE.png -> FILE-step2.png, FILE-batch3.png.
 std::string stepFileName(const std::string& out, std::size_t step);

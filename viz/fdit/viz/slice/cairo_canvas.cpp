@@ -24,7 +24,8 @@ void setColour(cairo_t* cr, const Rgba& c) {
 
 }  // namespace
 
-CairoCanvas::CairoCanvas(cairo_t* cr) : cr_(cr), stamps_(std::make_unique<CircleStamps>()) {
+CairoCanvas::CairoCanvas(cairo_t* cr, Surface surface)
+    : cr_(cr), surface_(surface), stamps_(std::make_unique<CircleStamps>()) {
   if (cr_ == nullptr) throw std::invalid_argument("CairoCanvas needs a Cairo context");
   cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
@@ -81,6 +82,15 @@ void CairoCanvas::segments(const std::vector<Vec2>& endpoints, const Stroke& str
   // (up to 2 device px, solid) is filled as its outline, a rectangle reaching half the width
   // past each end, where a round cap would be no wider than a pixel anyway; others are stroked
   // one by one.
+  if (surface_ == Surface::kVector) {  // one path of many segments, stroked once
+    applyStroke(stroke);
+    for (std::size_t i = 0; i + 1 < endpoints.size(); i += 2) {
+      cairo_move_to(cr_, endpoints[i].x, endpoints[i].y);
+      cairo_line_to(cr_, endpoints[i + 1].x, endpoints[i + 1].y);
+    }
+    cairo_stroke(cr_);
+    return;
+  }
   double dx = stroke.width, dy = 0;
   cairo_user_to_device_distance(cr_, &dx, &dy);
   if (std::hypot(dx, dy) > 2 || stroke.dash > 0) {
@@ -123,7 +133,7 @@ void CairoCanvas::rect(const Rect& r, const Style& style) {
 }
 
 void CairoCanvas::circle(Vec2 centre, double radius, const Style& style) {
-  if (stamps_->draw(cr_, centre, radius, style)) return;
+  if (surface_ == Surface::kRaster && stamps_->draw(cr_, centre, radius, style)) return;
   cairo_new_sub_path(cr_);
   cairo_arc(cr_, centre.x, centre.y, radius, 0, 2 * M_PI);
   cairo_close_path(cr_);

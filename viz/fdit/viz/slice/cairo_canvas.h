@@ -11,13 +11,15 @@ namespace fdit::viz {
 
 class CircleStamps;
 
-// Canvas on a Cairo image surface (the PNG backend; SVG has its own, svg_canvas.h). Small
-// circles are stamped from a cache (CircleStamps) and a layer of hairline segments is filled
-// as thin rectangles: each looks the same as a path and is several times faster.
+// Canvas on a Cairo surface: an image (the PNG backend) or a PDF page (SVG has its own,
+// svg_canvas.h). On an image, small circles are stamped from a cache (CircleStamps) and a layer
+// of hairline segments is filled as thin rectangles: each looks the same as a path and is
+// several times faster. On a vector surface everything stays a path, so a PDF scales cleanly.
 class CairoCanvas final : public Canvas {
  public:
+  enum class Surface { kRaster, kVector };
   // Does not take ownership; `cr` must outlive the canvas.
-  explicit CairoCanvas(cairo_t* cr);
+  explicit CairoCanvas(cairo_t* cr, Surface surface = Surface::kRaster);
   ~CairoCanvas() override;
 
   void line(Vec2 a, Vec2 b, const Stroke& stroke) override;
@@ -44,6 +46,7 @@ class CairoCanvas final : public Canvas {
   void closeScope(Scope expected, const char* what);
 
   cairo_t* cr_;
+  Surface surface_;
   std::unique_ptr<CircleStamps> stamps_;
   std::vector<Scope> scopes_;
 };

@@ -1,9 +1,11 @@
 #include "fdit/viz/slice/cairo_output.h"
 
+#include <cairo-pdf.h>
 #include <cairo.h>
 
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "fdit/common/output_file.h"
@@ -23,13 +25,14 @@ void checkStatus(cairo_status_t status, const char* what) {
 }
 
 // Runs `draw` on a fresh context of `surface`, after painting the page white.
-void drawOn(cairo_surface_t* surface, double scale, const DrawFunction& draw) {
+void drawOn(cairo_surface_t* surface, double scale, const DrawFunction& draw,
+            CairoCanvas::Surface kind = CairoCanvas::Surface::kRaster) {
   ContextPtr cr(cairo_create(surface), &cairo_destroy);
   checkStatus(cairo_status(cr.get()), "cannot draw");
   cairo_scale(cr.get(), scale, scale);
   cairo_set_source_rgb(cr.get(), 1, 1, 1);
   cairo_paint(cr.get());
-  CairoCanvas canvas(cr.get());
+  CairoCanvas canvas(cr.get(), kind);
   draw(canvas);
   checkStatus(cairo_status(cr.get()), "drawing failed");
 }
@@ -78,6 +81,39 @@ void writePngFile(const std::string& path, PageSize page, double dpi, const Draw
   const RasterImage image = rasterise(page, dpi, draw);
   OutputFile file(path);
   writePng(file.stream(), image);
+  file.commit();
+}
+
+namespace {
+
+cairo_status_t toStream(void* closure, const unsigned char* data, unsigned int length) {
+  auto& out = *static_cast<std::ostream*>(closure);
+  out.write(reinterpret_cast<const char*>(data), length);
+  return out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+}  // namespace
+
+void writePdf(std::ostream& out, PageSize page, const DrawFunction& draw) {
+  checkPageSize(page);
+  constexpr double kPointsPerPx = 72.0 / 96.0;
+  SurfacePtr surface(cairo_pdf_surface_create_for_stream(&toStream, &out, page.width * kPointsPerPx,
+                                                         page.height * kPointsPerPx),
+                     &cairo_surface_destroy);
+  checkStatus(cairo_surface_status(surface.get()), "cannot create a PDF surface");
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "fdit");
+  // An empty date leaves /CreationDate out: no wall clock in the file.
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
+  drawOn(surface.get(), kPointsPerPx, draw, CairoCanvas::Surface::kVector);
+  cairo_surface_finish(surface.get());
+  checkStatus(cairo_surface_status(surface.get()), "cannot write the PDF");
+}
+
+void writePdfFile(const std::string& path, PageSize page, const DrawFunction& draw) {
+  std::ostringstream pdf;  // drawn whole before the file is opened: a failure leaves no file
+  writePdf(pdf, page, draw);
+  OutputFile file(path);
+  file.stream() << pdf.str();
   file.commit();
 }
 

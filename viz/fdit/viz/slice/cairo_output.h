@@ -26,4 +26,10 @@ void writePng(std::ostream& out, const RasterImage& image);
 // rasterise + writePng into a file that appears only when complete (OutputFile).
 void writePngFile(const std::string& path, PageSize page, double dpi, const DrawFunction& draw);
 
+// One PDF page of vector paths and text (Cairo's PDF surface, fonts embedded as subsets), the
+// page px at 96 a inch: an 800 px wide figure is 600 pt wide, as a PNG of it at 96 dpi is. The
+// document carries no creation date, so the same figure gives the same bytes.
+void writePdf(std::ostream& out, PageSize page, const DrawFunction& draw);
+void writePdfFile(const std::string& path, PageSize page, const DrawFunction& draw);
+
 }  // namespace fdit::viz

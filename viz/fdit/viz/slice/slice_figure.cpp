@@ -100,4 +100,9 @@ void writeSlicePng(const SliceFrame& frame, const FigureOptions& options, const 
   writePngFile(path, figure.page(), dpi, [&figure](Canvas& c) { figure.draw(c); });
 }
 
+void writeSlicePdf(const SliceFrame& frame, const FigureOptions& options, const std::string& path) {
+  const SliceFigure figure(frame, options);
+  writePdfFile(path, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
+}
+
 }  // namespace fdit::viz

@@ -7,6 +7,7 @@
 //   FigureOptions options;               // page size, axes, slab, zoom, layers, arrow scale
 //   writeSliceSvg(frame, options, "step.svg");
 //   writeSlicePng(frame, options, "step.png", 192);   // 2x pixels, same layout
+//   writeSlicePdf(frame, options, "step.pdf");        // vector, for a paper
 //
 // or SliceFigure(frame, options).draw(canvas) for a backend of one's own.
 
@@ -71,5 +72,6 @@ void writeSliceSvg(const SliceFrame& frame, const FigureOptions& options, const 
 // `dpi` 96 gives one pixel per px of the page.
 void writeSlicePng(const SliceFrame& frame, const FigureOptions& options, const std::string& path,
                    double dpi = 96);
+void writeSlicePdf(const SliceFrame& frame, const FigureOptions& options, const std::string& path);
 
 }  // namespace fdit::viz

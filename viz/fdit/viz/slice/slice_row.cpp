@@ -76,4 +76,10 @@ void writeSliceRowPng(const std::vector<SliceFrame>& frames, const FigureOptions
   writePngFile(path, row.page(), dpi, [&row](Canvas& c) { row.draw(c); });
 }
 
+void writeSliceRowPdf(const std::vector<SliceFrame>& frames, const FigureOptions& options,
+                      const std::string& path) {
+  const SliceRow row(frames, options);
+  writePdfFile(path, row.page(), [&row](Canvas& c) { row.draw(c); });
+}
+
 }  // namespace fdit::viz

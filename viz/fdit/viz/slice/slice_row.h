@@ -44,5 +44,7 @@ void writeSliceRowSvg(const std::vector<SliceFrame>& frames, const FigureOptions
 // `dpi` 96 gives one pixel per px of the page.
 void writeSliceRowPng(const std::vector<SliceFrame>& frames, const FigureOptions& options,
                       const std::string& path, double dpi = 96);
+void writeSliceRowPdf(const std::vector<SliceFrame>& frames, const FigureOptions& options,
+                      const std::string& path);
 
 }  // namespace fdit::viz
