@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -169,6 +170,67 @@ TEST_F(GalleryCli, OnlyMakesTheFiguresNamed) {
   EXPECT_NE(unknown.output.find("--only fig9: no recipe makes that figure; they make demo, strip"),
             std::string::npos)
       << unknown.output;
+}
+
+TEST_F(GalleryCli, OnlyRedrawsItsFiguresAndKeepsTheRestOfTheIndex) {
+  recipe("a.yaml", withScene(kTwoRecipes[0]));
+  recipe("b.yaml", withScene(kTwoRecipes[1]));
+  ASSERT_EQ(gallery().exit_code, 0);
+  const std::string out = dir_ + "/out/";
+  const std::string before = slurp(out + "index.html");
+  const auto strip_before = before.find("id=\"strip\""), demo_before = before.find("id=\"demo\"");
+  ASSERT_NE(strip_before, std::string::npos);
+  ASSERT_LT(demo_before, strip_before);  // a.yaml before b.yaml
+  fs::remove(out + "strip-b1.png");
+  const auto r = gallery("--only strip");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out + "strip-b1.png"));
+  const std::string after = slurp(out + "index.html");
+  // Both figures, in the recipes' order; demo's entry as it was, strip's drawn anew.
+  const auto demo = after.find("id=\"demo\""), strip = after.find("id=\"strip\"");
+  ASSERT_NE(demo, std::string::npos) << after;
+  ASSERT_NE(strip, std::string::npos);
+  EXPECT_LT(demo, strip);
+  EXPECT_NE(after.find("href=\"demo-query.png\""), std::string::npos);
+  EXPECT_NE(after.find("href=\"strip-b2.png\""), std::string::npos);
+  EXPECT_EQ(before.substr(demo_before, strip_before - demo_before),
+            after.substr(demo, strip - demo));
+  EXPECT_NE(after.find("--only strip"), std::string::npos);
+  EXPECT_NE(after.find("1 figure kept as an earlier run drew them"), std::string::npos);
+  // A figure whose files are gone is not kept.
+  fs::remove(out + "demo-start.png");
+  ASSERT_EQ(gallery("--only strip").exit_code, 0);
+  EXPECT_EQ(slurp(out + "index.html").find("id=\"demo\""), std::string::npos);
+}
+
+TEST_F(GalleryCli, ThePanelsOfOneFigureShareOneArrowScale) {
+  recipe("q.yaml", withScene(R"(figure: q
+run: {scene: SCENE, planner: fdit, seed: 2, batches: 2, set: {samples_per_batch: 40}}
+defaults: {size: 300x320}
+panels:
+  - name: row
+    pick: most-steps
+    row: true
+  - name: first
+    pick: most-steps
+    step: 0
+  - name: chosen
+    pick: most-steps
+  - name: batch
+    batch: 1
+)"));
+  const auto r = gallery();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string index = unescapeHtml(slurp(dir_ + "/out/index.html"));
+  const std::regex decades(R"(--arrow-decades ([0-9.]+) .*--out \S*q-(\w+)\.png)");
+  std::map<std::string, std::string> scale;
+  for (auto it = std::sregex_iterator(index.begin(), index.end(), decades);
+       it != std::sregex_iterator(); ++it) {
+    scale[(*it)[2]] = (*it)[1];
+  }
+  ASSERT_EQ(scale.size(), 3u) << index;  // the three query panels; a batch has no charges
+  EXPECT_EQ(scale["row"], scale["first"]);
+  EXPECT_EQ(scale["row"], scale["chosen"]);
 }
 
 TEST_F(GalleryCli, RecipeMistakesAreOneMessageAtTheirLine) {

@@ -4,4 +4,4 @@ fdit_add_library(viz_gallery FOLDER fdit/viz/gallery
           render3d_panel.cpp run_spec.cpp slice_panel.cpp
   PUBLIC fdit::common
   PRIVATE fdit::process fdit::scene fdit::trace fdit::viz_arm3d fdit::viz_common fdit::viz_render
-          fdit::viz_replay)
+          fdit::viz_replay nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 #include "fdit/viz/gallery/gallery.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -98,26 +99,20 @@ process::Command command(const GalleryOptions& o, std::vector<std::string> args,
 
 // One recipe panel, in the order of the recipes.
 struct PlannedPanel {
-  const Recipe* recipe;
+  std::size_t recipe;  // index into Recipes::recipes
   const RecipePanel* panel;
 };
 
-// What a job is for: planning run `index` (Recipes::runs) or drawing panel `index`
-// (GalleryPlan::panels).
-struct JobPurpose {
-  enum class Kind { kPlan, kDraw } kind;
-  std::size_t index;
-  std::string label;  // for progress lines
-};
-
-// Phase 1's answer: where every run's files are, and the jobs that make what is missing.
+// Phase 1's answer: where every run's files are, and the runs to plan.
 struct GalleryPlan {
-  std::string build;                 // the content hash of the fdit that runs the jobs
-  std::vector<RunFiles> run_files;   // by run (Recipes::runs)
-  std::vector<PlannedPanel> panels;  // every recipe's panels
-  std::vector<process::Job> jobs;    // the runs to plan, then every panel's commands
-  std::vector<JobPurpose> purpose;   // by job
-  std::size_t reused = 0;            // runs whose cached trace is used
+  std::string build;                     // the content hash of the fdit that runs the jobs
+  std::vector<RunFiles> run_files;       // by run (Recipes::runs)
+  std::vector<PlannedPanel> panels;      // every recipe's panels
+  std::vector<process::Job> plans;       // the runs to plan
+  std::vector<std::size_t> planned_run;  // by plan job: its run (Recipes::runs)
+  std::vector<std::string> run_label;    // by run, for progress lines
+  std::vector<bool> run_ok;              // by run: its trace is there (reused or planned)
+  std::size_t reused = 0;                // runs whose cached trace is used
 };
 
 // The files of the run a panel draws (none for a panel that draws no run).
@@ -126,8 +121,7 @@ RunFiles runOf(const GalleryPlan& plan, const RecipePanel& p) {
 }
 
 // Phase 1, plan: the runs, each to be planned unless this build already made a whole trace of
-// it (a "reusing" line says so), and the commands of every panel, each to run after the plan of
-// its run and after the panel's command before it.
+// it (a "reusing" line says so), and every recipe's panels.
 GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostream& progress) {
   const fs::path out(o.out), traces = out / "traces", logs = out / "logs";
   fs::create_directories(traces);
@@ -135,13 +129,14 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
   GalleryPlan plan;
   plan.build = contentHash(readFile(o.executable, "the fdit program"));
 
-  std::vector<std::optional<std::size_t>> plan_job(all.runs.size());
   plan.run_files.resize(all.runs.size());
+  plan.run_label.resize(all.runs.size());
+  plan.run_ok.assign(all.runs.size(), true);
   for (std::size_t i = 0; i < all.runs.size(); ++i) {
     const RunFiles& files = plan.run_files[i] = runFiles(all.runs[i], traces.string());
-    const std::string what = all.runs[i].scene + " " + all.runs[i].planner + " seed " +
-                             std::to_string(all.runs[i].seed) + ", " +
-                             std::to_string(all.runs[i].batches) + " batches";
+    const std::string what = plan.run_label[i] =
+        all.runs[i].scene + " " + all.runs[i].planner + " seed " +
+        std::to_string(all.runs[i].seed) + ", " + std::to_string(all.runs[i].batches) + " batches";
     if (!o.replan && usableTrace(files.trace, plan.build) &&
         (files.path.empty() || fs::is_regular_file(files.path))) {
       ++plan.reused;
@@ -149,42 +144,31 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
       continue;
     }
     fs::remove(buildStamp(files.trace));  // until this build has planned it
-    plan_job[i] = plan.jobs.size();
-    plan.jobs.push_back({command(o, planArguments(all.runs[i], files),
-                                 logs / (fs::path(files.trace).stem().string() + ".log")),
-                         {}});
-    plan.purpose.push_back({JobPurpose::Kind::kPlan, i, what});
+    plan.planned_run.push_back(i);
+    plan.plans.push_back({command(o, planArguments(all.runs[i], files),
+                                  logs / (fs::path(files.trace).stem().string() + ".log")),
+                          {}});
   }
-
-  for (const Recipe& r : all.recipes) {
-    for (const RecipePanel& p : r.panels) {
-      const auto commands = p.panel->commands(runOf(plan, p), o.out);
-      for (std::size_t c = 0; c < commands.size(); ++c) {
-        process::Job job{
-            command(o, commands[c], logs / (p.stem + "-" + std::to_string(c) + ".log")), {}};
-        if (p.run && plan_job[*p.run]) job.after.push_back(*plan_job[*p.run]);
-        if (c > 0) job.after.push_back(plan.jobs.size() - 1);  // a panel's commands run in order
-        plan.jobs.push_back(std::move(job));
-        plan.purpose.push_back({JobPurpose::Kind::kDraw, plan.panels.size(), p.stem});
-      }
-      plan.panels.push_back({&r, &p});
-    }
+  for (std::size_t r = 0; r < all.recipes.size(); ++r) {
+    for (const RecipePanel& p : all.recipes[r].panels) plan.panels.push_back({r, &p});
   }
   return plan;
 }
 
 // A run's plan ended: stamp its trace with the build that made it, or report the failure.
-void planEnded(const GalleryPlan& plan, std::size_t job, const process::Result& outcome,
+void planEnded(GalleryPlan& plan, std::size_t job, const process::Result& outcome,
                GalleryReport& report, std::ostream& progress) {
-  const std::string& label = plan.purpose[job].label;
+  const std::size_t run = plan.planned_run[job];
+  const std::string& label = plan.run_label[run];
   if (!outcome.ok()) {
     ++report.failed;
-    progress << "run   " << label << ": FAILED: " << logTail(plan.jobs[job].command.output_file)
+    plan.run_ok[run] = false;
+    progress << "run   " << label << ": FAILED: " << logTail(plan.plans[job].command.output_file)
              << "\n";
     return;
   }
   ++report.planned;
-  const std::string& trace = plan.run_files[plan.purpose[job].index].trace;
+  const std::string& trace = plan.run_files[run].trace;
   std::ofstream(buildStamp(trace)) << plan.build;
   const std::string reason = endReason(trace);
   progress << "run   " << label << ": planned in " << seconds(outcome.seconds) << " -> " << trace
@@ -195,49 +179,99 @@ void planEnded(const GalleryPlan& plan, std::size_t job, const process::Result& 
   }
 }
 
-// Phase 2, schedule: every job on the pool, a progress line as each run is planned and as each
-// panel's last command ends. Returns why each panel failed, by panel ("" when it was drawn).
-std::vector<std::string> runPlan(const GalleryOptions& o, const GalleryPlan& plan,
-                                 GalleryReport& report, std::ostream& progress) {
-  std::vector<std::string> errors(plan.panels.size());
-  std::vector<std::size_t> pending(plan.panels.size());  // commands not ended, by panel
-  for (const JobPurpose& p : plan.purpose) {
-    if (p.kind == JobPurpose::Kind::kDraw) ++pending[p.index];
+// Phase 3, scale: what each figure's panels share, from their runs (a panel whose run failed,
+// or that cannot be read, has no say; its drawing reports why).
+std::vector<FigureScale> figureScales(const Recipes& all, const GalleryPlan& plan) {
+  std::vector<FigureScale> scales(all.recipes.size());
+  for (const PlannedPanel& p : plan.panels) {
+    if (p.panel->run && !plan.run_ok[*p.panel->run]) continue;
+    std::optional<double> decades;
+    try {
+      decades = p.panel->panel->arrowDecades(runOf(plan, *p.panel));
+    } catch (const std::exception&) {
+    }
+    if (!decades) continue;
+    std::optional<double>& shared = scales[p.recipe].arrow_decades;
+    shared = std::max(shared.value_or(0.0), *decades);
   }
+  return scales;
+}
+
+// Phases 2 and 4, schedule: the runs to plan, then every panel's commands (each after the one
+// before it), on the shared process pool, a progress line as each run is planned and as each
+// panel's last command ends. Fills every panel's commands and why each failed ("" when drawn).
+struct Drawn {
+  std::vector<std::vector<std::vector<std::string>>> commands;  // by panel
+  std::vector<std::string> errors;                              // by panel
+};
+
+Drawn runPlan(const GalleryOptions& o, const Recipes& all, GalleryPlan& plan, GalleryReport& report,
+              std::ostream& progress) {
+  process::runJobs(plan.plans, o.jobs, [&](std::size_t j, const process::Result& outcome) {
+    planEnded(plan, j, outcome, report, progress);
+  });
+  const std::vector<FigureScale> scales = figureScales(all, plan);
+
+  Drawn drawn;
+  drawn.commands.resize(plan.panels.size());
+  drawn.errors.resize(plan.panels.size());
+  const fs::path logs = fs::path(o.out) / "logs";
+  std::vector<process::Job> jobs;
+  std::vector<std::size_t> job_panel;
+  std::vector<std::size_t> pending(plan.panels.size());  // commands not ended, by panel
   std::size_t panels_done = 0;
-  auto done = [&](std::size_t j, const process::Result& outcome) {
-    if (plan.purpose[j].kind == JobPurpose::Kind::kPlan) {
-      return planEnded(plan, j, outcome, report, progress);
-    }
-    const std::size_t panel = plan.purpose[j].index;
-    std::string& error = errors[panel];
-    if (!outcome.ran) {
-      error = "not drawn: its run failed";
-    } else if (!outcome.ok()) {
-      error = logTail(plan.jobs[j].command.output_file);
-    }
-    if (--pending[panel] > 0) return;
+  auto finish = [&](std::size_t panel) {
     ++panels_done;
     char count[32];
     std::snprintf(count, sizeof count, "[%2zu/%zu] ", panels_done, plan.panels.size());
     progress << count << plan.panels[panel].panel->stem << ": ";
+    const std::string& error = drawn.errors[panel];
     if (!error.empty()) {
       ++report.failed;
       progress << "FAILED: " << error << "\n";
-      return;
+      return false;
     }
+    return true;
+  };
+  for (std::size_t i = 0; i < plan.panels.size(); ++i) {
+    const RecipePanel& p = *plan.panels[i].panel;
+    drawn.commands[i] = p.panel->commands(runOf(plan, p), o.out, scales[plan.panels[i].recipe]);
+    if (p.run && !plan.run_ok[*p.run]) {
+      drawn.errors[i] = "not drawn: its run failed";
+      finish(i);
+      continue;
+    }
+    for (std::size_t c = 0; c < drawn.commands[i].size(); ++c) {
+      process::Job job{
+          command(o, drawn.commands[i][c], logs / (p.stem + "-" + std::to_string(c) + ".log")), {}};
+      if (c > 0) job.after.push_back(jobs.size() - 1);  // a panel's commands run in order
+      jobs.push_back(std::move(job));
+      job_panel.push_back(i);
+      ++pending[i];
+    }
+  }
+  process::runJobs(jobs, o.jobs, [&](std::size_t j, const process::Result& outcome) {
+    const std::size_t panel = job_panel[j];
+    std::string& error = drawn.errors[panel];
+    if (!outcome.ran) {
+      if (error.empty()) error = "not drawn: a command before failed";
+    } else if (!outcome.ok()) {
+      error = logTail(jobs[j].command.output_file);
+    }
+    if (--pending[panel] > 0) return;
+    if (!finish(panel)) return;
     const auto files = plan.panels[panel].panel->panel->files(o.out);
     for (std::size_t f = 0; f < files.size(); ++f) progress << (f ? ", " : "") << files[f];
     progress << " (" << seconds(outcome.seconds) << ")\n";
-  };
-  process::runJobs(plan.jobs, o.jobs, done);
-  return errors;
+  });
+  return drawn;
 }
 
 // One panel on the page: the commands that remake it, its files (each checked to be there),
 // its caption filled from its run. Counts the files made and any failure in `report`.
 IndexPanel collectPanel(const GalleryOptions& o, const Recipes& all, const GalleryPlan& plan,
-                        const RecipePanel& p, const std::string& error, GalleryReport& report) {
+                        const RecipePanel& p, const std::vector<std::vector<std::string>>& commands,
+                        const std::string& error, GalleryReport& report) {
   IndexPanel ip;
   ip.stem = p.stem;
   ip.error = error;
@@ -246,7 +280,7 @@ IndexPanel collectPanel(const GalleryOptions& o, const Recipes& all, const Galle
     ip.commands.push_back(
         process::shellLine(commandLine(o.program, planArguments(all.runs[*p.run], run))));
   }
-  for (const std::vector<std::string>& c : p.panel->commands(run, o.out)) {
+  for (const std::vector<std::string>& c : commands) {
     ip.commands.push_back(process::shellLine(commandLine(o.program, c)));
   }
   for (const std::string& file : p.panel->files(o.out)) {
@@ -269,31 +303,79 @@ IndexPanel collectPanel(const GalleryOptions& o, const Recipes& all, const Galle
   return ip;
 }
 
-// Phase 3, collect: every figure with its panels, from what the jobs left behind.
+// Phase 5, collect: every figure with its panels, from what the jobs left behind.
 std::vector<IndexFigure> collectFigures(const GalleryOptions& o, const Recipes& all,
-                                        const GalleryPlan& plan,
-                                        const std::vector<std::string>& errors,
+                                        const GalleryPlan& plan, const Drawn& drawn,
                                         GalleryReport& report) {
   std::vector<IndexFigure> figures;
-  for (const Recipe& r : all.recipes) {
-    IndexFigure f{r.figure, r.title, r.caption, r.file, {}};
+  for (std::size_t r = 0; r < all.recipes.size(); ++r) {
+    const Recipe& recipe = all.recipes[r];
+    IndexFigure f{recipe.figure, recipe.title, recipe.caption, recipe.file, {}};
     for (std::size_t i = 0; i < plan.panels.size(); ++i) {
-      if (plan.panels[i].recipe != &r) continue;
-      f.panels.push_back(collectPanel(o, all, plan, *plan.panels[i].panel, errors[i], report));
+      if (plan.panels[i].recipe != r) continue;
+      f.panels.push_back(collectPanel(o, all, plan, *plan.panels[i].panel, drawn.commands[i],
+                                      drawn.errors[i], report));
     }
     figures.push_back(std::move(f));
   }
   return figures;
 }
 
-// Phase 4, the page: DIR/index.html with the figures and a footer saying how it was made.
-void writeIndex(const GalleryOptions& o, const std::vector<IndexFigure>& figures,
-                GalleryReport& report) {
-  report.index = (fs::path(o.out) / "index.html").string();
+// Whether an entry of an earlier index still shows what is there: every file of its drawn panels.
+bool stillThere(const GalleryOptions& o, const IndexFigure& f) {
+  for (const IndexPanel& p : f.panels) {
+    if (!p.error.empty()) continue;
+    for (const std::string& file : p.files) {
+      if (!fs::is_regular_file(fs::path(o.out) / file)) return false;
+    }
+  }
+  return true;
+}
+
+// Phase 6, the page: DIR/index.html with the figures and a footer saying how it was made, and
+// DIR/index.json beside it. With --only, the figures not redrawn keep their entries from the
+// index before (where their files are still there), in the recipes' order.
+void writeIndex(const GalleryOptions& o, std::vector<IndexFigure> figures, GalleryReport& report,
+                std::ostream& progress) {
+  const fs::path out(o.out);
+  report.index = (out / "index.html").string();
+  const std::string manifest = (out / "index.json").string();
+  std::size_t kept = 0;
+  if (!o.only.empty() && fs::is_regular_file(manifest)) {
+    try {
+      for (IndexFigure& old : readIndexManifest(manifest)) {
+        const bool redrawn = std::any_of(figures.begin(), figures.end(), [&](const IndexFigure& f) {
+          return f.figure == old.figure;
+        });
+        if (redrawn || !stillThere(o, old)) continue;
+        figures.push_back(std::move(old));
+        ++kept;
+      }
+    } catch (const std::exception& e) {
+      progress << "      warning: " << e.what() << "; the index lists only the figures drawn now\n";
+    }
+    // A folder of recipes loads in file-name order: the index of a whole gallery has that order.
+    std::stable_sort(figures.begin(), figures.end(),
+                     [](const IndexFigure& a, const IndexFigure& b) {
+                       return fs::path(a.recipe).filename() < fs::path(b.recipe).filename();
+                     });
+  }
+  std::vector<std::string> made = {o.program, "gallery", o.recipes, "--out", o.out};
+  if (!o.only.empty()) {
+    std::string names;
+    for (const std::string& n : o.only) names += (names.empty() ? "" : ",") + n;
+    made.insert(made.end(), {"--only", names});
+  }
   std::ostringstream footer;
-  footer << "Made by " << process::shellLine({o.program, "gallery", o.recipes, "--out", o.out})
-         << " in " << seconds(report.seconds) << " with " << o.jobs << " jobs (" << report.planned
-         << " runs planned, " << report.reused << " reused).";
+  footer << "Made by " << process::shellLine(made) << " in " << seconds(report.seconds) << " with "
+         << o.jobs << " jobs (" << report.planned << " runs planned, " << report.reused
+         << " reused)";
+  if (kept > 0) {
+    footer << "; " << kept << (kept == 1 ? " figure" : " figures")
+           << " kept as an earlier run drew them";
+  }
+  footer << ".";
+  writeIndexManifest(manifest, figures);
   writeIndexHtml(report.index, figures, footer.str());
 }
 
@@ -302,13 +384,13 @@ void writeIndex(const GalleryOptions& o, const std::vector<IndexFigure>& figures
 GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   const auto t0 = Clock::now();
   const Recipes all = loadRecipes(o.recipes, o.only);
-  const GalleryPlan plan = planGallery(o, all, progress);
+  GalleryPlan plan = planGallery(o, all, progress);
   GalleryReport report;
   report.reused = plan.reused;
-  const std::vector<std::string> errors = runPlan(o, plan, report, progress);
-  const std::vector<IndexFigure> figures = collectFigures(o, all, plan, errors, report);
+  const Drawn drawn = runPlan(o, all, plan, report, progress);
+  std::vector<IndexFigure> figures = collectFigures(o, all, plan, drawn, report);
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  writeIndex(o, figures, report);
+  writeIndex(o, std::move(figures), report, progress);
   return report;
 }
 

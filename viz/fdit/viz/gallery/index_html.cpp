@@ -1,6 +1,9 @@
 #include "fdit/viz/gallery/index_html.h"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <stdexcept>
 
 #include "fdit/common/output_file.h"
 #include "fdit/viz/common/markup_escape.h"
@@ -74,6 +77,55 @@ void writeIndexHtml(const std::string& path, const std::vector<IndexFigure>& fig
   }
   out << "<hr>\n<p class=\"recipe\">" << escaped(footer) << "</p>\n</body>\n</html>\n";
   file.commit();
+}
+
+constexpr const char* kManifestSchema = "fdit-gallery-index/1";
+
+void writeIndexManifest(const std::string& path, const std::vector<IndexFigure>& figures) {
+  nlohmann::ordered_json j;
+  j["schema"] = kManifestSchema;
+  j["figures"] = nlohmann::ordered_json::array();
+  for (const IndexFigure& f : figures) {
+    nlohmann::ordered_json fig = {{"figure", f.figure},
+                                  {"title", f.title},
+                                  {"caption", f.caption},
+                                  {"recipe", f.recipe},
+                                  {"panels", nlohmann::ordered_json::array()}};
+    for (const IndexPanel& p : f.panels) {
+      fig["panels"].push_back({{"stem", p.stem},
+                               {"files", p.files},
+                               {"caption", p.caption},
+                               {"commands", p.commands},
+                               {"error", p.error}});
+    }
+    j["figures"].push_back(std::move(fig));
+  }
+  OutputFile file(path);
+  file.stream() << j.dump(1) << "\n";
+  file.commit();
+}
+
+std::vector<IndexFigure> readIndexManifest(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.at("schema") != kManifestSchema)
+      throw std::runtime_error("not " + std::string(kManifestSchema));
+    std::vector<IndexFigure> figures;
+    for (const auto& fig : j.at("figures")) {
+      IndexFigure f{fig.at("figure"), fig.at("title"), fig.at("caption"), fig.at("recipe"), {}};
+      for (const auto& p : fig.at("panels")) {
+        f.panels.push_back({p.at("stem"), p.at("files").get<std::vector<std::string>>(),
+                            p.at("caption"), p.at("commands").get<std::vector<std::string>>(),
+                            p.at("error")});
+      }
+      figures.push_back(std::move(f));
+    }
+    return figures;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
 }
 
 }  // namespace fdit::viz::gallery

@@ -26,4 +26,10 @@ struct IndexFigure {
 void writeIndexHtml(const std::string& path, const std::vector<IndexFigure>& figures,
                     const std::string& footer);
 
+// The page's figures as JSON (DIR/index.json, schema fdit-gallery-index/1), so that a later
+// `fdit gallery --only` can keep the entries it does not redraw. Reading throws
+// std::runtime_error for a file that is not such a manifest.
+void writeIndexManifest(const std::string& path, const std::vector<IndexFigure>& figures);
+std::vector<IndexFigure> readIndexManifest(const std::string& path);
+
 }  // namespace fdit::viz::gallery

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,14 @@
 
 namespace fdit::viz::gallery {
 
+// What the panels of one figure share so that they compare side by side, worked out from the
+// figure's runs once they exist and before any panel is drawn (gallery.cpp).
+struct FigureScale {
+  // The log arrow scale's range every slice panel of the figure draws its charges on: the
+  // widest any of them needs (Panel::arrowDecades). Unset: each panel its own.
+  std::optional<double> arrow_decades;
+};
+
 class Panel {
  public:
   virtual ~Panel() = default;
@@ -26,9 +35,17 @@ class Panel {
   // a kind that draws a scene alone says false.
   virtual bool needsRun() const { return true; }
   // The commands (arguments after `fdit`) that draw the panel from `run` (empty files when
-  // !needsRun()) into `files(dir)`. They run in order, each once the one before succeeded.
+  // !needsRun()) into `files(dir)`, on the figure's shared `scale`. They run in order, each
+  // once the one before succeeded.
   virtual std::vector<std::vector<std::string>> commands(const RunFiles& run,
-                                                         const std::string& dir) const = 0;
+                                                         const std::string& dir,
+                                                         const FigureScale& scale) const = 0;
+  // The decades of the log arrow scale this panel's charge arrows span on their own, read from
+  // its run; nullopt when it draws none or the recipe fixes its scale (arrow_decades).
+  virtual std::optional<double> arrowDecades(const RunFiles& run) const {
+    (void)run;
+    return std::nullopt;
+  }
   // The files the command writes, in `dir`; their names say which figure they belong to.
   virtual std::vector<std::string> files(const std::string& dir) const = 0;
   // Values for the caption's {placeholders}, read from the run once it exists.

@@ -37,8 +37,8 @@ class Render3dPanel final : public Panel {
   Render3dPanel(std::string stem, Render3dSettings settings)
       : stem_(std::move(stem)), s_(std::move(settings)) {}
 
-  std::vector<std::vector<std::string>> commands(const RunFiles& run,
-                                                 const std::string& dir) const override {
+  std::vector<std::vector<std::string>> commands(const RunFiles& run, const std::string& dir,
+                                                 const FigureScale&) const override {
     std::vector<std::string> args = {"render3d", run.trace};
     args.insert(args.end(), s_.options.begin(), s_.options.end());
     args.insert(args.end(), {"--out", files(dir)[0]});

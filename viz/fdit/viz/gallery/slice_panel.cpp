@@ -9,6 +9,7 @@
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/render/render_request.h"
 #include "fdit/viz/replay/trace_frames.h"
+#include "fdit/viz/slice/slice_figure.h"
 
 namespace fdit::viz::gallery {
 namespace {
@@ -35,12 +36,15 @@ class SlicePanel final : public Panel {
   SlicePanel(std::string stem, RenderRequest request, std::vector<std::string> extensions)
       : stem_(std::move(stem)), request_(std::move(request)), extensions_(std::move(extensions)) {}
 
-  std::vector<std::vector<std::string>> commands(const RunFiles& run,
-                                                 const std::string& dir) const override {
+  std::vector<std::vector<std::string>> commands(const RunFiles& run, const std::string& dir,
+                                                 const FigureScale& scale) const override {
     std::vector<std::vector<std::string>> out;
     for (const std::string& ext : extensions_) {
       RenderRequest r = request_;
       r.trace = run.trace;
+      if (!r.figure.arrow_decades && scale.arrow_decades && drawsChargeArrows()) {
+        r.figure.arrow_decades = scale.arrow_decades;
+      }
       r.out = (std::filesystem::path(dir) / (stem_ + ext)).string();
       std::vector<std::string> args = renderArguments(r);
       args.insert(args.begin(), "render");
@@ -55,6 +59,23 @@ class SlicePanel final : public Panel {
       out.push_back((std::filesystem::path(dir) / (stem_ + ext)).string());
     }
     return out;
+  }
+
+  std::optional<double> arrowDecades(const RunFiles& run) const override {
+    if (request_.figure.arrow_decades || !drawsChargeArrows()) return std::nullopt;
+    RenderRequest r = request_;
+    r.trace = run.trace;
+    TraceFrames frames(run.trace);
+    const SliceFrame f = requestedFrame(frames, r);
+    if (!f.query) return std::nullopt;
+    // What `fdit render` would pick by itself: the step's span, or a row's widest.
+    double decades = 0;
+    const std::vector<SliceFrame> panels = r.row ? rowFrames(f, r) : std::vector<SliceFrame>{f};
+    for (const SliceFrame& p : panels) {
+      decades = std::max(decades, SliceFigure(p, r.figure).arrowDecades());
+    }
+    if (decades > 0) return decades;
+    return std::nullopt;
   }
 
   std::vector<std::string> placeholders() const override {
@@ -113,6 +134,12 @@ class SlicePanel final : public Panel {
   }
 
  private:
+  // A query moment with charge arrows on a log scale: what a shared scale is for.
+  bool drawsChargeArrows() const {
+    return request_.moment == Moment::Kind::kQuery && request_.figure.layers.charges &&
+           request_.figure.arrow_scaling == ArrowScaling::kLogarithmic;
+  }
+
   std::string stem_;
   RenderRequest request_;
   std::vector<std::string> extensions_;
