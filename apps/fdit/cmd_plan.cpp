@@ -141,11 +141,7 @@ void runPlan(const PlanOptions& o) {
     trace_writer->close();
   }
   r.planner = o.planner;
-  if (!o.path_out.empty()) {
-    if (!r.solved)
-      throw std::runtime_error("no exact solution, so no path for --path " + o.path_out);
-    writePath(o.path_out, r);
-  }
+  if (!o.path_out.empty() && r.solved) writePath(o.path_out, r);
   if (o.json) {
     nlohmann::json j = {{"planner", r.planner},
                         {"scene", scene->name},
@@ -171,6 +167,12 @@ void runPlan(const PlanOptions& o) {
   } else {
     printHuman(*scene, r, time_limit);
   }
+  if (!o.path_out.empty() && !r.solved) {
+    // The run itself went fine and its result is above; only the path asked for is missing.
+    std::cout.flush();
+    std::cerr << "fdit: no solution, so no path was written to " << o.path_out << "\n";
+    throw CLI::RuntimeError(1);
+  }
 }
 
 }  // namespace
@@ -194,7 +196,9 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed; same seed and inputs, same run")
       ->capture_default_str();
   cmd->add_option("--set", o->sets, "Planner parameter name=value (repeatable; see --list-params)");
-  cmd->add_option("--path", o->path_out, "Write the solution path, one waypoint per line");
+  cmd->add_option("--path", o->path_out,
+                  "Write the solution path, one waypoint per line; a run without a solution "
+                  "writes none and exits 1 after its result");
   cmd->add_flag("--json", o->json, "Print one JSON line instead of the table");
   cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
   cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");

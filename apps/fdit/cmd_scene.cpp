@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "fdit/common/rng.h"
+#include "fdit/robot/robot_task.h"
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/scene/scene_file.h"
 
@@ -34,8 +35,23 @@ void runSceneCheck(const SceneCheckOptions& o) {
   };
   std::cout << o.file << ": ok\n"
             << "  name           " << s.name << "\n"
-            << "  dimension      " << s.dimension << "\n"
-            << "  boxes          " << s.obstacles.size() << "\n";
+            << "  dimension      " << s.dimension << "\n";
+  if (s.robot) {
+    // A robot world: its bodies are the task's, not box obstacles of R^n.
+    const robot::RobotTask& t = *s.robot;
+    std::size_t collision = 0;
+    for (const robot::Link& l : t.model.links()) collision += l.collision.size();
+    std::cout << "  robot          " << t.model.name() << ": " << t.model.dof() << " joints, "
+              << t.model.links().size() << " links (" << collision << " collision primitives)\n"
+              << "  world boxes    " << t.world.size() << "\n";
+    if (t.carried) {
+      std::cout << "  carried box    " << t.carried->label << " " << t.carried->size.x() << " x "
+                << t.carried->size.y() << " x " << t.carried->size.z() << " m on "
+                << t.carried->link << "\n";
+    }
+  } else {
+    std::cout << "  boxes          " << s.obstacles.size() << "\n";
+  }
   if (s.instance_count) {
     std::cout << "  instance       " << s.instance << " of " << s.instance_count << "\n";
   }

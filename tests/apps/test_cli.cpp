@@ -63,6 +63,26 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_EQ(first.substr(0, 3), "0.1");  // the path starts at the start state
 }
 
+TEST_F(Cli, AnUnsolvedRunWithPathPrintsItsResultSaysNoPathWasWrittenAndExits1) {
+  const std::string path = (dir_ / "path.txt").string();
+  const std::string unsolved =
+      "plan --scene scenes/dw-r2.yaml --planner fdit --seed 1 --batches 1 "
+      "--set samples_per_batch=10 --path " +
+      path;
+  auto r = runCommand(fditCommand(unsolved));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("solved          no"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fdit: no solution, so no path was written to " + path),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path));
+  r = runCommand(fditCommand(unsolved + " --json"));  // the JSON line, then the message
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_FALSE(
+      nlohmann::json::parse(r.output.substr(0, r.output.find('\n')))["solved"].get<bool>());
+}
+
 TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
   const auto r = runCommand(
       fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 2 --time 0.3 --json"));
@@ -188,6 +208,18 @@ TEST_F(Cli, SceneCheckSummarisesAScene) {
   EXPECT_NE(r.output.find("boxes          35"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("instance       2 of 10"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("free fraction"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, SceneCheckCountsARobotWorldsBodies) {
+  const auto r = runCommand(fditCommand("scene check scenes/darko-shelf.yaml --samples 200"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("boxes          0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("robot          "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": 8 joints, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("world boxes    16"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("carried box    small container 0.3 x 0.2 x 0.147 m on panda_tcp"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace
