@@ -75,6 +75,51 @@ TEST(BenchFigure, APngHasTheCurvesWhereTheStatisticsPutThem) {
       << test::describe(image.at(figure.costPixel(0.03, 2.3)));
 }
 
+// Filled polygons of series s's colour: its cost band.
+std::size_t bandsOf(const test::SvgDocument& doc, std::size_t s) {
+  std::size_t n = 0;
+  for (const auto& p : doc.paths) {
+    n += p.element == "polygon" && p.fill && !p.stroke &&
+         test::sameColour(*p.fill, BenchFigure::colourOf(s));
+  }
+  return n;
+}
+
+bool hasTextWith(const test::SvgDocument& doc, const std::string& part) {
+  return std::any_of(doc.texts.begin(), doc.texts.end(), [&](const test::SvgText& t) {
+    return t.text.find(part) != std::string::npos;
+  });
+}
+
+TEST(BenchFigure, TooFewRunsForTheIntervalDrawTheMediansAndSaySo) {
+  // 99 % needs 8 runs. "many" has 20, "few" 5: few gets no band, and the subtitle names it.
+  BenchSeries many{"many", {}}, few{"few", {}};
+  for (int i = 0; i < 20; ++i) many.runs.push_back({{0.01 * (1 + i / 20.0), 3.0 - 0.01 * i}});
+  for (int i = 0; i < 5; ++i) few.runs.push_back({{0.02 * (1 + i / 5.0), 2.5 - 0.01 * i}});
+  const BenchFigure mixed({many, few}, 1.0, {});
+  EXPECT_TRUE(mixed.hasBand(0));
+  EXPECT_FALSE(mixed.hasBand(1));
+  std::ostringstream out;
+  writeSvg(out, mixed.page(), [&mixed](Canvas& c) { mixed.draw(c); });
+  const test::SvgDocument doc = test::scanSvg(out.str());
+  EXPECT_EQ(bandsOf(doc, 0), 1u);
+  EXPECT_EQ(bandsOf(doc, 1), 0u);
+  EXPECT_EQ(polylinesOf(doc, BenchFigure::colourOf(1)), 2u);  // its success and median still
+  EXPECT_TRUE(
+      hasTextWith(doc, "too few runs for a band or arms (a 99 % interval needs 8 runs): few (5)"))
+      << mixed.subtitle().back();
+  EXPECT_TRUE(hasTextWith(doc, "5\u201320 runs a planner"));
+
+  const BenchFigure only_few({few}, 1.0, {});
+  EXPECT_EQ(only_few.subtitle(),
+            std::vector<std::string>{"medians only: a 99 % interval needs 8 runs a planner, and "
+                                     "these have fewer (no bands, no arms)"});
+  // The 90 % interval needs only 5.
+  BenchFigureOptions ninety;
+  ninety.confidence = 0.9;
+  EXPECT_TRUE(BenchFigure({few}, 1.0, ninety).hasBand(0));
+}
+
 TEST(BenchFigure, WritesSvgAndPdfToo) {
   const BenchFigure figure(knownSeries(), 1.0, {});
   for (const char* ext : {".svg", ".pdf"}) {

@@ -68,6 +68,10 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
   if (!(time_limit_ > 0)) throw std::invalid_argument("the time limit must be positive");
   checkPageSize(options_.page);
 
+  // The fewest runs whose order statistics make an interval at this confidence.
+  for (std::size_t n = 1; n <= 100000 && min_runs_ == 0; ++n) {
+    if (bench::medianInterval(n, options_.confidence)) min_runs_ = n;
+  }
   // The statistics, and from them the axes' ranges.
   double first = time_limit_;
   std::vector<double> costs;
@@ -81,6 +85,8 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
       first = std::min(first, run.front().first);
     }
     solved_.push_back(t_init.size());
+    banded_.push_back(bench::medianInterval(s.runs.size(), options_.confidence).has_value());
+    armed_.push_back(bench::medianInterval(t_init.size(), options_.confidence).has_value());
     t_init_.push_back(bench::medianWithInterval(t_init, options_.confidence));
     c_init_.push_back(bench::medianWithInterval(c_init, options_.confidence));
     for (const bench::CurvePoint& p : curves_.back()) {
@@ -106,7 +112,7 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
   font_ = std::min(w, h) / 40;
   // Room on the right for the last time label, centred on the plot's edge.
   const double pad = font_, left = pad + 4.5 * font_, right = w - pad - 1.6 * font_;
-  const double top = pad + 3.2 * font_;
+  const double top = pad + (2.2 + 1.0 * static_cast<double>(subtitle().size())) * font_;
   legend_items_.clear();
   const int rows = flowLegend(left, right - left);
   const double legend_height = 2.2 * font_ * rows;
@@ -208,8 +214,10 @@ void BenchFigure::drawCost(Canvas& canvas) const {
     canvas.text({p.x - 0.4 * font_, costY(c)}, tickLabel(c, step), tick);
   }
   canvas.pushClip(p);
-  // Bands first, so every median line stays on top of every band.
+  // Bands first, so every median line stays on top of every band; none where the runs are too
+  // few for the interval (the subtitle says so).
   for (std::size_t s = 0; s < series_.size(); ++s) {
+    if (!banded_[s]) continue;
     std::vector<Vec2> upper, lower;
     for (std::size_t i = 0; i < curves_[s].size(); ++i) {
       const bench::CurvePoint& c = curves_[s][i];
@@ -245,12 +253,14 @@ void BenchFigure::drawCost(Canvas& canvas) const {
     const Stroke arm{mix(colourOf(s), palette::kInk, 0.35), 0.12 * font_};
     const Vec2 centre = costPixel(t_init_[s].median, c_init_[s].median);
     const double cap = 0.3 * font_;
-    const double x0 = timeX(t_init_[s].lower), x1 = timeX(t_init_[s].upper);
-    const double y0 = costY(c_init_[s].lower), y1 = costY(c_init_[s].upper);
-    canvas.line({x0, centre.y}, {x1, centre.y}, arm);
-    canvas.line({centre.x, y0}, {centre.x, y1}, arm);
-    for (double x : {x0, x1}) canvas.line({x, centre.y - cap}, {x, centre.y + cap}, arm);
-    for (double y : {y0, y1}) canvas.line({centre.x - cap, y}, {centre.x + cap, y}, arm);
+    if (armed_[s]) {  // too few solved runs for the interval: the median alone
+      const double x0 = timeX(t_init_[s].lower), x1 = timeX(t_init_[s].upper);
+      const double y0 = costY(c_init_[s].lower), y1 = costY(c_init_[s].upper);
+      canvas.line({x0, centre.y}, {x1, centre.y}, arm);
+      canvas.line({centre.x, y0}, {centre.x, y1}, arm);
+      for (double x : {x0, x1}) canvas.line({x, centre.y - cap}, {x, centre.y + cap}, arm);
+      for (double y : {y0, y1}) canvas.line({centre.x - cap, y}, {centre.x + cap, y}, arm);
+    }
     canvas.circle(centre, 0.32 * font_, Style::filledOutlined(colourOf(s), {palette::kInk, 1}));
   }
   closePanel(canvas, p, "median cost");
@@ -290,22 +300,53 @@ void BenchFigure::drawLegend(Canvas& canvas) const {
   canvas.endGroup();
 }
 
+std::vector<std::string> BenchFigure::subtitle() const {
+  const std::string percent = format("%g", 100 * options_.confidence) + " %";
+  const std::string need =
+      "a " + percent + " interval needs " + std::to_string(min_runs_) + " runs";
+  if (std::none_of(banded_.begin(), banded_.end(), [](bool b) { return b; })) {
+    return {"medians only: " + need + " a planner, and these have fewer (no bands, no arms)"};
+  }
+  std::vector<std::string> lines = {"bands: " + percent +
+                                    " interval of the median cost; crosses: median initial "
+                                    "solution, arms its " +
+                                    percent + " intervals"};
+  std::string few, unarmed;
+  for (std::size_t s = 0; s < series_.size(); ++s) {
+    const std::string runs = series_[s].label + " (" + std::to_string(series_[s].runs.size()) + ")";
+    if (!banded_[s]) few += (few.empty() ? "" : ", ") + runs;
+    if (banded_[s] && !armed_[s] && solved_[s] > 0) {
+      unarmed += (unarmed.empty() ? "" : ", ") + series_[s].label;
+    }
+  }
+  std::string more;
+  if (!few.empty()) more = "too few runs for a band or arms (" + need + "): " + few;
+  if (!unarmed.empty()) {
+    more += (more.empty() ? "" : "; ") + std::string("too few solved for arms: ") + unarmed;
+  }
+  if (!more.empty()) lines.push_back(more);
+  return lines;
+}
+
 void BenchFigure::draw(Canvas& canvas) const {
   canvas.rect({0, 0, options_.page.width, options_.page.height}, Style::filled({1, 1, 1}));
-  std::size_t runs = 0;
-  for (const BenchSeries& s : series_) runs = std::max(runs, s.runs.size());
-  const std::string title = (options_.title.empty() ? "" : options_.title + ": ") +
-                            std::to_string(runs) + " runs a planner, " + format("%g", time_limit_) +
-                            " s each";
+  std::size_t most = 0, fewest = series_.front().runs.size();
+  for (const BenchSeries& s : series_) {
+    most = std::max(most, s.runs.size());
+    fewest = std::min(fewest, s.runs.size());
+  }
+  const std::string runs = fewest == most
+                               ? std::to_string(most)
+                               : std::to_string(fewest) + "\u2013" + std::to_string(most);
+  const std::string title = (options_.title.empty() ? "" : options_.title + ": ") + runs +
+                            " runs a planner, " + format("%g", time_limit_) + " s each";
   canvas.text({options_.page.width / 2, font_ * 1.8}, title,
               {1.0 * font_, palette::kInk, HAlign::kCentre, VAlign::kBaseline, true});
-  const std::string percent = format("%g", 100 * options_.confidence) + " %";
-  canvas.text({options_.page.width / 2, font_ * 3.1},
-              "bands: " + percent +
-                  " interval of the median cost; crosses: median initial "
-                  "solution, arms its " +
-                  percent + " intervals",
-              {0.75 * font_, palette::kInk, HAlign::kCentre, VAlign::kBaseline});
+  const std::vector<std::string> lines = subtitle();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    canvas.text({options_.page.width / 2, font_ * (3.1 + 1.0 * static_cast<double>(i))}, lines[i],
+                {0.75 * font_, palette::kInk, HAlign::kCentre, VAlign::kBaseline});
+  }
   drawSuccess(canvas);
   drawCost(canvas);
   drawLegend(canvas);

@@ -41,6 +41,11 @@ class BenchFigure {
   void draw(Canvas& canvas) const;
   PageSize page() const { return options_.page; }
 
+  // The subtitle's lines: what the bands and crosses are, then who has too few runs for them.
+  std::vector<std::string> subtitle() const;
+  // Whether series s has its cost band (enough runs for the interval).
+  bool hasBand(std::size_t s) const { return banded_.at(s); }
+
   // Where things are, in px: for tests.
   const Rect& successPlot() const { return success_plot_; }
   const Rect& costPlot() const { return cost_plot_; }
@@ -65,6 +70,10 @@ class BenchFigure {
   std::vector<std::vector<bench::CurvePoint>> curves_;  // per series
   std::vector<bench::MedianEstimate> t_init_, c_init_;  // per series, over its solved runs
   std::vector<std::size_t> solved_;                     // per series, by the time limit
+  // Per series: whether its runs (bands) and its solved runs (arms) are enough for an interval
+  // at the confidence; and the fewest runs that are.
+  std::vector<bool> banded_, armed_;
+  std::size_t min_runs_ = 0;
   double time_limit_;
   BenchFigureOptions options_;
   double font_ = 12;
