@@ -179,19 +179,16 @@ class Checker:
         p = self.page
         p.resize(*VIEWPORTS[0])
         start = p.open(self.url)
-        # Images load lazily: bring every one into view, then wait for them.
-        height = p.eval("document.documentElement.scrollHeight")
-        for y in range(0, height + VIEWPORTS[0][1], VIEWPORTS[0][1] // 2):
-            p.eval("window.scrollTo(0, %d)" % y)
-            time.sleep(0.05)
-        deadline = time.monotonic() + 20
-        while time.monotonic() < deadline:
-            if p.eval("[...document.images].every(i => i.complete)"):
-                break
-            time.sleep(0.1)
+        # Images load lazily: bring each into view in turn (the page grows as they load) and
+        # wait for it.
+        images = p.eval("document.images.length")
+        for i in range(images):
+            p.eval("document.images[%d].scrollIntoView()" % i)
+            deadline = time.monotonic() + 10
+            while time.monotonic() < deadline and not p.eval("document.images[%d].complete" % i):
+                time.sleep(0.05)
         bad = p.eval("[...document.images].filter(i => !(i.complete && i.naturalWidth > 0))"
                      ".map(i => i.getAttribute('src'))")
-        images = p.eval("document.images.length")
         self.expect(images > 0, "the index shows no image")
         self.expect(not bad, "images that did not load: %s" % bad)
         self.expect(p.eval("document.documentElement.scrollWidth <= innerWidth"),
