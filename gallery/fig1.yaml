@@ -22,3 +22,11 @@ panels:
       The goal configuration of one FDIT* run (seed {seed}, the first seed that solves in
       {batches} batches; path cost {cost}): the gray container placed between two larger ones
       on the shelf.
+  - name: slot
+    kind: render3d
+    config: goal
+    camera: slot
+    size: 1024x768
+    caption: >-
+      The slot, seen from behind the shelf through a narrow lens: the container (0.30 m)
+      entering the 0.31 m gap between the two large ones, 5 mm clear on either side.

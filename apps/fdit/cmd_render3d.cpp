@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -169,8 +170,8 @@ void checkOptions(const Render3dOptions& o) {
   if (o.solution && *o.solution == 0) {
     throw UsageError("--solution 0: solutions are numbered from 1 (the first found)");
   }
-  if (o.frame != "scene" && o.frame != "robot") {
-    throw UsageError("--frame '" + o.frame + "': expected scene or robot");
+  if (o.frame != "scene" && o.frame != "robot" && o.frame != "slot") {
+    throw UsageError("--frame '" + o.frame + "': expected scene, robot or slot");
   }
 }
 
@@ -178,7 +179,18 @@ void checkOptions(const Render3dOptions& o) {
 // view (the containers beside the slot, the pallet under the pick).
 Eigen::AlignedBox3d framedBox(const Render3dOptions& o, const viz::ArmFigure& figure) {
   constexpr double kRobotMargin = 0.2;  // metres
+  // Around the placed container, enough of its neighbours to see the gaps on either side.
+  constexpr double kSlotMargin = 0.06;
   if (o.frame == "scene") return figure.focus;
+  if (o.frame == "slot") {
+    if (figure.slot_focus.isEmpty()) {
+      throw UsageError("--frame slot frames the carried box at the goal; this scene carries none");
+    }
+    Eigen::AlignedBox3d box = figure.slot_focus;
+    box.min() -= Eigen::Vector3d::Constant(kSlotMargin);
+    box.max() += Eigen::Vector3d::Constant(kSlotMargin);
+    return box;
+  }
   Eigen::AlignedBox3d box = figure.robot_focus;
   box.min() -= Eigen::Vector3d::Constant(kRobotMargin);
   box.max() += Eigen::Vector3d::Constant(kRobotMargin);
@@ -243,8 +255,13 @@ void runRender3d(const Render3dOptions& o) {
   const viz::ArmFigureSpec spec = figureContent(o, in, notes);
   const auto t0 = std::chrono::steady_clock::now();
   const viz::ArmFigure figure = viz::buildArmFigure(in.scene, spec);
-  const viz::Camera camera = viz::cameraFromSpec(o.camera, framedBox(o, figure),
-                                                 static_cast<double>(size.width) / size.height);
+  // --camera slot frames the slot whatever --frame says; --frame slot with another camera
+  // looks through the same narrow lens.
+  Render3dOptions framing = o;
+  if (o.camera == "slot") framing.frame = "slot";
+  viz::Camera camera = viz::cameraFromSpec(o.camera, framedBox(framing, figure),
+                                           static_cast<double>(size.width) / size.height);
+  if (o.frame == "slot" && o.camera != "slot") camera = viz::narrowed(camera, 10);
   viz::OffscreenView view;
   const viz::RgbImage image = view.render(figure.drawing, camera, size);
   viz::writePng(image, o.out);
@@ -288,12 +305,14 @@ void addRender3dCommand(CLI::App& app) {
                   "to 1 (goal); default 0.5");
   cmd->add_option("--path", o->path_file, "With --scene: a path file as `fdit plan --path` writes");
   cmd->add_option("--camera", o->camera,
-                  "front, side, top, oblique, orbit:AZ,EL[,DIST] (degrees, metres) or "
-                  "look:EX,EY,EZ,TX,TY,TZ")
+                  "front, side, top, oblique, slot (the carried box at the goal seen from behind "
+                  "the shelf, close enough to see its clearance), orbit:AZ,EL[,DIST] (degrees, "
+                  "metres) or look:EX,EY,EZ,TX,TY,TZ")
       ->capture_default_str();
   cmd->add_option("--frame", o->frame,
-                  "What the camera presets frame: scene (all but the floor) or robot (the "
-                  "robot, its ghosts and trail, and 0.2 m around them)")
+                  "What the camera presets frame: scene (all but the floor), robot (the "
+                  "robot, its ghosts and trail, and 0.2 m around them) or slot (the carried box "
+                  "at the goal and 6 cm around it, through a narrow lens)")
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--supersample", o->supersample, "Anti-aliasing: render N times larger, average")

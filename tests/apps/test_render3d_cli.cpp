@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -37,6 +38,26 @@ TEST_F(Render3dCli, DrawsTheGoalWithNoDisplay) {
   EXPECT_EQ(png.width(), 320);
   EXPECT_EQ(png.height(), 240);
   EXPECT_NE(r.output.find("wrote " + out), std::string::npos) << r.output;
+}
+
+TEST_F(Render3dCli, TheSlotCameraShowsTheContainerBetweenTheLargeOnes) {
+  const auto out = file("slot.png");
+  const auto r = runCommand(fditCommand(
+      "render3d --scene scenes/darko-shelf.yaml --config goal --camera slot --size 400x300 "
+      "--out " +
+      out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Seen from behind the shelf, close up: the large blue containers fill both sides, the gray
+  // one the middle, so the 5 mm on either side lie between them in the picture.
+  const viz::test::PngPixels png(out);
+  auto blue = [](const viz::Rgba& c) { return c.b > c.r + 0.2; };
+  auto gray = [](const viz::Rgba& c) { return std::abs(c.b - c.r) < 0.06 && c.r > 0.2; };
+  for (double x : {20.0, 60.0, 340.0, 380.0}) {
+    EXPECT_TRUE(blue(png.at({x, 150}))) << x << ": " << viz::test::describe(png.at({x, 150}));
+  }
+  for (double x : {120.0, 200.0, 280.0}) {
+    EXPECT_TRUE(gray(png.at({x, 150}))) << x << ": " << viz::test::describe(png.at({x, 150}));
+  }
 }
 
 TEST_F(Render3dCli, DrawsAPathFromAPathFile) {

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "fdit/common/usage_error.h"
 #include "fdit/scene/scene_checkers.h"
@@ -110,6 +111,42 @@ TEST(ArmView, PathShowsGhostsAndTheEndEffectorTrail) {
   EXPECT_GT(count(r.image, isMagenta), 40);
   spec.path.clear();
   EXPECT_EQ(count(render(spec, "top").image, isMagenta), 0);
+}
+
+TEST(ArmView, ABodyGetsANewGhostOnlyWhereItHasMovedHalfItsSize) {
+  // The base's 0.7 m box drives 0.6 m along the shelf from start to goal: with 16 ghosts it
+  // used to draw 16 overlapping copies, one smeared block. Now a copy only where it has moved
+  // half its size (the diameter its primitives reach, about 1 m) since the last.
+  const scene::Scene& scene = shelfScene();
+  ArmFigureSpec spec;
+  spec.world = false;
+  spec.ground_grid = false;
+  spec.path = {scene.start, scene.goal};
+  spec.ghosts = 16;
+  const ArmFigure figure = buildArmFigure(scene, spec);
+  std::set<int> base_ghosts, ghosts;
+  for (const DrawItem& item : figure.drawing.items) {
+    if (item.ghost == 0) continue;
+    ghosts.insert(item.ghost);
+    if (item.size.isApprox(Eigen::Vector3d(0.7, 0.56, 0.4))) base_ghosts.insert(item.ghost);
+  }
+  EXPECT_GE(ghosts.size(), 12u);  // the arm, which moves far, has a copy at most ghosts
+  EXPECT_GE(base_ghosts.size(), 1u);
+  EXPECT_LE(base_ghosts.size(), 2u);
+  EXPECT_EQ(*base_ghosts.begin(), 1);  // the first ghost always shows the whole robot
+}
+
+TEST(ArmView, TheSlotFocusIsTheCarriedBoxAtTheGoal) {
+  const ArmFigure figure = buildArmFigure(shelfScene(), {});
+  ASSERT_FALSE(figure.slot_focus.isEmpty());
+  // The 0.30 x 0.20 x 0.147 m container, upright, between the large containers (x from -0.005
+  // to 0.305 m) on shelf board 2 (top at 0.6 m), 30 mm above it.
+  const Eigen::Vector3d size = figure.slot_focus.sizes();
+  EXPECT_NEAR(size.x(), 0.30, 0.01);
+  EXPECT_NEAR(size.z(), 0.147, 0.01);
+  EXPECT_GT(figure.slot_focus.min().x(), -0.005);
+  EXPECT_LT(figure.slot_focus.max().x(), 0.305);
+  EXPECT_NEAR(figure.slot_focus.min().z(), 0.63, 0.01);
 }
 
 TEST(ArmView, PngKeepsThePixels) {

@@ -215,7 +215,7 @@ TEST_F(Render3dTrace, MistakesExitWithCodeTwoAndNoFile) {
       {trace_ + " --config transition --along 1.5", "--along 1.5: expected a fraction"},
       {trace_ + " --config start --along 0.5", "--along is for --config transition"},
       {trace_ + " --config goal --solution 1", "--solution is for --config transition or path"},
-      {trace_ + " --frame world", "--frame 'world': expected scene or robot"},
+      {trace_ + " --frame world", "--frame 'world': expected scene, robot or slot"},
       {trace_ + " --config path --path " + file("p.txt"), "--path is for --scene"},
       {"--config goal " + trace_, "--config goal takes no value, but '" + trace_ + "'"},
       {trace_ + " --scene scenes/darko-shelf.yaml", "either a TRACE or a --scene FILE"},

@@ -140,7 +140,7 @@ TEST_F(GalleryRender3d, RecipeMistakesAreOneMessageAtTheirLine) {
       {"    config: transition\n    along: 2\n", "a.yaml:6:12: expected along from 0"},
       {"    solution: 1\n", "a.yaml:5:15: solution is for config: transition or path"},
       {"    camera: fisheye\n", "a.yaml:5:13: camera: --camera 'fisheye': expected front"},
-      {"    frame: world\n", "a.yaml:5:12: expected frame scene or robot"},
+      {"    frame: world\n", "a.yaml:5:12: expected frame scene, robot or slot"},
       {"    size: 10x10\n", "a.yaml:5:11: size: expected WIDTHxHEIGHT, each 16..8192"},
       {"    supersample: 9\n", "a.yaml:5:18: expected supersample from 1 to 8"},
       {"    ghosts: 5\n", "a.yaml:5:13: ghosts is for config: path"},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "fdit/scene/scene_checkers.h"
@@ -10,6 +11,8 @@ namespace fdit::viz {
 namespace {
 
 constexpr double kGhostAlpha = 0.25;
+// A body's next ghost waits until it has moved this share of its size (ArmFigureSpec::ghosts).
+constexpr double kGhostSpacing = 0.5;
 constexpr double kGhostTint = 0.55;  // how much of the start-to-goal tint a ghost takes
 constexpr double kTrailRadius = 0.006;
 constexpr double kTrailStep = 0.05;  // joint-space length between trail points
@@ -74,6 +77,12 @@ class FigureBuilder {
       }
     }
     for (const Configuration& q : spec_.path) check(q);
+    if (task_.carried) {
+      const robot::LinkPoses at_goal = checker_.linkPoses(scene_.goal.data());
+      robot::Primitive box;
+      box.size = task_.carried->size;
+      figure_.slot_focus = worldBox(box, robot::carriedPose(task_, at_goal));
+    }
     if (spec_.world) addWorld();
     if (spec_.ground_grid) addGround();
     const auto ghosts = evenlySpaced(spec_.path, spec_.ghosts);
@@ -122,11 +131,34 @@ class FigureBuilder {
     figure_.drawing.add(p, at, kGround);
   }
 
+  // Whether ghost copy `ghost` (from 1) of body `body` (a link, or links().size() for the
+  // carried box) at `pose` is far enough from its last drawn copy; notes it when it is.
+  bool ghostMoved(std::size_t body, const Eigen::Isometry3d& pose, double size, int ghost) {
+    if (ghost == 0) return true;  // a solid copy is always drawn
+    if (last_ghost_.size() <= body) last_ghost_.resize(body + 1);
+    std::optional<Eigen::Isometry3d>& last = last_ghost_[body];
+    if (last) {
+      const double turned = Eigen::AngleAxisd(last->linear().transpose() * pose.linear()).angle();
+      const double moved = (pose.translation() - last->translation()).norm() + turned * size / 2;
+      if (moved < kGhostSpacing * size) return false;
+    }
+    last = pose;
+    return true;
+  }
+
+  // A link's size: the diameter of what its visual primitives reach from its frame.
+  static double sizeOf(const robot::Link& link) {
+    double reach = 0;
+    for (const robot::VisualPrimitive& v : link.visual) reach = std::max(reach, v.shape.reach());
+    return 2 * reach;
+  }
+
   void addRobot(const Configuration& q, double alpha, int ghost,
                 const std::vector<robot::Contact>& contacts, const Rgba* tint = nullptr) {
     const robot::LinkPoses poses = checker_.linkPoses(q.data());
     const auto& links = task_.model.links();
     for (std::size_t l = 0; l < links.size(); ++l) {
+      if (!links[l].visual.empty() && !ghostMoved(l, poses[l], sizeOf(links[l]), ghost)) continue;
       const bool red = touches(contacts, {robot::BodyId::Kind::kLink, static_cast<int>(l)});
       for (const robot::VisualPrimitive& v : links[l].visual) {
         Rgba c = red ? palette::kCollision : Rgba{v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]};
@@ -145,6 +177,7 @@ class FigureBuilder {
       if (tint) c = mix(c, *tint, kGhostTint);
       c.a *= alpha;
       const Eigen::Isometry3d at = robot::carriedPose(task_, poses);
+      if (!ghostMoved(links.size(), at, p.size.norm(), ghost)) return;
       figure_.drawing.add(p, at, c, ghost);
       extendRobotFocus(p, at, ghost);
     }
@@ -187,6 +220,7 @@ class FigureBuilder {
   robot::RobotChecker checker_;
   const robot::RobotTask& task_;
   ArmFigure figure_;
+  std::vector<std::optional<Eigen::Isometry3d>> last_ghost_;  // by body: its last ghost's pose
 };
 
 }  // namespace

@@ -14,7 +14,10 @@ using Configuration = std::vector<double>;
 struct ArmFigureSpec {
   std::vector<Configuration> solid;  // drawn opaque; colliding bodies red (highlight_collisions)
   std::vector<Configuration> path;   // a path: translucent ghosts along it, end-effector trail
-  int ghosts = 20;                   // evenly spaced along `path`, both ends included
+  // Evenly spaced along `path`, both ends included. A body's ghost is drawn only where it has
+  // moved at least half its own size since its last ghost (the first always is), so a slowly
+  // driving base leaves a few readable copies, not one smeared block.
+  int ghosts = 20;
   bool highlight_collisions = true;
   bool ground_grid = true;
   bool world = true;  // the scene's boxes (off: the robot alone)
@@ -22,8 +25,11 @@ struct ArmFigureSpec {
 
 struct ArmFigure {
   DrawList drawing;
-  Eigen::AlignedBox3d focus;             // what camera presets frame: all but the floor
-  Eigen::AlignedBox3d robot_focus;       // the robot alone: its solid copies, ghosts and trail
+  Eigen::AlignedBox3d focus;        // what camera presets frame: all but the floor
+  Eigen::AlignedBox3d robot_focus;  // the robot alone: its solid copies, ghosts and trail
+  // The carried box where the scene's goal holds it (empty without a carried box): what
+  // --frame slot frames, so the clearance around it shows.
+  Eigen::AlignedBox3d slot_focus;
   std::vector<robot::Contact> contacts;  // colliding pairs of the solid configurations
 };
 

@@ -112,12 +112,20 @@ Camera orbitCamera(const Eigen::Vector3d& target, double azimuth_deg, double ele
   return c;
 }
 
+Camera narrowed(Camera c, double fov_y_deg) {
+  const double stretch = std::tan(0.5 * c.fov_y_deg * kDeg) / std::tan(0.5 * fov_y_deg * kDeg);
+  c.eye = c.target + stretch * (c.eye - c.target);
+  c.fov_y_deg = fov_y_deg;
+  return c;
+}
+
 Camera cameraFromSpec(const std::string& spec, const Eigen::AlignedBox3d& focus, double aspect) {
   // The scene's front is -y (the robot stands between it and the shelf), its side +x.
   if (spec == "front") return orbitFraming(focus, -90, 12, aspect);
   if (spec == "side") return orbitFraming(focus, 0, 12, aspect);
   if (spec == "top") return orbitFraming(focus, -90, 90, aspect);
   if (spec == "oblique") return orbitFraming(focus, -62, 24, aspect);
+  if (spec == "slot") return narrowed(orbitFraming(focus, 90, 8, aspect), 10);
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   if (colon != std::string::npos && kind == "orbit") {
@@ -142,7 +150,7 @@ Camera cameraFromSpec(const std::string& spec, const Eigen::AlignedBox3d& focus,
     return c;
   }
   throw UsageError("--camera '" + spec +
-                   "': expected front, side, top, oblique, orbit:AZ,EL[,DIST] or "
+                   "': expected front, side, top, oblique, slot, orbit:AZ,EL[,DIST] or "
                    "look:EX,EY,EZ,TX,TY,TZ");
 }
 

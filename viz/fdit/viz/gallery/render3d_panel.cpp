@@ -151,7 +151,9 @@ std::unique_ptr<Panel> parseRender3dPanel(const PanelSource& p) {
   }
   if (const YAML::Node* n = p.get("frame")) {
     const std::string frame = y.text(*n, "frame");
-    if (frame != "scene" && frame != "robot") y.fail(*n, "expected frame scene or robot");
+    if (frame != "scene" && frame != "robot" && frame != "slot") {
+      y.fail(*n, "expected frame scene, robot or slot");
+    }
     options.insert(options.end(), {"--frame", frame});
   }
   if (const YAML::Node* n = p.get("size")) {
