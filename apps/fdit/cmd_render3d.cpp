@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/scene_checkers.h"
@@ -248,6 +250,11 @@ void runRender3d(const Render3dOptions& o) {
   }
   size.supersample = o.supersample;
   const Inputs in = loadInputs(o);
+  std::vector<NamedFile> inputs{{"the input trace", o.trace}, {"the --path file", o.path_file}};
+  for (std::size_t i = 0; i < in.scene.files.size(); ++i) {
+    inputs.push_back({i == 0 ? "the --scene file" : "the URDF the scene reads", in.scene.files[i]});
+  }
+  refuseOutputsOverInputs({{"--out", o.out}}, inputs);
   if (in.trace) {
     for (const std::string& w : in.trace->warnings()) std::cerr << "fdit: warning: " << w << "\n";
   }
@@ -299,7 +306,9 @@ void addRender3dCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--solution", o->solution,
                   "Which of the trace's solutions gives the path: 1 the first, ... (default: "
-                  "the last)");
+                  "the last)")
+      ->check(cli::wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));  // 0: checkOptions
+  // --along is checked in checkOptions, which also refuses NaN.
   cmd->add_option("--along", o->along,
                   "Where the transition lies along the path by joint-space length, 0 (start) "
                   "to 1 (goal); default 0.5");
@@ -316,10 +325,10 @@ void addRender3dCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--supersample", o->supersample, "Anti-aliasing: render N times larger, average")
-      ->check(CLI::Range(1, 8))
+      ->check(cli::wholeNumber(1, 8))
       ->capture_default_str();
   cmd->add_option("--ghosts", o->ghosts, "Translucent copies along the path (--config path)")
-      ->check(CLI::Range(2, 200))
+      ->check(cli::wholeNumber(2, 200))
       ->capture_default_str();
   cmd->add_flag("--no-highlight", o->no_highlight, "Do not draw colliding bodies red");
   cmd->add_flag("--no-grid", o->no_grid, "Leave out the ground grid");

@@ -57,6 +57,7 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_TRUE(j["t_init"].is_number());
   EXPECT_TRUE(j["c_init"].is_number());
   EXPECT_TRUE(j["c_final"].is_number());
+  EXPECT_EQ(j["parameters"]["range"].type(), nlohmann::json::value_t::string);  // every one
   std::ifstream in(path);
   std::string first;
   std::getline(in, first);
@@ -98,6 +99,11 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
     EXPECT_GT(s[i][0].get<double>(), s[i - 1][0].get<double>());  // later
     EXPECT_LT(s[i][1].get<double>(), s[i - 1][1].get<double>());  // and better
   }
+  // The planner's own counters are numbers, its parameters every value it ran with.
+  EXPECT_TRUE(j["progress"]["batches"].is_number_integer()) << j["progress"];
+  EXPECT_NEAR(j["progress"]["best cost"].get<double>(), j["c_final"].get<double>(), 1e-6);
+  EXPECT_EQ(j["parameters"]["neighbours"], "elliptical");
+  EXPECT_EQ(j["parameters"]["samples_per_batch"], "200");
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
@@ -174,7 +180,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"bad_parameter_value",
                "plan --scene scenes/dw-r4.yaml --planner bitstar --set samples_per_batch=many "
                "--path OUT",
-               "refused samples_per_batch=many"},
+               "samples_per_batch: expected a whole number from 1 to 1000000, got 'many'"},
+        BadRun{"baseline_nan_real",
+               "plan --scene scenes/dw-r4.yaml --planner bitstar --set rewire_factor=nan "
+               "--path OUT",
+               "rewire_factor: expected a number in [1, 3], got 'nan'"},
+        BadRun{"baseline_flag_two",
+               "plan --scene scenes/dw-r4.yaml --planner aitstar --set use_k_nearest=2 --path OUT",
+               "use_k_nearest: expected 1, 0, true or false, got '2'"},
+        BadRun{"baseline_negative_count",
+               "plan --scene scenes/dw-r4.yaml --planner abitstar --set samples_per_batch=-5 "
+               "--path OUT",
+               "samples_per_batch: expected a whole number from 1 to 1000000, got '-5'"},
+        BadRun{"baseline_real_range",
+               "plan --scene scenes/dw-r4.yaml --planner informed-rrtstar --set goal_bias=1.5 "
+               "--path OUT",
+               "goal_bias: expected a number in [0, 1], got '1.5'"},
+        BadRun{"time_nan", "plan --scene scenes/dw-r4.yaml --time nan --path OUT",
+               "--time: expected a number in (0, 1e+06], got 'nan'"},
+        BadRun{"seed_zero", "plan --scene scenes/dw-r4.yaml --seed 0 --path OUT",
+               "--seed: expected a whole number from 1 to 4294967295, got '0'"},
+        BadRun{"batches_real", "plan --scene scenes/dw-r4.yaml --batches 1e3 --path OUT",
+               "--batches: expected a whole number"},
+        BadRun{"range_in_short_words", "plan --scene scenes/dw-r4.yaml --instance -1 --path OUT",
+               "--instance: expected a whole number from 1 to 2147483647, got '-1'"},
+        BadRun{"query_negative", "trace query BAD --query -1",
+               "--query: expected a whole number from 0 to 18446744073709551615, got '-1'"},
         BadRun{"negative_count",
                "plan --scene scenes/dw-r4.yaml --planner fdit --set max_steps=-1 --path OUT",
                "max_steps: expected a whole number from 0 to 100, got '-1'"},
@@ -198,7 +229,14 @@ INSTANTIATE_TEST_SUITE_P(
                "--set expects name=value"},
         BadRun{"bad_instance", "plan --scene scenes/rr-r4.yaml --instance 12 --path OUT",
                "outside this scene's instances 1..10"},
-        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"}),
+        BadRun{"check_bad_scene", "scene check BAD", "bad.yaml:4:"},
+        // bench builds every planner spec before its first run.
+        BadRun{"bench_unknown_planner",
+               "bench --scene scenes/dw-r4.yaml --planner eit --planner xx --out OUT",
+               "planner spec 'xx': unknown planner 'xx'"},
+        BadRun{"bench_unknown_parameter",
+               "bench --scene scenes/dw-r4.yaml --planner k=fdit:force=0,colour=red --out OUT",
+               "planner spec 'k': unknown parameter 'colour'"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST_F(Cli, SceneCheckSummarisesAScene) {
