@@ -180,9 +180,11 @@ void runPlan(const PlanOptions& o) {
   }
   r.planner = o.planner;
   if (path_file) {
-    if (!r.solved)
-      throw std::runtime_error("no exact solution, so no path for --path " + o.path_out);
-    writePath(*path_file, r);
+    if (r.solved) {
+      writePath(*path_file, r);
+    } else {
+      path_file.reset();  // no path: the temporary goes, a file already at that name stays
+    }
   }
   if (o.json) {
     nlohmann::json j = {{"planner", r.planner},
@@ -215,6 +217,12 @@ void runPlan(const PlanOptions& o) {
   } else {
     printHuman(*scene, r, time_limit);
   }
+  if (!o.path_out.empty() && !r.solved) {
+    // The run itself went fine and its result is above; only the path asked for is missing.
+    std::cout.flush();
+    std::cerr << "fdit: no solution, so no path was written to " << o.path_out << "\n";
+    throw CLI::RuntimeError(1);
+  }
 }
 
 }  // namespace
@@ -241,7 +249,9 @@ void addPlanCommand(CLI::App& app) {
       ->check(wholeNumber(1, std::numeric_limits<std::uint32_t>::max()))
       ->capture_default_str();
   cmd->add_option("--set", o->sets, "Planner parameter name=value (repeatable; see --list-params)");
-  cmd->add_option("--path", o->path_out, "Write the solution path, one waypoint per line");
+  cmd->add_option("--path", o->path_out,
+                  "Write the solution path, one waypoint per line; a run without a solution "
+                  "writes none and exits 1 after its result");
   cmd->add_flag("--json", o->json, "Print one JSON line instead of the table");
   cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
   cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");

@@ -37,8 +37,8 @@ class Render3dPanel final : public Panel {
   Render3dPanel(std::string stem, Render3dSettings settings)
       : stem_(std::move(stem)), s_(std::move(settings)) {}
 
-  std::vector<std::vector<std::string>> commands(const RunFiles& run,
-                                                 const std::string& dir) const override {
+  std::vector<std::vector<std::string>> commands(const RunFiles& run, const std::string& dir,
+                                                 const FigureScale&) const override {
     std::vector<std::string> args = {"render3d", run.trace};
     args.insert(args.end(), s_.options.begin(), s_.options.end());
     args.insert(args.end(), {"--out", files(dir)[0]});
@@ -151,7 +151,9 @@ std::unique_ptr<Panel> parseRender3dPanel(const PanelSource& p) {
   }
   if (const YAML::Node* n = p.get("frame")) {
     const std::string frame = y.text(*n, "frame");
-    if (frame != "scene" && frame != "robot") y.fail(*n, "expected frame scene or robot");
+    if (frame != "scene" && frame != "robot" && frame != "slot") {
+      y.fail(*n, "expected frame scene, robot or slot");
+    }
     options.insert(options.end(), {"--frame", frame});
   }
   if (const YAML::Node* n = p.get("size")) {
