@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,9 +19,24 @@ struct PlannerSpec {
 // Throws UsageError naming the spec when it cannot be read.
 PlannerSpec parsePlannerSpec(const std::string& spec);
 
-// One planning run's outcome as `fdit plan --json` reports it.
+// Where and with what a run was made.
+struct Provenance {
+  std::string fdit_version, fdit_commit, ompl_version;
+  std::string host, cpu;  // host name, CPU model
+};
+
+// How a run's process ended, as a runs file records it.
+namespace run_status {
+inline constexpr const char* kOk = "ok";            // it printed its result
+inline constexpr const char* kFailed = "failed";    // a non-zero exit code, or no result
+inline constexpr const char* kCrashed = "crashed";  // a signal of its own (SIGSEGV, SIGABRT, …)
+inline constexpr const char* kKilled = "killed";    // a signal from outside (SIGKILL, SIGTERM)
+inline constexpr const char* kTimeout = "timeout";  // still running at its limit plus the margin
+}  // namespace run_status
+
+// One planning run's outcome as `fdit plan --json` reports it, with what a campaign adds.
 struct BenchRun {
-  std::string problem;  // scene name
+  std::string problem;  // the campaign's problem name (the scene's, unless it renamed it)
   std::string planner;  // spec label
   int instance = 0;
   unsigned seed = 0;
@@ -27,6 +44,26 @@ struct BenchRun {
   std::optional<double> t_init, c_init, c_final;
   double time_limit = 0;
   std::vector<std::pair<double, double>> solutions;  // (seconds, cost) improvements, if recorded
+
+  // Written by campaigns; older files have none of it (status then reads "ok").
+  std::string status = run_status::kOk;
+  std::string exit;          // how the process ended ("exit code 0", "killed by SIGKILL", …)
+  std::string planner_name;  // the planner the label stands for
+  std::string campaign, campaign_id;
+  std::optional<std::size_t> index;  // in the campaign's run list
+  std::size_t campaign_runs = 0;     // the list's length
+  int run = 0;                       // 1-based run number
+  unsigned batches = 0;
+  double seconds = 0;  // its process, start to end
+  std::uint64_t states = 0, state_checks = 0, motion_checks = 0;
+  std::vector<std::pair<std::string, std::string>> overrides;   // the spec's, in order
+  std::vector<std::pair<std::string, std::string>> parameters;  // every value it ran with
+  std::vector<std::pair<std::string, double>> progress;  // the planner's counters, at the end
+  double cost_interval = 0;   // the best cost at cost_interval, 2 cost_interval, …:
+  std::vector<double> costs;  // +inf before the first solution
+  Provenance provenance;
+  std::string date;  // its start, UTC, ISO 8601
+  std::string line;  // the JSON line it was read from
 };
 
 struct BenchRow {

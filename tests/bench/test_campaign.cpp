@@ -1,0 +1,270 @@
+// Campaign files, the run list and its shards, run rows and runs files: reading, resuming
+// after a cut, merging shards.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "fdit/bench/bench_record.h"
+#include "fdit/bench/campaign.h"
+#include "fdit/bench/campaign_runner.h"
+#include "fdit/bench/runs_file.h"
+#include "fdit/common/input_error.h"
+#include "fdit/common/usage_error.h"
+
+namespace fdit {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CampaignTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fdit-campaign-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // A campaign file whose scene paths point into the source tree.
+  std::string campaign(const std::string& body) { return write("c.yaml", "name: test\n" + body); }
+  static std::string scene(const std::string& name) {
+    return std::string(FDIT_SOURCE_DIR) + "/scenes/" + name + ".yaml";
+  }
+
+  // The InputError a campaign file gives, as "line:column: message".
+  std::string error(const std::string& body) {
+    try {
+      bench::loadCampaignFile(campaign(body));
+    } catch (const InputError& e) {
+      return std::to_string(e.where().line) + ":" + std::to_string(e.where().column) + ": " +
+             e.message();
+    }
+    return "(read)";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CampaignTest, ReadsProblemsPlannersAndRunCounts) {
+  const auto c = bench::loadCampaignFile(
+      campaign("runs: 4\ntime_scale: 0.5\nbatches: 3\nproblems:\n  - " + scene("dw-r4") +
+               "\n  - {scene: " + scene("rr-r4") +
+               ", name: rr4, time_limit: 2, runs: 2}\n"
+               "planners:\n  - eit\n  - fdit-r=fdit:use_k_nearest=0\n"
+               "  - {label: off, planner: fdit, parameters: {force: 0, max_steps: 0}, runs: 3}\n"));
+  ASSERT_EQ(c.problems.size(), 2u);
+  EXPECT_EQ(c.problems[0].name, "dw-r4");
+  EXPECT_DOUBLE_EQ(c.problems[0].time_limit, 0.15);  // the scene's 0.3 s, scaled
+  EXPECT_EQ(c.problems[1].name, "rr4");
+  EXPECT_DOUBLE_EQ(c.problems[1].time_limit, 1.0);
+  EXPECT_EQ(c.problems[1].instance_count, 10);
+  ASSERT_EQ(c.planners.size(), 3u);
+  EXPECT_EQ(c.planners[1].spec.label, "fdit-r");
+  EXPECT_EQ(c.planners[2].spec.parameters,
+            (std::vector<std::pair<std::string, std::string>>{{"force", "0"}, {"max_steps", "0"}}));
+  EXPECT_EQ(c.batches, 3u);
+  // A problem's count beats a planner's, which beats the campaign's.
+  EXPECT_EQ(c.runsOf(0, 0), 4);
+  EXPECT_EQ(c.runsOf(0, 2), 3);
+  EXPECT_EQ(c.runsOf(1, 2), 2);
+}
+
+TEST_F(CampaignTest, MistakesNameTheLine) {
+  const std::string problems = "problems: [" + scene("dw-r4") + "]\n";
+  EXPECT_EQ(error(problems + "planners: [eit]\ncolour: red\n").substr(0, 2), "4:");
+  EXPECT_NE(error(problems + "planners: [eit]\ncolour: red\n").find("unknown key 'colour'"),
+            std::string::npos);
+  EXPECT_EQ(error(problems + "planners:\n  - eit\n  - eit\n"),
+            "5:5: a second planner labelled eit; give it a label");
+  EXPECT_EQ(error(problems + "planners:\n  - {planner: eit, runs: 0}\n"),
+            "4:26: expected runs from 1 to 1000000");
+  EXPECT_NE(error(problems + "planners:\n  - 'x=eit:force'\n").find("4:5: planner spec"),
+            std::string::npos);
+  EXPECT_NE(error("problems: [nowhere.yaml]\nplanners: [eit]\n").find("no scene file"),
+            std::string::npos);
+  EXPECT_NE(error("planners: [eit]\n").find("missing 'problems'"), std::string::npos);
+  EXPECT_EQ(error(problems + "planners: [eit]\nreport: {baselines: [eik]}\n"),
+            "4:22: no planner labelled 'eik' in this campaign");
+}
+
+TEST_F(CampaignTest, TheRunListIsRunMajorAndShardsPartitionIt) {
+  const auto c = bench::campaignOf(
+      {scene("dw-r4"), scene("rr-r4")},
+      {bench::parsePlannerSpec("eit"), bench::parsePlannerSpec("fdit")}, 3, 1.0, 0);
+  const auto runs = bench::runList(c);
+  ASSERT_EQ(runs.size(), 12u);
+  // Run 1 of every cell first: dw-r4/eit, dw-r4/fdit, rr-r4/eit, rr-r4/fdit, then run 2 …
+  EXPECT_EQ(runs[0].problem, 0u);
+  EXPECT_EQ(runs[1].planner, 1u);
+  EXPECT_EQ(runs[2].problem, 1u);
+  EXPECT_EQ(runs[4].run, 2);
+  EXPECT_EQ(runs[4].seed, 2u);
+  EXPECT_EQ(runs[6].instance, 2);  // RR cycles its instances
+  EXPECT_EQ(runs[4].instance, 0);  // DW has none
+  for (const auto& r : runs) EXPECT_EQ(r.of, 12u);
+
+  std::multiset<std::size_t> covered;
+  for (std::size_t i = 1; i <= 5; ++i) {
+    const bench::Shard s = bench::parseShard(std::to_string(i) + "/5");
+    for (const auto& r : runs) {
+      if (s.contains(r.index)) covered.insert(r.index);
+    }
+  }
+  EXPECT_EQ(covered.size(), runs.size());  // each run in exactly one shard
+  EXPECT_EQ(std::set<std::size_t>(covered.begin(), covered.end()).size(), runs.size());
+  EXPECT_THROW(bench::parseShard("0/3"), UsageError);
+  EXPECT_THROW(bench::parseShard("4/3"), UsageError);
+  EXPECT_THROW(bench::parseShard("2"), UsageError);
+}
+
+TEST_F(CampaignTest, TheIdFollowsWhatDecidesTheRuns) {
+  const auto specs = std::vector<bench::PlannerSpec>{bench::parsePlannerSpec("eit")};
+  const auto a = bench::campaignOf({scene("dw-r4")}, specs, 3, 1.0, 0);
+  EXPECT_EQ(a.id(), bench::campaignOf({scene("dw-r4")}, specs, 3, 1.0, 0).id());
+  EXPECT_NE(a.id(), bench::campaignOf({scene("dw-r4")}, specs, 4, 1.0, 0).id());
+  EXPECT_NE(a.id(), bench::campaignOf({scene("dw-r4")}, specs, 3, 0.5, 0).id());
+  EXPECT_NE(a.id(), bench::campaignOf({scene("dw-r4")}, specs, 3, 1.0, 2).id());
+  const auto b = bench::campaignOf({scene("dw-r4")},
+                                   {bench::parsePlannerSpec("eit:use_k_nearest=0")}, 3, 1.0, 0);
+  EXPECT_NE(a.id(), b.id());
+}
+
+TEST_F(CampaignTest, ARowCarriesTheCampaignTheRunAndItsCostOverTime) {
+  auto c = bench::campaignOf({scene("dw-r4")}, {bench::parsePlannerSpec("r=eit:use_k_nearest=0")},
+                             2, 1.0, 0);
+  c.progress_interval = 0.1;
+  const auto run = bench::runList(c)[1];
+  bench::RunOutcome ok;
+  ok.exit = "exit code 0";
+  ok.seconds = 0.4;
+  ok.date = "2024-01-02T03:04:05Z";
+  const bench::Provenance where{"0.1.0", "abc", "1.5.2", "host", "cpu"};
+  const std::string plan =
+      R"({"planner":"eit","scene":"dw-r4","seed":2,"solved":true,"t_init":0.15,"c_init":3,)"
+      R"("c_final":2,"solutions":[[0.15,3],[0.25,2]],"states":10,"progress":{"batches":4}})";
+  const bench::BenchRun r = bench::benchRunFromJson(bench::campaignRow(c, run, ok, where, plan));
+  EXPECT_EQ(r.campaign_id, c.id());
+  EXPECT_EQ(r.index, 1u);
+  EXPECT_EQ(r.campaign_runs, 2u);
+  EXPECT_EQ(r.planner, "r");
+  EXPECT_EQ(r.planner_name, "eit");
+  EXPECT_EQ(r.overrides,
+            (std::vector<std::pair<std::string, std::string>>{{"use_k_nearest", "0"}}));
+  EXPECT_EQ(r.run, 2);
+  EXPECT_EQ(r.status, "ok");
+  EXPECT_EQ(r.c_final, 2.0);
+  EXPECT_EQ(r.states, 10u);
+  EXPECT_EQ(r.progress, (std::vector<std::pair<std::string, double>>{{"batches", 4}}));
+  EXPECT_EQ(r.provenance.ompl_version, "1.5.2");
+  EXPECT_EQ(r.date, "2024-01-02T03:04:05Z");
+  // 0.1, 0.2, 0.3: none yet, 3, 2.
+  EXPECT_EQ(r.cost_interval, 0.1);
+  ASSERT_EQ(r.costs.size(), 3u);
+  EXPECT_TRUE(std::isinf(r.costs[0]));
+  EXPECT_EQ(r.costs[1], 3);
+  EXPECT_EQ(r.costs[2], 2);
+
+  // A run that printed nothing has its status, and no result.
+  bench::RunOutcome killed = ok;
+  killed.status = bench::run_status::kKilled;
+  killed.exit = "killed by SIGKILL";
+  killed.error = "partial output";
+  const auto line = bench::campaignRow(c, run, killed, where, "");
+  const bench::BenchRun k = bench::benchRunFromJson(line);
+  EXPECT_EQ(k.status, "killed");
+  EXPECT_FALSE(k.solved);
+  EXPECT_FALSE(k.c_init);
+  EXPECT_EQ(nlohmann::json::parse(line)["error"], "partial output");
+}
+
+TEST_F(CampaignTest, ResumingDropsALineAPowerCutLeftHalfWritten) {
+  const std::string path = (dir_ / "runs.jsonl").string();
+  const std::string whole =
+      R"({"scene":"a","planner":"p","seed":1,"solved":false,"t_init":null,"c_init":null,)"
+      R"("c_final":null})";
+  {
+    bench::RunsAppender out(path);
+    out.append(whole);
+  }
+  std::ofstream(path, std::ios::app) << R"({"scene":"a","planner":"p","se)";  // cut here
+  const auto plain = bench::readRunsFile(path, false);
+  EXPECT_EQ(plain.runs.size(), 1u);
+  EXPECT_GT(plain.dropped_bytes, 0u);
+  EXPECT_GT(fs::file_size(path), whole.size() + 1);  // reading alone changes nothing
+  const auto repaired = bench::readRunsFile(path, true);
+  EXPECT_EQ(repaired.runs.size(), 1u);
+  EXPECT_EQ(fs::file_size(path), whole.size() + 1);  // appending can go on from here
+  {
+    bench::RunsAppender out(path);
+    out.append(whole);
+  }
+  EXPECT_EQ(bench::readRunsFile(path, true).runs.size(), 2u);
+  // A damaged line that is not the last is an error with its line.
+  write("bad.jsonl", whole + "\n{oops\n" + whole + "\n");
+  try {
+    bench::readRunsFile((dir_ / "bad.jsonl").string(), true);
+    FAIL() << "read a damaged file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2);
+  }
+}
+
+TEST_F(CampaignTest, MergingJoinsShardsAndRejectsOverlapsAndOtherCampaigns) {
+  const auto c = bench::campaignOf({scene("dw-r4")}, {bench::parsePlannerSpec("eit")}, 4, 1.0, 0);
+  const auto other =
+      bench::campaignOf({scene("dw-r4")}, {bench::parsePlannerSpec("fdit")}, 4, 1.0, 0);
+  const auto runs = bench::runList(c);
+  bench::RunOutcome end;
+  const bench::Provenance where;
+  auto row = [&](const bench::Campaign& campaign, std::size_t i) {
+    return bench::campaignRow(campaign, bench::runList(campaign)[i], end, where,
+                              R"({"solved":false,"t_init":null,"c_init":null,"c_final":null,)"
+                              R"("solutions":[]})");
+  };
+  const std::string a = write("a.jsonl", row(c, 2) + "\n" + row(c, 0) + "\n");
+  const std::string b = write("b.jsonl", row(c, 1) + "\n");
+  const auto merged = bench::mergeRunsFiles({a, b});
+  ASSERT_EQ(merged.runs.size(), 3u);
+  EXPECT_EQ(*merged.runs[0].index, 0u);  // in run-list order
+  EXPECT_EQ(*merged.runs[2].index, 2u);
+  EXPECT_EQ(merged.expected, 4u);
+  EXPECT_EQ(merged.missing, std::vector<std::size_t>{3});
+
+  const std::string overlap = write("o.jsonl", row(c, 3) + "\n" + row(c, 0) + "\n");
+  try {
+    bench::mergeRunsFiles({a, overlap});
+    FAIL() << "merged overlapping shards";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, overlap);
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(e.message().find("is also run 2 of " + a), std::string::npos) << e.message();
+  }
+  const std::string foreign = write("f.jsonl", row(other, 1) + "\n");
+  try {
+    bench::mergeRunsFiles({a, foreign});
+    FAIL() << "merged two campaigns";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, foreign);
+    EXPECT_NE(e.message().find("but " + a + " holds campaign"), std::string::npos) << e.message();
+  }
+}
+
+TEST(CampaignProgress, TheLineSaysHowFarAndHowLong) {
+  EXPECT_EQ(bench::progressText(5, 20, 1, 75, 225, 10),
+            "[##--------]  25 %  5/20 runs  1 failed  1:15 gone  ETA 3:45");
+  EXPECT_EQ(bench::progressText(20, 20, 0, 3725, 0, 0), "100 %  20/20 runs  1:02:05 gone  done");
+}
+
+}  // namespace
+}  // namespace fdit
