@@ -1,79 +1,51 @@
+#include <ompl/config.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/benchmark.h"
+#include "fdit/bench/campaign.h"
+#include "fdit/bench/campaign_runner.h"
+#include "fdit/bench/machine.h"
+#include "fdit/bench/runs_file.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/planners/registry.h"
-#include "fdit/process/child_process.h"
 #include "fdit/process/self_executable.h"
-#include "fdit/process/shell_quote.h"
 #include "fdit/run/ompl_problem.h"
 #include "fdit/scene/scene_file.h"
+#include "fdit/trace/header.h"
 #include "fdit/viz/plots/bench_figure.h"
 
 namespace fdit::cli {
 namespace {
 
 struct BenchOptions {
+  std::string campaign;  // a campaign file
   std::vector<std::string> scenes;
-  std::vector<std::string> planners{"eit", "fdit"};
-  int runs = 20;
+  std::vector<std::string> planners;
+  int runs = 0;           // 0: the campaign's (20 for --scene)
+  double time_scale = 0;  // 0: the campaign's (1 for --scene)
+  unsigned batches = 0;
   int jobs = 2;
-  double time_scale = 1.0;
   std::string out;
+  bool resume = false;
+  std::string shard;
+  std::string progress = "auto";
   std::string table;
-  std::string from;   // read the runs from this --out file instead of running them
-  std::string plots;  // folder for one Fig. 6 plot per problem
+  std::vector<std::string> from;  // read the runs from these files instead of running them
+  std::string plots;              // folder for one Fig. 6 plot per problem
 };
 
-struct Job {
-  std::string problem;
-  bench::PlannerSpec planner;
-  std::string scene_file;
-  int instance;
-  unsigned seed;
-  double time;
+struct MergeOptions {
+  std::vector<std::string> files;
+  std::string out, table, plots;
 };
-
-// Each run is its own `fdit plan` process: OMPL seeds its generators once per process, so
-// that is what makes a run's seed mean the same thing as on the command line.
-process::Command planCommand(const std::string& exe, const Job& j) {
-  process::Command c;
-  c.argv = {exe, "plan", "--json", "--scene", j.scene_file, "--planner", j.planner.planner};
-  c.argv.insert(c.argv.end(), {"--seed", std::to_string(j.seed), "--time", std::to_string(j.time)});
-  if (j.instance) c.argv.insert(c.argv.end(), {"--instance", std::to_string(j.instance)});
-  for (const auto& [k, v] : j.planner.parameters) {
-    c.argv.insert(c.argv.end(), {"--set", k + "=" + v});
-  }
-  // The planner stops itself at --time, but only between batches, and before it come loading
-  // the scene and its robot and after it the JSON, all on a machine busy with --jobs runs. 30 s
-  // more is far beyond what any of that takes, so only a run that hangs is stopped by it.
-  c.timeout = j.time + 30;
-  return c;
-}
-
-// The run's JSON line, the last one it printed (OMPL may have warned before it). Throws,
-// naming the command and how it ended, when the run failed or printed no result.
-std::string resultLine(const process::Command& c, const process::Result& r) {
-  const std::string cmd = process::shellLine(c.argv);
-  if (!r.ok()) {
-    throw std::runtime_error("run failed (" + r.describe() + "): " + cmd + "\n" + r.output);
-  }
-  std::string out = r.output;
-  while (!out.empty() && out.back() == '\n') out.pop_back();
-  const auto start = out.rfind('\n') + 1;  // npos + 1 == 0: a single line
-  if (out.compare(start, 1, "{") != 0) {
-    throw std::runtime_error("no result from: " + cmd + "\n" + out);
-  }
-  return out.substr(start);
-}
 
 // One plot per problem (PNG and SVG), from the runs' solution histories.
 void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir) {
@@ -114,81 +86,123 @@ void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir
   }
 }
 
-void report(const std::vector<bench::BenchRun>& runs, const BenchOptions& o) {
+// The table (stdout and --table), a line on runs that did not end well, and the plots.
+void report(const std::vector<bench::BenchRun>& runs, const std::string& table_file,
+            const std::string& plots) {
   const std::string table = bench::benchTable(bench::summarise(runs));
   std::cout << table;
-  if (!o.table.empty()) {
-    OutputFile t(o.table);
+  std::map<std::string, int> statuses;
+  for (const bench::BenchRun& r : runs) {
+    if (r.status != bench::run_status::kOk) ++statuses[r.status];
+  }
+  if (!statuses.empty()) {
+    std::string line;
+    for (const auto& [status, n] : statuses) {
+      line += (line.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+    }
+    std::cout << "\nRuns that did not end with a result (counted as unsolved): " << line << "\n";
+  }
+  if (!table_file.empty()) {
+    OutputFile t(table_file);
     t.stream() << table;
     t.commit();
   }
-  if (!o.plots.empty()) writePlots(runs, o.plots);
+  if (!plots.empty()) writePlots(runs, plots);
+}
+
+bench::Provenance provenance() {
+  // Debian's OMPL 1.5.2 defines OMPL_VERSION as ""; its parts are right.
+  const std::string ompl = std::to_string(OMPL_MAJOR_VERSION) + "." +
+                           std::to_string(OMPL_MINOR_VERSION) + "." +
+                           std::to_string(OMPL_PATCH_VERSION);
+  return {FDIT_VERSION, trace::gitCommit(), ompl, bench::hostName(), bench::cpuModel()};
+}
+
+// Every spec is built once, on the first problem's scene, so that an unknown planner or
+// parameter is one error before anything runs, not a failed run.
+void checkPlanners(const bench::Campaign& c) {
+  auto first =
+      std::make_shared<const scene::Scene>(scene::loadSceneFile(c.problems.front().scene_file));
+  const run::OmplProblem problem = run::makeOmplProblem(first);
+  for (const bench::PlannerEntry& e : c.planners) {
+    try {
+      planners::makeConfiguredPlanner(e.spec.planner, problem.si, e.spec.parameters, c.batches);
+    } catch (const UsageError& error) {
+      throw UsageError("planner spec '" + e.spec.label + "': " + error.what());
+    }
+  }
+}
+
+bench::Campaign campaignOf(const BenchOptions& o) {
+  if (!o.campaign.empty()) {
+    if (!o.scenes.empty() || !o.planners.empty()) {
+      throw UsageError(
+          "a campaign file names its problems and planners; it takes no --scene, "
+          "--paper or --planner");
+    }
+    return bench::loadCampaignFile(o.campaign, {o.runs, o.time_scale, o.batches});
+  }
+  if (o.scenes.empty()) {
+    throw UsageError(
+        "fdit bench needs a campaign file, at least one --scene (or --paper), or --from FILE");
+  }
+  std::vector<bench::PlannerSpec> specs;
+  for (const auto& p : o.planners.empty() ? std::vector<std::string>{"eit", "fdit"} : o.planners) {
+    specs.push_back(bench::parsePlannerSpec(p));
+  }
+  return bench::campaignOf(o.scenes, specs, o.runs > 0 ? o.runs : 20,
+                           o.time_scale > 0 ? o.time_scale : 1.0, o.batches);
 }
 
 void runBench(const BenchOptions& o) {
   if (!o.from.empty()) {
-    if (!o.scenes.empty() || !o.out.empty()) {
-      throw UsageError("--from reads runs already made; it takes no --scene, --paper or --out");
+    if (!o.campaign.empty() || !o.scenes.empty() || !o.out.empty() || o.resume) {
+      throw UsageError(
+          "--from reads runs already made; it takes no campaign, --scene, --paper, "
+          "--out or --resume");
     }
-    return report(bench::readBenchRuns(o.from), o);
+    const bench::MergedRuns merged = bench::mergeRunsFiles(o.from);
+    return report(merged.runs, o.table, o.plots);
   }
-  if (o.scenes.empty()) {
-    throw UsageError("fdit bench needs at least one --scene (or --paper), or --from FILE");
-  }
-  std::vector<bench::PlannerSpec> planners;
-  for (const auto& p : o.planners) planners.push_back(bench::parsePlannerSpec(p));
-  // Every spec is built once, on the first scene, so that an unknown planner or parameter is one
-  // error before anything runs, not a failed run.
-  {
-    auto first = std::make_shared<const scene::Scene>(scene::loadSceneFile(o.scenes.front()));
-    const run::OmplProblem problem = run::makeOmplProblem(first);
-    for (const auto& p : planners) {
-      try {
-        planners::makeConfiguredPlanner(p.planner, problem.si, p.parameters);
-      } catch (const UsageError& e) {
-        throw UsageError("planner spec '" + p.label + "': " + e.what());
-      }
-    }
-  }
-  std::vector<Job> jobs;
-  for (const auto& file : o.scenes) {
-    const scene::Scene scene = scene::loadSceneFile(file);  // bad scenes fail here, before any run
-    for (const auto& planner : planners) {
-      for (int r = 0; r < o.runs; ++r) {
-        const int instance = scene.instance_count ? r % scene.instance_count + 1 : 0;
-        jobs.push_back({scene.name, planner, file, instance, static_cast<unsigned>(r + 1),
-                        scene.time_limit * o.time_scale});
-      }
-    }
-  }
-  const std::string exe = process::selfExecutable();
-  std::vector<process::Job> children;
-  for (const Job& j : jobs) children.push_back({planCommand(exe, j), {}});
-  std::vector<std::string> lines(jobs.size());
-  std::map<std::pair<std::string, std::string>, int> left;
-  for (const Job& j : jobs) ++left[{j.problem, j.planner.label}];
-  // A failed run throws out of the pool, which ends the runs still going.
-  process::runJobs(children, static_cast<unsigned>(std::max(1, o.jobs)),
-                   [&](std::size_t i, const process::Result& r) {
-                     lines[i] = resultLine(children[i].command, r);
-                     if (--left[{jobs[i].problem, jobs[i].planner.label}] == 0) {
-                       std::cerr << "fdit bench: " << jobs[i].problem << " / "
-                                 << jobs[i].planner.label << ": " << o.runs << " runs done\n";
-                     }
-                   });
+  const bench::Campaign campaign = campaignOf(o);
+  checkPlanners(campaign);
 
-  std::vector<bench::BenchRun> runs;
-  std::unique_ptr<OutputFile> out;
-  if (!o.out.empty()) out = std::make_unique<OutputFile>(o.out);
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    auto j = nlohmann::json::parse(lines[i]);
-    j["label"] = jobs[i].planner.label;
-    const std::string line = j.dump();
-    if (out) out->stream() << line << "\n";
-    runs.push_back(bench::benchRunFromJson(line));
+  bench::RunnerOptions runner;
+  runner.fdit = process::selfExecutable();
+  runner.jobs = static_cast<unsigned>(std::max(1, o.jobs));
+  runner.out = o.out;
+  if (runner.out.empty() && !o.campaign.empty())
+    runner.out = "out/bench/" + campaign.name + ".jsonl";
+  if (o.resume && runner.out.empty()) throw UsageError("--resume needs the --out file to continue");
+  runner.resume = o.resume;
+  if (!o.shard.empty()) runner.shard = bench::parseShard(o.shard);
+  runner.provenance = provenance();
+  runner.progress = o.progress == "bar"     ? bench::ProgressStyle::kBar
+                    : o.progress == "lines" ? bench::ProgressStyle::kLines
+                                            : bench::ProgressStyle::kAuto;
+  bench::CampaignOutcome outcome;
+  try {
+    outcome = bench::runCampaign(campaign, runner);
+  } catch (const bench::CampaignInterrupted& e) {
+    std::cerr << "fdit bench: " << e.what() << "\n";
+    throw CLI::RuntimeError(130);
   }
-  if (out) out->commit();
-  report(runs, o);
+  report(outcome.runs, o.table, o.plots);
+}
+
+void runMerge(const MergeOptions& o) {
+  const bench::MergedRuns merged = bench::mergeRunsFiles(o.files);
+  if (!merged.missing.empty()) {
+    std::cerr << "fdit bench merge: " << merged.missing.size() << " of " << merged.expected
+              << " runs of the campaign are in none of the files (the first: run-list index "
+              << merged.missing.front() << "); the table covers the others\n";
+  }
+  if (!o.out.empty()) {
+    OutputFile out(o.out);
+    for (const bench::BenchRun& r : merged.runs) out.stream() << r.line << "\n";
+    out.commit();
+  }
+  report(merged.runs, o.table, o.plots);
 }
 
 }  // namespace
@@ -197,7 +211,10 @@ void addBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bench", "Run planners many times on scenes and print the paper's Table I statistics");
-  cmd->add_option("--scene", o->scenes, "Scene file (repeatable)");
+  cmd->add_option("campaign", o->campaign,
+                  "Campaign file: problems x planner specs x runs (bench/*.yaml, "
+                  "bench/README.md)");
+  cmd->add_option("--scene", o->scenes, "Scene file (repeatable), instead of a campaign file");
   cmd->add_flag_callback(
       "--paper",
       [o] {
@@ -209,24 +226,49 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--planner", o->planners,
                   "Planner spec label=planner:param=value,... (repeatable; default eit, fdit)");
   cmd->add_option("--runs", o->runs,
-                  "Runs per scene and planner (seeds 1..N; RR cycles its "
-                  "instances)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+                  "Runs per problem and planner, seeds 1..N; RR cycles its instances (default "
+                  "20; with a campaign file, replaces its counts)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--time-scale", o->time_scale,
+                  "Multiply every problem's time limit (with a campaign file, replaces its)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--batches", o->batches,
+                  "Stop every run after N batches: the repeatable mode (time still bounds it)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("-j,--jobs", o->jobs, "Runs at once")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--time-scale", o->time_scale, "Multiply every scene's time limit")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--out", o->out, "Write every run as a JSON line here");
+  cmd->add_option("--out", o->out,
+                  "Append every run as a JSON line here, flushed run by run (campaign files: "
+                  "default out/bench/NAME.jsonl)");
+  cmd->add_flag("--resume", o->resume,
+                "Continue the campaign in --out: skip the runs it holds, make the others");
+  cmd->add_option("--shard", o->shard,
+                  "Make only slice i of N of the campaign's runs (i/N; merge the shards with "
+                  "`fdit bench merge`)");
+  cmd->add_option("--progress", o->progress, "bar, lines, or auto (a bar on a terminal)")
+      ->check(CLI::IsMember({"auto", "bar", "lines"}))
+      ->capture_default_str();
   cmd->add_option("--table", o->table, "Also write the Markdown table here");
   cmd->add_option("--from", o->from,
-                  "Read the runs from an --out file instead of running them (table and plots "
-                  "again, no planning)");
+                  "Read the runs from runs files instead of making them (several: the shards of "
+                  "one campaign)");
   cmd->add_option("--plots", o->plots,
                   "Write the paper's Fig. 6 per problem here: success and median cost over time "
                   "with 99 % intervals, initial solutions (fig6-PROBLEM.png and .svg)");
-  cmd->callback([o] { runBench(*o); });
+
+  auto m = std::make_shared<MergeOptions>();
+  CLI::App* merge = cmd->add_subcommand(
+      "merge", "Join runs files of one campaign (its shards): reject overlaps and other campaigns");
+  merge->add_option("files", m->files, "Runs files")->required();
+  merge->add_option("--out", m->out, "Write the joined runs here, in run-list order");
+  merge->add_option("--table", m->table, "Also write the Markdown table here");
+  merge->add_option("--plots", m->plots, "Write the Fig. 6 plots here");
+  merge->callback([m] { runMerge(*m); });
+
+  cmd->callback([o, merge] {
+    if (!merge->parsed()) runBench(*o);
+  });
 }
 
 }  // namespace fdit::cli

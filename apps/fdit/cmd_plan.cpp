@@ -156,20 +156,20 @@ void runPlan(const PlanOptions& o) {
     writePath(o.path_out, r);
   }
   if (o.json) {
-    nlohmann::json j = {{"planner", r.planner},
-                        {"scene", scene->name},
-                        {"instance", scene->instance},
-                        {"seed", r.seed},
-                        {"time_limit", time_limit},
-                        {"solved", r.solved},
-                        {"t_init", optionalJson(r.t_init)},
-                        {"c_init", optionalJson(r.c_init)},
-                        {"c_final", optionalJson(r.c_final)},
-                        {"solutions", r.solutions},
-                        {"wall_time", r.wall_time},
-                        {"states", r.states},
-                        {"state_checks", r.state_checks},
-                        {"motion_checks", r.motion_checks}};
+    nlohmann::ordered_json j = {{"planner", r.planner},
+                                {"scene", scene->name},
+                                {"instance", scene->instance},
+                                {"seed", r.seed},
+                                {"time_limit", time_limit},
+                                {"solved", r.solved},
+                                {"t_init", optionalJson(r.t_init)},
+                                {"c_init", optionalJson(r.c_init)},
+                                {"c_final", optionalJson(r.c_final)},
+                                {"solutions", r.solutions},
+                                {"wall_time", r.wall_time},
+                                {"states", r.states},
+                                {"state_checks", r.state_checks},
+                                {"motion_checks", r.motion_checks}};
     // Whatever else the planner reports (batches, queries, ...) at the end, by OMPL progress
     // property name without its type; numbers as numbers.
     nlohmann::json progress = nlohmann::json::object();

@@ -19,9 +19,10 @@ int main(int argc, char** argv) {
   fdit::cli::addTraceCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own exit code (e.g. 130: bench was interrupted)
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0 and a command's own exit code (CLI::RuntimeError, e.g.
-    // `trace validate`) stands; CLI11's parse errors (codes 100 and up) are usage errors: 2.
+    // --help and --version exit 0; CLI11's parse errors (codes 100 and up) are usage errors: 2.
     const int code = app.exit(e);
     return code >= 100 ? 2 : code;
   } catch (const fdit::InputError& e) {

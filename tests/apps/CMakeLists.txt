@@ -2,7 +2,7 @@
 # Each runs `fdit` (and `fdit-inspect` when it is built) as a user does and checks what it
 # printed and wrote.
 fdit_add_test(fdit_test_apps
-  SOURCES test_cli.cpp test_trace_cli.cpp test_render_cli.cpp test_gallery_cli.cpp
+  SOURCES test_cli.cpp test_bench_cli.cpp test_trace_cli.cpp test_render_cli.cpp test_gallery_cli.cpp
           test_render3d_cli.cpp test_inspect_cli.cpp
   LIBS fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
        fdit_test_support_viz nlohmann_json::nlohmann_json)

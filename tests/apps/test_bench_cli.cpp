@@ -1,0 +1,297 @@
+// `fdit bench` with campaign files, as a user runs it: a run killed mid-way is recorded and the
+// campaign goes on, a run past its hard time-out likewise, an interrupted campaign resumes
+// without losing or repeating a run, and shards merged equal one process.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "support/run_command.h"
+
+extern char** environ;
+
+namespace fdit {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+class BenchCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fdit-bench-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return path(name);
+  }
+  // A campaign file on scenes of the source tree.
+  std::string campaign(const std::string& name, const std::string& body) {
+    return write(name + ".yaml", "name: " + name + "\n" + body);
+  }
+  static std::string scene(const std::string& name) {
+    return std::string(FDIT_SOURCE_DIR) + "/scenes/" + name + ".yaml";
+  }
+
+  static std::vector<nlohmann::json> rows(const std::string& file) {
+    std::vector<nlohmann::json> out;
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+    }
+    return out;
+  }
+  static std::size_t lines(const std::string& file) {
+    std::ifstream in(file);
+    std::size_t n = 0;
+    std::string line;
+    while (std::getline(in, line)) n += line.empty() ? 0 : 1;
+    return n;
+  }
+
+  // Starts fdit with `args` in a process group of its own (as a shell starts a job), its output
+  // into `log`.
+  static pid_t start(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<std::string> argv = {FDIT_BINARY};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> raw;
+    for (auto& a : argv) raw.push_back(a.data());
+    raw.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attr, 0);
+    pid_t pid = -1;
+    const int error = posix_spawn(&pid, raw[0], &actions, &attr, raw.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    return error == 0 ? pid : -1;
+  }
+  static int waitFor(pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  // A child of `parent` whose command line holds `word`, or -1.
+  static pid_t childRunning(pid_t parent, const std::string& word) {
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+      const std::string name = entry.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::ifstream stat(entry.path() / "stat");
+      std::string line;
+      std::getline(stat, line);
+      const auto close = line.rfind(')');
+      if (close == std::string::npos) continue;
+      std::istringstream rest(line.substr(close + 2));
+      char state;
+      pid_t ppid = 0;
+      rest >> state >> ppid;
+      if (ppid != parent) continue;
+      std::ifstream cmdline(entry.path() / "cmdline");
+      std::string args((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
+      if (args.find(word) != std::string::npos) return static_cast<pid_t>(std::stol(name));
+    }
+    return -1;
+  }
+  static std::string readAll(const std::string& file) {
+    std::ifstream in(file);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BenchCli, ARunKilledMidWayIsRecordedAndTheCampaignGoesOn) {
+  // Runs of 2 s, two at once: time enough to kill one from outside.
+  const std::string c = campaign("killed", "runs: 4\nproblems:\n  - {scene: " + scene("dw-r4") +
+                                               ", time_limit: 2}\nplanners: [eit]\n");
+  const std::string runs = path("runs.jsonl"), log = path("log.txt");
+  const pid_t bench = start({"bench", c, "-j", "2", "--out", runs}, log);
+  ASSERT_GT(bench, 0);
+  pid_t victim = -1;
+  for (int i = 0; i < 400 && victim < 0; ++i) {
+    std::this_thread::sleep_for(10ms);
+    victim = childRunning(bench, "plan");
+  }
+  ASSERT_GT(victim, 0) << readAll(log);
+  std::this_thread::sleep_for(300ms);  // mid-way through its run
+  kill(victim, SIGKILL);
+  EXPECT_EQ(waitFor(bench), 0) << readAll(log);
+  const auto r = rows(runs);
+  ASSERT_EQ(r.size(), 4u) << readAll(log);
+  int killed = 0;
+  for (const auto& row : r) {
+    if (row["status"] == "killed") {
+      ++killed;
+      EXPECT_EQ(row["exit"], "killed by SIGKILL");
+      EXPECT_FALSE(row["solved"].get<bool>());
+    } else {
+      EXPECT_EQ(row["status"], "ok") << row.dump();
+      EXPECT_TRUE(row["solved"].get<bool>());
+    }
+  }
+  EXPECT_EQ(killed, 1);
+  const std::string out = readAll(log);
+  EXPECT_NE(out.find("killed by SIGKILL; recorded as killed, going on"), std::string::npos) << out;
+  EXPECT_NE(out.find("| dw-r4 | eit | 3/4 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 killed"), std::string::npos) << out;
+}
+
+TEST_F(BenchCli, ARunPastItsLimitAndMarginIsStoppedAndRecorded) {
+  // No margin: no run ends before its hard time-out, which stops it.
+  const std::string c =
+      campaign("late", "runs: 2\ntimeout_margin: 0\nproblems:\n  - {scene: " + scene("dw-r4") +
+                           ", time_limit: 0.5}\nplanners: [eit]\n");
+  const std::string runs = path("runs.jsonl");
+  const auto r = runCommand(fditCommand("bench " + c + " -j 2 --out " + runs));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rs = rows(runs);
+  ASSERT_EQ(rs.size(), 2u);
+  for (const auto& row : rs) {
+    EXPECT_EQ(row["status"], "timeout") << row.dump();
+    EXPECT_NE(row["exit"].get<std::string>().find("timed out after 0.5 s"), std::string::npos)
+        << row.dump();
+  }
+  EXPECT_NE(r.output.find("| dw-r4 | eit | 0/2 |"), std::string::npos) << r.output;
+}
+
+TEST_F(BenchCli, AnInterruptedCampaignResumesWithoutLosingOrRepeatingARun) {
+  const std::string c =
+      campaign("resume", "runs: 6\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit, fdit]\n");
+  const std::string runs = path("runs.jsonl"), log = path("log.txt");
+  const pid_t bench = start({"bench", c, "-j", "2", "--out", runs}, log);
+  ASSERT_GT(bench, 0);
+  for (int i = 0; i < 1000 && lines(runs) < 3; ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_GE(lines(runs), 3u) << readAll(log);
+  kill(-bench, SIGINT);  // Ctrl-C at a terminal: the whole job
+  EXPECT_EQ(waitFor(bench), 130) << readAll(log);
+  const std::string said = readAll(log);
+  EXPECT_NE(said.find("interrupted (SIGINT)"), std::string::npos) << said;
+  EXPECT_NE(said.find("--resume makes the rest"), std::string::npos) << said;
+  const std::size_t before = lines(runs);
+  ASSERT_LT(before, 12u) << said;
+  for (const auto& row : rows(runs)) EXPECT_EQ(row["status"], "ok") << row.dump();
+
+  const auto again = runCommand(fditCommand("bench " + c + " -j 2 --out " + runs));
+  EXPECT_EQ(again.exit_code, 2) << again.output;  // never appends without --resume
+  EXPECT_NE(again.output.find("already holds runs; --resume"), std::string::npos);
+
+  const auto resumed = runCommand(fditCommand("bench " + c + " -j 2 --resume --out " + runs));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(12 - before) + " runs of campaign resume (" +
+                                std::to_string(before) + " already done)"),
+            std::string::npos)
+      << resumed.output;
+  std::set<std::size_t> indices;
+  for (const auto& row : rows(runs)) indices.insert(row["index"].get<std::size_t>());
+  EXPECT_EQ(lines(runs), 12u);
+  EXPECT_EQ(indices.size(), 12u);  // every run once
+  EXPECT_EQ(*indices.rbegin(), 11u);
+
+  // A campaign file that is not that campaign is not resumed into it.
+  const std::string other =
+      campaign("resume", "runs: 7\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit, fdit]\n");
+  const auto refused = runCommand(fditCommand("bench " + other + " --resume --out " + runs));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(runs + ":1: a run of campaign resume"), std::string::npos)
+      << refused.output;
+}
+
+// The table without its t_init column, the one clock in it.
+std::string withoutTimes(const std::string& output) {
+  std::istringstream in(output.substr(output.find("| problem")));
+  std::string line, out;
+  while (std::getline(in, line) && line.rfind("|", 0) == 0) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, '|')) cells.push_back(cell);
+    cells.erase(cells.begin() + 4);  // "", problem, planner, success, t_init, …
+    for (const auto& c : cells) out += c + "|";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST_F(BenchCli, ShardsMergedEqualOneProcessInTheRepeatableMode) {
+  const std::string c =
+      campaign("shards", "runs: 3\nbatches: 2\nproblems: [" + scene("dw-r4") + ", " +
+                             scene("rr-r4") + "]\nplanners: [eit, fdit]\n");
+  const auto whole = runCommand(fditCommand("bench " + c + " -j 2 --out " + path("whole.jsonl")));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  std::string shards;
+  for (int i = 1; i <= 3; ++i) {
+    const std::string out = path("shard-" + std::to_string(i) + ".jsonl");
+    const auto r = runCommand(
+        fditCommand("bench " + c + " -j 2 --shard " + std::to_string(i) + "/3 --out " + out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(lines(out), 4u);  // 12 runs in 3 slices
+    shards += " " + out;
+  }
+  const auto merged =
+      runCommand(fditCommand("bench merge" + shards + " --out " + path("merged.jsonl")));
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_EQ(withoutTimes(merged.output), withoutTimes(whole.output)) << merged.output;
+  EXPECT_EQ(lines(path("merged.jsonl")), 12u);
+  const auto from = runCommand(fditCommand("bench --from" + shards));
+  EXPECT_EQ(withoutTimes(from.output), withoutTimes(whole.output)) << from.output;
+
+  // A shard given twice overlaps itself; another campaign's runs do not join.
+  const auto twice = runCommand(fditCommand("bench merge" + shards + " " + path("shard-2.jsonl")));
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("shards must not overlap"), std::string::npos) << twice.output;
+  const auto mixed =
+      runCommand(fditCommand("bench merge " + path("shard-1.jsonl") + " " + path("whole.jsonl")));
+  EXPECT_EQ(mixed.exit_code, 2);  // the same campaign, so these overlap too
+  const std::string other = campaign(
+      "other", "runs: 1\nbatches: 2\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n");
+  ASSERT_EQ(runCommand(fditCommand("bench " + other + " --out " + path("other.jsonl"))).exit_code,
+            0);
+  const auto foreign =
+      runCommand(fditCommand("bench merge " + path("shard-1.jsonl") + " " + path("other.jsonl")));
+  EXPECT_EQ(foreign.exit_code, 2) << foreign.output;
+  EXPECT_NE(foreign.output.find("a run of campaign other"), std::string::npos) << foreign.output;
+}
+
+TEST_F(BenchCli, ACampaignFileMistakeIsOneLineWithItsPlace) {
+  const std::string c = campaign(
+      "bad", "problems: [" + scene("dw-r4") + "]\nplanners:\n  - {planner: eit, parameter: {}}\n");
+  const auto r = runCommand(fditCommand("bench " + c));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(c + ":4:20: unknown key 'parameter' in a planner"), std::string::npos)
+      << r.output;
+  const std::string spec =
+      campaign("spec", "problems: [" + scene("dw-r4") + "]\nplanners: ['x=fdit:forse=0']\n");
+  const auto s = runCommand(fditCommand("bench " + spec + " --out " + path("r.jsonl")));
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_NE(s.output.find("planner spec 'x': unknown parameter 'forse'"), std::string::npos)
+      << s.output;
+  EXPECT_FALSE(fs::exists(path("r.jsonl")));
+}
+
+}  // namespace
+}  // namespace fdit
