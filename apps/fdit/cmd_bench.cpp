@@ -7,6 +7,7 @@
 #include <map>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/benchmark.h"
 #include "fdit/bench/campaign.h"
@@ -228,15 +229,15 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--runs", o->runs,
                   "Runs per problem and planner, seeds 1..N; RR cycles its instances (default "
                   "20; with a campaign file, replaces its counts)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, 1000000));
   cmd->add_option("--time-scale", o->time_scale,
                   "Multiply every problem's time limit (with a campaign file, replaces its)")
-      ->check(CLI::PositiveNumber);
+      ->check(realNumber({0, 1000, true, false}));
   cmd->add_option("--batches", o->batches,
                   "Stop every run after N batches: the repeatable mode (time still bounds it)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, 100000));
   cmd->add_option("-j,--jobs", o->jobs, "Runs at once")
-      ->check(CLI::PositiveNumber)
+      ->check(wholeNumber(1, 1024))
       ->capture_default_str();
   cmd->add_option("--out", o->out,
                   "Append every run as a JSON line here, flushed run by run (campaign files: "

@@ -22,9 +22,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a command's own exit code (e.g. 130: bench was interrupted)
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; CLI11's parse errors (codes 100 and up) are usage errors: 2.
-    const int code = app.exit(e);
-    return code >= 100 ? 2 : code;
+    // --help and --version exit 0 (a command's own exit code, CLI::RuntimeError, stands above);
+    // CLI11's parse errors (codes 100 and up) are usage errors: one line, exit code 2.
+    if (e.get_exit_code() < 100) return app.exit(e);
+    std::cerr << "fdit: error: " << e.what() << " (--help lists the options)\n";
+    return 2;
   } catch (const fdit::InputError& e) {
     std::cerr << "fdit: error: " << e.what() << "\n";
     return 2;

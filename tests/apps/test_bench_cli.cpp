@@ -173,8 +173,9 @@ TEST_F(BenchCli, ARunPastItsLimitAndMarginIsStoppedAndRecorded) {
   ASSERT_EQ(rs.size(), 2u);
   for (const auto& row : rs) {
     EXPECT_EQ(row["status"], "timeout") << row.dump();
-    EXPECT_NE(row["exit"].get<std::string>().find("timed out after 0.5 s"), std::string::npos)
+    EXPECT_NE(row["exit"].get<std::string>().find("timed out after"), std::string::npos)
         << row.dump();
+    EXPECT_GE(row["seconds"].get<double>(), 0.5);  // the reaping may come later, under load
   }
   EXPECT_NE(r.output.find("| dw-r4 | eit | 0/2 |"), std::string::npos) << r.output;
 }
