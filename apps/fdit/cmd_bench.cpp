@@ -7,13 +7,14 @@
 #include <map>
 
 #include "commands.h"
-#include "fdit/cli/number_checks.h"
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/benchmark.h"
 #include "fdit/bench/campaign.h"
 #include "fdit/bench/campaign_runner.h"
 #include "fdit/bench/machine.h"
+#include "fdit/bench/ompl_log.h"
 #include "fdit/bench/runs_file.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/planners/registry.h"
@@ -41,6 +42,7 @@ struct BenchOptions {
   std::string table;
   std::vector<std::string> from;  // read the runs from these files instead of running them
   std::string plots;              // folder for one Fig. 6 plot per problem
+  std::string logs;               // folder for OMPL benchmark logs (besides the runs file's)
 };
 
 struct MergeOptions {
@@ -85,6 +87,24 @@ void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir
       std::cout << path << "\n";
     }
   }
+}
+
+// OMPL benchmark logs, one per problem, beside a runs file: out/bench/quick.jsonl gives
+// out/bench/quick.dw-r4.log, … (or in `dir`, named after the campaign).
+void writeLogs(const std::vector<bench::BenchRun>& runs, const std::string& runs_file,
+               const std::string& dir = "") {
+  namespace fs = std::filesystem;
+  std::string prefix;
+  if (!dir.empty()) {
+    fs::create_directories(dir);
+    const std::string campaign =
+        runs.empty() || runs.front().campaign.empty() ? "bench" : runs.front().campaign;
+    prefix = (fs::path(dir) / (campaign + ".")).string();
+  } else {
+    const fs::path p(runs_file);
+    prefix = (p.parent_path() / (p.stem().string() + ".")).string();
+  }
+  for (const std::string& path : bench::writeOmplLogs(runs, prefix)) std::cout << path << "\n";
 }
 
 // The table (stdout and --table), a line on runs that did not end well, and the plots.
@@ -163,6 +183,7 @@ void runBench(const BenchOptions& o) {
           "--out or --resume");
     }
     const bench::MergedRuns merged = bench::mergeRunsFiles(o.from);
+    if (!o.logs.empty()) writeLogs(merged.runs, "", o.logs);
     return report(merged.runs, o.table, o.plots);
   }
   const bench::Campaign campaign = campaignOf(o);
@@ -188,6 +209,11 @@ void runBench(const BenchOptions& o) {
     std::cerr << "fdit bench: " << e.what() << "\n";
     throw CLI::RuntimeError(130);
   }
+  // A shard's runs are a slice: its logs come from the merge.
+  if (!runner.out.empty() && runner.shard.count == 1 && !outcome.runs.empty()) {
+    writeLogs(outcome.runs, runner.out);
+  }
+  if (!o.logs.empty()) writeLogs(outcome.runs, "", o.logs);
   report(outcome.runs, o.table, o.plots);
 }
 
@@ -202,6 +228,7 @@ void runMerge(const MergeOptions& o) {
     OutputFile out(o.out);
     for (const bench::BenchRun& r : merged.runs) out.stream() << r.line << "\n";
     out.commit();
+    writeLogs(merged.runs, o.out);
   }
   report(merged.runs, o.table, o.plots);
 }
@@ -257,6 +284,10 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--plots", o->plots,
                   "Write the paper's Fig. 6 per problem here: success and median cost over time "
                   "with 99 % intervals, initial solutions (fig6-PROBLEM.png and .svg)");
+
+  cmd->add_option("--logs", o->logs,
+                  "Also write OMPL benchmark logs here (CAMPAIGN.PROBLEM.log; a runs file gets "
+                  "them beside it anyway)");
 
   auto m = std::make_shared<MergeOptions>();
   CLI::App* merge = cmd->add_subcommand(

@@ -6,7 +6,7 @@ fdit_add_test(fdit_test_apps
           test_gallery_cli.cpp
           test_render3d_cli.cpp test_inspect_cli.cpp test_hardening_cli.cpp
           test_browser_pages.cpp
-  LIBS fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
+  LIBS fdit::bench fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
        fdit_test_support_viz nlohmann_json::nlohmann_json)
 add_dependencies(fdit_test_apps fdit)
 if(TARGET fdit-inspect)

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "fdit/bench/ompl_log.h"
 #include "support/run_command.h"
 
 extern char** environ;
@@ -276,6 +277,47 @@ TEST_F(BenchCli, ShardsMergedEqualOneProcessInTheRepeatableMode) {
       runCommand(fditCommand("bench merge " + path("shard-1.jsonl") + " " + path("other.jsonl")));
   EXPECT_EQ(foreign.exit_code, 2) << foreign.output;
   EXPECT_NE(foreign.output.find("a run of campaign other"), std::string::npos) << foreign.output;
+}
+
+TEST_F(BenchCli, WritesAnOmplLogPerProblemBesideTheRunsThatReadsBackRunByRun) {
+  const std::string c = campaign("logs", "runs: 2\nbatches: 2\nproblems: [" + scene("dw-r4") +
+                                             ", " + scene("rr-r4") + "]\nplanners: [eit, fdit]\n");
+  const std::string runs = path("logs.jsonl");
+  const auto r = runCommand(fditCommand("bench " + c + " --out " + runs));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rs = rows(runs);
+  for (const std::string problem : {"dw-r4", "rr-r4"}) {
+    const std::string file = path("logs." + problem + ".log");
+    EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
+    const bench::OmplLog log = bench::readOmplLog(file);
+    EXPECT_EQ(log.experiment, "logs-" + problem);
+    ASSERT_EQ(log.planners.size(), 2u);
+    for (const auto& planner : log.planners) {
+      const std::string label = planner.name.substr(std::string("geometric_").size());
+      auto column = [&](const std::string& name) {
+        return static_cast<std::size_t>(
+            std::find(planner.properties.begin(), planner.properties.end(), name) -
+            planner.properties.begin());
+      };
+      std::size_t i = 0;
+      for (const auto& row : rs) {  // the log lists a planner's runs in the runs file's order
+        if (row["problem"] != problem || row["label"] != label) continue;
+        ASSERT_LT(i, planner.runs.size());
+        const auto& v = planner.runs[i];
+        EXPECT_EQ(v[column("seed INTEGER")], std::to_string(row["seed"].get<int>()));
+        EXPECT_EQ(v[column("solved BOOLEAN")], row["solved"].get<bool>() ? "1" : "0");
+        if (row["solved"].get<bool>()) {
+          EXPECT_EQ(std::stod(v[column("best cost REAL")]), row["c_final"].get<double>());
+          EXPECT_EQ(std::stod(v[column("first solution cost REAL")]), row["c_init"].get<double>());
+        }
+        EXPECT_EQ(v[column("batches INTEGER")],
+                  std::to_string(row["progress"]["batches"].get<int>()));
+        EXPECT_EQ(planner.progress[i].size(), row["cost_over_time"]["costs"].size());
+        ++i;
+      }
+      EXPECT_EQ(i, 2u);
+    }
+  }
 }
 
 TEST_F(BenchCli, ACampaignFileMistakeIsOneLineWithItsPlace) {

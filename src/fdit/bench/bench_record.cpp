@@ -59,6 +59,7 @@ void readCampaignFields(const Json& j, BenchRun& r) {
   r.run = j.value("run", 0);
   r.batches = j.value("batches", 0u);
   r.seconds = j.value("seconds", 0.0);
+  r.wall_time = j.value("wall_time", 0.0);
   r.states = j.value("states", std::uint64_t{0});
   r.state_checks = j.value("state_checks", std::uint64_t{0});
   r.motion_checks = j.value("motion_checks", std::uint64_t{0});

@@ -54,7 +54,8 @@ struct BenchRun {
   std::size_t campaign_runs = 0;     // the list's length
   int run = 0;                       // 1-based run number
   unsigned batches = 0;
-  double seconds = 0;  // its process, start to end
+  double seconds = 0;    // its process, start to end
+  double wall_time = 0;  // its solve call
   std::uint64_t states = 0, state_checks = 0, motion_checks = 0;
   std::vector<std::pair<std::string, std::string>> overrides;   // the spec's, in order
   std::vector<std::pair<std::string, std::string>> parameters;  // every value it ran with
