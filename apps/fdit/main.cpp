@@ -19,10 +19,11 @@ int main(int argc, char** argv) {
   fdit::cli::addTraceCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own exit code (e.g. 130: bench was interrupted)
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0 and a command's own exit code (CLI::RuntimeError, e.g.
-    // `trace validate`) stands; CLI11's parse errors (codes 100 and up) are usage errors: one
-    // line, exit code 2.
+    // --help and --version exit 0 (a command's own exit code, CLI::RuntimeError, stands above);
+    // CLI11's parse errors (codes 100 and up) are usage errors: one line, exit code 2.
     if (e.get_exit_code() < 100) return app.exit(e);
     std::cerr << "fdit: error: " << e.what() << " (--help lists the options)\n";
     return 2;
