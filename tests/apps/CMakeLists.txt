@@ -13,3 +13,12 @@ if(TARGET fdit-inspect)
   target_compile_definitions(fdit_test_apps PRIVATE FDIT_INSPECT_BINARY="$<TARGET_FILE:fdit-inspect>")
   add_dependencies(fdit_test_apps fdit-inspect)
 endif()
+
+# A real single-node Slurm cluster on localhost runs a campaign as a job array and merges it
+# (scripts/slurm/); skipped (exit 77) without slurm-wlm and munge or without root.
+add_test(NAME Slurm.AJobArrayOfShardsAndItsMergeGiveTheOneProcessTable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_bench_test.sh $<TARGET_FILE:fdit>
+          ${FDIT_TEST_TMPDIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.AJobArrayOfShardsAndItsMergeGiveTheOneProcessTable
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
