@@ -2,6 +2,9 @@
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
 # --tests: also what only the tests use: pandas for the README's Python example, Chromium for
 # the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures.
+# --cluster: also Slurm (slurm-wlm, munge) and GNU parallel, for the tests of the campaign
+# scripts (scripts/slurm/, scripts/parallel/); CI installs them, a workstation rarely needs them
+# (Debian's slurmd and munge packages start their services where systemd runs).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -10,9 +13,13 @@ packages=(
   libnanoflann-dev libdeflate-dev
   libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )
-if [ "${1:-}" = "--tests" ]; then
-  packages+=(python3 python3-pandas chromium poppler-utils)
-fi
+for option in "$@"; do
+  case $option in
+    --tests) packages+=(python3 python3-pandas chromium poppler-utils) ;;
+    --cluster) packages+=(slurm-wlm munge parallel) ;;
+    *) echo "usage: $0 [--tests] [--cluster]" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -19,6 +19,8 @@ jobs:
       - uses: actions/checkout@v4
       - name: Trust the checkout (the container's root does not own it)
         run: git config --global --add safe.directory "$GITHUB_WORKSPACE"
+      - name: Slurm, munge and GNU parallel, so the campaign scripts' tests run (as root)
+        run: bash scripts/deps.sh --cluster
       - name: Test (bash scripts/test.sh, as the README says)
         run: bash scripts/test.sh
       - name: Artifacts (out/artifacts, its pages checked in headless Chromium)

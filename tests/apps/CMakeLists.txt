@@ -22,3 +22,12 @@ add_test(NAME Slurm.AJobArrayOfShardsAndItsMergeGiveTheOneProcessTable
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.AJobArrayOfShardsAndItsMergeGiveTheOneProcessTable
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The GNU parallel recipe for a list of hosts (scripts/parallel/), with this machine as the
+# host; skipped (exit 77) without GNU parallel.
+add_test(NAME Parallel.ShardsOnAListOfHostsMergedGiveTheOneProcessTable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_bench_test.sh $<TARGET_FILE:fdit>
+          ${FDIT_TEST_TMPDIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Parallel.ShardsOnAListOfHostsMergedGiveTheOneProcessTable
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
