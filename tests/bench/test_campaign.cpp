@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/campaign.h"
@@ -258,6 +259,36 @@ TEST_F(CampaignTest, MergingJoinsShardsAndRejectsOverlapsAndOtherCampaigns) {
     EXPECT_EQ(e.where().file, foreign);
     EXPECT_NE(e.message().find("but " + a + " holds campaign"), std::string::npos) << e.message();
   }
+}
+
+// Off a terminal, a plain line every period while runs go (not only as they end), and the
+// last one once. The runs are a stand-in for `fdit plan` that takes 0.8 s and solves nothing.
+TEST_F(CampaignTest, PlainProgressLinesComeEveryPeriodWhileLongRunsGo) {
+  const std::string fake = write("slow-plan.sh",
+                                 "#!/bin/sh\nsleep 0.8\n"
+                                 "echo '{\"solved\":false,\"t_init\":null,\"c_init\":null,"
+                                 "\"c_final\":null}'\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const auto c = bench::loadCampaignFile(
+      campaign("runs: 2\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n"));
+  std::ostringstream log;
+  bench::RunnerOptions o;
+  o.fdit = fake;
+  o.jobs = 1;
+  o.log = &log;
+  o.progress = bench::ProgressStyle::kLines;
+  o.line_period = 0.2;
+  const bench::CampaignOutcome outcome = bench::runCampaign(c, o);
+  EXPECT_EQ(outcome.ran, 2u);
+  EXPECT_EQ(outcome.failed, 0u) << log.str();
+  int during_first = 0, done = 0;
+  std::istringstream lines(log.str());
+  for (std::string line; std::getline(lines, line);) {
+    during_first += line.find(" 0/2 runs") != std::string::npos ? 1 : 0;
+    done += line.find("done") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_GE(during_first, 2) << log.str();  // about 4 in the first 0.8 s
+  EXPECT_EQ(done, 1) << log.str();
 }
 
 TEST(CampaignProgress, TheLineSaysHowFarAndHowLong) {

@@ -183,5 +183,21 @@ TEST(JobPool, AbandoningThePoolEndsTheJobsStillRunning) {
   EXPECT_LT(secondsSince(t0), 5);
 }
 
+// A progress display's clock: ticks keep coming while a job runs and no job ends.
+TEST(JobPool, TicksComeWhileAJobRunsAndAThrowingTickEndsThePool) {
+  int ticks = 0;
+  const auto results = runJobs({job(shell("sleep 0.6"))}, 1, [](std::size_t, const Result&) {},
+                               {0.1, [&] { ++ticks; }});
+  EXPECT_TRUE(results[0].ok()) << results[0].describe();
+  EXPECT_GE(ticks, 3);  // about 6; fewer only on a very busy machine
+  EXPECT_LE(ticks, results[0].seconds / 0.1 + 1);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(runJobs({job(shell("exec sleep 30"))}, 1, [](std::size_t, const Result&) {},
+                       {0.1, [] { throw std::runtime_error("stop"); }}),
+               std::runtime_error);
+  EXPECT_LT(secondsSince(t0), 5);  // the job was ended, not waited for
+}
+
 }  // namespace
 }  // namespace fdit::process

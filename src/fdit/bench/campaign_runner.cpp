@@ -112,7 +112,9 @@ class Progress {
       : log_(log), period_(period), total_(total), work_left_(total_work), jobs_(jobs) {
     bar_ = style == ProgressStyle::kBar ||
            (style == ProgressStyle::kAuto && &log == &std::cerr && isatty(STDERR_FILENO));
-    start_ = last_line_ = Clock::now();
+    start_ = last_line_ = estimated_ = Clock::now();
+    // Before any run ended, the work shared among the jobs.
+    eta_ = std::max(0.0, work_left_) / std::max(1u, jobs_);
   }
 
   void ended(double work, bool failed) {
@@ -120,6 +122,11 @@ class Progress {
     failed_ += failed ? 1 : 0;
     work_done_ += work;
     work_left_ -= work;
+    // The work left at the seconds per unit of work so far; until the next run ends, this
+    // estimate counts down with the clock.
+    estimated_ = Clock::now();
+    eta_ = std::max(0.0, work_left_) * std::chrono::duration<double>(estimated_ - start_).count() /
+           work_done_;
     show(false);
   }
   // A message of its own line (the bar is drawn again under it).
@@ -129,6 +136,8 @@ class Progress {
     if (bar_) show(false);
     log_.flush();
   }
+  // The clock moved: a bar shows it, plain lines come when their period has passed.
+  void tick() { show(false); }
   void finish() {
     show(true);
     if (bar_) log_ << "\n";
@@ -139,16 +148,18 @@ class Progress {
   void show(bool last) {
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    // Seconds per unit of work so far; before any run ended, the work shared among the jobs.
-    const double rate = work_done_ > 0 ? elapsed / work_done_ : 1.0 / std::max(1u, jobs_);
-    const double eta = std::max(0.0, work_left_) * rate;
+    const double eta =
+        std::max(0.0, eta_ - std::chrono::duration<double>(now - estimated_).count());
     if (bar_) {
       log_ << "\r\033[K"
            << "fdit bench " << progressText(done_, total_, failed_, elapsed, eta, 30) << std::flush;
       return;
     }
     if (!last && std::chrono::duration<double>(now - last_line_).count() < period_) return;
+    if (last && lines_ > 0 && line_done_ == done_) return;  // said already
     last_line_ = now;
+    line_done_ = done_;
+    ++lines_;
     log_ << "fdit bench: " << progressText(done_, total_, failed_, elapsed, eta, 0) << "\n"
          << std::flush;
   }
@@ -156,10 +167,12 @@ class Progress {
   std::ostream& log_;
   double period_;
   std::size_t total_, done_ = 0, failed_ = 0;
+  std::size_t lines_ = 0, line_done_ = 0;  // plain lines so far; runs done at the last one
   double work_left_, work_done_ = 0;
   unsigned jobs_;
   bool bar_ = false;
-  Clock::time_point start_, last_line_;
+  double eta_ = 0;  // seconds left as estimated at `estimated_`
+  Clock::time_point start_, last_line_, estimated_;
 };
 
 }  // namespace
@@ -310,7 +323,10 @@ CampaignOutcome runCampaign(const Campaign& c, const RunnerOptions& o) {
     if (interrupt.signal()) throw CampaignInterrupted("interrupted");
   };
   try {
-    process::runJobs(jobs, std::max(1u, o.jobs), record);
+    // Between runs' ends too, so that the bar's clock and the plain lines keep coming while
+    // long runs are going.
+    process::runJobs(jobs, std::max(1u, o.jobs), record,
+                     {std::min(1.0, o.line_period), [&] { progress.tick(); }});
   } catch (const CampaignInterrupted&) {
     progress.finish();
     const std::size_t have = kept.size() + made.size();

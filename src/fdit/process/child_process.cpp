@@ -168,11 +168,11 @@ class Children {
   void start(std::size_t job, const Command& c) { children_.push_back(spawn(job, c)); }
 
   // Waits until at least one child has ended (reading output and sending due signals
-  // meanwhile) and hands over those that have.
-  std::vector<std::pair<std::size_t, Result>> wait() {
+  // meanwhile) and hands over those that have; or, at `until`, hands over none.
+  std::vector<std::pair<std::size_t, Result>> wait(Clock::time_point until = kNever) {
     std::vector<std::pair<std::size_t, Result>> ended;
     while (ended.empty() && !children_.empty()) {
-      waitForAnything();
+      waitForAnything(until);
       const auto now = Clock::now();
       for (auto it = children_.begin(); it != children_.end();) {
         Child& c = **it;
@@ -185,15 +185,16 @@ class Children {
         c.signalIfDue(now);
         ++it;
       }
+      if (ended.empty() && now >= until) break;
     }
     return ended;
   }
 
  private:
-  // Sleeps until a child ends, writes, or is due a signal.
-  void waitForAnything() {
+  // Sleeps until a child ends, writes, or is due a signal, or until `until`.
+  void waitForAnything(Clock::time_point until) {
     std::vector<pollfd> fds;
-    auto due = kNever;
+    auto due = until;
     bool tick = false;
     for (const auto& c : children_) {
       if (c->pidfd >= 0) {
@@ -253,7 +254,8 @@ Result run(const Command& command) {
 }
 
 std::vector<Result> runJobs(const std::vector<Job>& jobs, unsigned parallel,
-                            const std::function<void(std::size_t, const Result&)>& done) {
+                            const std::function<void(std::size_t, const Result&)>& done,
+                            const Tick& tick) {
   enum class State { kWaiting, kRunning, kFinished };
   std::vector<State> state(jobs.size(), State::kWaiting);
   std::vector<Result> results(jobs.size());
@@ -267,6 +269,8 @@ std::vector<Result> runJobs(const std::vector<Job>& jobs, unsigned parallel,
   };
 
   Children running;
+  const bool ticks = tick.period > 0 && tick.call;
+  auto next_tick = ticks ? after(Clock::now(), tick.period) : kNever;
   while (finished < jobs.size()) {
     // Start or skip whatever is ready, in list order.
     for (std::size_t i = 0; i < jobs.size() && running.size() < parallel; ++i) {
@@ -292,7 +296,11 @@ std::vector<Result> runJobs(const std::vector<Job>& jobs, unsigned parallel,
       }
       break;
     }
-    for (auto& [i, r] : running.wait()) finish(i, std::move(r));
+    for (auto& [i, r] : running.wait(next_tick)) finish(i, std::move(r));
+    if (ticks && Clock::now() >= next_tick) {
+      tick.call();
+      next_tick = after(Clock::now(), tick.period);
+    }
   }
   return results;
 }

@@ -49,13 +49,22 @@ struct Job {
   std::vector<std::size_t> after;  // jobs earlier in the list that must succeed (ok()) first
 };
 
+// Something to do now and then while jobs run, between their ends (a progress display's clock).
+struct Tick {
+  double period = 0;           // seconds between calls; <= 0: none
+  std::function<void()> call;  // on runJobs' thread; may throw, as `done` may
+};
+
 // Runs every job, at most `parallel` at once, starting them in list order as their `after` jobs
 // succeed; a job whose `after` job failed is not started (Result::ran false). `done` is called on
-// this thread as each job ends or is skipped. Returns the results in job order.
+// this thread as each job ends or is skipped, and `tick` every tick.period seconds while jobs
+// run. Returns the results in job order.
 //
-// If a job cannot be started, or `done` throws, the jobs still running are ended (SIGTERM, then
-// SIGKILL after their grace) and waited for before the exception leaves: nothing is left behind.
+// If a job cannot be started, or `done` or `tick` throws, the jobs still running are ended
+// (SIGTERM, then SIGKILL after their grace) and waited for before the exception leaves: nothing is
+// left behind.
 std::vector<Result> runJobs(const std::vector<Job>& jobs, unsigned parallel,
-                            const std::function<void(std::size_t, const Result&)>& done);
+                            const std::function<void(std::size_t, const Result&)>& done,
+                            const Tick& tick = {});
 
 }  // namespace fdit::process
