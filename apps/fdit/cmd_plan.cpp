@@ -17,6 +17,7 @@
 #include "fdit/common/output_file.h"
 #include "fdit/common/signal_note.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/common/value_text.h"
 #include "fdit/nn/metric.h"
 #include "fdit/planners/registry.h"
 #include "fdit/run/plan_run.h"
@@ -208,10 +209,12 @@ void runPlan(const PlanOptions& o) {
       progress[name.substr(0, name.rfind(' '))] = progressValue(property());
     }
     j["progress"] = progress;
-    // Every parameter's value in this run, the defaults and the --set ones alike.
+    // Every parameter's value in this run, the defaults and the --set ones alike: a number as
+    // a JSON number, anything else (inf, a word) as its text.
     nlohmann::json parameters = nlohmann::json::object();
-    for (const auto& [name, value] : planners::plannerParameters(*planner))
-      parameters[name] = value;
+    for (const auto& [name, value] : planners::plannerParameters(*planner)) {
+      parameters[name] = isJsonNumber(value) ? nlohmann::json::parse(value) : nlohmann::json(value);
+    }
     j["parameters"] = parameters;
     std::cout << j.dump() << "\n";
   } else {

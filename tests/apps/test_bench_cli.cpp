@@ -320,6 +320,51 @@ TEST_F(BenchCli, WritesAnOmplLogPerProblemBesideTheRunsThatReadsBackRunByRun) {
   }
 }
 
+// A real row holds everything the issue asks a record to: the spec with its overrides, what
+// made the run and where, when, its cost over time at the campaign's rate; numbers as numbers.
+TEST_F(BenchCli, ARowRecordsTheSpecTheMakersTheMachineTheDateAndTheCostOverTime) {
+  const std::string c = campaign("record",
+                                 "runs: 1\nbatches: 2\nprogress_interval: 0.1\n"
+                                 "problems: [" +
+                                     scene("dw-r4") +
+                                     "]\n"
+                                     "planners: [\"r=eit:use_k_nearest=0,rewire_factor=1.2\"]\n");
+  const std::string runs = path("record.jsonl");
+  const auto r = runCommand(fditCommand("bench " + c + " --out " + runs));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rs = rows(runs);
+  ASSERT_EQ(rs.size(), 1u);
+  const auto& row = rs[0];
+  EXPECT_EQ(row["label"], "r");
+  EXPECT_EQ(row["planner"], "eit");
+  EXPECT_EQ(row["overrides"], nlohmann::json::parse(R"({"use_k_nearest":0,"rewire_factor":1.2})"));
+  EXPECT_EQ(row["parameters"]["use_k_nearest"], 0);  // the overrides among every parameter
+  EXPECT_EQ(row["parameters"]["rewire_factor"], 1.2);
+  EXPECT_EQ(row["parameters"]["samples_per_batch"], 200);
+  EXPECT_EQ(row["parameters"]["suboptimality_factor"], "inf");
+  EXPECT_EQ(row["fdit_version"], FDIT_VERSION);
+  EXPECT_TRUE(row["fdit_commit"].is_string());
+  EXPECT_EQ(row["ompl_version"].get<std::string>().substr(0, 2), "1.");
+  EXPECT_FALSE(row["host"].get<std::string>().empty());
+  EXPECT_FALSE(row["cpu"].get<std::string>().empty());
+  const std::string date = row["date"];
+  ASSERT_EQ(date.size(), 20u) << date;  // 2026-12-17T07:17:51Z
+  EXPECT_EQ(date[4], '-');
+  EXPECT_EQ(date[10], 'T');
+  EXPECT_EQ(date.back(), 'Z');
+  // dw-r4's limit is 0.3 s: the best cost at 0.1, 0.2 and 0.3 s.
+  EXPECT_EQ(row["cost_over_time"]["interval"], 0.1);
+  ASSERT_EQ(row["cost_over_time"]["costs"].size(), 3u);
+  EXPECT_EQ(row["cost_over_time"]["costs"].back(), row["c_final"]);
+  for (const char* k : {"index", "run", "seed", "time_limit", "batches", "seconds", "c_final",
+                        "wall_time", "states", "state_checks", "motion_checks"}) {
+    EXPECT_TRUE(row[k].is_number()) << k << ": " << row[k];
+  }
+  for (const auto& [name, value] : row["progress"].items()) {
+    EXPECT_TRUE(value.is_number()) << name << ": " << value;
+  }
+}
+
 TEST_F(BenchCli, ACampaignFileMistakeIsOneLineWithItsPlace) {
   const std::string c = campaign(
       "bad", "problems: [" + scene("dw-r4") + "]\nplanners:\n  - {planner: eit, parameter: {}}\n");

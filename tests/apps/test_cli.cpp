@@ -57,7 +57,7 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_TRUE(j["t_init"].is_number());
   EXPECT_TRUE(j["c_init"].is_number());
   EXPECT_TRUE(j["c_final"].is_number());
-  EXPECT_EQ(j["parameters"]["range"].type(), nlohmann::json::value_t::string);  // every one
+  EXPECT_TRUE(j["parameters"]["range"].is_number()) << j["parameters"];  // every one
   std::ifstream in(path);
   std::string first;
   std::getline(in, first);
@@ -103,7 +103,8 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
   EXPECT_TRUE(j["progress"]["batches"].is_number_integer()) << j["progress"];
   EXPECT_NEAR(j["progress"]["best cost"].get<double>(), j["c_final"].get<double>(), 1e-6);
   EXPECT_EQ(j["parameters"]["neighbours"], "elliptical");
-  EXPECT_EQ(j["parameters"]["samples_per_batch"], "200");
+  EXPECT_EQ(j["parameters"]["samples_per_batch"], 200);       // numbers as numbers
+  EXPECT_EQ(j["parameters"]["suboptimality_factor"], "inf");  // JSON has no number for it
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {

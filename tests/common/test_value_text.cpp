@@ -76,6 +76,16 @@ TEST(ValueText, RealsAreWrittenShortAndReadBackExactly) {
   }
 }
 
+TEST(ValueText, JsonNumbersAreTheTextsJsonWritesAsNumbers) {
+  for (const char* yes : {"0", "-1", "200", "0.1", "1.001", "1e-05", "-2.5E+3", "0e0"}) {
+    EXPECT_TRUE(isJsonNumber(yes)) << yes;
+  }
+  for (const char* no : {"", "-", "inf", "-inf", "nan", "+1", "01", ".5", "1.", "1e", "0x1f", "1 ",
+                         " 1", "k_total", "1,5"}) {
+    EXPECT_FALSE(isJsonNumber(no)) << no;
+  }
+}
+
 TEST(ValueText, ChoicesNameEveryWord) {
   const std::vector<std::pair<const char*, int>> words{{"axis", 0}, {"oriented", 1}};
   EXPECT_EQ(readChoice("ellipse", "oriented", words), 1);

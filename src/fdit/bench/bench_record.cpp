@@ -8,6 +8,7 @@
 #include "fdit/bench/cost_curves.h"
 #include "fdit/common/infinity.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/value_text.h"
 
 namespace fdit::bench {
 namespace {
@@ -112,7 +113,8 @@ std::string campaignRow(const Campaign& campaign, const PlannedRun& run, const R
   j["label"] = spec.label;
   j["planner"] = spec.planner;
   Ordered overrides = Ordered::object();
-  for (const auto& [k, v] : spec.parameters) overrides[k] = v;
+  for (const auto& [k, v] : spec.parameters)
+    overrides[k] = isJsonNumber(v) ? Ordered::parse(v) : Ordered(v);
   j["overrides"] = overrides;
   j["run"] = run.run;
   j["seed"] = run.seed;

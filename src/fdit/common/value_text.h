@@ -60,4 +60,8 @@ T readChoice(const std::string& name, const std::string& text,
 // The text a value is written back as; readReal(formatReal(x)) == x.
 std::string formatReal(double value);
 
+// Whether `text` is a number as JSON writes one ("-1", "0.1", "1e-05"; not "inf", "+1", "01",
+// ".5"), so that a record may hold a parameter's text as a JSON number that reads back the same.
+bool isJsonNumber(const std::string& text);
+
 }  // namespace fdit
