@@ -5,18 +5,15 @@ fdit_add_library(trace FOLDER fdit/trace
   PRIVATE fdit::common zstd::libzstd_shared PkgConfig::DEFLATE nlohmann_json::nlohmann_json
           Threads::Threads)  # the trace writer encodes on a thread of its own
 
-# The commit this build was configured from, for trace headers; empty outside a git checkout
-# (a tarball build) or without git.
-set(FDIT_GIT_COMMIT "")
+# The commit the build is made from, for trace headers and benchmark rows: a header written
+# before every build (cmake/git_commit.cmake; rewritten only when HEAD moved, so header.cpp
+# recompiles only then); empty outside a git checkout (a tarball build) or without git.
 find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    OUTPUT_VARIABLE FDIT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-    RESULT_VARIABLE git_result ERROR_QUIET)
-  if(NOT git_result EQUAL 0)
-    set(FDIT_GIT_COMMIT "")
-  endif()
-endif()
-set_source_files_properties(header.cpp PROPERTIES
-  COMPILE_DEFINITIONS "FDIT_GIT_COMMIT=\"${FDIT_GIT_COMMIT}\"")
+set(commit_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(fdit_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${commit_dir}/fdit_git_commit.h
+          -DGIT=$<$<BOOL:${GIT_FOUND}>:${GIT_EXECUTABLE}> -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${commit_dir}/fdit_git_commit.h
+  VERBATIM)
+add_dependencies(fdit_trace fdit_git_commit)
+target_include_directories(fdit_trace PRIVATE ${commit_dir})

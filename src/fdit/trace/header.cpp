@@ -4,9 +4,7 @@
 
 #include "fdit/scene/scene_file.h"
 
-#ifndef FDIT_GIT_COMMIT
-#define FDIT_GIT_COMMIT ""
-#endif
+#include "fdit_git_commit.h"  // FDIT_GIT_COMMIT, written before every build
 
 namespace fdit::trace {
 
