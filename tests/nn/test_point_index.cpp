@@ -279,6 +279,50 @@ TEST(PointIndex, MergedAnswersOfTwoIndicesEqualOneIndex) {
   }
 }
 
+// A bound known to hold k points changes nothing: the refinement loop passes the k-th
+// distance of the previous step's set under the new metric, and the invalid samples' query
+// the k-th valid one. Exactly at the bound (lattice ties) and a hair below it too: then the
+// answer is the brute-force answer cut at the bound. In R^16 the scan's kernels stop summing
+// chunks that are beyond the bound partway.
+TEST(PointIndex, BoundedQueriesEqualTheUnboundedOnesCutAtTheBound) {
+  for (const std::size_t n : {4u, 16u}) {
+    for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {
+      StableRng rng(500 + n);
+      PointIndex index(n, structure);
+      BruteForce reference;
+      for (Id id = 0; id < 3000; ++id) {
+        const std::vector<double> x = randomPoint(rng, n);
+        index.add(id, x.data());
+        reference.add(id, x);
+      }
+      std::vector<Neighbour> out;
+      for (int query = 0; query < 150; ++query) {
+        std::string label;
+        const Metric metric = randomMetric(rng, n, label);
+        const std::vector<double> q = randomPoint(rng, n);
+        const std::size_t k = 1 + rng.next() % 40;
+        const Id exclude = static_cast<Id>(rng.next() % 3000);
+        SCOPED_TRACE("R" + std::to_string(n) + " " + structureName(structure) + " query " +
+                     std::to_string(query) + " " + label);
+        const std::vector<Neighbour> expected = reference.nearest(q.data(), k, metric, exclude);
+        // A bound from k points of the set other than the nearest: at or above the k-th.
+        const double wide = expected.back().squared_distance * (1 + rng.uniform01());
+        for (const double bound : {expected.back().squared_distance, wide}) {
+          index.nearest(q.data(), k, metric, out, exclude, bound);
+          ASSERT_TRUE(sameResults(out, expected));
+        }
+        const double below = std::nextafter(expected.back().squared_distance, 0.0);
+        std::vector<Neighbour> cut = expected;
+        cut.erase(std::find_if(cut.begin(), cut.end(),
+                               [&](const Neighbour& m) { return m.squared_distance > below; }),
+                  cut.end());
+        index.nearest(q.data(), k, metric, out, exclude, below);
+        ASSERT_TRUE(sameResults(out, cut));
+      }
+    }
+  }
+}
+
 TEST(PointIndex, CoincidentPointsAreOrderedById) {
   for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {
     PointIndex index(3, structure);

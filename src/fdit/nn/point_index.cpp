@@ -20,8 +20,9 @@ namespace {
 // that the worst member is at the front and is what bound() reports.
 class KnnResult {
  public:
-  KnnResult(std::vector<Neighbour>& out, std::size_t k, Id exclude)
-      : heap_(out), k_(k), exclude_(exclude) {
+  // Points beyond `squared_bound` are never offered (kUnbounded: none until k are held).
+  KnnResult(std::vector<Neighbour>& out, std::size_t k, Id exclude, double squared_bound)
+      : heap_(out), k_(k), exclude_(exclude), bound_(squared_bound) {
     heap_.clear();
   }
 
@@ -68,7 +69,7 @@ class KnnResult {
   std::vector<Neighbour>& heap_;
   std::size_t k_;
   Id exclude_;
-  double bound_ = kInfinity;  // until k are held every non-NaN distance is of interest
+  double bound_;  // until k are held: the caller's bound
   Id bound_id_ = kNoId;
 };
 
@@ -103,7 +104,13 @@ class BlockScanner {
 
   void scanBlock(std::size_t b) {
     double d2[kBlockLanes];
-    kernel_.distances(store_.block(b), d2);
+    // The bound only falls during a block, so lanes beyond it at the block's start are never
+    // offered: the bounded kernels may stop summing them.
+    if constexpr (K == Metric::Kind::kEuclidean || K == Metric::Kind::kAxisWeighted) {
+      kernel_.distancesWithin(store_.block(b), result_.bound(), d2);
+    } else {
+      kernel_.distances(store_.block(b), d2);
+    }
     const Id* ids = store_.blockIds(b);
     for (std::size_t j = 0; j < kBlockLanes; ++j) {
       if (d2[j] <= result_.bound()) result_.offer(d2[j], ids[j]);
@@ -241,16 +248,22 @@ void PointIndex::search(const double* q, const Metric& metric, Result& result) c
 }
 
 void PointIndex::nearest(const double* q, std::size_t k, const Metric& metric,
-                         std::vector<Neighbour>& out, Id exclude_id) {
+                         std::vector<Neighbour>& out, Id exclude_id, double squared_bound) {
   checkQuery(q, metric);
+  if (!(squared_bound >= 0))
+    fail("squared bound " + std::to_string(squared_bound) + " is not >= 0");
   out.clear();
   if (k == 0) return;
   // GNAT prunes by Euclidean factors, which the arm's distance does not have: it is scanned.
   if (gnat_ && metric.kind() != Metric::Kind::kPlanarArm) {
-    return gnat_->nearest(q, k, metric, out, exclude_id);
+    gnat_->nearest(q, k, metric, out, exclude_id);
+    out.erase(std::find_if(out.begin(), out.end(),
+                           [&](const Neighbour& m) { return m.squared_distance > squared_bound; }),
+              out.end());
+    return;
   }
   rebuildIfDue();
-  KnnResult result(out, k, exclude_id);
+  KnnResult result(out, k, exclude_id, squared_bound);
   search(q, metric, result);
 }
 

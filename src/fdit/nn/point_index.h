@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,8 @@ const char* structureName(Structure structure);
 // index per thread.
 class PointIndex {
  public:
+  static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
   // Throws std::invalid_argument for a dimension outside [1, kMaxDimension].
   explicit PointIndex(std::size_t dimension, Structure structure = Structure::kAuto);
 
@@ -60,8 +63,11 @@ class PointIndex {
 
   // The min(k, size) nearest points to q under `metric`, sorted by (squared distance, id);
   // `exclude_id` is left out (pass the query vertex's own id). Replaces `out`'s contents.
+  // Only points with squared distance <= `squared_bound` are considered: a caller that knows
+  // k points within some bound passes it, and the search prunes from the start instead of
+  // from its k-th offer; the result is the same. With fewer within the bound, it holds those.
   void nearest(const double* q, std::size_t k, const Metric& metric, std::vector<Neighbour>& out,
-               Id exclude_id = kNoId);
+               Id exclude_id = kNoId, double squared_bound = kUnbounded);
   // Every point with squared distance <= radius * radius, in the same order. radius >= 0;
   // infinity returns every point.
   void withinRadius(const double* q, double radius, const Metric& metric,
