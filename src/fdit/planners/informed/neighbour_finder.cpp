@@ -43,23 +43,29 @@ nn::PointIndex& NeighbourFinder::validPool() {
 
 void NeighbourFinder::gatherCharges(const double* x, VertexId exclude, const nn::Metric& metric,
                                     bool with_invalid, std::size_t count,
-                                    std::vector<nn::Neighbour>& out) {
+                                    std::vector<nn::Neighbour>& out, double squared_bound) {
   nn::PointIndex& valid = validPool();
   nn::PointIndex& invalid = graph_.invalidIndex();
   const bool by_radius = count == 0;
+  const bool total = params_.charge_count == ChargeCount::kTotal;
+  if (!total && with_invalid) squared_bound = nn::PointIndex::kUnbounded;  // k valid ones needed
   if (by_radius) {
     valid.withinRadius(x, radius_, metric, out, exclude);
   } else {
-    valid.nearest(x, count, metric, out, exclude);
+    valid.nearest(x, count, metric, out, exclude, squared_bound);
   }
   if (!with_invalid || invalid.size() == 0) return;
   from_valid_.swap(out);
   if (by_radius) {
     invalid.withinRadius(x, radius_, metric, from_invalid_, exclude);
     nn::mergeNearest(from_valid_, from_invalid_, from_valid_.size() + from_invalid_.size(), out);
-  } else if (params_.charge_count == ChargeCount::kTotal) {
-    // The k nearest of the union are the k nearest of the two k-nearest lists, merged.
-    invalid.nearest(x, count, metric, from_invalid_, exclude);
+  } else if (total) {
+    // The k nearest of the union are the k nearest of the two k-nearest lists, merged; an
+    // invalid sample beyond the k-th valid one cannot be among them.
+    if (from_valid_.size() == count) {
+      squared_bound = std::min(squared_bound, from_valid_.back().squared_distance);
+    }
+    invalid.nearest(x, count, metric, from_invalid_, exclude, squared_bound);
     nn::mergeNearest(from_valid_, from_invalid_, count, out);
   } else {
     // Until `count` valid ones are in: every invalid sample ahead of the last valid one (all
@@ -309,7 +315,14 @@ NeighbourFinder::Outcome NeighbourFinder::refine(const double* x, VertexId v, bo
     direction_.assign(current->force.begin(), current->force.end());
     Step& next = steps_[taken];
     next.metric = shape(direction_, current->coherence, recording ? &ellipsoid_ : nullptr);
-    gatherCharges(x, v, next.metric, with_invalid, ellipticalCount(), next.members);
+    if (const Step* seen = followerOfSame(*current, taken - 1)) {
+      // A cycle: an earlier step had these very members, so it had this force and metric,
+      // and the step after it found what this search would find.
+      next.members = seen->members;
+    } else {
+      gatherCharges(x, v, next.metric, with_invalid, ellipticalCount(), next.members,
+                    squaredBoundFrom(x, current->members, next.metric));
+    }
     score(next);
     ++refinement_steps_;
     if (recording) recordStep(x, next, with_charges);
@@ -334,6 +347,34 @@ NeighbourFinder::Outcome NeighbourFinder::refine(const double* x, VertexId v, bo
     }
   }
   return outcome;
+}
+
+const NeighbourFinder::Step* NeighbourFinder::followerOfSame(const Step& current,
+                                                             std::size_t index) const {
+  // Step 0 is skipped unless it was an elliptical search of the same kind as the refinement's
+  // (it always is here: refine() runs only for elliptical queries).
+  for (std::size_t j = 0; j < index; ++j) {
+    if (sameMembers(steps_[j], current)) return &steps_[j + 1];
+  }
+  return nullptr;
+}
+
+double NeighbourFinder::squaredBoundFrom(const double* x, const std::vector<nn::Neighbour>& members,
+                                         const nn::Metric& metric) {
+  // The previous set holds samples of the same pool: the k-th of their distances under the
+  // new metric bounds the new k-th from above. Only a search by count with the whole set.
+  const std::size_t k = ellipticalCount();
+  if (k == 0 || members.size() < k) return nn::PointIndex::kUnbounded;
+  bound_distances_.resize(members.size());
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    // The kernels' order of operands (point, query): the same value bit for bit.
+    bound_distances_[i] = metric.squaredDistance(graph_.coordinates(members[i].id), x);
+  }
+  std::nth_element(bound_distances_.begin(),
+                   bound_distances_.begin() + static_cast<std::ptrdiff_t>(k - 1),
+                   bound_distances_.end());
+  // A hair wider, so that the bound would hold even if a rounding differed.
+  return bound_distances_[k - 1] * (1 + 8 * std::numeric_limits<double>::epsilon());
 }
 
 void NeighbourFinder::plainFallback(const double* x, VertexId v, bool recording,

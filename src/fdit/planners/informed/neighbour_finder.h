@@ -5,6 +5,7 @@
 
 #include "fdit/nn/metric.h"
 #include "fdit/nn/neighbour.h"
+#include "fdit/nn/point_index.h"
 #include "fdit/planners/informed/core_params.h"
 #include "fdit/planners/informed/search_graph.h"
 #include "fdit/trace/events.h"
@@ -87,8 +88,16 @@ class NeighbourFinder {
 
   // A charge set: the `count` nearest under `metric` from the charge pool (count 0: every
   // sample within the radius), invalid samples too when `with_invalid`, by charge_count.
+  // `squared_bound`: k samples of the pool are known within it (it only makes the search
+  // cheaper; the set is the same).
   void gatherCharges(const double* x, VertexId exclude, const nn::Metric& metric, bool with_invalid,
-                     std::size_t count, std::vector<nn::Neighbour>& out);
+                     std::size_t count, std::vector<nn::Neighbour>& out,
+                     double squared_bound = nn::PointIndex::kUnbounded);
+  // The step after the earliest of steps 0..index-1 whose members equal `current`'s, or null.
+  const Step* followerOfSame(const Step& current, std::size_t index) const;
+  // An upper bound on the k-th squared distance under `metric`, from a set of k samples.
+  double squaredBoundFrom(const double* x, const std::vector<nn::Neighbour>& members,
+                          const nn::Metric& metric);
   // The plain Euclidean query of the graph's valid samples: `count` nearest (k_includes_self
   // counts x among them) or, count 0, every one within the radius.
   void plainQuery(const double* x, VertexId exclude, std::size_t count,
@@ -118,8 +127,8 @@ class NeighbourFinder {
   // Scratch, reused across queries.
   std::vector<Step> steps_;
   std::vector<nn::Neighbour> from_valid_, from_invalid_, plain_neighbours_;
-  std::vector<double> positions_, contributions_, distances_, ones_, v_, weights_, direction_,
-      shape_direction_;
+  std::vector<double> positions_, contributions_, distances_, bound_distances_, ones_, v_, weights_,
+      direction_, shape_direction_;
   std::vector<std::int8_t> signs_;
   trace::Ellipsoid ellipsoid_;
   std::vector<trace::RefinementStep> record_pool_;
