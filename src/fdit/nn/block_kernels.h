@@ -32,6 +32,9 @@ inline double gap(double q, double lo, double hi) {
 // already beyond the bound. Partial sums of squares only grow (adding a non-negative double
 // never rounds down), so a lane beyond the bound after some axes is beyond it after all of them.
 constexpr std::size_t kCheckAxes = 4;
+// Below this dimension the checks cost more than they save (callgrind, DW-R4 and DW-R8: the
+// bounded loop no longer unrolls), so distancesWithin() is distances().
+constexpr std::size_t kBoundedMinDimension = 12;
 
 // True when every lane's partial sum exceeds `bound` (NaN lanes never do).
 inline bool allBeyond(const double* acc, double bound) {
@@ -67,6 +70,7 @@ class QueryKernel<Metric::Kind::kEuclidean> {
   // partway stops summing, and its lanes hold partial sums, still above the bound. What a
   // caller offers (distance <= bound) is therefore what distances() would have given it.
   void distancesWithin(const double* block, double bound, double* out) const {
+    if (n_ < kBoundedMinDimension) return distances(block, out);
     for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
       double acc[kChunkLanes] = {};
       for (std::size_t start = 0; start < n_; start += kCheckAxes) {
@@ -126,6 +130,7 @@ class QueryKernel<Metric::Kind::kAxisWeighted> {
 
   // As the Euclidean kernel's: exact for every lane within `bound`.
   void distancesWithin(const double* block, double bound, double* out) const {
+    if (n_ < kBoundedMinDimension) return distances(block, out);
     for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
       double acc[kChunkLanes] = {};
       for (std::size_t start = 0; start < n_; start += kCheckAxes) {
