@@ -282,8 +282,7 @@ TEST(PointIndex, MergedAnswersOfTwoIndicesEqualOneIndex) {
 // A bound known to hold k points changes nothing: the refinement loop passes the k-th
 // distance of the previous step's set under the new metric, and the invalid samples' query
 // the k-th valid one. Exactly at the bound (lattice ties) and a hair below it too: then the
-// answer is the brute-force answer cut at the bound. In R^16 the scan's kernels stop summing
-// chunks that are beyond the bound partway.
+// answer is the brute-force answer cut at the bound. R^16 is scanned, R^4 in the k-d tree.
 TEST(PointIndex, BoundedQueriesEqualTheUnboundedOnesCutAtTheBound) {
   for (const std::size_t n : {4u, 16u}) {
     for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {

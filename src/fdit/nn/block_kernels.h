@@ -28,21 +28,6 @@ inline double gap(double q, double lo, double hi) {
   return std::max(lo - q, 0.0) + std::max(q - hi, 0.0);
 }
 
-// How many axes a bounded kernel sums between its checks of whether every lane of a chunk is
-// already beyond the bound. Partial sums of squares only grow (adding a non-negative double
-// never rounds down), so a lane beyond the bound after some axes is beyond it after all of them.
-constexpr std::size_t kCheckAxes = 4;
-// Below this dimension the checks cost more than they save (callgrind, DW-R4 and DW-R8: the
-// bounded loop no longer unrolls), so distancesWithin() is distances().
-constexpr std::size_t kBoundedMinDimension = 12;
-
-// True when every lane's partial sum exceeds `bound` (NaN lanes never do).
-inline bool allBeyond(const double* acc, double bound) {
-  std::size_t beyond = 0;
-  for (std::size_t j = 0; j < kChunkLanes; ++j) beyond += acc[j] > bound;
-  return beyond == kChunkLanes;
-}
-
 template <Metric::Kind K>
 class QueryKernel;
 
@@ -60,29 +45,6 @@ class QueryKernel<Metric::Kind::kEuclidean> {
         for (std::size_t j = 0; j < kChunkLanes; ++j) {
           const double d = x[j] - qi;
           acc[j] += d * d;
-        }
-      }
-      for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = acc[j];
-    }
-  }
-
-  // distances() for the lanes that can be within `bound`; a chunk whose lanes all exceed it
-  // partway stops summing, and its lanes hold partial sums, still above the bound. What a
-  // caller offers (distance <= bound) is therefore what distances() would have given it.
-  void distancesWithin(const double* block, double bound, double* out) const {
-    if (n_ < kBoundedMinDimension) return distances(block, out);
-    for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
-      double acc[kChunkLanes] = {};
-      for (std::size_t start = 0; start < n_; start += kCheckAxes) {
-        if (start > 0 && allBeyond(acc, bound)) break;
-        const std::size_t end = std::min(start + kCheckAxes, n_);
-        for (std::size_t i = start; i < end; ++i) {
-          const double qi = q_[i];
-          const double* x = block + i * kBlockLanes + chunk;
-          for (std::size_t j = 0; j < kChunkLanes; ++j) {
-            const double d = x[j] - qi;
-            acc[j] += d * d;
-          }
         }
       }
       for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = acc[j];
@@ -122,28 +84,6 @@ class QueryKernel<Metric::Kind::kAxisWeighted> {
         for (std::size_t j = 0; j < kChunkLanes; ++j) {
           const double d = (x[j] - qi) * wi;
           acc[j] += d * d;
-        }
-      }
-      for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = acc[j];
-    }
-  }
-
-  // As the Euclidean kernel's: exact for every lane within `bound`.
-  void distancesWithin(const double* block, double bound, double* out) const {
-    if (n_ < kBoundedMinDimension) return distances(block, out);
-    for (std::size_t chunk = 0; chunk < kBlockLanes; chunk += kChunkLanes) {
-      double acc[kChunkLanes] = {};
-      for (std::size_t start = 0; start < n_; start += kCheckAxes) {
-        if (start > 0 && allBeyond(acc, bound)) break;
-        const std::size_t end = std::min(start + kCheckAxes, n_);
-        for (std::size_t i = start; i < end; ++i) {
-          const double qi = q_[i];
-          const double wi = w_[i];
-          const double* x = block + i * kBlockLanes + chunk;
-          for (std::size_t j = 0; j < kChunkLanes; ++j) {
-            const double d = (x[j] - qi) * wi;
-            acc[j] += d * d;
-          }
         }
       }
       for (std::size_t j = 0; j < kChunkLanes; ++j) out[chunk + j] = acc[j];

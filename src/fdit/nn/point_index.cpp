@@ -104,13 +104,7 @@ class BlockScanner {
 
   void scanBlock(std::size_t b) {
     double d2[kBlockLanes];
-    // The bound only falls during a block, so lanes beyond it at the block's start are never
-    // offered: the bounded kernels may stop summing them.
-    if constexpr (K == Metric::Kind::kEuclidean || K == Metric::Kind::kAxisWeighted) {
-      kernel_.distancesWithin(store_.block(b), result_.bound(), d2);
-    } else {
-      kernel_.distances(store_.block(b), d2);
-    }
+    kernel_.distances(store_.block(b), d2);
     const Id* ids = store_.blockIds(b);
     for (std::size_t j = 0; j < kBlockLanes; ++j) {
       if (d2[j] <= result_.bound()) result_.offer(d2[j], ids[j]);
