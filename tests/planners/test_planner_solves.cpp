@@ -43,6 +43,35 @@ INSTANTIATE_TEST_SUITE_P(Planners, PlannerSolves,
                                            PlannerCase{"fdit", "rr-r4"}),
                          plannerCaseName<::testing::TestParamInfo<PlannerCase>>);
 
+// The other kinds of problem (issue 11): a wall with one small window and the goal in a box
+// with one opening, in R^2 and R^4. EIT* solves each with a valid path within 20 batches (the
+// enclosure in R^4 can take more than 6).
+class OtherProblemsSolve : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OtherProblemsSolve, ByEitWithAValidPath) {
+  ompl::RNG::setSeed(11);
+  const auto scene = shippedScene(GetParam());
+  const auto checker = scene::makeStateChecker(*scene);
+  for (int run = 0; run < 3; ++run) {
+    const auto traced = tracedRun(scene, "eit", 30.0, {{"max_batches", "20"}});
+    const run::RunResult& r = traced->result;
+    ASSERT_TRUE(r.solved) << "run " << run;
+    EXPECT_TRUE(pathIsValid(*scene, *checker, r.path)) << "run " << run;
+    EXPECT_NEAR(pathLength(r.path), *r.c_final, 1e-9);
+  }
+}
+
+std::string otherSceneName(const ::testing::TestParamInfo<const char*>& param) {
+  std::string name = param.param;
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, OtherProblemsSolve,
+                         ::testing::Values("narrow-r2", "narrow-r4", "enclosure-r2",
+                                           "enclosure-r4"),
+                         otherSceneName);
+
 // The authors' code as `variant=reference` solves the small problems with valid paths too.
 class ReferenceSolves : public ::testing::TestWithParam<const char*> {};
 

@@ -203,7 +203,8 @@ TEST(SceneFile, InstanceOutsideTheScenesInstancesIsAnError) {
 
 TEST(SceneFile, EveryShippedSceneLoads) {
   for (const char* f :
-       {"corridor-2d", "dw-r2", "dw-r4", "dw-r8", "dw-r16", "rr-r2", "rr-r4", "rr-r8", "rr-r16"}) {
+       {"corridor-2d", "dw-r2", "dw-r4", "dw-r8", "dw-r16", "rr-r2", "rr-r4", "rr-r8", "rr-r16",
+        "narrow-r2", "narrow-r4", "enclosure-r2", "enclosure-r4"}) {
     EXPECT_NO_THROW(scene::loadSceneFile(std::string(FDIT_SOURCE_DIR) + "/scenes/" + f + ".yaml"))
         << f;
   }
