@@ -19,6 +19,7 @@
 #include "fdit/common/usage_error.h"
 #include "fdit/nn/metric.h"
 #include "fdit/planners/registry.h"
+#include "fdit/robot/robot_task.h"
 #include "fdit/run/plan_run.h"
 #include "fdit/scene/scene_file.h"
 #include "fdit/trace/header.h"
@@ -79,8 +80,11 @@ void printHuman(const scene::Scene& scene, const run::RunResult& r, double time_
     s << std::setprecision(6) << *v << unit;
     return s.str();
   };
+  // A robot world's bodies are the task's, not box obstacles of R^n (as `fdit scene check`).
+  const std::size_t boxes = scene.robot ? scene.robot->world.size() : scene.obstacles.size();
   std::cout << "scene           " << (scene.name.empty() ? scene.source_path : scene.name) << " ("
-            << scene.dimension << "-D, " << scene.obstacles.size() << " boxes";
+            << scene.dimension << "-D, " << (scene.robot ? "robot, " : "") << boxes
+            << (scene.robot ? " world boxes" : " boxes");
   if (scene.instance) std::cout << ", instance " << scene.instance;
   std::cout << ")\n"
             << "planner         " << r.planner << "   seed " << r.seed << "   time limit "

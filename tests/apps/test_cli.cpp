@@ -84,6 +84,15 @@ TEST_F(Cli, AnUnsolvedRunWithPathPrintsItsResultSaysNoPathWasWrittenAndExits1) {
       nlohmann::json::parse(r.output.substr(0, r.output.find('\n')))["solved"].get<bool>());
 }
 
+// The plan summary counts a robot world's bodies as `scene check` does, not R^n boxes (none).
+TEST_F(Cli, PlanSummaryCountsARobotWorldsBoxes) {
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/darko-shelf.yaml --planner fdit --seed 1 --batches 1 "
+                  "--set samples_per_batch=5"));
+  EXPECT_NE(r.output.find("darko-shelf (8-D, robot, 16 world boxes)"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
   const auto r = runCommand(
       fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 2 --time 0.3 --json"));
