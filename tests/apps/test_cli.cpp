@@ -36,8 +36,11 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+// Bounded in batches, not seconds: AIT* at the scene's 0.3 s found no path on a loaded machine
+// (ctest under nice, load 14), so the run is FDIT*'s deterministic one, solved on any machine.
 TEST_F(Cli, PlanPrintsASolvedResult) {
-  const auto r = runCommand(fditCommand("plan --scene scenes/dw-r4.yaml --planner aitstar"));
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 1 --batches 3 --time 60"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("solved          yes"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("c_init"), std::string::npos);
