@@ -157,6 +157,38 @@ TEST(SliceSvg, TheInformedSetIsDrawnWhenASolutionIsKnown) {
   EXPECT_NEAR(e.angle, -std::atan2(0.7, 0.8), 0.005);  // along start -> goal
 }
 
+// A force of one size draws at one length in every step of a query, whatever that step's
+// ellipse: arrow lengths follow the query's first search area (its ball), so the panels of
+// Fig. 3 and the frames of a stepper compare side by side.
+TEST(SliceSvg, EveryStepOfAQueryDrawsItsForcesToOneLength) {
+  SliceFrame frame = test::knownCorridor();
+  trace::RefinementStep ball = frame.query->steps[0], wide = frame.query->steps[0];
+  ball.step = 0;
+  ball.ellipsoid.v = {1, 1};
+  wide.step = 1;
+  wide.ellipsoid.radius *= 1.6;  // the same charges in an ellipse 1.6 times the size
+  frame.query->steps = {ball, wide};
+  const auto longestArrow = [&frame](std::size_t step) {
+    SliceFrame f = frame;
+    f.step = step;
+    double longest = 0;
+    for (const test::SvgPath& p : test::scanSvg(svgOf(f, plotOnly())).paths) {
+      if (!isArrow(p) || !p.fill ||
+          !(test::sameColour(*p.fill, palette::kAttraction) ||
+            test::sameColour(*p.fill, palette::kRepulsion))) {
+        continue;
+      }
+      for (const Vec2& a : p.points) {
+        for (const Vec2& b : p.points) longest = std::max(longest, (a - b).length());
+      }
+    }
+    return longest;
+  };
+  const double at_ball = longestArrow(0);
+  ASSERT_GT(at_ball, 10);
+  EXPECT_NEAR(longestArrow(1), at_ball, 0.01);
+}
+
 TEST(SliceRow, SharesOneArrowScaleAndOneLegendAcrossItsPanels) {
   const SliceFrame wide_span = [] {
     SliceFrame f = test::knownCorridor();

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "fdit/viz/slice/arrow_scale.h"
 #include "fdit/viz/slice/figure_plan.h"
+#include "fdit/viz/slice/slice_geometry.h"
 
 namespace fdit::viz {
 namespace {
@@ -36,12 +38,20 @@ void placeArrows(FigurePlan& plan) {
   if (plan.step == nullptr) return;
   const trace::RefinementStep& step = *plan.step;
   const Vec2 tail = plan.toPixel(plan.frame->query->centre);
-  // Arrows scale with the ellipse as drawn, within limits that keep them readable.
+  // Arrows scale with the query's first search area as drawn (its ball, at step 0), within
+  // limits that keep them readable: every step of one query then draws a force of one size at
+  // one length, so panels and stepper frames of its steps compare side by side (each step's
+  // own ellipse would stretch them by up to a tenth between steps).
   double typical = 0.15 * plan.plot.width;
-  if (plan.search_section) {
-    typical = plan.transform.pixelsPerUnit() *
-              std::sqrt(plan.search_section->semi_major * plan.search_section->semi_minor);
+  const trace::RefinementStep& first = plan.frame->query->steps.front();
+  std::optional<PlaneEllipse> area = plan.search_section;
+  if (drawsAsEllipsoid(first.ellipsoid)) {
+    if (auto ball = ellipsoidOf(plan.frame->query->centre, first.ellipsoid).section(plan.slice)) {
+      area = ball;
+    }
   }
+  if (area)
+    typical = plan.transform.pixelsPerUnit() * std::sqrt(area->semi_major * area->semi_minor);
   const double font = plan.sizes.font;
   const double longest = std::clamp(0.75 * typical, 2.0 * font, 0.2 * plan.plot.width);
   const double resultant_length = std::clamp(1.1 * typical, 2.6 * font, 0.28 * plan.plot.width);
