@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "commands.h"
 #include "fdit/bench/bench_record.h"
@@ -62,8 +63,12 @@ void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir
   for (const std::string& problem : problems) {
     double limit = 0;
     bool history = false, solved = false;
+    std::optional<unsigned> batches;  // the runs' batch limit, when they all share one
+    bool same_batches = true;
     for (const bench::BenchRun& r : runs) {
       if (r.problem != problem) continue;
+      if (!batches) batches = r.batches;
+      same_batches = same_batches && r.batches == *batches;
       limit = std::max(limit, r.time_limit);
       history = history || !r.solutions.empty();
       solved = solved || r.solved;
@@ -80,6 +85,7 @@ void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir
     }
     viz::BenchFigureOptions options;
     options.title = problem;
+    if (same_batches && batches) options.batches = *batches;
     const viz::BenchFigure figure(viz::benchSeries(runs, problem), limit, options);
     for (const char* ext : {".png", ".svg", ".pdf"}) {
       const std::string path = (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();

@@ -108,7 +108,7 @@ TEST(BenchFigure, TooFewRunsForTheIntervalDrawTheMediansAndSaySo) {
   EXPECT_TRUE(
       hasTextWith(doc, "too few runs for a band or arms (a 99 % interval needs 8 runs): few (5)"))
       << mixed.subtitle().back();
-  EXPECT_TRUE(hasTextWith(doc, "5\u201320 runs a planner"));
+  EXPECT_TRUE(hasTextWith(doc, "5\u201320 runs a planner, 1 s each"));
 
   const BenchFigure only_few({few}, 1.0, {});
   EXPECT_EQ(only_few.subtitle(),
@@ -118,6 +118,17 @@ TEST(BenchFigure, TooFewRunsForTheIntervalDrawTheMediansAndSaySo) {
   BenchFigureOptions ninety;
   ninety.confidence = 0.9;
   EXPECT_TRUE(BenchFigure({few}, 1.0, ninety).hasBand(0));
+}
+
+// Runs a batch limit ended (--batches) say so in the title: the time limit only bounded them.
+TEST(BenchFigure, TheTitleNamesTheBatchLimitThatEndedTheRuns) {
+  BenchFigureOptions options;
+  options.batches = 3;
+  const BenchFigure figure(knownSeries(), 0.3, options);
+  std::ostringstream out;
+  writeSvg(out, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
+  EXPECT_TRUE(
+      hasTextWith(test::scanSvg(out.str()), "runs a planner, 3 batches each (at most 0.3 s)"));
 }
 
 TEST(BenchFigure, WritesSvgAndPdfToo) {

@@ -338,8 +338,12 @@ void BenchFigure::draw(Canvas& canvas) const {
   const std::string runs = fewest == most
                                ? std::to_string(most)
                                : std::to_string(fewest) + "\u2013" + std::to_string(most);
-  const std::string title = (options_.title.empty() ? "" : options_.title + ": ") + runs +
-                            " runs a planner, " + format("%g", time_limit_) + " s each";
+  const std::string limit = options_.batches > 0
+                                ? std::to_string(options_.batches) + " batches each (at most " +
+                                      format("%g", time_limit_) + " s)"
+                                : format("%g", time_limit_) + " s each";
+  const std::string title =
+      (options_.title.empty() ? "" : options_.title + ": ") + runs + " runs a planner, " + limit;
   canvas.text({options_.page.width / 2, font_ * 1.8}, title,
               {1.0 * font_, palette::kInk, HAlign::kCentre, VAlign::kBaseline, true});
   const std::vector<std::string> lines = subtitle();

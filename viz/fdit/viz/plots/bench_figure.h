@@ -29,6 +29,9 @@ struct BenchFigureOptions {
   PageSize page{900, 860};
   double confidence = 0.99;
   std::string title;  // default: the problem's name and the run count
+  // The runs' batch limit (`--batches`), which ended them; 0: the time limit did. The title
+  // says which, as the time axis is only this machine's.
+  unsigned batches = 0;
 };
 
 class BenchFigure {
