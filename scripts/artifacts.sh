@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What a reviewer opens after CI (.ci/run calls it after the tests): out/artifacts/ with
 #   README.html            a short page linking everything below
-#   gallery/index.html     every figure of gallery/ (PNG, SVG, PDF) with captions and commands
+#   gallery/index.html     every figure of gallery/ (PNG; 2-D also SVG, PDF), captions, commands
 #   stepper-query.html     one query's refinement steps, to step through in a browser
 #   stepper-run.html       the whole run, batch by batch
 #   inspector-*.png        the inspector, drawn offscreen (a refined query; the final state)
@@ -50,8 +50,8 @@ img { max-width: 24em; border: 1px solid #ddd; vertical-align: top; }
 <p>What this commit's CI drew. Everything opens offline, from this folder.</p>
 <ul>
 <li><a href="gallery/index.html">The gallery</a>: every figure of the paper that
-<code>gallery/</code> makes, as PNG, SVG and PDF, each with its caption and the commands that
-remake it.</li>
+<code>gallery/</code> makes, as PNG (the 2-D ones also as SVG and PDF), each with its caption
+and the commands that remake it.</li>
 <li><a href="stepper-query.html">A query's refinement steps</a> ($query), to step through with
 &larr; &rarr;, the buttons or the slider.</li>
 <li><a href="stepper-run.html">The whole run, batch by batch</a>.</li>
