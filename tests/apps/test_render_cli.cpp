@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "support/known_trace.h"
 #include "support/png_pixels.h"
@@ -45,6 +46,36 @@ class RenderCli : public ::testing::Test {
   static std::string* trace_;
 };
 std::string* RenderCli::trace_ = nullptr;
+
+// The --all-steps files of one query (and a stepper's frames, drawn by the same code) share one
+// log arrow scale, the widest any of its steps needs, as a row's panels do. Fig. 3's query,
+// whose steps alone span 1, 1 and 2 decades.
+TEST_F(RenderCli, TheStepsOfAQueryShareOneArrowScale) {
+  const std::string trace = out("fig3-run.fdtrace");
+  auto r = runCommand(fditCommand(
+      "plan --scene scenes/corridor-2d.yaml --planner fdit --seed 14 --batches 3 --time 60 "
+      "--set samples_per_batch=50 --trace " +
+      trace));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto decades = [](const std::string& svg) {
+    const auto at = svg.find("|F|, ");
+    return at == std::string::npos ? std::string() : svg.substr(at, svg.find(')', at) - at);
+  };
+  std::vector<std::string> alone;
+  for (int s = 0; s < 3; ++s) {
+    const std::string file = out("alone.svg");
+    r = runCommand(fditCommand("render " + trace + " --query 65 --step " + std::to_string(s) +
+                               " --out " + file));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    alone.push_back(decades(slurp(file)));
+  }
+  ASSERT_EQ(alone, (std::vector<std::string>{"|F|, 1 decade", "|F|, 1 decade", "|F|, 2 decades"}));
+  r = runCommand(fditCommand("render " + trace + " --query 65 --all-steps --out " + out("s.svg")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_EQ(decades(slurp(out("s-step" + std::to_string(s) + ".svg"))), "|F|, 2 decades");
+  }
+}
 
 TEST_F(RenderCli, DrawsEveryKindOfMomentAndPrintsThePaths) {
   for (const std::string moment :

@@ -1,5 +1,6 @@
 #include "fdit/viz/render/render_request.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -168,6 +169,27 @@ std::vector<std::size_t> stepsToDraw(const SliceFrame& frame, const RenderReques
   return steps;
 }
 
+namespace {
+
+// The frames of one query's steps drawn one by one (a stepper's frames, --all-steps files) share
+// the widest log arrow scale any of them needs, as a row's panels do, so a force draws at one
+// length in every frame. A request that names its decades keeps them.
+RenderRequest withSharedArrowScale(const SliceFrame& frame, const std::vector<std::size_t>& steps,
+                                   const RenderRequest& r) {
+  RenderRequest shared = r;
+  if (r.figure.arrow_decades) return shared;
+  double decades = 0;
+  SliceFrame f = frame;
+  for (std::size_t s : steps) {
+    f.step = s;
+    decades = std::max(decades, SliceFigure(f, r.figure).arrowDecades());
+  }
+  if (decades > 0) shared.figure.arrow_decades = decades;
+  return shared;
+}
+
+}  // namespace
+
 std::vector<SliceFrame> rowFrames(const SliceFrame& frame, const RenderRequest& r) {
   std::vector<SliceFrame> panels;
   for (std::size_t s : stepsToDraw(frame, r)) {
@@ -273,8 +295,11 @@ RenderResult renderTrace(const RenderRequest& r) {
   if (frame.query) result.query = frame.query->query;
   if (format == ImageFormat::kHtml) {
     std::vector<std::pair<std::string, SliceFrame>> pages;
+    RenderRequest drawn = r;
     if (r.all_steps) {
-      for (std::size_t s : stepsToDraw(frame, r)) {
+      const std::vector<std::size_t> steps = stepsToDraw(frame, r);
+      drawn = withSharedArrowScale(frame, steps, r);
+      for (std::size_t s : steps) {
         frame.step = s;
         pages.emplace_back(frameLabel(frame, ""), frame);
       }
@@ -285,7 +310,7 @@ RenderResult renderTrace(const RenderRequest& r) {
                                                std::to_string(frame.query->query) +
                                                (r.all_steps ? ": its refinement steps" : "")
                                          : ": " + momentName(r, frame);
-    writeStepper(pages, r, frames, what);
+    writeStepper(pages, drawn, frames, what);
     result.files.push_back(r.out);
   } else if (r.row) {
     const std::vector<SliceFrame> panels = rowFrames(frame, r);
@@ -296,10 +321,12 @@ RenderResult renderTrace(const RenderRequest& r) {
     });
     result.files.push_back(r.out);
   } else if (r.all_steps) {
-    for (std::size_t s : stepsToDraw(frame, r)) {
+    const std::vector<std::size_t> steps = stepsToDraw(frame, r);
+    const RenderRequest drawn = withSharedArrowScale(frame, steps, r);
+    for (std::size_t s : steps) {
       frame.step = s;
       result.files.push_back(stepFileName(r.out, s));
-      write(frame, r, result.files.back());
+      write(frame, drawn, result.files.back());
     }
   } else {
     result.files.push_back(r.out);
