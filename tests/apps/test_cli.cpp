@@ -36,8 +36,11 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+// Bounded in batches, not seconds: AIT* at the scene's 0.3 s found no path on a loaded machine
+// (ctest under nice, load 14), so the run is FDIT*'s deterministic one, solved on any machine.
 TEST_F(Cli, PlanPrintsASolvedResult) {
-  const auto r = runCommand(fditCommand("plan --scene scenes/dw-r4.yaml --planner aitstar"));
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 1 --batches 3 --time 60"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("solved          yes"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("c_init"), std::string::npos);
@@ -82,6 +85,15 @@ TEST_F(Cli, AnUnsolvedRunWithPathPrintsItsResultSaysNoPathWasWrittenAndExits1) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_FALSE(
       nlohmann::json::parse(r.output.substr(0, r.output.find('\n')))["solved"].get<bool>());
+}
+
+// The plan summary counts a robot world's bodies as `scene check` does, not R^n boxes (none).
+TEST_F(Cli, PlanSummaryCountsARobotWorldsBoxes) {
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/darko-shelf.yaml --planner fdit --seed 1 --batches 1 "
+                  "--set samples_per_batch=5"));
+  EXPECT_NE(r.output.find("darko-shelf (8-D, robot, 16 world boxes)"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
