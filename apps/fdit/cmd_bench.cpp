@@ -52,7 +52,7 @@ struct MergeOptions {
 
 // One plot per problem (PNG and SVG), from the runs' solution histories.
 void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir) {
-  std::filesystem::create_directories(dir);
+  createOutputFolder(dir);
   std::vector<std::string> problems;
   for (const bench::BenchRun& r : runs) {
     if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
@@ -96,7 +96,7 @@ void writeLogs(const std::vector<bench::BenchRun>& runs, const std::string& runs
   namespace fs = std::filesystem;
   std::string prefix;
   if (!dir.empty()) {
-    fs::create_directories(dir);
+    createOutputFolder(dir);
     const std::string campaign =
         runs.empty() || runs.front().campaign.empty() ? "bench" : runs.front().campaign;
     prefix = (fs::path(dir) / (campaign + ".")).string();

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "fdit/cli/number_checks.h"
 #include "fdit/process/self_executable.h"
 #include "fdit/viz/gallery/gallery.h"
 
@@ -19,7 +20,7 @@ void addGalleryCommand(CLI::App& app) {
   cmd->add_option("--only", o->only, "Only these figures (the recipes' `figure` names)")
       ->delimiter(',');
   cmd->add_option("-j,--jobs", o->jobs, "Processes at once (default: the cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, 1024));
   cmd->add_flag("--replan", o->replan, "Plan every run again, even with a cached trace");
   cmd->callback([o, cmd] {
     o->executable = process::selfExecutable();  // the children are this very build

@@ -246,7 +246,7 @@ void runRender3d(const Render3dOptions& o) {
   try {
     size = viz::parseViewSize(o.size);
   } catch (const std::invalid_argument& e) {
-    throw UsageError("--size '" + o.size + "': " + e.what());
+    throw UsageError("--size " + quotedInput(o.size) + ": " + e.what());
   }
   size.supersample = o.supersample;
   const Inputs in = loadInputs(o);

@@ -4,6 +4,7 @@
 // load, and Fig. 3's query still tells the paper's story.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,7 +12,9 @@
 #include <regex>
 #include <sstream>
 
+#include "fdit/common/folder_lock.h"
 #include "fdit/trace/trace_index.h"
+#include "fdit/viz/gallery/gallery.h"
 #include "fdit/viz/gallery/recipe.h"
 #include "support/known_trace.h"
 #include "support/png_pixels.h"
@@ -267,6 +270,43 @@ TEST_F(GalleryCli, RecipeMistakesAreOneMessageAtTheirLine) {
     EXPECT_NE(r.output.find(c.says), std::string::npos) << c.text << r.output;
     EXPECT_FALSE(fs::exists(dir_ + "/out/index.html"));
   }
+}
+
+// Issue 12, finding 8: two galleries into one --out raced (one read the other's half-written
+// trace); the second is now refused while the first holds the folder.
+TEST_F(GalleryCli, ASecondGalleryIntoTheSameFolderIsRefused) {
+  recipe("a.yaml", withScene(kTwoRecipes[0]));
+  fs::create_directories(dir_ + "/out");
+  {
+    const FolderLock first(dir_ + "/out", "fdit gallery");
+    const auto r = gallery();
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("fdit: error: another fdit gallery is already writing into " + dir_ +
+                            "/out (process " + std::to_string(::getpid()) +
+                            "); wait for it to end, or give another folder"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir_ + "/out/index.html"));
+  }
+  const auto r = gallery();  // the lock ends with its holder
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// Issue 12, part 5: a child that crashes is reported with its signal, not as a bare failure.
+TEST_F(GalleryCli, ACrashedRunIsReportedWithItsSignal) {
+  recipe("a.yaml", withScene(kTwoRecipes[0]));
+  const std::string crasher = dir_ + "/crasher.sh";
+  std::ofstream(crasher) << "#!/bin/sh\nkill -SEGV $$\n";
+  fs::permissions(crasher, fs::perms::owner_all);
+  viz::gallery::GalleryOptions o;
+  o.recipes = dir_ + "/recipes";
+  o.out = dir_ + "/out";
+  o.executable = crasher;
+  std::ostringstream progress;
+  const auto report = viz::gallery::runGallery(o, progress);
+  EXPECT_GT(report.failed, 0u);
+  EXPECT_NE(progress.str().find(": FAILED: killed by SIGSEGV: no output; see "), std::string::npos)
+      << progress.str();
 }
 
 TEST(ShippedGallery, EveryRecipeLoads) {

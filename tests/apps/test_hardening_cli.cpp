@@ -137,6 +137,39 @@ TEST_F(Hardening, AnUnwritableOutputIsOneLineAndExitCode2) {
                 "cannot write " + file("folder.png") + ": it is a folder");
 }
 
+// Finding 6: folders a command creates (gallery --out, bench --out and --plots, trace export
+// --csv) are the user's to fix too; a row too wide for a raster image is refused before drawing.
+TEST_F(Hardening, AnOutputFolderThatCannotBeMadeAndAnOversizedRowAreOneLine) {
+  const std::string t = plannedTrace("t.jsonl");
+  expectRefused(
+      "gallery " + std::string(FDIT_SOURCE_DIR) + "/gallery --only fig3 --out " + t + "/g",
+      "cannot create the folder " + t + "/g");
+  expectRefused("trace export " + t + " --csv " + t + "/csv",
+                "cannot create the folder " + t + "/csv: Not a directory");
+  expectRefused("bench --scene " + kCorridor + " --planner eit --runs 1 --out " + t + "/b.jsonl",
+                "cannot create the folder " + t + ": ");
+  expectRefused("render " + t + " --pick most-steps --row --size 5000x5000 --out " + file("r.png"),
+                "px, and a raster image is at most 32767 px each way");
+}
+
+// Finding 10: a 300-digit number in a flag is quoted by its first 40 characters only.
+TEST_F(Hardening, AHugeNumberInAFlagIsQuotedShort) {
+  const std::string t = plannedTrace("t.jsonl");
+  const std::string huge = "1" + std::string(300, '0');
+  for (const std::string& args :
+       {"render " + t + " --size " + huge + "x100 --out " + file("x.png"),
+        "inspect " + t + " --size " + huge + "x100 --screenshot " + file("x.png"),
+        "gallery " + std::string(FDIT_SOURCE_DIR) + "/gallery -j " + huge + " --out " + file("g"),
+        "gallery " + std::string(FDIT_SOURCE_DIR) + "/gallery -j -1 --out " + file("g"),
+        "plan --scene " + kCorridor + " --seed " + huge, "trace query " + t + " --query " + huge,
+        "plan --scene " + kCorridor + " --planner fdit --set phi_max=" + huge + "e" + huge}) {
+    const auto r = fdit(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    EXPECT_LT(r.output.size(), 250u) << r.output;
+  }
+}
+
 // "A killed run leaves the readable .partial beside, and says so."
 TEST_F(Hardening, AnInterruptedRunLeavesItsTraceAsAPartialAndNamesIt) {
   const std::string t = file("run.jsonl");

@@ -129,6 +129,24 @@ TEST(NeighbourFinder, WhenPhiRisesTheStopRuleAndKeepRuleDecide) {
 }
 
 // The reciprocal shape (short along the force) runs beside the nearer wall instead of into it.
+// Issue 12: the run's clock is asked before every refinement step, so a query of up to 100
+// steps over a large graph ends when the time is up (the loop keeps the step it reached).
+TEST(NeighbourFinder, TheStopCheckEndsTheRefinementLoopAtTheStepReached) {
+  Mouth m(0.005);  // refines three times when left alone (the test above)
+  std::vector<VertexId> out;
+  for (int allowed : {0, 1, 2}) {
+    NeighbourFinder finder(m.graph, fdit(), {1.0, 0.0});
+    finder.setNeighbourhood(12, 0);
+    int asked = 0;
+    finder.setStopCheck([&] { return asked++ >= allowed; });
+    trace::QueryEvent rec;
+    finder.find(m.query, true, out, &rec, false);
+    EXPECT_EQ(rec.steps.size(), static_cast<std::size_t>(allowed) + 1) << allowed;
+    EXPECT_EQ(rec.chosen_step, static_cast<std::uint32_t>(allowed));
+    EXPECT_EQ(finder.refinementSteps(), static_cast<std::uint64_t>(allowed));
+  }
+}
+
 TEST(NeighbourFinder, StretchingAcrossTheForceLowersPhiWhereAlongRaisesIt) {
   Mouth m(0.005);
   NeighbourParams p = fdit();

@@ -14,15 +14,17 @@
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/output_file.h"
+#include "fdit/common/usage_error.h"
 
 namespace fdit::bench {
 namespace fs = std::filesystem;
 
 RunsAppender::RunsAppender(std::string path) : path_(std::move(path)) {
   const fs::path parent = fs::path(path_).parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
+  if (!parent.empty()) createOutputFolder(parent.string());
   fd_ = open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error("cannot append to " + path_ + ": " + std::strerror(errno));
+  if (fd_ < 0) throw UsageError("cannot append to " + path_ + ": " + std::strerror(errno));
 }
 
 RunsAppender::~RunsAppender() {

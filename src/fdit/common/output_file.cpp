@@ -73,6 +73,14 @@ std::string claimTemporaryBeside(const std::string& target) {
   }
 }
 
+void createOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw UsageError("cannot create the folder " + dir + ": " + ec.message());
+  if (!fs::is_directory(dir, ec))
+    throw UsageError("cannot create the folder " + dir + ": it is a file");
+}
+
 void renameOver(const std::string& temporary, const std::string& target) {
   if (std::rename(temporary.c_str(), target.c_str()) != 0) {
     throw UsageError("cannot move " + temporary + " to " + target + ": " + std::strerror(errno));

@@ -16,6 +16,11 @@ namespace fdit {
 // folder, no permission) or when `target` is a folder.
 std::string claimTemporaryBeside(const std::string& target);
 
+// Creates the folder `dir` and its parents where missing (an output folder: --out, --csv,
+// --plots). Throws UsageError naming it and why when that fails (a file in the way, no
+// permission), so a user's mistake is never an internal error.
+void createOutputFolder(const std::string& dir);
+
 // Renames `temporary` over `target`; throws UsageError naming both when that fails.
 void renameOver(const std::string& temporary, const std::string& target);
 

@@ -10,12 +10,6 @@
 namespace fdit {
 namespace {
 
-std::string shown(const std::string& text) {
-  // A user's paste can be anything; a message quotes only the start of it.
-  constexpr std::size_t kShown = 40;
-  return "'" + (text.size() > kShown ? text.substr(0, kShown) + "..." : text) + "'";
-}
-
 std::string numberText(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   std::ostringstream s;
@@ -25,16 +19,21 @@ std::string numberText(double v) {
 
 }  // namespace
 
+std::string quotedInput(const std::string& text) {
+  constexpr std::size_t kShown = 40;
+  return "'" + (text.size() > kShown ? text.substr(0, kShown) + "..." : text) + "'";
+}
+
 bool readFlag(const std::string& name, const std::string& text) {
   if (text == "1" || text == "true") return true;
   if (text == "0" || text == "false") return false;
-  throw std::invalid_argument(name + ": expected 1, 0, true or false, got " + shown(text));
+  throw std::invalid_argument(name + ": expected 1, 0, true or false, got " + quotedInput(text));
 }
 
 std::uint64_t readCount(const std::string& name, const std::string& text, std::uint64_t min,
                         std::uint64_t max) {
   const std::string allowed = "a whole number from " + std::to_string(min) + " to " +
-                              std::to_string(max) + ", got " + shown(text);
+                              std::to_string(max) + ", got " + quotedInput(text);
   bool digits = !text.empty() && text.size() <= 20;
   for (char c : text) digits = digits && c >= '0' && c <= '9';
   if (!digits) throw std::invalid_argument(name + ": expected " + allowed);
@@ -69,7 +68,8 @@ std::string RealRange::describe() const {
 }
 
 double readReal(const std::string& name, const std::string& text, const RealRange& range) {
-  const std::string expected = name + ": expected " + range.describe() + ", got " + shown(text);
+  const std::string expected =
+      name + ": expected " + range.describe() + ", got " + quotedInput(text);
   if (text.empty() || text.size() > 64) throw std::invalid_argument(expected);
   double v = 0;
   if (text == "inf" || text == "+inf") {

@@ -14,6 +14,10 @@
 
 namespace fdit {
 
+// A user's text as a message quotes it: at most its first 40 characters, then "...", in single
+// quotes. A pasted megabyte or a 300-digit number never fills the terminal.
+std::string quotedInput(const std::string& text);
+
 // 1 | 0 | true | false.
 bool readFlag(const std::string& name, const std::string& text);
 
@@ -54,7 +58,7 @@ T readChoice(const std::string& name, const std::string& text,
     if (text == word) return value;
     list += (list.empty() ? "" : ", ") + std::string(word);
   }
-  throw std::invalid_argument(name + ": expected one of " + list + ", got '" + text + "'");
+  throw std::invalid_argument(name + ": expected one of " + list + ", got " + quotedInput(text));
 }
 
 // The text a value is written back as; readReal(formatReal(x)) == x.

@@ -131,7 +131,7 @@ CsvExport exportCsv(const std::string& trace_path, const std::string& dir) {
   const Header& h = reader.header();
   const std::size_t n = h.dimension;
   const std::filesystem::path out(dir);
-  std::filesystem::create_directories(out);
+  createOutputFolder(dir);
   auto file = [&out](const char* name) { return out / (std::string(name) + ".csv"); };
 
   Table batches(file("batches"), {"batch", "iteration", "k", "radius", "informed_measure",

@@ -20,6 +20,7 @@ InformedSearch::InformedSearch(SearchContext& context, const CoreParams& core,
       sparse_checks_(core.initial_sparse_checks),
       probe_(dimension) {
   if (keepsEveryDrawnSample()) graph_.keepEveryDrawnSample();
+  finder_.setStopCheck([this] { return ctx_.shouldStop(); });
 }
 
 bool InformedSearch::keepsEveryDrawnSample() const {

@@ -304,6 +304,7 @@ NeighbourFinder::Outcome NeighbourFinder::refine(const double* x, VertexId v, bo
   Step* current = &steps_[0];
   const bool authors = params_.stop_rule == StopRule::kAuthors;
   while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
+    if (should_stop_ && should_stop_()) break;  // the time is up: keep the step reached
     // The previous set's resultant shapes the next ellipsoid.
     resultant(x, *current);
     direction_.assign(current->force.begin(), current->force.end());

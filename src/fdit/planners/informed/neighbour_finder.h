@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "fdit/nn/metric.h"
@@ -48,6 +50,11 @@ class NeighbourFinder {
   void reclaim(trace::QueryEvent& record);
 
   std::uint64_t refinementSteps() const { return refinement_steps_; }
+
+  // Asked before every refinement step: true ends the loop there, keeping the last step. One
+  // query of max_steps steps over a large graph can outlast the run's time limit by seconds;
+  // the search checks its clock only between queries.
+  void setStopCheck(std::function<bool()> should_stop) { should_stop_ = std::move(should_stop); }
 
  private:
   struct Step {
@@ -114,6 +121,7 @@ class NeighbourFinder {
   double radius_ = 0;
   bool by_radius_ = false;
   std::uint64_t refinement_steps_ = 0;
+  std::function<bool()> should_stop_;
 
   // Scratch, reused across queries.
   std::vector<Step> steps_;

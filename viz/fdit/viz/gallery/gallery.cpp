@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "fdit/common/content_hash.h"
+#include "fdit/common/folder_lock.h"
+#include "fdit/common/output_file.h"
 #include "fdit/process/child_process.h"
 #include "fdit/process/shell_quote.h"
 #include "fdit/trace/trace_index.h"
@@ -71,6 +73,13 @@ std::string logTail(const std::string& log) {
   return tail.empty() ? "no output; see " + log : tail;
 }
 
+// Why a job failed: its log's last lines, after "killed by SIGSEGV" (or "timed out", or an
+// exit code other than fdit's own 1 and 2) when it did not end by an error of its own.
+std::string failure(const process::Result& outcome, const std::string& log) {
+  const bool plain = outcome.signal == 0 && !outcome.timed_out && outcome.exit_code <= 2;
+  return plain ? logTail(log) : outcome.describe() + ": " + logTail(log);
+}
+
 std::string fill(std::string text, const std::map<std::string, std::string>& values) {
   for (const auto& [key, value] : values) text = substitute(text, key, value);
   return text;
@@ -124,8 +133,8 @@ RunFiles runOf(const GalleryPlan& plan, const RecipePanel& p) {
 // it (a "reusing" line says so), and every recipe's panels.
 GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostream& progress) {
   const fs::path out(o.out), traces = out / "traces", logs = out / "logs";
-  fs::create_directories(traces);
-  fs::create_directories(logs);
+  createOutputFolder(traces.string());
+  createOutputFolder(logs.string());
   GalleryPlan plan;
   plan.build = contentHash(readFile(o.executable, "the fdit program"));
 
@@ -163,8 +172,8 @@ void planEnded(GalleryPlan& plan, std::size_t job, const process::Result& outcom
   if (!outcome.ok()) {
     ++report.failed;
     plan.run_ok[run] = false;
-    progress << "run   " << label << ": FAILED: " << logTail(plan.plans[job].command.output_file)
-             << "\n";
+    progress << "run   " << label
+             << ": FAILED: " << failure(outcome, plan.plans[job].command.output_file) << "\n";
     return;
   }
   ++report.planned;
@@ -256,7 +265,7 @@ Drawn runPlan(const GalleryOptions& o, const Recipes& all, GalleryPlan& plan, Ga
     if (!outcome.ran) {
       if (error.empty()) error = "not drawn: a command before failed";
     } else if (!outcome.ok()) {
-      error = logTail(jobs[j].command.output_file);
+      error = failure(outcome, jobs[j].command.output_file);
     }
     if (--pending[panel] > 0) return;
     if (!finish(panel)) return;
@@ -384,6 +393,8 @@ void writeIndex(const GalleryOptions& o, std::vector<IndexFigure> figures, Galle
 GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   const auto t0 = Clock::now();
   const Recipes all = loadRecipes(o.recipes, o.only);
+  createOutputFolder(o.out);
+  const FolderLock lock(o.out, "fdit gallery");
   GalleryPlan plan = planGallery(o, all, progress);
   GalleryReport report;
   report.reused = plan.reused;

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fdit/common/value_text.h"
+
 namespace fdit::viz {
 namespace {
 
@@ -54,7 +56,7 @@ bool Layers::*layerField(const std::string& name) {
   }
   std::string all;
   for (const LayerName& l : kLayers) all += (all.empty() ? "" : ", ") + std::string(l.name);
-  throw std::invalid_argument("unknown layer '" + name + "'; the layers are " + all);
+  throw std::invalid_argument("unknown layer " + quotedInput(name) + "; the layers are " + all);
 }
 
 namespace {
@@ -64,7 +66,7 @@ double parseNumber(const std::string& text, const std::string& what) {
   double value = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value)) {
-    throw std::invalid_argument("expected a number for " + what + ", got '" + text + "'");
+    throw std::invalid_argument("expected a number for " + what + ", got " + quotedInput(text));
   }
   return value;
 }
@@ -74,8 +76,8 @@ std::size_t parseIndex(const std::string& text, const char* what = "an axis inde
   std::size_t value = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (t.empty() || ec != std::errc() || end != t.data() + t.size()) {
-    throw std::invalid_argument("expected " + std::string(what) + " (0, 1, ...), got '" + text +
-                                "'");
+    throw std::invalid_argument("expected " + std::string(what) + " (0, 1, ...), got " +
+                                quotedInput(text));
   }
   return value;
 }
@@ -94,12 +96,12 @@ Layers parseLayers(const std::string& text, const Layers& base) {
   std::size_t signed_items = 0;
   for (const std::string& raw : items) {
     const std::string item = trimmed(raw);
-    if (item.empty()) throw std::invalid_argument("an empty layer name in '" + text + "'");
+    if (item.empty()) throw std::invalid_argument("an empty layer name in " + quotedInput(text));
     if (item[0] == '+' || item[0] == '-') ++signed_items;
   }
   if (signed_items != 0 && signed_items != items.size()) {
-    throw std::invalid_argument("layers '" + text +
-                                "' mix the two forms: either every name has a sign (+name "
+    throw std::invalid_argument("layers " + quotedInput(text) +
+                                " mix the two forms: either every name has a sign (+name "
                                 "switches on, -name off) or none has (exactly those on)");
   }
   Layers layers = base;
@@ -128,10 +130,10 @@ std::string formatLayers(const Layers& layers) {
 std::pair<std::size_t, std::size_t> parseAxes(const std::string& text) {
   const auto parts = split(text, ',');
   if (parts.size() != 2) {
-    throw std::invalid_argument("expected two axis indices as 'i,j', got '" + text + "'");
+    throw std::invalid_argument("expected two axis indices as 'i,j', got " + quotedInput(text));
   }
   const std::size_t i = parseIndex(parts[0]), j = parseIndex(parts[1]);
-  if (i == j) throw std::invalid_argument("the two axes must differ, got '" + text + "'");
+  if (i == j) throw std::invalid_argument("the two axes must differ, got " + quotedInput(text));
   return {i, j};
 }
 
@@ -140,8 +142,8 @@ std::vector<std::size_t> parseSteps(const std::string& text) {
   for (const std::string& part : split(text, ',')) {
     const std::size_t s = parseIndex(part, "a step number");
     if (std::find(steps.begin(), steps.end(), s) != steps.end()) {
-      throw std::invalid_argument("step " + std::to_string(s) + " is listed twice in '" + text +
-                                  "'");
+      throw std::invalid_argument("step " + std::to_string(s) + " is listed twice in " +
+                                  quotedInput(text));
     }
     steps.push_back(s);
   }
@@ -158,13 +160,14 @@ std::string formatSteps(const std::vector<std::size_t>& steps) {
 PageSize parsePageSize(const std::string& text) {
   const auto x = text.find('x');
   if (x == std::string::npos) {
-    throw std::invalid_argument("expected a size as WIDTHxHEIGHT in px (e.g. 1200x800), got '" +
-                                text + "'");
+    throw std::invalid_argument("expected a size as WIDTHxHEIGHT in px (e.g. 1200x800), got " +
+                                quotedInput(text));
   }
   PageSize page{parseNumber(text.substr(0, x), "the width"),
                 parseNumber(text.substr(x + 1), "the height")};
   if (!(page.width >= 50) || !(page.height >= 50) || page.width > 20000 || page.height > 20000) {
-    throw std::invalid_argument("the size must be 50 to 20000 px each way, got '" + text + "'");
+    throw std::invalid_argument("the size must be 50 to 20000 px each way, got " +
+                                quotedInput(text));
   }
   return page;
 }
@@ -180,7 +183,7 @@ PlaneBox parseWindow(const std::string& text) {
   const auto v = parseNumbers(text);
   if (v.size() != 4 || !(v[0] < v[2]) || !(v[1] < v[3])) {
     throw std::invalid_argument(
-        "expected a window as 'x0,y0,x1,y1' with x0 < x1 and y0 < y1, got '" + text + "'");
+        "expected a window as 'x0,y0,x1,y1' with x0 < x1 and y0 < y1, got " + quotedInput(text));
   }
   return {{v[0], v[1]}, {v[2], v[3]}};
 }
@@ -189,7 +192,7 @@ Zoom parseZoom(const std::string& text) {
   if (text == "bounds") return Zoom::kBounds;
   if (text == "query") return Zoom::kQuery;
   if (text == "steps") return Zoom::kSteps;
-  throw std::invalid_argument("expected zoom bounds, query or steps, got '" + text + "'");
+  throw std::invalid_argument("expected zoom bounds, query or steps, got " + quotedInput(text));
 }
 
 const char* zoomName(Zoom zoom) {
@@ -207,7 +210,7 @@ const char* zoomName(Zoom zoom) {
 ArrowScaling parseArrowScaling(const std::string& text) {
   if (text == "log") return ArrowScaling::kLogarithmic;
   if (text == "linear") return ArrowScaling::kNormalised;
-  throw std::invalid_argument("expected arrows log or linear, got '" + text + "'");
+  throw std::invalid_argument("expected arrows log or linear, got " + quotedInput(text));
 }
 
 const char* arrowScalingName(ArrowScaling scaling) {
@@ -217,7 +220,7 @@ const char* arrowScalingName(ArrowScaling scaling) {
 OffSlab parseOffSlab(const std::string& text) {
   if (text == "fade") return OffSlab::kFade;
   if (text == "hide") return OffSlab::kHide;
-  throw std::invalid_argument("expected off-slab fade or hide, got '" + text + "'");
+  throw std::invalid_argument("expected off-slab fade or hide, got " + quotedInput(text));
 }
 
 const char* offSlabName(OffSlab off_slab) {

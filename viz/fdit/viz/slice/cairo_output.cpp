@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "fdit/common/output_file.h"
 #include "fdit/viz/common/png_writer.h"
@@ -49,6 +50,15 @@ RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw) {
   image.width = static_cast<int>(std::lround(page.width * scale));
   image.height = static_cast<int>(std::lround(page.height * scale));
   image.dpi = dpi;
+  // Cairo's image surfaces stop at 32767 px a side; a row of wide panels (or a high DPI)
+  // reaches that long before the memory runs out, and Cairo's own message names neither.
+  constexpr int kMaxSide = 32767;
+  if (image.width > kMaxSide || image.height > kMaxSide) {
+    throw std::invalid_argument("the image would be " + std::to_string(image.width) + " x " +
+                                std::to_string(image.height) +
+                                " px, and a raster image is at most " + std::to_string(kMaxSide) +
+                                " px each way: choose a smaller --size (or draw SVG or PDF)");
+  }
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height),
                      &cairo_surface_destroy);
   checkStatus(cairo_surface_status(surface.get()), "cannot create an image surface");
