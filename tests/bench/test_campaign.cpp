@@ -96,6 +96,23 @@ TEST_F(CampaignTest, MistakesNameTheLine) {
   EXPECT_NE(error("planners: [eit]\n").find("missing 'problems'"), std::string::npos);
   EXPECT_EQ(error(problems + "planners: [eit]\nreport: {baselines: [eik]}\n"),
             "4:22: no planner labelled 'eik' in this campaign");
+  // Issue 12: a short file must not ask for a run list that fills the memory.
+  EXPECT_EQ(error("runs: 1000000\n" + problems + "planners: [eit, fdit]\n"),
+            "1:1: the campaign lists 2000000 runs (problems x planners x runs), above the limit "
+            "of 1000000 runs of one campaign; lower runs or split it");
+  EXPECT_NE(error("problems: [/dev/zero]\nplanners: [eit]\n").find("no scene file /dev/zero"),
+            std::string::npos);
+}
+
+TEST_F(CampaignTest, ACampaignFileIsReadUpToTheInputLimit) {
+  std::string text = "name: test\n# " + std::string(5 << 20, 'x') + "\n";
+  try {
+    bench::loadCampaignFile(write("big.yaml", text));
+    ADD_FAILURE() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than the limit of 4 MiB"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(CampaignTest, TheRunListIsRunMajorAndShardsPartitionIt) {

@@ -146,6 +146,27 @@ INSTANTIATE_TEST_SUITE_P(
                 "the bounds' volume (the product of the extents) is beyond what a double holds"},
         BadCase{"time_limit_too_long", replaced(kValid, "time_limit: 0.5", "time_limit: 1e300"), 9,
                 "at most 1000000 s"},
+        // Found by fuzzing (fuzz/fuzz_scene): sides that cover the start in nearly every draw
+        // searched for minutes; a count or instances past 2^32 was narrowed without a word.
+        BadCase{"rectangles_that_always_cover_the_start",
+                "dimension: 2\nbounds: [0, 1]\nstart: [0.5, 0.5]\ngoal: {state: [0.9, 0.9]}\n"
+                "generators:\n  - {type: random_rectangles, side: [1.0, 1.0]}\n",
+                6, "cover the start or the goal in nearly every draw"},
+        BadCase{"rectangles_that_always_close_the_plane",
+                kValid + "generators:\n  - {type: random_rectangles, side: [0.6, 0.9]}\n", 14,
+                "and boxes this large make more draws slow"},
+        BadCase{"rectangle_sides_beyond_the_unit_square",
+                kValid + "generators:\n  - {type: random_rectangles, side: [0.1, 2.2]}\n", 14,
+                "expected 0 < min side <= max side <= 1"},
+        BadCase{"rectangle_count_past_2_to_the_32",
+                kValid + "generators:\n  - {type: random_rectangles, count: 4294967301}\n", 14,
+                "expected a count from 0 to 10000, the limit of 10000 obstacle boxes"},
+        BadCase{"rectangle_instances_past_2_to_the_32",
+                kValid + "generators:\n  - {type: random_rectangles, instances: 4294967297}\n", 14,
+                "expected 1 to 1000000 instances"},
+        BadCase{"rectangle_seed_past_2_to_the_32",
+                kValid + "generators:\n  - {type: random_rectangles, seed: 9223372036854775807}\n",
+                14, "expected a seed from 0 to 4294967295"},
         BadCase{"long_key_not_echoed", kValid + std::string(500, 'k') + ": 1\n", 13,
                 "unknown key 'kkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkkk...'"}),
     [](const auto& p) { return std::string(p.param.name); });

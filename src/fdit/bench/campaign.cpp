@@ -1,13 +1,14 @@
 #include "fdit/bench/campaign.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "fdit/common/content_hash.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/common/yaml_access.h"
 #include "fdit/scene/scene_file.h"
@@ -36,6 +37,22 @@ std::string exact(double v) {
   return buf;
 }
 
+// The most runs one campaign may list: its run list is built whole (and a runs file of a
+// million rows is already more than a machine plans in a week).
+constexpr std::uint64_t kMaxCampaignRuns = 1000000;
+
+// "" when the campaign's runs fit the limit, else why not.
+std::string tooManyRuns(const Campaign& c) {
+  std::uint64_t total = 0;
+  for (std::size_t p = 0; p < c.problems.size(); ++p) {
+    for (std::size_t q = 0; q < c.planners.size(); ++q) total += c.runsOf(p, q);
+  }
+  if (total <= kMaxCampaignRuns) return "";
+  return "the campaign lists " + std::to_string(total) + " runs (problems x planners x runs), " +
+         "above the limit of " + std::to_string(kMaxCampaignRuns) +
+         " runs of one campaign; lower runs or split it";
+}
+
 int runCount(const YamlAccess& y, const YAML::Node& node, const std::string& what) {
   const long n = y.integer(node, what);
   if (n < 1 || n > 1000000) y.fail(node, "expected " + what + " from 1 to 1000000");
@@ -48,11 +65,7 @@ class CampaignReader {
       : y_(path), base_(fs::path(path).parent_path()), overrides_(overrides) {}
 
   Campaign read() {
-    std::ifstream in(y_.file());
-    if (!in) throw InputError({y_.file(), 0, 0}, "cannot read the campaign file");
-    std::stringstream text;
-    text << in.rdbuf();
-    const YAML::Node root = y_.parse(text.str());
+    const YAML::Node root = y_.parse(readBoundedFile(y_.file(), "the campaign file"));
     y_.requireMap(root, "the campaign");
     y_.checkKeys(root,
                  {"name", "runs", "time_scale", "batches", "progress_interval", "timeout_margin",
@@ -92,6 +105,8 @@ class CampaignReader {
     }
     for (const YAML::Node& p : planners) c.planners.push_back(planner(p, c));
     if (root["report"]) c.report = report(root["report"], c);
+    const std::string too_many = tooManyRuns(c);
+    if (!too_many.empty()) y_.fail(root, too_many);
     return c;
   }
 
@@ -259,6 +274,8 @@ Campaign campaignOf(const std::vector<std::string>& scene_files,
     }
     c.planners.push_back({spec, 0});
   }
+  const std::string too_many = tooManyRuns(c);
+  if (!too_many.empty()) throw UsageError(too_many);
   return c;
 }
 

@@ -55,10 +55,25 @@ std::vector<validity::Box> randomRectangles(const RandomRectanglesParams& p,
                                             const std::vector<double>& goal) {
   if (p.dimension < 2) throw std::invalid_argument("random_rectangles needs at least 2 dimensions");
   StableRng rng(p.seed);
-  constexpr int kMaxInstanceDraws = 1000;
+  // Both loops are bounded: sides that cover the start or the goal in nearly every draw, or
+  // that close the plane in every instance, are refused rather than searched for ever. Each
+  // connectivity check rasterises every box on a 500 x 500 grid, so large boxes cost most: the
+  // cells rasterised are budgeted too (about a second; the shipped scenes' boxes use 1 %).
+  constexpr int kMaxInstanceDraws = 100;
+  constexpr double kCell = 0.002, kMaxRasterCells = 1e8;
+  const long max_box_draws = 100L * p.count + 1000;
+  double raster_cells = 0;
   for (int attempt = 0; attempt < kMaxInstanceDraws; ++attempt) {
     std::vector<validity::Box> boxes;
+    long draws = 0;
     while (static_cast<int>(boxes.size()) < p.count) {
+      if (++draws > max_box_draws) {
+        throw std::runtime_error(
+            "random_rectangles: boxes of these sides cover the start or the goal in nearly "
+            "every draw (" +
+            std::to_string(p.count) + " boxes not placed in " + std::to_string(max_box_draws) +
+            " draws); use smaller sides or fewer boxes");
+      }
       double lo[2], hi[2];
       for (int a = 0; a < 2; ++a) {
         const double side = rng.uniform(p.min_side, p.max_side);
@@ -71,7 +86,19 @@ std::vector<validity::Box> randomRectangles(const RandomRectanglesParams& p,
       if (coversInPlane(b, start) || coversInPlane(b, goal)) continue;
       boxes.push_back(std::move(b));
     }
-    if (connectedInPlane(boxes, start, goal)) return boxes;
+    raster_cells += 1 / (kCell * kCell);
+    for (const validity::Box& b : boxes) {
+      raster_cells +=
+          ((b.upper[0] - b.lower[0]) / kCell + 3) * ((b.upper[1] - b.lower[1]) / kCell + 3);
+    }
+    if (connectedInPlane(boxes, start, goal, kCell)) return boxes;
+    if (raster_cells > kMaxRasterCells) {
+      throw std::runtime_error(
+          "random_rectangles: no instance with start and goal connected after " +
+          std::to_string(attempt + 1) +
+          " draws, and boxes this large make more draws slow; use smaller "
+          "sides or fewer boxes");
+    }
   }
   throw std::runtime_error("random_rectangles: no instance with start and goal connected after " +
                            std::to_string(kMaxInstanceDraws) + " draws");

@@ -259,23 +259,35 @@ class SceneParser {
     RandomRectanglesParams p;
     p.dimension = s.dimension;
     if (g["count"]) {
-      p.count = static_cast<int>(y_.integer(g["count"], "count"));
-      if (p.count < 0 || p.count > 100000)
-        y_.fail(g["count"], "expected a count between 0 and 100000");
+      // Checked before it is narrowed, so 2^32 + 5 is not 5; at most the scene's box limit.
+      const long count = y_.integer(g["count"], "count");
+      const auto max_boxes = limitValue(Limit::kSceneBoxes);
+      if (count < 0 || static_cast<std::uint64_t>(count) > max_boxes) {
+        y_.fail(g["count"], "expected a count from 0 to " + std::to_string(max_boxes) + ", " +
+                                describeLimit(Limit::kSceneBoxes));
+      }
+      p.count = static_cast<int>(count);
     }
     if (g["side"]) {
       const auto side = y_.numbers(g["side"], 2, "side [min, max]");
-      if (!(side[0] > 0 && side[0] <= side[1]))
-        y_.fail(g["side"], "expected 0 < min side <= max side");
+      // Sides are lengths in the unit square the boxes are placed in.
+      if (!(side[0] > 0 && side[0] <= side[1] && side[1] <= 1))
+        y_.fail(g["side"], "expected 0 < min side <= max side <= 1");
       p.min_side = side[0];
       p.max_side = side[1];
     }
     long base_seed = 1;
-    if (g["seed"]) base_seed = y_.integer(g["seed"], "seed");
+    if (g["seed"]) {
+      base_seed = y_.integer(g["seed"], "seed");
+      if (base_seed < 0 || base_seed > 4294967295L) {
+        y_.fail(g["seed"], "expected a seed from 0 to 4294967295");
+      }
+    }
     int instances = 1;
     if (g["instances"]) {
-      instances = static_cast<int>(y_.integer(g["instances"], "instances"));
-      if (instances < 1) y_.fail(g["instances"], "expected at least 1 instance");
+      const long n = y_.integer(g["instances"], "instances");
+      if (n < 1 || n > 1000000) y_.fail(g["instances"], "expected 1 to 1000000 instances");
+      instances = static_cast<int>(n);
     }
     if (s.instance_count != 0) y_.fail(g, "a scene can have only one instanced generator");
     s.instance_count = instances;

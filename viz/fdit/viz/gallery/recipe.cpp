@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <set>
 
+#include "fdit/common/limits.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/scene/scene_file.h"
-#include "fdit/viz/gallery/read_file.h"
 #include "fdit/viz/render/option_text.h"
 
 namespace fdit::viz::gallery {
@@ -98,7 +98,7 @@ class RecipeLoader {
 
   Recipe load(const std::string& file) {
     const YamlAccess y(file);
-    const YAML::Node root = y.parse(readFile(file, "the recipe"));
+    const YAML::Node root = y.parse(readBoundedFile(file, "the recipe"));
     if (!root || root.IsNull()) throw InputError({file}, "the recipe is empty");
     y.requireMap(root, "the recipe");
     y.checkKeys(root, {"figure", "title", "caption", "run", "defaults", "panels"}, "the recipe");
