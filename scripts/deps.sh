@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
 # --tests: also what only the tests use: pandas for the README's Python example, Chromium for
-# the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures.
+# the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures,
+# clang for the fuzz targets (libFuzzer; scripts/fuzz.sh).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -11,7 +12,7 @@ packages=(
   libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(python3 python3-pandas chromium poppler-utils)
+  packages+=(python3 python3-pandas chromium poppler-utils clang)
 fi
 missing=()
 for p in "${packages[@]}"; do

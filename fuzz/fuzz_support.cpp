@@ -1,0 +1,44 @@
+#include "fuzz_support.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace fdit::fuzz {
+
+namespace fs = std::filesystem;
+
+const std::string& scratchFolder() {
+  static const std::string dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("fdit-fuzz-" + std::to_string(::getpid()));
+    fs::create_directories(d / "inputs");
+    std::error_code ec;
+    fs::create_directory_symlink(fs::path(FDIT_SOURCE_DIR) / "scenes", d / "scenes", ec);
+    // Removed at exit; a crashed run leaves it for the reproduction.
+    std::atexit([] {
+      std::error_code e;
+      fs::remove_all(fs::temp_directory_path() / ("fdit-fuzz-" + std::to_string(::getpid())), e);
+    });
+    return d.string();
+  }();
+  return dir;
+}
+
+std::string writeInput(const std::string& name, const std::uint8_t* data, std::size_t size) {
+  const std::string path = (fs::path(scratchFolder()) / "inputs" / name).string();
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  out.close();
+  if (!out) reportEscaped(("cannot write the fuzz input " + path).c_str());
+  return path;
+}
+
+void reportEscaped(const char* what) {
+  std::fprintf(stderr, "fuzz: not a user's error (the CLI would say 'internal error'): %s\n", what);
+  std::abort();
+}
+
+}  // namespace fdit::fuzz
