@@ -11,4 +11,6 @@ supp="$PWD/tests/sanitizer/lsan.supp"
 export ASAN_OPTIONS="detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-fuzz -j"${FDIT_JOBS:-2}" --output-on-failure "$@"
+# Install.* builds an outside program against the installed static libraries, which carry
+# the sanitizers' instrumentation here; it is the plain build's test (scripts/test.sh).
+ctest --test-dir build-fuzz -j"${FDIT_JOBS:-2}" --output-on-failure -E '^Install\.' "$@"

@@ -19,9 +19,13 @@ std::string numberText(double v) {
 
 }  // namespace
 
-std::string quotedInput(const std::string& text) {
+std::string shortenedInput(const std::string& text) {
   constexpr std::size_t kShown = 40;
-  return "'" + (text.size() > kShown ? text.substr(0, kShown) + "..." : text) + "'";
+  return text.size() > kShown ? text.substr(0, kShown) + "..." : text;
+}
+
+std::string quotedInput(const std::string& text) {
+  return "'" + shortenedInput(text) + "'";
 }
 
 bool readFlag(const std::string& name, const std::string& text) {

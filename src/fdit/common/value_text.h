@@ -17,6 +17,8 @@ namespace fdit {
 // A user's text as a message quotes it: at most its first 40 characters, then "...", in single
 // quotes. A pasted megabyte or a 300-digit number never fills the terminal.
 std::string quotedInput(const std::string& text);
+// The same cut, without the quotes ("--size 12x: ..." names an option and its text).
+std::string shortenedInput(const std::string& text);
 
 // 1 | 0 | true | false.
 bool readFlag(const std::string& name, const std::string& text);

@@ -48,13 +48,13 @@ OffSlab parseOffSlab(const std::string& text);  // fade | hide
 const char* offSlabName(OffSlab off_slab);
 
 // Runs one of the parsers above on an option's text; its std::invalid_argument becomes a
-// UsageError naming the option and the text ("--size '12': ...").
+// UsageError naming the option and the text ("--size 12: ..."; a long text cut short).
 template <class F>
 auto parsedOption(const char* option, const std::string& text, F parse) {
   try {
     return parse(text);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(option) + " " + quotedInput(text) + ": " + e.what());
+    throw UsageError(std::string(option) + " " + shortenedInput(text) + ": " + e.what());
   }
 }
 
