@@ -46,7 +46,9 @@ case "$target" in
     ;;
 esac
 
-# -timeout: one input taking 10 s is a hang; -rss_limit_mb: one using 2 GB is unbounded memory.
-exec build-fuzz/fuzz/"fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+# -timeout: one input taking 30 s is a hang (instrumented code is far slower than Release: a
+# random_rectangles scene refused in 0.3 s took 9 s here); -rss_limit_mb: one input using 2 GB
+# is unbounded memory.
+exec build-fuzz/fuzz/"fuzz_$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="build-fuzz/crashes/$target-" "$@" \
   "build-fuzz/corpus/$target" "$seeds"
