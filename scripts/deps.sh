@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
 # --tests: also what only the tests use: pandas for the README's Python example, Chromium for
-# the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures.
+# the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures,
+# clang for the fuzz targets (libFuzzer; scripts/fuzz.sh).
 # --cluster: also Slurm (slurm-wlm, munge) and GNU parallel, for the tests of the campaign
 # scripts (scripts/slurm/, scripts/parallel/); CI installs them, a workstation rarely needs them
 # (Debian's slurmd and munge packages start their services where systemd runs).
@@ -15,7 +16,7 @@ packages=(
 )
 for option in "$@"; do
   case $option in
-    --tests) packages+=(python3 python3-pandas chromium poppler-utils) ;;
+    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang) ;;
     --cluster) packages+=(slurm-wlm munge parallel) ;;
     *) echo "usage: $0 [--tests] [--cluster]" >&2; exit 2 ;;
   esac
