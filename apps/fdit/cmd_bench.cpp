@@ -14,6 +14,7 @@
 #include "fdit/bench/machine.h"
 #include "fdit/bench/ompl_log.h"
 #include "fdit/bench/runs_file.h"
+#include "fdit/bench/table_report.h"
 #include "fdit/cli/number_checks.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
@@ -40,9 +41,11 @@ struct BenchOptions {
   std::string shard;
   std::string progress = "auto";
   std::string table;
-  std::vector<std::string> from;  // read the runs from these files instead of running them
-  std::string plots;              // folder for one Fig. 6 plot per problem
-  std::string logs;               // folder for OMPL benchmark logs (besides the runs file's)
+  std::vector<std::string> from;       // read the runs from these files instead of running them
+  std::string plots;                   // folder for one Fig. 6 plot per problem
+  std::string logs;                    // folder for OMPL benchmark logs (besides the runs file's)
+  std::string report;                  // Table I report (Markdown) with intervals and rank tests
+  std::vector<std::string> baselines;  // the report's baselines, instead of the campaign's
 };
 
 struct MergeOptions {
@@ -105,6 +108,19 @@ void writeLogs(const std::vector<bench::BenchRun>& runs, const std::string& runs
     prefix = (p.parent_path() / (p.stem().string() + ".")).string();
   }
   for (const std::string& path : bench::writeOmplLogs(runs, prefix)) std::cout << path << "\n";
+}
+
+// The Table I report (--report): the campaign file's `report:` settings, unless --baseline
+// names the baselines.
+void writeReport(const std::vector<bench::BenchRun>& runs, const bench::ReportSettings& settings,
+                 const BenchOptions& o) {
+  bench::ReportOptions options;
+  options.title = settings.title;
+  options.baselines = o.baselines.empty() ? settings.baselines : o.baselines;
+  OutputFile out(o.report);
+  out.stream() << bench::reportMarkdown(runs, options);
+  out.commit();
+  std::cout << o.report << "\n";
 }
 
 // The table (stdout and --table), a line on runs that did not end well, and the plots.
@@ -177,13 +193,27 @@ bench::Campaign campaignOf(const BenchOptions& o) {
 
 void runBench(const BenchOptions& o) {
   if (!o.from.empty()) {
-    if (!o.campaign.empty() || !o.scenes.empty() || !o.out.empty() || o.resume) {
+    if (!o.scenes.empty() || !o.out.empty() || o.resume) {
       throw UsageError(
-          "--from reads runs already made; it takes no campaign, --scene, --paper, "
-          "--out or --resume");
+          "--from reads runs already made; it takes no --scene, --paper, --out or --resume "
+          "(a campaign file only for its report settings)");
     }
     const bench::MergedRuns merged = bench::mergeRunsFiles(o.from);
+    bench::ReportSettings settings;
+    if (!o.campaign.empty()) {
+      // The campaign file gives the report its settings; it must be the runs' campaign.
+      const bench::Campaign c = campaignOf(o);
+      for (const bench::BenchRun& r : merged.runs) {
+        if (r.campaign_id != c.id()) {
+          throw UsageError("the runs in " + o.from.front() + " are of campaign " + r.campaign +
+                           " (id " + r.campaign_id + "), not of " + o.campaign + " (id " + c.id() +
+                           "): its scenes, limits, specs or counts differ");
+        }
+      }
+      settings = c.report;
+    }
     if (!o.logs.empty()) writeLogs(merged.runs, "", o.logs);
+    if (!o.report.empty()) writeReport(merged.runs, settings, o);
     return report(merged.runs, o.table, o.plots);
   }
   const bench::Campaign campaign = campaignOf(o);
@@ -214,6 +244,7 @@ void runBench(const BenchOptions& o) {
     writeLogs(outcome.runs, runner.out);
   }
   if (!o.logs.empty()) writeLogs(outcome.runs, "", o.logs);
+  if (!o.report.empty()) writeReport(outcome.runs, campaign.report, o);
   report(outcome.runs, o.table, o.plots);
 }
 
@@ -285,6 +316,13 @@ void addBenchCommand(CLI::App& app) {
                   "Write the paper's Fig. 6 per problem here: success and median cost over time "
                   "with 99 % intervals, initial solutions (fig6-PROBLEM.png, .svg and .pdf)");
 
+  cmd->add_option("--report", o->report,
+                  "Write Table I here (Markdown): success and the medians of t_init, c_init and "
+                  "c_final with 99 % intervals, c_init against the baselines with Mann-Whitney "
+                  "p, and the runs' provenance (with --from, a campaign file gives its settings)");
+  cmd->add_option("--baseline", o->baselines,
+                  "A row label the report compares every row's c_init with (repeatable; default: "
+                  "the campaign file's report.baselines)");
   cmd->add_option("--logs", o->logs,
                   "Also write OMPL benchmark logs here (CAMPAIGN.PROBLEM.log; a runs file gets "
                   "them beside it anyway)");

@@ -128,6 +128,28 @@ TEST_F(CampaignTest, TheRunListIsRunMajorAndShardsPartitionIt) {
   EXPECT_THROW(bench::parseShard("2"), UsageError);
 }
 
+TEST_F(CampaignTest, RowsWithFewerRunsStayInterleavedWithTheOthers) {
+  // Table I's shape: two rows of 4 runs and an ablation of 2. Within each run number and
+  // problem the rows alternate (A B C, A B C, then A B), so a drift in the machine's load over
+  // the campaign reaches every row alike instead of all of one row's runs.
+  auto c = bench::campaignOf({scene("dw-r4"), scene("rr-r4")},
+                             {bench::parsePlannerSpec("a=eit"), bench::parsePlannerSpec("b=fdit"),
+                              bench::parsePlannerSpec("c=fdit:force=0")},
+                             4, 1.0, 0);
+  c.planners[2].runs = 2;
+  const auto runs = bench::runList(c);
+  ASSERT_EQ(runs.size(), 2u * (4 + 4 + 2));
+  std::string order;
+  for (const auto& r : runs) {
+    order += std::string(1, "dr"[r.problem]) + std::string(1, "abc"[r.planner]) +
+             std::to_string(r.run) + " ";
+  }
+  EXPECT_EQ(order,
+            "da1 db1 dc1 ra1 rb1 rc1 da2 db2 dc2 ra2 rb2 rc2 "
+            "da3 db3 ra3 rb3 da4 db4 ra4 rb4 ");
+  for (const auto& r : runs) EXPECT_EQ(r.seed, static_cast<unsigned>(r.run));  // run N, seed N
+}
+
 TEST_F(CampaignTest, TheIdFollowsWhatDecidesTheRuns) {
   const auto specs = std::vector<bench::PlannerSpec>{bench::parsePlannerSpec("eit")};
   const auto a = bench::campaignOf({scene("dw-r4")}, specs, 3, 1.0, 0);

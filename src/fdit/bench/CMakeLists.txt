@@ -3,5 +3,5 @@
 # their names and time limits.
 fdit_add_library(bench FOLDER fdit/bench
   SOURCES bench_record.cpp benchmark.cpp campaign.cpp campaign_runner.cpp cost_curves.cpp
-          machine.cpp ompl_log.cpp runs_file.cpp
+          machine.cpp ompl_log.cpp rank_test.cpp runs_file.cpp table_report.cpp
   PRIVATE fdit::common fdit::scene fdit::process nlohmann_json::nlohmann_json)

@@ -1,10 +1,12 @@
 #include "fdit/bench/benchmark.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
 
+#include "fdit/common/infinity.h"
 #include "fdit/common/usage_error.h"
 
 namespace fdit::bench {
@@ -59,14 +61,17 @@ std::vector<BenchRow> summarise(const std::vector<BenchRun>& runs) {
     }
     BenchRow& row = rows[it->second];
     ++row.runs;
-    if (!r.solved) continue;
-    ++row.solved;
-    t[it->second].push_back(*r.t_init);
-    ci[it->second].push_back(*r.c_init);
-    cf[it->second].push_back(*r.c_final);
+    // An unsolved run counts as inf (the report's convention, table_report.h): a row that
+    // solves less has the higher median, and none when half or more are unsolved.
+    const auto value = [&](const std::optional<double>& v) {
+      return r.solved && v ? *v : kInfinity;
+    };
+    if (r.solved) ++row.solved;
+    t[it->second].push_back(value(r.t_init));
+    ci[it->second].push_back(value(r.c_init));
+    cf[it->second].push_back(value(r.c_final));
   }
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].solved == 0) continue;
     rows[i].t_init = median(t[i]);
     rows[i].c_init = median(ci[i]);
     rows[i].c_final = median(cf[i]);
@@ -77,7 +82,7 @@ std::vector<BenchRow> summarise(const std::vector<BenchRun>& runs) {
 std::string benchTable(const std::vector<BenchRow>& rows, const std::string& baseline,
                        const std::string& candidate) {
   auto num = [](const std::optional<double>& v, const char* format) {
-    if (!v) return std::string("-");
+    if (!v || !std::isfinite(*v)) return std::string(v ? "inf" : "-");
     char buf[32];
     std::snprintf(buf, sizeof buf, format, *v);
     return std::string(buf);
@@ -92,7 +97,8 @@ std::string benchTable(const std::vector<BenchRow>& rows, const std::string& bas
     << " |\n|---|---|---|---|---|---|---|\n";
   for (const BenchRow& r : rows) {
     std::string gain = "";
-    if (r.planner == candidate && base_cost[r.problem] && cand_cost[r.problem]) {
+    if (r.planner == candidate && base_cost[r.problem] && cand_cost[r.problem] &&
+        std::isfinite(*base_cost[r.problem]) && std::isfinite(*cand_cost[r.problem])) {
       gain = num(100.0 * (*base_cost[r.problem] - *cand_cost[r.problem]) / *base_cost[r.problem],
                  "%+.1f %%");
     }

@@ -70,7 +70,8 @@ struct BenchRun {
 struct BenchRow {
   std::string problem, planner;
   int runs = 0, solved = 0;
-  std::optional<double> t_init, c_init, c_final;  // medians over the solved runs
+  // Medians over every run, an unsolved one counting as +inf (so inf when half or more are).
+  std::optional<double> t_init, c_init, c_final;
 };
 
 double median(std::vector<double> values);
