@@ -19,4 +19,4 @@ planners:
   - fdit-across=fdit:stretch=across
 report:
   title: Table I rows on the DARKO shelf task
-  baselines: [eit, eit-r]
+  baselines: [eit, eit-r, fdit]

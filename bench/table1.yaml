@@ -39,4 +39,4 @@ planners:
   - {label: fdit-across, planner: fdit, parameters: {stretch: across}, runs: 20}
 report:
   title: Table I with ablations
-  baselines: [eit, eit-r]
+  baselines: [eit, eit-r, fdit]

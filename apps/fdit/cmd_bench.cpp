@@ -43,6 +43,7 @@ struct BenchOptions {
   std::string table;
   std::vector<std::string> from;       // read the runs from these files instead of running them
   std::string plots;                   // folder for one Fig. 6 plot per problem
+  std::vector<std::string> plot_rows;  // labels the plots draw (none: every row)
   std::string logs;                    // folder for OMPL benchmark logs (besides the runs file's)
   std::string report;                  // Table I report (Markdown) with intervals and rank tests
   std::vector<std::string> baselines;  // the report's baselines, instead of the campaign's
@@ -53,8 +54,22 @@ struct MergeOptions {
   std::string out, table, plots;
 };
 
-// One plot per problem (PNG and SVG), from the runs' solution histories.
-void writePlots(const std::vector<bench::BenchRun>& runs, const std::string& dir) {
+// One plot per problem (PNG and SVG), from the runs' solution histories; only the rows
+// labelled in `rows` when it names any (ten rows on one plot are more than its colours).
+void writePlots(const std::vector<bench::BenchRun>& all, const std::string& dir,
+                const std::vector<std::string>& rows = {}) {
+  std::vector<bench::BenchRun> runs;
+  for (const bench::BenchRun& r : all) {
+    if (rows.empty() || std::find(rows.begin(), rows.end(), r.planner) != rows.end()) {
+      runs.push_back(r);
+    }
+  }
+  for (const std::string& label : rows) {
+    if (std::none_of(runs.begin(), runs.end(),
+                     [&](const bench::BenchRun& r) { return r.planner == label; })) {
+      throw UsageError("--plot-rows: no runs of a row labelled '" + label + "'");
+    }
+  }
   std::filesystem::create_directories(dir);
   std::vector<std::string> problems;
   for (const bench::BenchRun& r : runs) {
@@ -125,7 +140,7 @@ void writeReport(const std::vector<bench::BenchRun>& runs, const bench::ReportSe
 
 // The table (stdout and --table), a line on runs that did not end well, and the plots.
 void report(const std::vector<bench::BenchRun>& runs, const std::string& table_file,
-            const std::string& plots) {
+            const std::string& plots, const std::vector<std::string>& plot_rows = {}) {
   const std::string table = bench::benchTable(bench::summarise(runs));
   std::cout << table;
   std::map<std::string, int> statuses;
@@ -144,7 +159,7 @@ void report(const std::vector<bench::BenchRun>& runs, const std::string& table_f
     t.stream() << table;
     t.commit();
   }
-  if (!plots.empty()) writePlots(runs, plots);
+  if (!plots.empty()) writePlots(runs, plots, plot_rows);
 }
 
 bench::Provenance provenance() {
@@ -214,7 +229,7 @@ void runBench(const BenchOptions& o) {
     }
     if (!o.logs.empty()) writeLogs(merged.runs, "", o.logs);
     if (!o.report.empty()) writeReport(merged.runs, settings, o);
-    return report(merged.runs, o.table, o.plots);
+    return report(merged.runs, o.table, o.plots, o.plot_rows);
   }
   const bench::Campaign campaign = campaignOf(o);
   checkPlanners(campaign);
@@ -245,7 +260,7 @@ void runBench(const BenchOptions& o) {
   }
   if (!o.logs.empty()) writeLogs(outcome.runs, "", o.logs);
   if (!o.report.empty()) writeReport(outcome.runs, campaign.report, o);
-  report(outcome.runs, o.table, o.plots);
+  report(outcome.runs, o.table, o.plots, o.plot_rows);
 }
 
 void runMerge(const MergeOptions& o) {
@@ -316,6 +331,8 @@ void addBenchCommand(CLI::App& app) {
                   "Write the paper's Fig. 6 per problem here: success and median cost over time "
                   "with 99 % intervals, initial solutions (fig6-PROBLEM.png, .svg and .pdf)");
 
+  cmd->add_option("--plot-rows", o->plot_rows,
+                  "Draw only these rows (labels, repeatable) in the --plots figures");
   cmd->add_option("--report", o->report,
                   "Write Table I here (Markdown): success and the medians of t_init, c_init and "
                   "c_final with 99 % intervals, c_init against the baselines with Mann-Whitney "

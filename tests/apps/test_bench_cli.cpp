@@ -279,6 +279,43 @@ TEST_F(BenchCli, ShardsMergedEqualOneProcessInTheRepeatableMode) {
   EXPECT_NE(foreign.output.find("a run of campaign other"), std::string::npos) << foreign.output;
 }
 
+TEST_F(BenchCli, TheReportComesFromTheRunsWithTheCampaignsSettings) {
+  const std::string c = campaign(
+      "report", "runs: 2\nbatches: 2\nproblems: [" + scene("dw-r4") +
+                    "]\nplanners: [eit, eit-r=eit:use_k_nearest=0, {label: f, planner: fdit, "
+                    "runs: 1}]\nreport: {title: Tiny table, baselines: [eit]}\n");
+  const std::string runs = path("report.jsonl");
+  const auto made =
+      runCommand(fditCommand("bench " + c + " --out " + runs + " --report " + path("a.md")));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const auto again =
+      runCommand(fditCommand("bench " + c + " --from " + runs + " --report " + path("b.md")));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  auto text = [](const std::string& file) {
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string md = text(path("b.md"));
+  EXPECT_EQ(md, text(path("a.md")));  // made while running, or from the runs: the same
+  EXPECT_NE(md.find("# Tiny table\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("## c_init against eit: change of the median in % (p)"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| f | `fdit` | 1/1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| eit-r | `eit:use_k_nearest=0` | 2/2 |"), std::string::npos) << md;
+  // --baseline replaces the campaign's; another campaign file than the runs' is refused.
+  const auto own = runCommand(
+      fditCommand("bench --from " + runs + " --baseline eit-r --report " + path("c.md")));
+  ASSERT_EQ(own.exit_code, 0) << own.output;
+  EXPECT_NE(text(path("c.md")).find("## c_init against eit-r"), std::string::npos);
+  const std::string other =
+      campaign("other", "runs: 1\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n");
+  const auto wrong =
+      runCommand(fditCommand("bench " + other + " --from " + runs + " --report " + path("d.md")));
+  EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("are of campaign report"), std::string::npos) << wrong.output;
+  EXPECT_FALSE(fs::exists(path("d.md")));
+}
+
 TEST_F(BenchCli, WritesAnOmplLogPerProblemBesideTheRunsThatReadsBackRunByRun) {
   const std::string c = campaign("logs", "runs: 2\nbatches: 2\nproblems: [" + scene("dw-r4") +
                                              ", " + scene("rr-r4") + "]\nplanners: [eit, fdit]\n");
