@@ -17,8 +17,10 @@
 #include "fdit/common/output_file.h"
 #include "fdit/common/signal_note.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/common/value_text.h"
 #include "fdit/nn/metric.h"
 #include "fdit/planners/registry.h"
+#include "fdit/robot/robot_task.h"
 #include "fdit/run/plan_run.h"
 #include "fdit/scene/scene_file.h"
 #include "fdit/trace/header.h"
@@ -79,8 +81,11 @@ void printHuman(const scene::Scene& scene, const run::RunResult& r, double time_
     s << std::setprecision(6) << *v << unit;
     return s.str();
   };
+  // A robot world's bodies are the task's, not box obstacles of R^n (as `fdit scene check`).
+  const std::size_t boxes = scene.robot ? scene.robot->world.size() : scene.obstacles.size();
   std::cout << "scene           " << (scene.name.empty() ? scene.source_path : scene.name) << " ("
-            << scene.dimension << "-D, " << scene.obstacles.size() << " boxes";
+            << scene.dimension << "-D, " << (scene.robot ? "robot, " : "") << boxes
+            << (scene.robot ? " world boxes" : " boxes");
   if (scene.instance) std::cout << ", instance " << scene.instance;
   std::cout << ")\n"
             << "planner         " << r.planner << "   seed " << r.seed << "   time limit "
@@ -208,10 +213,12 @@ void runPlan(const PlanOptions& o) {
       progress[name.substr(0, name.rfind(' '))] = progressValue(property());
     }
     j["progress"] = progress;
-    // Every parameter's value in this run, the defaults and the --set ones alike.
+    // Every parameter's value in this run, the defaults and the --set ones alike: a number as
+    // a JSON number, anything else (inf, a word) as its text.
     nlohmann::json parameters = nlohmann::json::object();
-    for (const auto& [name, value] : planners::plannerParameters(*planner))
-      parameters[name] = value;
+    for (const auto& [name, value] : planners::plannerParameters(*planner)) {
+      parameters[name] = isJsonNumber(value) ? nlohmann::json::parse(value) : nlohmann::json(value);
+    }
     j["parameters"] = parameters;
     std::cout << j.dump() << "\n";
   } else {

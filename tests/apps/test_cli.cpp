@@ -36,8 +36,11 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+// Bounded in batches, not seconds: AIT* at the scene's 0.3 s found no path on a loaded machine
+// (ctest under nice, load 14), so the run is FDIT*'s deterministic one, solved on any machine.
 TEST_F(Cli, PlanPrintsASolvedResult) {
-  const auto r = runCommand(fditCommand("plan --scene scenes/dw-r4.yaml --planner aitstar"));
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 1 --batches 3 --time 60"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("solved          yes"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("c_init"), std::string::npos);
@@ -57,7 +60,7 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   EXPECT_TRUE(j["t_init"].is_number());
   EXPECT_TRUE(j["c_init"].is_number());
   EXPECT_TRUE(j["c_final"].is_number());
-  EXPECT_EQ(j["parameters"]["range"].type(), nlohmann::json::value_t::string);  // every one
+  EXPECT_TRUE(j["parameters"]["range"].is_number()) << j["parameters"];  // every one
   std::ifstream in(path);
   std::string first;
   std::getline(in, first);
@@ -84,6 +87,15 @@ TEST_F(Cli, AnUnsolvedRunWithPathPrintsItsResultSaysNoPathWasWrittenAndExits1) {
       nlohmann::json::parse(r.output.substr(0, r.output.find('\n')))["solved"].get<bool>());
 }
 
+// The plan summary counts a robot world's bodies as `scene check` does, not R^n boxes (none).
+TEST_F(Cli, PlanSummaryCountsARobotWorldsBoxes) {
+  const auto r = runCommand(
+      fditCommand("plan --scene scenes/darko-shelf.yaml --planner fdit --seed 1 --batches 1 "
+                  "--set samples_per_batch=5"));
+  EXPECT_NE(r.output.find("darko-shelf (8-D, robot, 16 world boxes)"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
   const auto r = runCommand(
       fditCommand("plan --scene scenes/dw-r4.yaml --planner fdit --seed 2 --time 0.3 --json"));
@@ -103,7 +115,8 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
   EXPECT_TRUE(j["progress"]["batches"].is_number_integer()) << j["progress"];
   EXPECT_NEAR(j["progress"]["best cost"].get<double>(), j["c_final"].get<double>(), 1e-6);
   EXPECT_EQ(j["parameters"]["neighbours"], "elliptical");
-  EXPECT_EQ(j["parameters"]["samples_per_batch"], "200");
+  EXPECT_EQ(j["parameters"]["samples_per_batch"], 200);       // numbers as numbers
+  EXPECT_EQ(j["parameters"]["suboptimality_factor"], "inf");  // JSON has no number for it
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
