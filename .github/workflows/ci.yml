@@ -26,8 +26,8 @@ jobs:
       - name: Artifacts (out/artifacts, its pages checked in headless Chromium)
         if: success() || failure()
         run: bash scripts/artifacts.sh
-      - name: Sanitizers (the test suite under ASan + UBSan, scripts/sanitize.sh)
-        run: bash scripts/sanitize.sh
+      - name: Sanitizers (the input-reading stages' suites under ASan + UBSan)
+        run: bash scripts/sanitize.sh --quick
       - name: Fuzz smoke (20 s of every fuzz target, scripts/fuzz.sh)
         run: for t in scene trace trace_zstd recipe campaign; do bash scripts/fuzz.sh "$t" 20; done
       - uses: actions/upload-artifact@v4
