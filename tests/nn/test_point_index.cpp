@@ -96,7 +96,9 @@ class IndexAgreesWithBruteForce
 // Interleaved batch adds, single adds and removes, and after each round exact k-NN and
 // radius queries, with and without exclusion, compared with the brute-force scan.
 TEST_P(IndexAgreesWithBruteForce, UnderInterleavedAddsAndRemoves) {
-  const auto [n, structure] = GetParam();
+  // Plain variables, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+  const std::size_t n = std::get<0>(GetParam());
+  const Structure structure = std::get<1>(GetParam());
   StableRng rng(1000 + n * 7 + static_cast<std::uint64_t>(structure));
   PointIndex index(n, structure);
   BruteForce reference;
