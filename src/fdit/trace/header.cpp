@@ -3,7 +3,6 @@
 #include <ctime>
 
 #include "fdit/scene/scene_file.h"
-
 #include "fdit_git_commit.h"  // FDIT_GIT_COMMIT, written before every build
 
 namespace fdit::trace {
