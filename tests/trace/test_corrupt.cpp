@@ -67,6 +67,27 @@ TEST_F(TraceTest, AMissingOrUnknownOrMistypedFieldIsNamed) {
   }
 }
 
+// A fuzzer's find (the header of a quickstart trace with one number made 1.1e7709206174196999):
+// nlohmann reads the number's text and then cannot hold it, which escaped as an internal error.
+TEST_F(TraceTest, ANumberPastTheRangeOfADoubleNamesItsField) {
+  writeSynthetic("t.jsonl", smallSpec());
+  const std::string good = slurp(file("t.jsonl"));
+  const std::size_t line2 = nthLineStart(good, 1);
+  for (const std::string& from : {std::string("\"wall_time\":0"), std::string("\"k\":")}) {
+    std::string bytes = good;
+    const std::size_t at = bytes.find(from, line2);
+    ASSERT_NE(at, std::string::npos) << from;
+    bytes.replace(at, from.size(), from.substr(0, from.find(':') + 1) + "1.1417e7709206174196999");
+    spit(file("bad.jsonl"), bytes);
+    const std::string msg = errorOf(file("bad.jsonl"));
+    const std::string field = from.substr(1, from.find('"', 1) - 1);
+    EXPECT_NE(msg.find("record at byte " + std::to_string(line2) + " (line 2)"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("'" + field + "'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outside the range of a double"), std::string::npos) << msg;
+  }
+}
+
 TEST_F(TraceTest, ADamagedBinaryFrameFailsItsChecksum) {
   writeSynthetic("t.fdtrace", smallSpec());
   std::string bytes = slurp(file("t.fdtrace"));

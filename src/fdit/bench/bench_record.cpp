@@ -8,6 +8,7 @@
 #include "fdit/bench/cost_curves.h"
 #include "fdit/common/infinity.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/json_parse.h"
 #include "fdit/common/value_text.h"
 
 namespace fdit::bench {
@@ -99,7 +100,7 @@ std::vector<double> sampleCosts(const std::vector<std::pair<double, double>>& so
 std::string campaignRow(const Campaign& campaign, const PlannedRun& run, const RunOutcome& outcome,
                         const Provenance& provenance, const std::string& plan_json) {
   using Ordered = nlohmann::ordered_json;
-  const Ordered plan = plan_json.empty() ? Ordered::object() : Ordered::parse(plan_json);
+  const Ordered plan = plan_json.empty() ? Ordered::object() : parseOrderedJsonText(plan_json);
   if (!plan.is_object()) throw std::invalid_argument("a run's result is not a JSON object");
   const Problem& problem = campaign.problems.at(run.problem);
   const PlannerSpec& spec = campaign.planners.at(run.planner).spec;
@@ -114,7 +115,7 @@ std::string campaignRow(const Campaign& campaign, const PlannedRun& run, const R
   j["planner"] = spec.planner;
   Ordered overrides = Ordered::object();
   for (const auto& [k, v] : spec.parameters)
-    overrides[k] = isJsonNumber(v) ? Ordered::parse(v) : Ordered(v);
+    overrides[k] = isJsonNumber(v) ? parseOrderedJsonText(v) : Ordered(v);
   j["overrides"] = overrides;
   j["run"] = run.run;
   j["seed"] = run.seed;
@@ -156,9 +157,9 @@ std::string campaignRow(const Campaign& campaign, const PlannedRun& run, const R
 BenchRun benchRunFromJson(const std::string& line) {
   Json j;
   try {
-    j = Json::parse(line);
-  } catch (const Json::parse_error& e) {
-    throw std::invalid_argument(std::string("not JSON: ") + e.what());
+    j = parseJsonText(line);
+  } catch (const JsonTextError& e) {
+    throw std::invalid_argument(e.what());
   }
   if (!j.is_object()) throw std::invalid_argument("not a JSON object");
   try {

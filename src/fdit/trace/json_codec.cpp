@@ -5,6 +5,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "fdit/common/json_parse.h"
 #include "fdit/trace/schema.h"
 
 namespace fdit::trace {
@@ -428,12 +429,9 @@ class JsonFieldReader {
 Json parseObject(std::string_view line) {
   Json j;
   try {
-    j = Json::parse(line.begin(), line.end());
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 1, ..."
-    std::string what = e.what();
-    const auto p = what.find("] ");
-    throw DecodeError("not valid JSON: " + (p == std::string::npos ? what : what.substr(p + 2)));
+    j = parseOrderedJsonText(line);
+  } catch (const JsonTextError& e) {
+    throw DecodeError(e.what());
   }
   if (!j.is_object()) throw DecodeError("expected a JSON object, got " + describeJson(j));
   return j;
