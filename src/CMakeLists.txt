@@ -8,7 +8,7 @@ add_subdirectory(fdit/force)     # Coulomb force, ellipsoid shaping, k(q) and r(
 add_subdirectory(fdit/validity)  # the StateChecker seam, box worlds, motion checks
 add_subdirectory(fdit/robot)     # URDF model, forward kinematics, FCL collision checks
 add_subdirectory(fdit/scene)     # scene files: model, generators, reading, writing, checkers
-add_subdirectory(fdit/trace)     # the trace: records, observer seam, encodings, reader, diff
+add_subdirectory(fdit/trace)     # trace records (records/: types, observer seam, schema); trace files
 add_subdirectory(fdit/planners)  # the EIT*-style core, FDIT*, OMPL baselines, registry
 add_subdirectory(fdit/run)       # one planning run: scene -> OMPL problem -> planner -> result
 add_subdirectory(fdit/bench)     # benchmark records, medians, intervals, tables

@@ -29,5 +29,6 @@ add_subdirectory(trace)
 add_subdirectory(planners)
 add_subdirectory(bench)
 add_subdirectory(viz)
+add_subdirectory(flow)  # what the build refuses: includes against the data flow
 add_subdirectory(apps)  # the executables, run as a user runs them
 add_subdirectory(install)  # the installed package, used by an outside OMPL program

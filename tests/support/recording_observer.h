@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "fdit/trace/observer.h"
+#include "fdit/trace/records/observer.h"
 
 namespace fdit {
 

@@ -8,8 +8,8 @@
 
 #include <cstdint>
 
-#include "fdit/trace/events.h"
-#include "fdit/trace/observer.h"
+#include "fdit/trace/records/events.h"
+#include "fdit/trace/records/observer.h"
 
 namespace fdit::trace {
 

@@ -1,7 +1,10 @@
+# Trace files: the two encodings, reading (with an index), writing, diff, replay checks and
+# CSV export. The only stage that sees both records and scenes: a header embeds its scene.
+add_subdirectory(records)
 fdit_add_library(trace FOLDER fdit/trace
-  SOURCES binary_codec.cpp byte_source.cpp csv_export.cpp events.cpp header.cpp json_codec.cpp
-          replay.cpp trace_diff.cpp trace_index.cpp trace_reader.cpp trace_writer.cpp
-  PUBLIC fdit::scene
+  SOURCES binary_codec.cpp byte_source.cpp csv_export.cpp header.cpp json_codec.cpp replay.cpp
+          trace_diff.cpp trace_index.cpp trace_reader.cpp trace_writer.cpp
+  PUBLIC fdit::trace_records fdit::scene
   PRIVATE fdit::common zstd::libzstd_shared PkgConfig::DEFLATE nlohmann_json::nlohmann_json
           Threads::Threads)  # the trace writer encodes on a thread of its own
 

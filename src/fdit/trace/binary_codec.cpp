@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "fdit/trace/schema.h"
+#include "fdit/trace/records/schema.h"
 
 namespace fdit::trace {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fdit/scene/scene.h"
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 
 namespace fdit::trace {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fdit/common/json_parse.h"
-#include "fdit/trace/schema.h"
+#include "fdit/trace/records/schema.h"
 
 namespace fdit::trace {
 namespace {

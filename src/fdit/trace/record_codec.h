@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 
 namespace fdit::trace {
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 #include "fdit/trace/trace_reader.h"
 
 namespace fdit::trace {

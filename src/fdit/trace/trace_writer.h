@@ -12,8 +12,8 @@
 #include <memory>
 #include <string>
 
-#include "fdit/trace/observer.h"
 #include "fdit/trace/record_codec.h"
+#include "fdit/trace/records/observer.h"
 
 namespace fdit::trace {
 

@@ -10,7 +10,7 @@
 #include "fdit/planners/informed/reverse_queue.h"
 #include "fdit/planners/informed/search_context.h"
 #include "fdit/planners/informed/search_graph.h"
-#include "fdit/trace/observer.h"
+#include "fdit/trace/records/observer.h"
 
 namespace fdit::planners {
 

@@ -10,7 +10,7 @@
 #include "fdit/nn/point_index.h"
 #include "fdit/planners/informed/core_params.h"
 #include "fdit/planners/informed/search_graph.h"
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 
 namespace fdit::planners {
 

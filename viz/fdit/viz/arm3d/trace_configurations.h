@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fdit/scene/scene.h"
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 #include "fdit/trace/replay.h"
 #include "fdit/viz/arm3d/arm_figure.h"
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 #include "fdit/trace/trace_index.h"
 
 namespace fdit::viz {

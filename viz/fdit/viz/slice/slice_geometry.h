@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 #include "fdit/viz/slice/vec2.h"
 
 namespace fdit::viz {

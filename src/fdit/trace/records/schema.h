@@ -15,7 +15,7 @@
 
 #include <type_traits>
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 
 namespace fdit::trace {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 
 namespace fdit::trace {
 

@@ -1,4 +1,4 @@
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 
 namespace fdit::trace {
 
