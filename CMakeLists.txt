@@ -14,6 +14,10 @@ option(FDIT_BUILD_BENCH "Build the benchmark programs" ON)
 option(FDIT_WERROR "Treat the project's own warnings as errors" OFF)
 option(FDIT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; everything with ASan + UBSan)" OFF)
 option(FDIT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# OFF: the core alone — planners, trace files, scenes, bench and the fdit commands that draw
+# nothing (plan, scene, trace, bench without --plots), with none of Cairo, OSMesa, Dear ImGui,
+# fontconfig or GLFW.
+option(FDIT_VIZ "Build the drawing stages and fdit-draw (render, render3d, inspect, gallery)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FditSanitizers)
@@ -22,7 +26,9 @@ include(FditWarnings)
 include(FditLibrary)
 
 add_subdirectory(src)   # the core: scene -> plan -> trace -> bench records
-add_subdirectory(viz)   # everything that draws, from traces and records
+if(FDIT_VIZ)
+  add_subdirectory(viz)  # everything that draws, from traces and records
+endif()
 add_subdirectory(apps)  # the executables: fdit, fdit-inspect
 include(FditInstall)
 if(FDIT_BUILD_TESTS OR FDIT_BUILD_BENCH)

@@ -1,4 +1,9 @@
 # The executables, on top of every library: nothing below links them.
-add_subdirectory(cli)           # CLI glue the two programs share
-add_subdirectory(fdit)          # `fdit`: one subcommand a file
-add_subdirectory(fdit-inspect)  # the inspector in a window (GLFW + libGL)
+add_subdirectory(cli)             # CLI glue every command shares (number checks)
+if(FDIT_VIZ)
+  add_subdirectory(inspect_cli)   # the inspector's options, for fdit-draw and fdit-inspect
+endif()
+add_subdirectory(fdit)            # `fdit` and `fdit-draw`: one subcommand a file
+if(FDIT_VIZ)
+  add_subdirectory(fdit-inspect)  # the inspector in a window (GLFW + libGL)
+endif()

@@ -1,25 +1,30 @@
 # Benchmarks: programs that print ratios measured in one run (not timed tests).
 
-# Time per 1200x1200 slice frame, PNG and SVG (viz/slice), on frames of short FDIT* runs
-# (planned in-process, traced, replayed as `fdit render` replays them).
-add_executable(fdit_bench_render render_bench.cpp)
-target_link_libraries(fdit_bench_render PRIVATE fdit::viz_render fdit::viz_replay fdit::viz_slice
-  fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit_warnings)
-
-# Exact k-NN: PointIndex (k-d tree, scan) vs OMPL's GNAT and nanoflann (src/nn).
+# Exact k-NN: PointIndex (k-d tree, scan) vs OMPL's GNAT and nanoflann (src/fdit/nn); the one
+# place nanoflann is used, as a yardstick.
 find_package(nanoflann REQUIRED)
 add_executable(fdit_bench_knn knn_bench.cpp)
 target_link_libraries(fdit_bench_knn PRIVATE fdit::nn fdit::force fdit::common fdit_ompl nanoflann::nanoflann fdit_warnings)
 
-# Trace encode/decode throughput and size per 1000 queries in R^2/R^8/R^16 (src/trace).
+# Trace encode/decode throughput and size per 1000 queries in R^2/R^8/R^16 (src/fdit/trace).
 add_executable(fdit_bench_trace trace_bench.cpp)
 target_link_libraries(fdit_bench_trace PRIVATE fdit::trace fdit::common fdit_test_support fdit_warnings)
 
-# The planner core on its own index vs on OMPL's GNAT, and the cost of tracing (src/planners).
+# The planner core on its own index vs on OMPL's GNAT, and the cost of tracing (src/fdit/planners).
 add_executable(fdit_bench_planner planner_bench.cpp)
 target_link_libraries(fdit_bench_planner PRIVATE fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit::force fdit_warnings)
 
-# The robot scene: FCL collision checks per second, the 3D frame and a 20-ghost path image
-# (src/robot, viz/arm3d).
-add_executable(fdit_bench_robot robot_bench.cpp)
-target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::scene fdit::robot fdit::common fdit_warnings)
+# The programs that time drawing, with the drawing stages only (FDIT_VIZ).
+if(FDIT_VIZ)
+  # Time per 1200x1200 slice frame, PNG and SVG (viz/fdit/viz/slice), on frames of short FDIT* runs
+  # (planned in-process, traced, replayed as `fdit render` replays them).
+  add_executable(fdit_bench_render render_bench.cpp)
+  target_link_libraries(fdit_bench_render PRIVATE fdit::viz_render fdit::viz_replay
+    fdit::viz_slice fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit_warnings)
+
+  # The robot scene: FCL collision checks per second, the 3D frame and a 20-ghost path image
+  # (src/fdit/robot, viz/fdit/viz/arm3d).
+  add_executable(fdit_bench_robot robot_bench.cpp)
+  target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::scene fdit::robot
+    fdit::common fdit_warnings)
+endif()

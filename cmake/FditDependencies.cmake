@@ -10,12 +10,15 @@ find_package(CLI11 REQUIRED)
 find_package(zstd REQUIRED)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # PNG compression (viz) and the CRC-32 of binary trace frames (src/fdit/trace).
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 if(FDIT_BUILD_TESTS)
   find_package(GTest REQUIRED)
+endif()
+# Only the drawing stages (viz/CMakeLists.txt adds Dear ImGui and fontconfig).
+if(FDIT_VIZ)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
 
 # OMPL ships no imported target; wrap it once so its headers are SYSTEM (they warn under -Wpedantic).

@@ -16,7 +16,9 @@ fdit_add_fuzzer(fuzz_scene fuzz_scene.cpp fdit::scene)
 fdit_add_fuzzer(fuzz_trace fuzz_trace.cpp fdit::trace)
 fdit_add_fuzzer(fuzz_trace_zstd fuzz_trace.cpp fdit::trace zstd::libzstd_shared)
 target_compile_definitions(fuzz_trace_zstd PRIVATE FDIT_FUZZ_COMPRESS)
-fdit_add_fuzzer(fuzz_recipe fuzz_recipe.cpp fdit::viz_gallery)
 fdit_add_fuzzer(fuzz_campaign fuzz_campaign.cpp fdit::bench)
-
-add_custom_target(fuzzers DEPENDS fuzz_scene fuzz_trace fuzz_trace_zstd fuzz_recipe fuzz_campaign)
+add_custom_target(fuzzers DEPENDS fuzz_scene fuzz_trace fuzz_trace_zstd fuzz_campaign)
+if(FDIT_VIZ)  # gallery recipes belong to the drawing side
+  fdit_add_fuzzer(fuzz_recipe fuzz_recipe.cpp fdit::viz_gallery)
+  add_dependencies(fuzzers fuzz_recipe)
+endif()

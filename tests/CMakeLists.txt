@@ -11,7 +11,8 @@ function(fdit_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main fdit_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
-    FDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FDIT_BINARY="$<TARGET_FILE:fdit>")
+    FDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FDIT_BINARY="$<TARGET_FILE:fdit>"
+    FDIT_BUILD_DRAWS=$<BOOL:${FDIT_VIZ}>)
   # Scratch files go to the build tree, so two checkouts testing at once never share a file.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "TMPDIR=${FDIT_TEST_TMPDIR}")
@@ -28,7 +29,9 @@ add_subdirectory(scene)
 add_subdirectory(trace)
 add_subdirectory(planners)
 add_subdirectory(bench)
-add_subdirectory(viz)
+if(FDIT_VIZ)
+  add_subdirectory(viz)
+endif()
 add_subdirectory(flow)  # what the build refuses: includes against the data flow
 add_subdirectory(apps)  # the executables, run as a user runs them
 add_subdirectory(install)  # the installed package, used by an outside OMPL program

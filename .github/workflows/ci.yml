@@ -23,6 +23,8 @@ jobs:
         run: bash scripts/deps.sh --cluster
       - name: Test (bash scripts/test.sh, as the README says)
         run: bash scripts/test.sh
+      - name: The core alone (-DFDIT_VIZ=OFF, scripts/core.sh)
+        run: bash scripts/core.sh
       - name: Artifacts (out/artifacts, its pages checked in headless Chromium)
         if: success() || failure()
         run: bash scripts/artifacts.sh

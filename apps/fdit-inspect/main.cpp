@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "fdit/cli/inspect_cli.h"
+#include "fdit/inspect_cli/inspect_cli.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/common/rgb_image.h"

@@ -20,11 +20,10 @@
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/planners/registry.h"
-#include "fdit/process/self_executable.h"
 #include "fdit/run/ompl_problem.h"
 #include "fdit/scene/scene_file.h"
 #include "fdit/trace/header.h"
-#include "fdit/viz/plots/bench_figure.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -54,64 +53,6 @@ struct MergeOptions {
   std::vector<std::string> files;
   std::string out, table, plots;
 };
-
-// One plot per problem (PNG and SVG), from the runs' solution histories; only the rows
-// labelled in `rows` when it names any (ten rows on one plot are more than its colours).
-void writePlots(const std::vector<bench::BenchRun>& all, const std::string& dir,
-                const std::vector<std::string>& rows = {}) {
-  std::vector<bench::BenchRun> runs;
-  for (const bench::BenchRun& r : all) {
-    if (rows.empty() || std::find(rows.begin(), rows.end(), r.planner) != rows.end()) {
-      runs.push_back(r);
-    }
-  }
-  for (const std::string& label : rows) {
-    if (std::none_of(runs.begin(), runs.end(),
-                     [&](const bench::BenchRun& r) { return r.planner == label; })) {
-      throw UsageError("--plot-rows: no runs of a row labelled '" + label + "'");
-    }
-  }
-  createOutputFolder(dir);
-  std::vector<std::string> problems;
-  for (const bench::BenchRun& r : runs) {
-    if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
-      problems.push_back(r.problem);
-    }
-  }
-  for (const std::string& problem : problems) {
-    double limit = 0;
-    bool history = false, solved = false;
-    std::optional<unsigned> batches;  // the runs' batch limit, when they all share one
-    bool same_batches = true;
-    for (const bench::BenchRun& r : runs) {
-      if (r.problem != problem) continue;
-      if (!batches) batches = r.batches;
-      same_batches = same_batches && r.batches == *batches;
-      limit = std::max(limit, r.time_limit);
-      history = history || !r.solutions.empty();
-      solved = solved || r.solved;
-    }
-    if (solved && !history) {
-      std::cerr << "fdit bench: " << problem
-                << ": the runs hold no solution history (written by an older fdit), so no plot; "
-                   "run them again\n";
-      continue;
-    }
-    if (!(limit > 0)) {
-      std::cerr << "fdit bench: " << problem << ": the runs record no time limit, so no plot\n";
-      continue;
-    }
-    viz::BenchFigureOptions options;
-    options.title = problem;
-    if (same_batches && batches) options.batches = *batches;
-    const viz::BenchFigure figure(viz::benchSeries(runs, problem), limit, options);
-    for (const char* ext : {".png", ".svg", ".pdf"}) {
-      const std::string path = (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();
-      viz::writeBenchFigure(figure, path);
-      std::cout << path << "\n";
-    }
-  }
-}
 
 // OMPL benchmark logs, one per problem, beside a runs file: out/bench/quick.jsonl gives
 // out/bench/quick.dw-r4.log, … (or in `dir`, named after the campaign).
@@ -146,7 +87,8 @@ void writeReport(const std::vector<bench::BenchRun>& runs, const bench::ReportSe
 
 // The table (stdout and --table), a line on runs that did not end well, and the plots.
 void report(const std::vector<bench::BenchRun>& runs, const std::string& table_file,
-            const std::string& plots, const std::vector<std::string>& plot_rows = {}) {
+            const std::string& plots, BenchPlotWriter write_plots,
+            const std::vector<std::string>& plot_rows = {}) {
   const std::string table = bench::benchTable(bench::summarise(runs));
   std::cout << table;
   std::map<std::string, int> statuses;
@@ -165,7 +107,7 @@ void report(const std::vector<bench::BenchRun>& runs, const std::string& table_f
     t.stream() << table;
     t.commit();
   }
-  if (!plots.empty()) writePlots(runs, plots, plot_rows);
+  if (!plots.empty()) write_plots(runs, plots, plot_rows);
 }
 
 bench::Provenance provenance() {
@@ -212,7 +154,13 @@ bench::Campaign campaignOf(const BenchOptions& o) {
                            o.time_scale > 0 ? o.time_scale : 1.0, o.batches);
 }
 
-void runBench(const BenchOptions& o) {
+// --plots draws: in fdit (no `write_plots`), the whole command goes to fdit-draw at once.
+void drawPlotsHere(const std::string& plots, BenchPlotWriter write_plots) {
+  if (!plots.empty() && !write_plots) handOverToDrawing("bench --plots");
+}
+
+void runBench(const BenchOptions& o, BenchPlotWriter write_plots) {
+  drawPlotsHere(o.plots, write_plots);
   if (!o.from.empty()) {
     if (!o.scenes.empty() || !o.out.empty() || o.resume) {
       throw UsageError(
@@ -235,13 +183,13 @@ void runBench(const BenchOptions& o) {
     }
     if (!o.logs.empty()) writeLogs(merged.runs, "", o.logs);
     if (!o.report.empty()) writeReport(merged.runs, settings, o);
-    return report(merged.runs, o.table, o.plots, o.plot_rows);
+    return report(merged.runs, o.table, o.plots, write_plots, o.plot_rows);
   }
   const bench::Campaign campaign = campaignOf(o);
   checkPlanners(campaign);
 
   bench::RunnerOptions runner;
-  runner.fdit = process::selfExecutable();
+  runner.fdit = planningProgram();
   runner.jobs = static_cast<unsigned>(std::max(1, o.jobs));
   runner.out = o.out;
   if (runner.out.empty() && !o.campaign.empty())
@@ -266,10 +214,11 @@ void runBench(const BenchOptions& o) {
   }
   if (!o.logs.empty()) writeLogs(outcome.runs, "", o.logs);
   if (!o.report.empty()) writeReport(outcome.runs, campaign.report, o);
-  report(outcome.runs, o.table, o.plots, o.plot_rows);
+  report(outcome.runs, o.table, o.plots, write_plots, o.plot_rows);
 }
 
-void runMerge(const MergeOptions& o) {
+void runMerge(const MergeOptions& o, BenchPlotWriter write_plots) {
+  drawPlotsHere(o.plots, write_plots);
   const bench::MergedRuns merged = bench::mergeRunsFiles(o.files);
   if (!merged.missing.empty()) {
     std::cerr << "fdit bench merge: " << merged.missing.size() << " of " << merged.expected
@@ -282,15 +231,14 @@ void runMerge(const MergeOptions& o) {
     out.commit();
     writeLogs(merged.runs, o.out);
   }
-  report(merged.runs, o.table, o.plots);
+  report(merged.runs, o.table, o.plots, write_plots);
 }
 
 }  // namespace
 
-void addBenchCommand(CLI::App& app) {
+void addBenchCommand(CLI::App& app, BenchPlotWriter plots) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench", "Run planners many times on scenes and print the paper's Table I statistics");
+  CLI::App* cmd = addCommand(app, "bench");
   cmd->add_option("campaign", o->campaign,
                   "Campaign file: problems x planner specs x runs (bench/*.yaml, "
                   "bench/README.md)");
@@ -357,10 +305,10 @@ void addBenchCommand(CLI::App& app) {
   merge->add_option("--out", m->out, "Write the joined runs here, in run-list order");
   merge->add_option("--table", m->table, "Also write the Markdown table here");
   merge->add_option("--plots", m->plots, "Write the Fig. 6 plots here");
-  merge->callback([m] { runMerge(*m); });
+  merge->callback([m, plots] { runMerge(*m, plots); });
 
-  cmd->callback([o, merge] {
-    if (!merge->parsed()) runBench(*o);
+  cmd->callback([o, merge, plots] {
+    if (!merge->parsed()) runBench(*o, plots);
   });
 }
 

@@ -6,13 +6,13 @@
 #include "fdit/cli/number_checks.h"
 #include "fdit/process/self_executable.h"
 #include "fdit/viz/gallery/gallery.h"
+#include "programs.h"
 
 namespace fdit::cli {
 void addGalleryCommand(CLI::App& app) {
   auto o = std::make_shared<viz::gallery::GalleryOptions>();
   o->jobs = std::max(1u, std::thread::hardware_concurrency());
-  CLI::App* cmd = app.add_subcommand(
-      "gallery", "Plan (or reuse) every recipe's run, draw every figure, write DIR/index.html");
+  CLI::App* cmd = addCommand(app, "gallery");
   cmd->add_option("recipes", o->recipes, "A recipe file or a folder of them (gallery/*.yaml)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the figures, traces/ and index.html")
@@ -23,7 +23,8 @@ void addGalleryCommand(CLI::App& app) {
       ->check(wholeNumber(1, 1024));
   cmd->add_flag("--replan", o->replan, "Plan every run again, even with a cached trace");
   cmd->callback([o, cmd] {
-    o->executable = process::selfExecutable();  // the children are this very build
+    o->executable = process::selfExecutable();  // fdit-draw, for the drawing children
+    o->plan_executable = planningProgram();     // fdit, for `fdit plan`
     // Commands in index.html name fdit the way it was called here.
     o->program = cmd->get_parent()->get_name().empty() ? "fdit" : cmd->get_parent()->get_name();
     const auto report = viz::gallery::runGallery(*o, std::cout);

@@ -7,14 +7,15 @@
 #include <iostream>
 
 #include "commands.h"
-#include "fdit/cli/inspect_cli.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/inspect_cli/inspect_cli.h"
 #include "fdit/process/self_executable.h"
 #include "fdit/viz/common/rgb_image.h"
 #include "fdit/viz/inspector/inspector_fonts.h"
 #include "fdit/viz/inspector/inspector_session.h"
 #include "fdit/viz/inspector/offscreen_inspector.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -68,10 +69,7 @@ void runInspect(const InspectOptions& o) {
 
 void addInspectCommand(CLI::App& app) {
   auto o = std::make_shared<InspectOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "inspect",
-      "Step through a trace in the Dear ImGui inspector: --screenshot OUT.png draws it "
-      "offscreen (no display needed); without it, the fdit-inspect window opens");
+  CLI::App* cmd = addCommand(app, "inspect");
   addInspectOptions(*cmd, *o);
   cmd->callback([o] { runInspect(*o); });
 }

@@ -25,6 +25,7 @@
 #include "fdit/scene/scene_file.h"
 #include "fdit/trace/header.h"
 #include "fdit/trace/trace_writer.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -236,8 +237,7 @@ void runPlan(const PlanOptions& o) {
 
 void addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("plan", "Plan on a scene with one planner and print the result");
+  CLI::App* cmd = addCommand(app, "plan");
   cmd->add_option("--scene", o->scene, "Scene file (scenes/*.yaml)")->required();
   cmd->add_option("--instance", o->instance, "Generator instance, 1..N (random_rectangles scenes)")
       ->check(wholeNumber(1, std::numeric_limits<int>::max()));

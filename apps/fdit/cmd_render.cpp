@@ -7,6 +7,7 @@
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/render/render_request.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -76,8 +77,7 @@ void runRender(const RenderOptions& o) {
 
 void addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "render", "Draw one moment of a trace on a 2D slice: a query step, a batch, a time, the end");
+  CLI::App* cmd = addCommand(app, "render");
   cmd->add_option("trace", o->trace, "Trace file (.jsonl, .jsonl.zst, .fdtrace, .fdtrace.zst)")
       ->required();
   cmd->add_option("--out", o->out,

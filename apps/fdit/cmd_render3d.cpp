@@ -20,6 +20,7 @@
 #include "fdit/viz/arm3d/camera.h"
 #include "fdit/viz/arm3d/offscreen_view.h"
 #include "fdit/viz/arm3d/trace_configurations.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -292,8 +293,7 @@ void runRender3d(const Render3dOptions& o) {
 
 void addRender3dCommand(CLI::App& app) {
   auto o = std::make_shared<Render3dOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "render3d", "Draw a robot run (a trace) or scene in 3D, offscreen (OSMesa), to PNG");
+  CLI::App* cmd = addCommand(app, "render3d");
   cmd->add_option("trace", o->trace,
                   "Trace of a run on a robot scene; its embedded scene is drawn (or give --scene)");
   cmd->add_option("--scene", o->scene,

@@ -7,6 +7,7 @@
 #include "fdit/robot/robot_task.h"
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/scene/scene_file.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -68,7 +69,7 @@ void runSceneCheck(const SceneCheckOptions& o) {
 }  // namespace
 
 void addSceneCommand(CLI::App& app) {
-  CLI::App* scene = app.add_subcommand("scene", "Work with scene files");
+  CLI::App* scene = addCommand(app, "scene");
   scene->require_subcommand(1);
   auto o = std::make_shared<SceneCheckOptions>();
   CLI::App* check = scene->add_subcommand("check", "Load and check a scene, print a summary");

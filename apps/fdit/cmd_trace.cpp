@@ -18,6 +18,7 @@
 #include "fdit/trace/trace_index.h"
 #include "fdit/trace/trace_reader.h"
 #include "fdit/trace/trace_writer.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -311,7 +312,7 @@ void runExport(const ExportOptions& o) {
 }  // namespace
 
 void addTraceCommand(CLI::App& app) {
-  CLI::App* trace = app.add_subcommand("trace", "Inspect, check and convert trace files");
+  CLI::App* trace = addCommand(app, "trace");
   trace->require_subcommand(1);
 
   auto info = std::make_shared<InfoOptions>();

@@ -1,13 +1,16 @@
 # Test suites of the executables (fdit_add_test: ../CMakeLists.txt).
 # Each runs `fdit` (and `fdit-inspect` when it is built) as a user does and checks what it
 # printed and wrote.
-fdit_add_test(fdit_test_apps
-  SOURCES test_cli.cpp test_bench_cli.cpp test_trace_cli.cpp test_render_cli.cpp
-          test_gallery_cli.cpp
-          test_render3d_cli.cpp test_inspect_cli.cpp test_hardening_cli.cpp
-          test_browser_pages.cpp
-  LIBS fdit::bench fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
-       fdit_test_support_viz nlohmann_json::nlohmann_json)
+# The commands that draw are tested only where the build has them (FDIT_VIZ).
+set(sources test_cli.cpp test_bench_cli.cpp test_trace_cli.cpp test_hardening_cli.cpp
+            test_programs_cli.cpp)
+set(libs fdit::bench fdit::trace fdit::scene fdit_test_support nlohmann_json::nlohmann_json)
+if(FDIT_VIZ)
+  list(APPEND sources test_render_cli.cpp test_gallery_cli.cpp test_render3d_cli.cpp
+                      test_inspect_cli.cpp test_browser_pages.cpp)
+  list(APPEND libs fdit::viz_gallery fdit::viz_inspector fdit_test_support_viz)
+endif()
+fdit_add_test(fdit_test_apps SOURCES ${sources} LIBS ${libs})
 add_dependencies(fdit_test_apps fdit)
 if(TARGET fdit-inspect)
   target_compile_definitions(fdit_test_apps PRIVATE FDIT_INSPECT_BINARY="$<TARGET_FILE:fdit-inspect>")

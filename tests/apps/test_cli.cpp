@@ -120,6 +120,7 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
+  if (!kBuildDraws) GTEST_SKIP() << "--plots draws; this build has no drawing commands";
   const std::string runs = (dir_ / "runs.jsonl").string(), plots = (dir_ / "plots").string();
   const auto made = runCommand(fditCommand(
       "bench --scene scenes/dw-r4.yaml --planner eit --planner fdit --runs 3 -j 2 --out " + runs +

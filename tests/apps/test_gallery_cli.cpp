@@ -301,7 +301,7 @@ TEST_F(GalleryCli, ACrashedRunIsReportedWithItsSignal) {
   viz::gallery::GalleryOptions o;
   o.recipes = dir_ + "/recipes";
   o.out = dir_ + "/out";
-  o.executable = crasher;
+  o.executable = o.plan_executable = crasher;
   std::ostringstream progress;
   const auto report = viz::gallery::runGallery(o, progress);
   EXPECT_GT(report.failed, 0u);

@@ -104,6 +104,7 @@ TEST_F(Hardening, PlanAndConvertReplaceAnOldTraceWholeByRenaming) {
 
 // Finding 3: outputs never overwrite inputs, through links too; two outputs never share a name.
 TEST_F(Hardening, AnOutputThatIsAnInputIsRefused) {
+  if (!kBuildDraws) GTEST_SKIP() << "it runs commands that draw, which this build has not";
   const std::string t = plannedTrace("t.jsonl");
   fs::copy_file(kCorridor, file("scene.yaml"));
   fs::create_symlink(file("scene.yaml"), file("link.yaml"));
@@ -122,6 +123,7 @@ TEST_F(Hardening, AnOutputThatIsAnInputIsRefused) {
 
 // Finding 6: an output that cannot be written is the user's to fix: one line, exit 2.
 TEST_F(Hardening, AnUnwritableOutputIsOneLineAndExitCode2) {
+  if (!kBuildDraws) GTEST_SKIP() << "it runs commands that draw, which this build has not";
   const std::string t = plannedTrace("t.jsonl");
   const std::string nowhere = file("no-such-folder/x");
   expectRefused("render " + t + " --out " + nowhere + ".png", "cannot write " + nowhere + ".png");
@@ -140,6 +142,7 @@ TEST_F(Hardening, AnUnwritableOutputIsOneLineAndExitCode2) {
 // Finding 6: folders a command creates (gallery --out, bench --out and --plots, trace export
 // --csv) are the user's to fix too; a row too wide for a raster image is refused before drawing.
 TEST_F(Hardening, AnOutputFolderThatCannotBeMadeAndAnOversizedRowAreOneLine) {
+  if (!kBuildDraws) GTEST_SKIP() << "it runs commands that draw, which this build has not";
   const std::string t = plannedTrace("t.jsonl");
   expectRefused(
       "gallery " + std::string(FDIT_SOURCE_DIR) + "/gallery --only fig3 --out " + t + "/g",
@@ -154,6 +157,7 @@ TEST_F(Hardening, AnOutputFolderThatCannotBeMadeAndAnOversizedRowAreOneLine) {
 
 // Finding 10: a 300-digit number in a flag is quoted by its first 40 characters only.
 TEST_F(Hardening, AHugeNumberInAFlagIsQuotedShort) {
+  if (!kBuildDraws) GTEST_SKIP() << "it runs commands that draw, which this build has not";
   const std::string t = plannedTrace("t.jsonl");
   const std::string huge = "1" + std::string(300, '0');
   for (const std::string& args :
@@ -244,6 +248,7 @@ TEST_F(Hardening, SceneValuesThePlannerCannotHandleAreOneLine) {
 
 // Finding 9: validate, info and render agree on what is valid, and validate checks values.
 TEST_F(Hardening, ValidateInfoAndRenderAgreeOnADamagedTrace) {
+  if (!kBuildDraws) GTEST_SKIP() << "it runs commands that draw, which this build has not";
   const std::string good = slurp(plannedTrace("t.jsonl"));
   const auto q = good.find("\"type\":\"query\"");
   ASSERT_NE(q, std::string::npos);

@@ -27,6 +27,10 @@ inline CommandResult runCommand(const std::string& command) {
   return r;
 }
 
+// Whether this build has the drawing commands (fdit-draw); -DFDIT_VIZ=OFF builds none, and the
+// tests of commands that draw skip there.
+constexpr bool kBuildDraws = FDIT_BUILD_DRAWS;
+
 inline std::string fditCommand(const std::string& args) {
   return std::string("'") + FDIT_BINARY + "' " + args;
 }

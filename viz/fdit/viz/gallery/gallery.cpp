@@ -97,11 +97,11 @@ std::vector<std::string> commandLine(const std::string& program, std::vector<std
   return args;
 }
 
-// `args` run by the gallery's fdit, its stdout and stderr into `log`.
-process::Command command(const GalleryOptions& o, std::vector<std::string> args,
+// `args` run by `program`, its stdout and stderr into `log`.
+process::Command command(const std::string& program, std::vector<std::string> args,
                          const fs::path& log) {
   process::Command c;
-  c.argv = commandLine(o.executable, std::move(args));
+  c.argv = commandLine(program, std::move(args));
   c.output_file = log.string();
   return c;
 }
@@ -136,7 +136,7 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
   createOutputFolder(traces.string());
   createOutputFolder(logs.string());
   GalleryPlan plan;
-  plan.build = contentHash(readFile(o.executable, "the fdit program"));
+  plan.build = contentHash(readFile(o.plan_executable, "the fdit program"));
 
   plan.run_files.resize(all.runs.size());
   plan.run_label.resize(all.runs.size());
@@ -154,7 +154,7 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
     }
     fs::remove(buildStamp(files.trace));  // until this build has planned it
     plan.planned_run.push_back(i);
-    plan.plans.push_back({command(o, planArguments(all.runs[i], files),
+    plan.plans.push_back({command(o.plan_executable, planArguments(all.runs[i], files),
                                   logs / (fs::path(files.trace).stem().string() + ".log")),
                           {}});
   }
@@ -251,8 +251,9 @@ Drawn runPlan(const GalleryOptions& o, const Recipes& all, GalleryPlan& plan, Ga
       continue;
     }
     for (std::size_t c = 0; c < drawn.commands[i].size(); ++c) {
-      process::Job job{
-          command(o, drawn.commands[i][c], logs / (p.stem + "-" + std::to_string(c) + ".log")), {}};
+      process::Job job{command(o.executable, drawn.commands[i][c],
+                               logs / (p.stem + "-" + std::to_string(c) + ".log")),
+                       {}};
       if (c > 0) job.after.push_back(jobs.size() - 1);  // a panel's commands run in order
       jobs.push_back(std::move(job));
       job_panel.push_back(i);

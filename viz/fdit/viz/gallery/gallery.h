@@ -2,9 +2,9 @@
 
 // `fdit gallery`: plans every run the recipes need (or reuses its cached trace), draws every
 // panel with the command the recipe implies, side by side, and writes DIR/index.html. Each run
-// and each command is a child process of `executable`, so the command printed under a figure
-// is the one that made it. A cached trace (DIR/traces) is reused only if it is whole and the
-// same fdit binary (by content) planned it.
+// is a child process of `plan_executable` and each drawing command one of `executable`, so the
+// command printed under a figure is the one that made it. A cached trace (DIR/traces) is
+// reused only if it is whole and the same planning binary (by content) planned it.
 
 #include <cstddef>
 #include <ostream>
@@ -19,7 +19,8 @@ struct GalleryOptions {
   std::vector<std::string> only;  // figure names; empty: every recipe
   unsigned jobs = 2;              // processes at once
   bool replan = false;            // plan again even when a cached trace exists
-  std::string executable;         // the fdit binary to run
+  std::string executable;         // the program that runs the drawing commands (fdit-draw)
+  std::string plan_executable;    // the program that runs `plan` (fdit)
   std::string program = "fdit";   // how the printed commands name it
 };
 

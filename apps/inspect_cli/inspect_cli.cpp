@@ -1,4 +1,4 @@
-#include "fdit/cli/inspect_cli.h"
+#include "fdit/inspect_cli/inspect_cli.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,0 +1,78 @@
+// `fdit COMMAND` is two programs (apps/fdit/programs.h): fdit, which draws nothing and loads
+// nothing that draws, and fdit-draw, which fdit execs for the commands that draw.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/run_command.h"
+
+namespace fdit {
+namespace {
+
+const char* const kCommands[] = {"plan",     "render", "gallery", "inspect",
+                                 "render3d", "bench",  "scene",   "trace"};
+const char* const kDrawingLibraries[] = {"libcairo",      "libOSMesa", "libGL",   "libLLVM",
+                                         "libfontconfig", "libglfw",   "libglapi"};
+
+// What the dynamic loader reports loading (glibc's LD_DEBUG=libs), with the command's output.
+CommandResult loaded(const std::string& args) {
+  return runCommand("LD_DEBUG=libs " + fditCommand(args));
+}
+
+TEST(Programs, HelpListsEveryCommand) {
+  const auto r = runCommand(fditCommand("--help"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* c : kCommands) {
+    EXPECT_NE(r.output.find("\n  " + std::string(c) + " "), std::string::npos) << c;
+  }
+}
+
+TEST(Programs, ACommandThatDrawsNothingLoadsNothingThatDraws) {
+  for (const std::string args :
+       {"--version", "plan --scene scenes/corridor-2d.yaml --planner fdit --batches 1"}) {
+    const auto r = loaded(args);
+    ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("libompl"), std::string::npos) << "LD_DEBUG said nothing:\n"
+                                                           << r.output;
+    for (const char* library : kDrawingLibraries) {
+      EXPECT_EQ(r.output.find(library), std::string::npos) << args << " loads " << library;
+    }
+  }
+}
+
+TEST(Programs, ADrawingCommandRunsInFditDrawWithTheUsersCommandLine) {
+  if (!kBuildDraws) GTEST_SKIP() << "this build has no drawing commands";
+  const auto help = loaded("render --help");
+  ASSERT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_NE(help.output.find("libcairo"), std::string::npos) << "not handed over:\n" << help.output;
+  // The usage line names the program as the user called it, as one program would.
+  EXPECT_NE(help.output.find("Usage: " + std::string(FDIT_BINARY) + " render [OPTIONS] trace"),
+            std::string::npos)
+      << help.output;
+  // Its messages and exit codes are the drawing program's own.
+  const auto bad = runCommand(fditCommand("render no-such.fdtrace --final --out x.png"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_EQ(bad.output.rfind("fdit: error: ", 0), 0u) << bad.output;
+  EXPECT_NE(bad.output.find("no-such.fdtrace"), std::string::npos) << bad.output;
+}
+
+TEST(Programs, WithoutDrawingADrawingCommandIsOneLineAndExitCode2) {
+  if (kBuildDraws) GTEST_SKIP() << "this build draws";
+  const auto help = runCommand(fditCommand("--help"));
+  EXPECT_NE(help.output.find("(not in this build: it was configured with -DFDIT_VIZ=OFF)"),
+            std::string::npos)
+      << help.output;
+  for (const auto& [args, what] : std::initializer_list<std::pair<std::string, std::string>>{
+           {"render t.fdtrace --final --out x.png", "render"},
+           {"gallery gallery --out x", "gallery"},
+           {"bench --scene scenes/corridor-2d.yaml --runs 1 --plots x", "bench --plots"}}) {
+    const auto r = runCommand(fditCommand(args));
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_EQ(r.output, "fdit: error: fdit " + what +
+                            " draws, and this build has no drawing commands (it was configured "
+                            "with -DFDIT_VIZ=OFF)\n");
+  }
+}
+
+}  // namespace
+}  // namespace fdit
