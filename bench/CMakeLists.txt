@@ -22,4 +22,4 @@ target_link_libraries(fdit_bench_planner PRIVATE fdit::planners fdit::run fdit::
 # The robot scene: FCL collision checks per second, the 3D frame and a 20-ghost path image
 # (src/robot, viz/arm3d).
 add_executable(fdit_bench_robot robot_bench.cpp)
-target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::scene fdit::robot fdit::common fdit_warnings)
+target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::viz_osmesa fdit::scene fdit::robot fdit::common fdit_warnings)

@@ -16,7 +16,7 @@
 #include "fdit/scene/scene_file.h"
 #include "fdit/viz/arm3d/arm_figure.h"
 #include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/offscreen_view.h"
+#include "fdit/viz/osmesa/offscreen_view.h"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <regex>
 #include <sstream>
 
-#include "fdit/viz/arm3d/draw_list.h"
 #include "fdit/viz/arm3d/trace_configurations.h"
 #include "fdit/viz/gallery/recipe.h"
+#include "fdit/viz/gl/draw_list.h"
 #include "support/known_trace.h"
 #include "support/png_pixels.h"
 #include "support/read_file.h"

@@ -6,8 +6,8 @@
 
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/offscreen_view.h"
 #include "fdit/viz/arm3d/trace_configurations.h"
+#include "fdit/viz/osmesa/offscreen_view.h"
 #include "fdit/viz/render/option_text.h"
 
 namespace fdit::viz::gallery {

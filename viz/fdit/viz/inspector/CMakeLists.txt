@@ -17,4 +17,4 @@ fdit_add_library(viz_inspector FOLDER fdit/viz/inspector
 add_library(fdit_viz_inspector_offscreen STATIC gl3_renderer.cpp offscreen_inspector.cpp)
 add_library(fdit::viz_inspector_offscreen ALIAS fdit_viz_inspector_offscreen)
 target_link_libraries(fdit_viz_inspector_offscreen PUBLIC fdit::viz_inspector
-  PRIVATE fdit::viz_gl PkgConfig::OSMESA fdit_warnings)
+  PUBLIC fdit::viz_gl PRIVATE fdit::viz_osmesa fdit_warnings)

@@ -1,22 +1,18 @@
 #include "fdit/viz/inspector/gl3_renderer.h"
 
-// The gl* entry points come straight from libOSMesa (docs/design.md, "Toolchain facts": no libGL in
-// the process).
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
 #include <imgui.h>
 
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 
+#include "fdit/viz/gl/gl_api.h"
 #include "fdit/viz/gl/gl_program.h"
 
 namespace fdit::viz {
 namespace {
 
-const char* kVertexShader = R"(#version 330 core
+const char* kVertexShader = R"(
 layout(location = 0) in vec2 a_position;
 layout(location = 1) in vec2 a_uv;
 layout(location = 2) in vec4 a_colour;
@@ -32,7 +28,7 @@ void main() {
 
 // ImGui's vertices are straight (not premultiplied) colours times a texel of the font atlas,
 // which is white wherever there is no glyph.
-const char* kFragmentShader = R"(#version 330 core
+const char* kFragmentShader = R"(
 in vec2 v_uv;
 in vec4 v_colour;
 uniform sampler2D u_texture;
@@ -44,8 +40,8 @@ void main() {
 
 }  // namespace
 
-Gl3Renderer::Gl3Renderer() {
-  program_ = linkGlProgram(kVertexShader, kFragmentShader, "inspector");
+Gl3Renderer::Gl3Renderer(GlslDialect dialect) : dialect_(dialect) {
+  program_ = linkGlProgram(dialect, kVertexShader, kFragmentShader, "inspector");
   u_projection_ = glGetUniformLocation(program_, "u_projection");
   u_texture_ = glGetUniformLocation(program_, "u_texture");
 
@@ -78,7 +74,9 @@ Gl3Renderer::Gl3Renderer() {
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   io.Fonts->SetTexID(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(font_texture_)));
   io.BackendRendererName = "fdit_gl3";
-  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
+  // OpenGL ES 3.0 has no base-vertex draws: there ImGui splits large meshes itself.
+  if (dialect_ != GlslDialect::kGlslEs300)
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
 }
 
 Gl3Renderer::~Gl3Renderer() {
@@ -139,10 +137,18 @@ void Gl3Renderer::render(const ImDrawData& data, int width, int height) {
                 static_cast<GLsizei>(x1 - x0), static_cast<GLsizei>(y1 - y0));
       glBindTexture(GL_TEXTURE_2D,
                     static_cast<GLuint>(reinterpret_cast<std::intptr_t>(cmd.GetTexID())));
-      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), index_type,
-                               reinterpret_cast<const void*>(
-                                   static_cast<std::uintptr_t>(cmd.IdxOffset) * sizeof(ImDrawIdx)),
-                               static_cast<GLint>(cmd.VtxOffset));
+      const auto* first = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(cmd.IdxOffset) *
+                                                        sizeof(ImDrawIdx));
+      if (cmd.VtxOffset == 0) {
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), index_type, first);
+      } else {
+#ifdef __EMSCRIPTEN__
+        continue;  // not asked for: RendererHasVtxOffset is off in ES
+#else
+        glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), index_type,
+                                 first, static_cast<GLint>(cmd.VtxOffset));
+#endif
+      }
     }
   }
   glDisable(GL_SCISSOR_TEST);

@@ -10,9 +10,9 @@
 #include <cfloat>
 #include <chrono>
 
-#include "fdit/viz/gl/osmesa_surface.h"
 #include "fdit/viz/inspector/gl3_renderer.h"
 #include "fdit/viz/inspector/inspector_context.h"
+#include "fdit/viz/osmesa/osmesa_surface.h"
 
 namespace fdit::viz {
 namespace {

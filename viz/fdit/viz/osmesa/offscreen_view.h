@@ -3,9 +3,9 @@
 #include <memory>
 #include <string>
 
-#include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/draw_list.h"
 #include "fdit/viz/common/rgb_image.h"
+#include "fdit/viz/gl/camera.h"
+#include "fdit/viz/gl/draw_list.h"
 
 namespace fdit::viz {
 
@@ -19,9 +19,9 @@ struct ViewSize {
 // std::invalid_argument saying what was expected; callers add where the text came from.
 ViewSize parseViewSize(const std::string& text);
 
-// Rasterises draw lists with OSMesa (Mesa's software OpenGL, no display or GPU needed):
-// shaded, lit primitives, a grid on z = 0, translucent ghosts each drawn as one layer. The
-// context is made on the first render and reused. One view per thread.
+// The 3D view without a display: an OSMesa surface (osmesa_surface.h) with the GL scene
+// renderer (gl/scene_renderer.h) drawing into it. The context is made on the first render and
+// reused. One view per thread.
 class OffscreenView {
  public:
   OffscreenView();

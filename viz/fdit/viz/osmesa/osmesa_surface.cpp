@@ -1,4 +1,4 @@
-#include "fdit/viz/gl/osmesa_surface.h"
+#include "fdit/viz/osmesa/osmesa_surface.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>

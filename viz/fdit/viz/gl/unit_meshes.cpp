@@ -1,4 +1,4 @@
-#include "fdit/viz/arm3d/unit_meshes.h"
+#include "fdit/viz/gl/unit_meshes.h"
 
 #include <cmath>
 
@@ -78,6 +78,24 @@ Mesh unitSphere(int slices, int stacks) {
         vertex(m, p[k][0], p[k][1], p[k][2], p[k][0], p[k][1], p[k][2]);
       }
     }
+  }
+  return m;
+}
+
+Mesh unitCone(int segments) {
+  Mesh m;
+  // The side's normal leans up by the slope: radius 1 over height 1.
+  const float k = 1 / std::sqrt(2.0f);
+  for (int i = 0; i < segments; ++i) {
+    const float a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
+    const float am = 0.5f * (a0 + a1);
+    const float c0 = std::cos(a0), s0 = std::sin(a0), c1 = std::cos(a1), s1 = std::sin(a1);
+    vertex(m, c0, s0, -0.5f, k * c0, k * s0, k);
+    vertex(m, c1, s1, -0.5f, k * c1, k * s1, k);
+    vertex(m, 0, 0, 0.5f, k * std::cos(am), k * std::sin(am), k);
+    vertex(m, 0, 0, -0.5f, 0, 0, -1);
+    vertex(m, c1, s1, -0.5f, 0, 0, -1);
+    vertex(m, c0, s0, -0.5f, 0, 0, -1);
   }
   return m;
 }
