@@ -12,7 +12,7 @@ add_executable(fdit
 )
 target_link_libraries(fdit PRIVATE
   fdit::cli fdit::run fdit::planners fdit::trace fdit::scene fdit::bench fdit::process
-  fdit::viz_render fdit::viz_gallery fdit::viz_arm3d fdit::viz_plots
+  fdit::viz_render fdit::viz_gallery fdit::viz_arm3d fdit::viz_osmesa fdit::viz_render3d fdit::viz_plots
   fdit::viz_inspector_offscreen
   Threads::Threads CLI11::CLI11 nlohmann_json::nlohmann_json fdit_warnings)
 # CLI11 costs seconds per translation unit; compile it once.

@@ -18,8 +18,11 @@
 #include "fdit/scene/scene_file.h"
 #include "fdit/viz/arm3d/arm_figure.h"
 #include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/offscreen_view.h"
+#include "fdit/viz/arm3d/query_figure.h"
 #include "fdit/viz/arm3d/trace_configurations.h"
+#include "fdit/viz/osmesa/offscreen_view.h"
+#include "fdit/viz/render/option_text.h"
+#include "fdit/viz/render3d/query_render.h"
 
 namespace fdit::cli {
 namespace {
@@ -32,15 +35,44 @@ struct Render3dOptions {
   std::optional<std::size_t> solution;  // none: the last
   std::optional<double> along;
   std::string camera = "oblique";
-  std::string frame = "scene";
+  std::string frame;  // default: scene, or query with --query / --pick
   std::string size = "1024x768";
   int supersample = 2;
-  int ghosts = 20;
+  std::string ghosts;  // a number (--config path) or charges|invalid|none (a query)
   bool no_highlight = false;
   bool no_grid = false;
   bool no_world = false;
+  bool no_caption = false;
+  // A query step (fdit render's options of the same names).
+  std::optional<std::uint64_t> query;
+  std::optional<std::size_t> step;
+  std::string pick;
+  bool row = false;
+  bool all_steps = false;
+  std::vector<std::string> steps;
+  bool no_samples = false;
   std::string out;
+
+  bool queryMode() const { return query.has_value() || !pick.empty(); }
+  std::string frameOr(const char* fallback) const { return frame.empty() ? fallback : frame; }
 };
+
+int pathGhosts(const Render3dOptions& o) {
+  if (o.ghosts.empty()) return 20;
+  std::size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(o.ghosts, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != o.ghosts.size() || n < 2 || n > 200) {
+    throw UsageError("--ghosts " + quotedInput(o.ghosts) +
+                     ": with --config path, a number of copies from 2 to 200 (charges, invalid "
+                     "and none are for --query)");
+  }
+  return n;
+}
 
 // A path as `fdit plan --path` writes it: one waypoint a line, joint values apart by spaces.
 std::vector<viz::Configuration> readPathFile(const std::string& file, std::size_t dimension) {
@@ -172,8 +204,9 @@ void checkOptions(const Render3dOptions& o) {
   if (o.solution && *o.solution == 0) {
     throw UsageError("--solution 0: solutions are numbered from 1 (the first found)");
   }
-  if (o.frame != "scene" && o.frame != "robot" && o.frame != "slot") {
-    throw UsageError("--frame '" + o.frame + "': expected scene, robot or slot");
+  const std::string frame = o.frameOr("scene");
+  if (frame != "scene" && frame != "robot" && frame != "slot") {
+    throw UsageError("--frame '" + frame + "': expected scene, robot or slot");
   }
 }
 
@@ -183,8 +216,9 @@ Eigen::AlignedBox3d framedBox(const Render3dOptions& o, const viz::ArmFigure& fi
   constexpr double kRobotMargin = 0.2;  // metres
   // Around the placed container, enough of its neighbours to see the gaps on either side.
   constexpr double kSlotMargin = 0.06;
-  if (o.frame == "scene") return figure.focus;
-  if (o.frame == "slot") {
+  const std::string frame = o.frameOr("scene");
+  if (frame == "scene") return figure.focus;
+  if (frame == "slot") {
     if (figure.slot_focus.isEmpty()) {
       throw UsageError("--frame slot frames the carried box at the goal; this scene carries none");
     }
@@ -206,7 +240,7 @@ viz::ArmFigureSpec figureContent(const Render3dOptions& o, const Inputs& in,
                                  std::vector<std::string>& notes) {
   const std::string& what = o.config[0];
   viz::ArmFigureSpec spec;
-  spec.ghosts = o.ghosts;
+  spec.ghosts = pathGhosts(o);
   spec.highlight_collisions = !o.no_highlight;
   spec.ground_grid = !o.no_grid;
   spec.world = !o.no_world;
@@ -240,7 +274,87 @@ viz::ArmFigureSpec figureContent(const Render3dOptions& o, const Inputs& in,
   return spec;
 }
 
+// The caption's first line: what the picture is of.
+std::string whatIsDrawn(const Render3dOptions& o, const Inputs& in) {
+  const std::string& what = o.config[0];
+  std::string line = in.scene.name + " \u00B7 ";
+  if (what == "start" || what == "goal") return line + what + " configuration";
+  if (what == "transition") return line + "a configuration along the solution";
+  if (what == "path") return line + "the solution path (ghosts and end-effector trail)";
+  if (what == "sample") return line + "a sample of the run";
+  return line + "the configuration given";
+}
+
+void runQuery3d(const Render3dOptions& o) {
+  if (o.trace.empty()) throw UsageError("--query and --pick draw a trace's query; give a TRACE");
+  if (!o.scene.empty() || !o.path_file.empty() || o.solution || o.along ||
+      o.config != std::vector<std::string>{"start"}) {
+    throw UsageError(
+        "--query and --pick draw a query step; --config, --solution, --along, "
+        "--scene and --path are for configurations");
+  }
+  if (o.query && !o.pick.empty()) throw UsageError("give --query N or --pick RULE, not both");
+  viz::Query3dRequest r;
+  r.moment.trace = o.trace;
+  r.moment.out = o.out;
+  r.moment.moment = viz::Moment::Kind::kQuery;
+  r.moment.query = o.query;
+  if (!o.pick.empty()) {
+    try {
+      r.moment.pick = viz::parsePickRule(o.pick);
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--pick " + quotedInput(o.pick) + ": expected " + viz::pickRuleNames());
+    }
+  }
+  r.moment.step = o.step;
+  r.moment.row = o.row;
+  r.moment.all_steps = o.all_steps;
+  for (const std::string& list : o.steps) {
+    std::stringstream in(list);
+    std::string item;
+    while (std::getline(in, item, ',')) r.step_names.push_back(item);
+  }
+  if (viz::imageFormatOf(o.out) != viz::ImageFormat::kPng) {
+    throw UsageError("--out " + o.out + ": render3d writes PNG");
+  }
+  if (!o.ghosts.empty()) {
+    try {
+      r.view.ghosts = viz::parseChargeGhosts(o.ghosts);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--ghosts " + quotedInput(o.ghosts) + " with a query: " + e.what());
+    }
+  }
+  r.view.samples = !o.no_samples;
+  r.view.world = !o.no_world;
+  r.view.ground_grid = !o.no_grid;
+  r.camera = o.camera;
+  r.frame = o.frameOr("query");
+  r.caption = !o.no_caption;
+  try {
+    r.size = viz::parseViewSize(o.size);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--size " + quotedInput(o.size) + ": " + e.what());
+  }
+  r.size.supersample = o.supersample;
+  const viz::Query3dResult result = viz::renderQuery3d(r);
+  for (const std::string& w : result.warnings) std::cerr << "fdit: warning: " << w << "\n";
+  std::cout << "query " << result.query << ", steps";
+  for (std::size_t s : result.steps) std::cout << " " << s;
+  std::cout << "\n";
+  for (const std::string& f : result.files) {
+    std::cout << "wrote " << f << " (" << r.size.width << "x" << r.size.height << ", supersampling "
+              << r.size.supersample << ")\n";
+  }
+  std::cout << "drawn in " << static_cast<long>(result.render_ms) << " ms\n";
+}
+
 void runRender3d(const Render3dOptions& o) {
+  if (o.queryMode()) return runQuery3d(o);
+  if (o.step || o.row || o.all_steps || !o.steps.empty() || o.no_samples) {
+    throw UsageError(
+        "--step, --steps, --row, --all-steps and --no-samples belong to a query: "
+        "give --query N or --pick RULE");
+  }
   checkOptions(o);
   viz::ViewSize size;
   try {
@@ -268,10 +382,31 @@ void runRender3d(const Render3dOptions& o) {
   if (o.camera == "slot") framing.frame = "slot";
   viz::Camera camera = viz::cameraFromSpec(o.camera, framedBox(framing, figure),
                                            static_cast<double>(size.width) / size.height);
-  if (o.frame == "slot" && o.camera != "slot") camera = viz::narrowed(camera, 10);
+  if (o.frameOr("scene") == "slot" && o.camera != "slot") camera = viz::narrowed(camera, 10);
+  // Every 3D image says what it shows, as the 2D figures do, unless asked not to.
+  std::vector<std::string> caption;
+  if (!o.no_caption) {
+    caption.push_back(whatIsDrawn(o, in));
+    caption.insert(caption.end(), notes.begin(), notes.end());
+  }
+  const viz::PageSize page{static_cast<double>(size.width), static_cast<double>(size.height)};
+  viz::Rect block;
+  try {
+    block = viz::captionedPictureBlock(page, caption.size());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--size " + quotedInput(o.size) + ": " + e.what());
+  }
+  viz::ViewSize picture = size;
+  picture.width = static_cast<int>(block.width);
+  picture.height = static_cast<int>(block.height);
+  if (picture.height != size.height) {
+    camera = viz::cameraFromSpec(o.camera, framedBox(framing, figure),
+                                 static_cast<double>(picture.width) / picture.height);
+    if (o.frameOr("scene") == "slot" && o.camera != "slot") camera = viz::narrowed(camera, 10);
+  }
   viz::OffscreenView view;
-  const viz::RgbImage image = view.render(figure.drawing, camera, size);
-  viz::writePng(image, o.out);
+  const viz::RgbImage drawn = view.render(figure.drawing, camera, picture);
+  viz::writePng(caption.empty() ? drawn : viz::composeCaptioned(page, drawn, caption), o.out);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& n : notes) std::cout << n << "\n";
@@ -319,17 +454,36 @@ void addRender3dCommand(CLI::App& app) {
                   "metres) or look:EX,EY,EZ,TX,TY,TZ")
       ->capture_default_str();
   cmd->add_option("--frame", o->frame,
-                  "What the camera presets frame: scene (all but the floor), robot (the "
-                  "robot, its ghosts and trail, and 0.2 m around them) or slot (the carried box "
-                  "at the goal and 6 cm around it, through a narrow lens)")
-      ->capture_default_str();
+                  "What the camera presets frame: scene (all but the floor; the default), robot "
+                  "(the robot, its ghosts and trail, and 0.2 m around them), slot (the carried "
+                  "box at the goal and 6 cm around it, through a narrow lens) or, with a query, "
+                  "query (its tool point, charges and search area; the default there)");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--supersample", o->supersample, "Anti-aliasing: render N times larger, average")
       ->check(cli::wholeNumber(1, 8))
       ->capture_default_str();
-  cmd->add_option("--ghosts", o->ghosts, "Translucent copies along the path (--config path)")
-      ->check(cli::wholeNumber(2, 200))
-      ->capture_default_str();
+  cmd->add_option("--ghosts", o->ghosts,
+                  "--config path: translucent copies along the path (2..200, default 20); a "
+                  "query: ghost robots for its charges (charges), the invalid ones only, their "
+                  "colliding bodies red (invalid), or none (the default)");
+  cmd->add_option("--query", o->query,
+                  "Draw neighbour query N (as `fdit trace query`) in 3D: the vertex as the "
+                  "robot, its charges, force and search area at their tool points")
+      ->check(cli::wholeNumber(0, std::numeric_limits<std::int64_t>::max()));
+  cmd->add_option("--step", o->step, "With --query: the refinement step (default: the chosen one)")
+      ->check(cli::wholeNumber(0, std::numeric_limits<std::uint32_t>::max()));
+  cmd->add_option("--pick", o->pick,
+                  "Find the query by a rule instead of --query: " + viz::pickRuleNames());
+  cmd->add_flag("--row", o->row,
+                "The query's steps side by side in one PNG over one legend (the paper's Fig. 3 "
+                "layout; --size is each panel's)");
+  cmd->add_flag("--all-steps", o->all_steps, "One PNG a step: FILE-stepS.png");
+  cmd->add_option("--steps", o->steps,
+                  "With --row or --all-steps: which steps, e.g. 0,3,8 or ball,middle,chosen")
+      ->delimiter(',');
+  cmd->add_flag("--no-samples", o->no_samples, "A query without the moment's other samples");
+  cmd->add_flag("--no-caption", o->no_caption,
+                "No caption (nor, for a query, legend and bars): the picture fills the image");
   cmd->add_flag("--no-highlight", o->no_highlight, "Do not draw colliding bodies red");
   cmd->add_flag("--no-grid", o->no_grid, "Leave out the ground grid");
   cmd->add_flag("--no-world", o->no_world, "Leave out the scene's boxes: the robot alone");

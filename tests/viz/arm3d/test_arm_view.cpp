@@ -8,7 +8,7 @@
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/viz/arm3d/arm_figure.h"
 #include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/offscreen_view.h"
+#include "fdit/viz/osmesa/offscreen_view.h"
 #include "support/arm_pixels.h"
 #include "support/png_pixels.h"
 #include "support/robot_fixture.h"
@@ -105,7 +105,7 @@ TEST(ArmView, PathShowsGhostsAndTheEndEffectorTrail) {
   spec.ghosts = 6;
   const Rendered r = render(spec, "top");
   int ghost_ids = 0;
-  for (const auto& item : r.figure.drawing.items) ghost_ids = std::max(ghost_ids, item.ghost);
+  for (const auto& item : r.figure.drawing.items) ghost_ids = std::max(ghost_ids, item.layer);
   EXPECT_EQ(ghost_ids, 6);
   // The trail runs between the container's start and goal centres.
   EXPECT_GT(count(r.image, isMagenta), 40);
@@ -126,9 +126,9 @@ TEST(ArmView, ABodyGetsANewGhostOnlyWhereItHasMovedHalfItsSize) {
   const ArmFigure figure = buildArmFigure(scene, spec);
   std::set<int> base_ghosts, ghosts;
   for (const DrawItem& item : figure.drawing.items) {
-    if (item.ghost == 0) continue;
-    ghosts.insert(item.ghost);
-    if (item.size.isApprox(Eigen::Vector3d(0.7, 0.56, 0.4))) base_ghosts.insert(item.ghost);
+    if (item.layer == 0) continue;
+    ghosts.insert(item.layer);
+    if (item.size.isApprox(Eigen::Vector3d(0.7, 0.56, 0.4))) base_ghosts.insert(item.layer);
   }
   EXPECT_GE(ghosts.size(), 12u);  // the arm, which moves far, has a copy at most ghosts
   EXPECT_GE(base_ghosts.size(), 1u);

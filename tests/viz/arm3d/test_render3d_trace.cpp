@@ -11,7 +11,7 @@
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/viz/arm3d/arm_figure.h"
 #include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/draw_list.h"
+#include "fdit/viz/gl/draw_list.h"
 #include "support/arm_pixels.h"
 #include "support/png_pixels.h"
 #include "support/read_file.h"
@@ -51,7 +51,7 @@ class Render3dTrace : public ::testing::Test {
   }
   // The robot alone at 320x240 through kLook, so every pixel is robot or background.
   CommandResult robotAlone(const std::string& args, const std::string& out) const {
-    return render3d(trace_ + " " + args + " --no-world --no-grid --camera " + kLook +
+    return render3d(trace_ + " " + args + " --no-world --no-grid --no-caption --camera " + kLook +
                     " --size 320x240 --out " + out);
   }
   void expectRobotAt(const std::string& png_file, const std::vector<double>& q,

@@ -1,6 +1,8 @@
-# The offscreen 3D view of robot scenes, on OSMesa only (see ../gl).
+# What the 3D view of a robot scene shows, as DrawLists (../gl draws them): configurations,
+# paths, a query's step; the captions, legends and bars around the picture (on a Canvas, as the
+# 2D figures). No GL here, so the window and the browser can build their views from it.
 fdit_add_library(viz_arm3d FOLDER fdit/viz/arm3d
-  SOURCES arm_figure.cpp camera.cpp draw_list.cpp offscreen_view.cpp trace_configurations.cpp
-          unit_meshes.cpp
-  PUBLIC fdit::robot fdit::scene fdit::trace fdit::viz_common
-  PRIVATE fdit::common fdit::viz_gl fdit::viz_replay PkgConfig::OSMESA)
+  SOURCES arm_figure.cpp camera.cpp query_figure.cpp query_view.cpp tool_motion.cpp
+          trace_configurations.cpp
+  PUBLIC fdit::robot fdit::scene fdit::trace fdit::viz_common fdit::viz_gl fdit::viz_slice
+  PRIVATE fdit::common fdit::viz_replay)

@@ -18,6 +18,20 @@ constexpr double kTrailRadius = 0.006;
 constexpr double kTrailStep = 0.05;  // joint-space length between trail points
 const Rgba kCarriedDefault{0.55, 0.56, 0.58};
 const Rgba kGround{0.90, 0.90, 0.88};
+// The translucent carried box of a solid copy: a layer after every ghost's.
+constexpr int kCarriedLayer = 1 << 20;
+
+Shape shapeOf(robot::Primitive::Kind kind) {
+  switch (kind) {
+    case robot::Primitive::Kind::kBox:
+      return Shape::kBox;
+    case robot::Primitive::Kind::kCylinder:
+      return Shape::kCylinder;
+    case robot::Primitive::Kind::kSphere:
+      return Shape::kSphere;
+  }
+  return Shape::kBox;
+}
 
 Rgba rgba(const robot::Rgb& c) {
   return {c[0], c[1], c[2]};
@@ -92,6 +106,13 @@ class FigureBuilder {
       const Rgba tint = mix(palette::kStart, palette::kGoal, t);
       addRobot(ghosts[g], kGhostAlpha, static_cast<int>(g) + 1, {}, &tint);
     }
+    int layer = static_cast<int>(ghosts.size());
+    for (const ArmFigureSpec::GhostRobot& g : spec_.ghost_robots) {
+      check(g.q);
+      std::vector<robot::Contact> contacts;
+      if (g.contacts_red) contacts = checker_.contacts(g.q.data());
+      addRobot(g.q, kGhostAlpha, ++layer, contacts, &g.tint, /*thin_out=*/false);
+    }
     addTrail();
     for (const Configuration& q : spec_.solid) addRobot(q, 1.0, 0, figure_.contacts);
     figure_.drawing.ground_grid = spec_.ground_grid;
@@ -117,7 +138,7 @@ class FigureBuilder {
         color = mix(color, palette::kCollision, 0.45);
       }
       const Eigen::Isometry3d at = b.pose.transform();
-      figure_.drawing.add(p, at, color);
+      addPrimitive(figure_.drawing, p, at, color);
       // The floor is context, not subject: presets frame what stands on it.
       if (at.translation().z() + 0.5 * b.size.z() > 0.01) extendFocus(p, at);
     }
@@ -128,7 +149,7 @@ class FigureBuilder {
     p.size = Eigen::Vector3d(16, 16, 0.002);
     Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
     at.translation().z() = -0.0011;  // just under z = 0, so a floor box at 0 covers it
-    figure_.drawing.add(p, at, kGround);
+    addPrimitive(figure_.drawing, p, at, kGround);
   }
 
   // Whether ghost copy `ghost` (from 1) of body `body` (a link, or links().size() for the
@@ -154,17 +175,19 @@ class FigureBuilder {
   }
 
   void addRobot(const Configuration& q, double alpha, int ghost,
-                const std::vector<robot::Contact>& contacts, const Rgba* tint = nullptr) {
+                const std::vector<robot::Contact>& contacts, const Rgba* tint = nullptr,
+                bool thin_out = true) {
     const robot::LinkPoses poses = checker_.linkPoses(q.data());
     const auto& links = task_.model.links();
     for (std::size_t l = 0; l < links.size(); ++l) {
-      if (!links[l].visual.empty() && !ghostMoved(l, poses[l], sizeOf(links[l]), ghost)) continue;
+      if (thin_out && !links[l].visual.empty() && !ghostMoved(l, poses[l], sizeOf(links[l]), ghost))
+        continue;
       const bool red = touches(contacts, {robot::BodyId::Kind::kLink, static_cast<int>(l)});
       for (const robot::VisualPrimitive& v : links[l].visual) {
         Rgba c = red ? palette::kCollision : Rgba{v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]};
-        if (tint) c = mix(c, *tint, kGhostTint);
+        if (tint && !red) c = mix(c, *tint, kGhostTint);
         c.a *= alpha;
-        figure_.drawing.add(v.shape, poses[l], c, ghost);
+        addPrimitive(figure_.drawing, v.shape, poses[l], c, ghost);
         extendRobotFocus(v.shape, poses[l], ghost);
       }
     }
@@ -174,11 +197,16 @@ class FigureBuilder {
       const bool red = touches(contacts, {robot::BodyId::Kind::kCarried, 0});
       Rgba c = red ? palette::kCollision
                    : (task_.carried->color ? rgba(*task_.carried->color) : kCarriedDefault);
-      if (tint) c = mix(c, *tint, kGhostTint);
+      if (tint && !red) c = mix(c, *tint, kGhostTint);
       c.a *= alpha;
       const Eigen::Isometry3d at = robot::carriedPose(task_, poses);
-      if (!ghostMoved(links.size(), at, p.size.norm(), ghost)) return;
-      figure_.drawing.add(p, at, c, ghost);
+      if (thin_out && !ghostMoved(links.size(), at, p.size.norm(), ghost)) return;
+      int layer = ghost;
+      if (ghost == 0 && spec_.carried_alpha < 1) {
+        c.a *= spec_.carried_alpha;
+        layer = kCarriedLayer;
+      }
+      addPrimitive(figure_.drawing, p, at, c, layer);
       extendRobotFocus(p, at, ghost);
     }
   }
@@ -224,6 +252,17 @@ class FigureBuilder {
 };
 
 }  // namespace
+
+void addPrimitive(DrawList& drawing, const robot::Primitive& p, const Eigen::Isometry3d& at,
+                  Rgba color, int layer) {
+  DrawItem item;
+  item.shape = shapeOf(p.kind);
+  item.size = p.size;
+  item.pose = at * p.origin;
+  item.color = color;
+  item.layer = layer;
+  drawing.items.push_back(item);
+}
 
 ArmFigure buildArmFigure(const scene::Scene& scene, const ArmFigureSpec& spec) {
   if (!scene.robot) throw std::invalid_argument("buildArmFigure needs a robot scene");

@@ -4,7 +4,7 @@
 
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/scene.h"
-#include "fdit/viz/arm3d/draw_list.h"
+#include "fdit/viz/gl/draw_list.h"
 
 namespace fdit::viz {
 
@@ -18,6 +18,17 @@ struct ArmFigureSpec {
   // moved at least half its own size since its last ghost (the first always is), so a slowly
   // driving base leaves a few readable copies, not one smeared block.
   int ghosts = 20;
+  // Translucent copies of the robot each drawn whole (no thinning out), e.g. a query's charges:
+  // tinted, and with their colliding bodies red when `contacts_red`.
+  struct GhostRobot {
+    Configuration q;
+    Rgba tint;
+    bool contacts_red = false;
+  };
+  std::vector<GhostRobot> ghost_robots;
+  // The solid copies' carried box: below 1 it is translucent, so what lies at its centre (the
+  // tool point a query view marks) shows through.
+  double carried_alpha = 1;
   bool highlight_collisions = true;
   bool ground_grid = true;
   bool world = true;  // the scene's boxes (off: the robot alone)
@@ -45,6 +56,10 @@ Configuration configurationAlong(const std::vector<Configuration>& path, double 
 // `count` configurations evenly spaced along the path by joint-space length, both ends included
 // (count >= 2; a one-state path gives that state).
 std::vector<Configuration> evenlySpaced(const std::vector<Configuration>& path, int count);
+
+// A robot primitive placed at `at` (its own origin applied), in translucent `layer` or opaque.
+void addPrimitive(DrawList& drawing, const robot::Primitive& p, const Eigen::Isometry3d& at,
+                  Rgba color, int layer = 0);
 
 // The point the trail follows: the carried box's centre, else the origin of the last link.
 Eigen::Vector3d endEffector(const robot::RobotChecker& checker, const double* q);

@@ -12,6 +12,7 @@
 
 #include "fdit/viz/slice/canvas.h"
 #include "fdit/viz/slice/figure_options.h"
+#include "fdit/viz/slice/legend_flow.h"
 #include "fdit/viz/slice/plane_to_pixel.h"
 #include "fdit/viz/slice/slice_frame.h"
 #include "fdit/viz/slice/slice_geometry.h"
@@ -101,9 +102,6 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options);
 std::vector<std::string> captionLines(const FigurePlan& plan);
 std::vector<LegendItem> legendContents(const FigurePlan& plan);
 int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font);
-inline double legendRowHeight(double font) {
-  return 1.6 * font;
-}
 // arrow_placement.cpp: the step's charge and resultant arrows (and the scale's description).
 void placeArrows(FigurePlan& plan);
 

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "fdit/viz/slice/figure_plan.h"
+#include "fdit/viz/slice/legend_flow.h"
 
 namespace fdit::viz {
 namespace {
@@ -16,11 +17,6 @@ std::string format(const char* pattern, double value) {
   char text[64];
   std::snprintf(text, sizeof text, pattern, value);
   return text;
-}
-
-bool isBall(const trace::Ellipsoid& e) {
-  if (e.model != "axis") return false;
-  return std::all_of(e.v.begin(), e.v.end(), [](double v) { return v == 1.0; });
 }
 
 }  // namespace
@@ -53,32 +49,7 @@ double estimateTextWidth(const std::string& utf8, double size) {
 
 std::vector<std::string> captionLines(const FigurePlan& plan) {
   const SliceFrame& f = *plan.frame;
-  std::vector<std::string> lines;
-  if (!f.title.empty()) lines.push_back(f.title);
-  const std::string dot = " \u00B7 ";
-  const std::string when = f.time ? " (t = " + format("%.3g", *f.time) + " s)" : "";
-  if (plan.step != nullptr) {
-    const trace::QueryEvent& q = *f.query;
-    std::string where = "batch " + std::to_string(f.batch) + when + dot + "query " +
-                        std::to_string(q.query) + " at vertex " + std::to_string(q.vertex) + dot +
-                        stepName(f.step, q.steps.size());
-    if (isBall(plan.step->ellipsoid)) where += " (ball)";
-    if (q.steps.size() > 1 && f.step == q.chosen_step) where += " (chosen)";
-    lines.push_back(where);
-    const std::string gap = "    ";
-    lines.push_back("k = " + std::to_string(q.k) + gap +
-                    "negatives = " + std::to_string(plan.step->negatives) + gap +
-                    "positives = " + std::to_string(plan.step->positives) + gap +
-                    "\u03A6 = " + format("%.2f", plan.step->phi));
-  } else {
-    const auto invalid = std::count_if(f.samples.begin(), f.samples.end(),
-                                       [](const trace::Sample& s) { return !s.valid; });
-    lines.push_back("batch " + std::to_string(f.batch) + when + dot +
-                    std::to_string(f.samples.size()) + " samples (" + std::to_string(invalid) +
-                    " invalid)" + dot + std::to_string(f.tree.size()) + " tree edges");
-    lines.push_back(std::isfinite(f.best_cost) ? "best cost " + format("%.4g", f.best_cost)
-                                               : "no solution yet");
-  }
+  std::vector<std::string> lines = momentCaption(f);
   if (f.dimension() > 2) {
     const auto on = std::count(plan.on_slab.begin(), plan.on_slab.end(), 1);
     lines.push_back("slice " + plan.axisName(plan.slice.axis_x) + "\u2013" +
@@ -129,32 +100,46 @@ std::vector<LegendItem> legendContents(const FigurePlan& plan) {
   return items;
 }
 
-// Places the legend items in rows that fit `width`, centring each row; returns the row count.
-
-int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font) {
-  const double symbol_width = 2.2 * font, symbol_gap = 0.5 * font, item_gap = 1.4 * font;
+std::vector<LegendSlot> flowLegendSlots(const std::vector<std::string>& labels, double left,
+                                        double width, double top, double font, int& rows) {
+  const double symbol_width = legendSymbolWidth(font), symbol_gap = 0.5 * font,
+               item_gap = 1.4 * font;
   const double row_height = legendRowHeight(font);
-  auto item_width = [&](const LegendItem& item) {
-    return symbol_width + symbol_gap + estimateTextWidth(item.label, font);
+  auto item_width = [&](const std::string& label) {
+    return symbol_width + symbol_gap + estimateTextWidth(label, font);
   };
-  int rows = 0;
+  std::vector<LegendSlot> slots(labels.size());
+  rows = 0;
   std::size_t first = 0;
-  while (first < items.size()) {
-    double used = item_width(items[first]);
+  while (first < labels.size()) {
+    double used = item_width(labels[first]);
     std::size_t end = first + 1;
-    while (end < items.size() && used + item_gap + item_width(items[end]) <= width) {
-      used += item_gap + item_width(items[end]);
+    while (end < labels.size() && used + item_gap + item_width(labels[end]) <= width) {
+      used += item_gap + item_width(labels[end]);
       ++end;
     }
     double x = left + (width - used) / 2;
     const double y = top + (rows + 0.5) * row_height;
     for (std::size_t i = first; i < end; ++i) {
-      items[i].symbol_centre = {x + symbol_width / 2, y};
-      items[i].label_anchor = {x + symbol_width + symbol_gap, y};
-      x += item_width(items[i]) + item_gap;
+      slots[i].symbol_centre = {x + symbol_width / 2, y};
+      slots[i].label_anchor = {x + symbol_width + symbol_gap, y};
+      x += item_width(labels[i]) + item_gap;
     }
     ++rows;
     first = end;
+  }
+  return slots;
+}
+
+// Places the legend items in rows that fit `width`, centring each row; returns the row count.
+int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font) {
+  std::vector<std::string> labels;
+  for (const LegendItem& item : items) labels.push_back(item.label);
+  int rows = 0;
+  const std::vector<LegendSlot> slots = flowLegendSlots(labels, left, width, top, font, rows);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    items[i].symbol_centre = slots[i].symbol_centre;
+    items[i].label_anchor = slots[i].label_anchor;
   }
   return rows;
 }

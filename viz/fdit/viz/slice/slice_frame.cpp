@@ -1,6 +1,8 @@
 #include "fdit/viz/slice/slice_frame.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -34,6 +36,47 @@ void requireOrdered(const std::vector<double>& lower, const std::vector<double>&
 
 std::string stepName(std::size_t step, std::size_t count) {
   return "step " + std::to_string(step) + " of 0\u2013" + std::to_string(count > 0 ? count - 1 : 0);
+}
+
+bool isBallStep(const trace::RefinementStep& step) {
+  const trace::Ellipsoid& e = step.ellipsoid;
+  if (e.model != "axis") return false;
+  return std::all_of(e.v.begin(), e.v.end(), [](double v) { return v == 1.0; });
+}
+
+std::vector<std::string> momentCaption(const SliceFrame& f) {
+  auto format = [](const char* pattern, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, pattern, value);
+    return std::string(text);
+  };
+  std::vector<std::string> lines;
+  if (!f.title.empty()) lines.push_back(f.title);
+  const std::string dot = " \u00B7 ";
+  const std::string when = f.time ? " (t = " + format("%.3g", *f.time) + " s)" : "";
+  if (const trace::RefinementStep* step = f.currentStep()) {
+    const trace::QueryEvent& q = *f.query;
+    std::string where = "batch " + std::to_string(f.batch) + when + dot + "query " +
+                        std::to_string(q.query) + " at vertex " + std::to_string(q.vertex) + dot +
+                        stepName(f.step, q.steps.size());
+    if (isBallStep(*step)) where += " (ball)";
+    if (q.steps.size() > 1 && f.step == q.chosen_step) where += " (chosen)";
+    lines.push_back(where);
+    const std::string gap = "    ";
+    lines.push_back("k = " + std::to_string(q.k) + gap +
+                    "negatives = " + std::to_string(step->negatives) + gap +
+                    "positives = " + std::to_string(step->positives) + gap +
+                    "\u03A6 = " + format("%.2f", step->phi));
+  } else {
+    const auto invalid = std::count_if(f.samples.begin(), f.samples.end(),
+                                       [](const trace::Sample& s) { return !s.valid; });
+    lines.push_back("batch " + std::to_string(f.batch) + when + dot +
+                    std::to_string(f.samples.size()) + " samples (" + std::to_string(invalid) +
+                    " invalid)" + dot + std::to_string(f.tree.size()) + " tree edges");
+    lines.push_back(std::isfinite(f.best_cost) ? "best cost " + format("%.4g", f.best_cost)
+                                               : "no solution yet");
+  }
+  return lines;
 }
 
 void validateFrame(const SliceFrame& f) {

@@ -60,4 +60,12 @@ void validateFrame(const SliceFrame& frame);
 // --step, file names and the inspector count them, "step 1 of 0–2" (of a query with three).
 std::string stepName(std::size_t step, std::size_t count);
 
+// The lines every figure of a moment starts its caption with (the 2D slices, the 3D view, the
+// inspector): the title if any; for a query "batch B · query N at vertex V · step i of 0–n"
+// (with "(ball)" and "(chosen)") and "k = …  negatives = …  positives = …  Φ = …"; else the
+// batch with its sample and edge counts and the best cost.
+std::vector<std::string> momentCaption(const SliceFrame& frame);
+// Whether a step's search shape is the plain ball (step 0, or a force of zero).
+bool isBallStep(const trace::RefinementStep& step);
+
 }  // namespace fdit::viz
