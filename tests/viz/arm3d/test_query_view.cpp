@@ -4,6 +4,7 @@
 // `fdit render3d --pick` draws the charges, the arrow and the search area in their colours.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -24,7 +25,8 @@ namespace fs = std::filesystem;
 class QueryView3d : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "fdit-query-view-3d";
+    // ctest runs each case as a process of its own, in parallel: a folder each.
+    dir_ = fs::temp_directory_path() / ("fdit-query-view-3d-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     trace_ = (dir_ / "darko.fdtrace.zst").string();

@@ -101,6 +101,15 @@ std::vector<std::vector<double>> boundaryDirections(std::size_t dimension, int c
   return out;
 }
 
+Eigen::AlignedBox3d queryFraming(const QueryView& view) {
+  Eigen::AlignedBox3d box = view.query_focus;
+  if (view.force_tip) box.extend(*view.force_tip);
+  const double margin = std::max(0.05, 0.12 * box.diagonal().norm());
+  box.min() -= Eigen::Vector3d::Constant(margin);
+  box.max() += Eigen::Vector3d::Constant(margin);
+  return box;
+}
+
 double queryDecades(const SliceFrame& frame) {
   if (!frame.query) return 1;
   std::vector<double> all;

@@ -66,6 +66,10 @@ double queryDecades(const SliceFrame& frame);
 QueryView buildQueryView(const scene::Scene& scene, const SliceFrame& frame,
                          const QueryViewOptions& options = {});
 
+// What a camera frames by default: the tool point, the charges and the arrow's tip, with room
+// around them for the marks.
+Eigen::AlignedBox3d queryFraming(const QueryView& view);
+
 // The unit directions used for the search area's boundary: the 2n axis directions ±e_i, then
 // `count` directions from a fixed pseudo-random sequence (the same on every machine).
 std::vector<std::vector<double>> boundaryDirections(std::size_t dimension, int count);

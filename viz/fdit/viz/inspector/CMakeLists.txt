@@ -3,13 +3,15 @@
 # in a window with GLFW (apps/fdit-inspect, a program of its own because it links libGL, which
 # must stay out of an OSMesa process).
 
-# The UI, its Canvas backend and the state it changes: no GL.
+# The UI, its Canvas backend and the state it changes. Its 3D view calls the GL drawing code
+# (../gl), which links no GL library: each front end brings its own (OSMesa, libGL).
 fdit_add_library(viz_inspector FOLDER fdit/viz/inspector
   SOURCES imgui_canvas.cpp inspect_options.cpp inspector_context.cpp inspector_fonts.cpp
           inspector_session.cpp inspector_state.cpp inspector_ui.cpp polygon_fill.cpp
           trace_navigator.cpp ui_dimension_panel.cpp ui_query_panel.cpp ui_run_panel.cpp
-          ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view_panel.cpp
-  PUBLIC fdit::viz_common fdit::viz_render fdit::viz_replay fdit::viz_slice PkgConfig::IMGUI
+          ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view3d.cpp ui_view_panel.cpp
+  PUBLIC fdit::viz_arm3d fdit::viz_common fdit::viz_gl fdit::viz_render fdit::viz_replay
+         fdit::viz_slice PkgConfig::IMGUI
   PRIVATE fdit::common fdit::process PkgConfig::FONTCONFIG)
 
 # Offscreen: OSMesa and our own GL 3 renderer, nothing that asks for libGL. A library of its

@@ -26,6 +26,12 @@ struct InspectorState {
   // A charge (index into the shown step's charges) to ring in the view: the one the pointer
   // is over in the charge table.
   std::optional<std::size_t> highlighted_charge;
+  // For a robot trace, the query step in 3D beside the slice (arm3d/query_view.h), and where
+  // the pointer has turned its camera: degrees about the tool point, and how far from it
+  // relative to the framing distance.
+  bool view3d = true;
+  double orbit_azimuth = kOrbitAzimuth, orbit_elevation = kOrbitElevation, orbit_zoom = 1;
+  static constexpr double kOrbitAzimuth = -62, kOrbitElevation = 24;  // render3d's oblique
 
   // The figure's layers as the inspector starts: the caption and the dimension bars are off,
   // the panels show those (and the slice gets the room); the rest as in `fdit render`.

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -39,7 +40,7 @@ void place(const Rect& r) {
 
 }  // namespace
 
-InspectorLayout inspectorLayout(double width, double height) {
+InspectorLayout inspectorLayout(double width, double height, bool with_3d) {
   // The panel column holds tables of numbers: about 60 characters of the panel font.
   const double side = std::clamp(0.28 * width, 320.0, 470.0);
   // Four rows of widgets; a narrow timeline puts the query finders on a fifth.
@@ -48,14 +49,21 @@ InspectorLayout inspectorLayout(double width, double height) {
   l.side = {width - side, 0, side, height};
   l.view = {0, 0, std::max(1.0, width - side), std::max(1.0, height - timeline)};
   l.timeline = {0, l.view.bottom(), l.view.width, height - l.view.height};
+  if (with_3d) {
+    const double half = std::floor(l.view.width / 2);
+    l.view3d = {half, 0, l.view.width - half, l.view.height};
+    l.view.width = half;
+  }
   return l;
 }
 
 InspectorUi::InspectorUi(const InspectorFonts& fonts) : fonts_(fonts) {}
+InspectorUi::~InspectorUi() = default;
 
 InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& state) {
   ImGuiIO& io = ImGui::GetIO();
-  const InspectorLayout layout = inspectorLayout(io.DisplaySize.x, io.DisplaySize.y);
+  const bool with_3d = state.view3d && session.frames().scene().robot != nullptr;
+  const InspectorLayout layout = inspectorLayout(io.DisplaySize.x, io.DisplaySize.y, with_3d);
 
   // A move is taken only when the trace can show it; otherwise the state stays and says why.
   auto adopt = [&](const InspectorState& candidate) {
@@ -89,6 +97,17 @@ InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& sta
   drawSliceView(ui, layout.view);
   ImGui::End();
   ImGui::PopStyleVar();
+
+  if (with_3d) {
+    if (!view3d_) view3d_ = std::make_unique<View3d>();
+    place(layout.view3d);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::Begin("##view3d", nullptr,
+                 kFixed | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoScrollWithMouse);
+    view3d_->draw(ui, layout.view3d);
+    ImGui::End();
+    ImGui::PopStyleVar();
+  }
 
   place(layout.timeline);
   ImGui::Begin("##timeline", nullptr, kFixed | ImGuiWindowFlags_NoDecoration);

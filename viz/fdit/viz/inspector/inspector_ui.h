@@ -5,6 +5,7 @@
 // beside it. The UI knows no window system or GPU; the front ends (offscreen_inspector.h, the
 // fdit-inspect program) feed it input and draw what it builds.
 
+#include <memory>
 #include <string>
 
 #include "fdit/viz/inspector/inspector_session.h"
@@ -19,13 +20,17 @@ struct InspectorFonts;
 // at the right, the timeline under the view, the slice's page filling the view.
 struct InspectorLayout {
   Rect view, timeline, side;
+  Rect view3d;  // with a 3D view: the right part of the view's area (zero width without)
 };
-InspectorLayout inspectorLayout(double width, double height);
+InspectorLayout inspectorLayout(double width, double height, bool with_3d = false);
+
+class View3d;
 
 class InspectorUi {
  public:
   // `fonts` must outlive the UI.
   explicit InspectorUi(const InspectorFonts& fonts);
+  ~InspectorUi();
 
   // One frame: draws `state` and applies what the keys and widgets ask for to it (a move the
   // trace cannot make leaves it as it was and says why in the timeline). Returns the layout.
@@ -35,6 +40,8 @@ class InspectorUi {
   const InspectorFonts& fonts_;
   std::string status_;  // the last refusal or note, shown in the timeline
   int pick_rule_ = 0;   // the timeline's choice of --pick rule
+  // The 3D view's GL objects, made on its first frame in the context current then.
+  std::unique_ptr<View3d> view3d_;
 };
 
 }  // namespace fdit::viz

@@ -4,6 +4,7 @@
 // session and the state drawn this frame and writes what the user asks for into `next`.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,23 @@ struct UiFrame {
 // ui_slice_view.cpp: the figure on the page `page` (screen units), a pointer read-out and the
 // highlighted charge; sets ui.figure.
 void drawSliceView(UiFrame& ui, const Rect& page);
+// ui_view3d.cpp: the shown query step in 3D (arm3d/query_view.h) with its caption, legend and
+// bars, drawn with the GL scene renderer into a framebuffer of its own and shown as an image;
+// the pointer turns (drag), zooms (wheel) and resets (double click) its camera. Its GL objects
+// belong to the context current on its first draw.
+class View3d {
+ public:
+  View3d();
+  ~View3d();
+  void draw(UiFrame& ui, const Rect& page);
+  double lastRenderMs() const { return render_ms_; }
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+  double render_ms_ = 0;
+};
+
 // ui_timeline.cpp: moment read-out, batch / query / step sliders and the move buttons; a
 // narrow one puts the finders (refined, pick) on a row of their own.
 void drawTimeline(UiFrame& ui, int& pick_rule, bool narrow);

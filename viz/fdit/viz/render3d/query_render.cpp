@@ -11,9 +11,8 @@
 namespace fdit::viz {
 namespace {
 
-// Around what the camera frames, room for the markers' size and the arrow's head.
 Eigen::AlignedBox3d withMargin(Eigen::AlignedBox3d box) {
-  const double margin = std::max(0.05, 0.12 * box.diagonal().norm());
+  const double margin = 0.2;  // metres, as render3d's --frame robot
   box.min() -= Eigen::Vector3d::Constant(margin);
   box.max() += Eigen::Vector3d::Constant(margin);
   return box;
@@ -22,9 +21,7 @@ Eigen::AlignedBox3d withMargin(Eigen::AlignedBox3d box) {
 Eigen::AlignedBox3d focusOf(const std::string& frame, const QueryView& view) {
   if (frame == "scene") return view.figure.focus;
   if (frame == "robot") return withMargin(view.figure.robot_focus);
-  Eigen::AlignedBox3d box = view.query_focus;
-  if (view.force_tip) box.extend(*view.force_tip);
-  return box;
+  return queryFraming(view);
 }
 
 }  // namespace
@@ -111,7 +108,6 @@ Query3dResult renderQuery3d(const Query3dRequest& request) {
   // Panels of one query share one camera, so their pictures line up.
   Eigen::AlignedBox3d focus;
   for (const QueryView& v : views) focus.extend(focusOf(request.frame, v));
-  if (request.frame == "query") focus = withMargin(focus);
 
   PageSize page{static_cast<double>(request.size.width), static_cast<double>(request.size.height)};
   std::vector<QueryFigure> figures;
