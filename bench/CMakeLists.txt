@@ -23,3 +23,9 @@ target_link_libraries(fdit_bench_planner PRIVATE fdit::planners fdit::run fdit::
 # (src/robot, viz/arm3d).
 add_executable(fdit_bench_robot robot_bench.cpp)
 target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::viz_osmesa fdit::scene fdit::robot fdit::common fdit_warnings)
+
+# A query step in 3D: render3d's 1024x768 frame and the inspector's frames with the 3D view
+# on (viz/arm3d, viz/gl, viz/inspector), against issue 19's budgets.
+add_executable(fdit_bench_query3d query3d_bench.cpp)
+target_link_libraries(fdit_bench_query3d PRIVATE fdit::viz_arm3d fdit::viz_osmesa
+  fdit::viz_inspector_offscreen fdit::viz_replay fdit_warnings)

@@ -2,20 +2,25 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/arm3d/camera.h"
+#include "fdit/viz/arm3d/query_view.h"
 #include "fdit/viz/arm3d/trace_configurations.h"
 #include "fdit/viz/osmesa/offscreen_view.h"
 #include "fdit/viz/render/option_text.h"
+#include "fdit/viz/replay/query_pick.h"
+#include "fdit/viz/replay/trace_frames.h"
 
 namespace fdit::viz::gallery {
 namespace {
 
-const std::vector<std::string> kSettings = {"config", "sample", "along",     "solution",
-                                            "camera", "frame",  "size",      "supersample",
-                                            "ghosts", "grid",   "highlight", "world"};
+const std::vector<std::string> kSettings = {
+    "config", "sample",      "along",  "solution", "camera",    "frame",
+    "size",   "supersample", "ghosts", "grid",     "highlight", "world",
+    "query",  "pick",        "step",   "row",      "steps",     "samples"};
 
 std::string format(const char* pattern, double v) {
   char text[48];
@@ -28,7 +33,12 @@ std::string format(const char* pattern, double v) {
 struct Render3dSettings {
   std::string config = "start";
   trace::SampleId sample = 0;
-  std::size_t solution = 0;          // 0: the last
+  std::size_t solution = 0;  // 0: the last
+  // A query step (render3d --query / --pick): its number or rule, and the step drawn.
+  std::optional<std::uint64_t> query;
+  std::string pick;
+  std::optional<std::size_t> step;
+  bool queryMode() const { return query.has_value() || !pick.empty(); }
   std::vector<std::string> options;  // render3d's, after the trace, before --out
 };
 
@@ -54,6 +64,10 @@ class Render3dPanel final : public Panel {
                                       "batches",       "solutions",      "solution", "cost",
                                       "solution_time", "solution_batch", "waypoints"};
     if (s_.config == "sample") names.insert(names.end(), {"sample", "sample_batch", "valid"});
+    if (s_.queryMode()) {
+      names.insert(names.end(), {"query", "vertex", "query_batch", "k", "query_steps", "chosen",
+                                 "ball_phi", "chosen_phi"});
+    }
     return names;
   }
 
@@ -76,6 +90,7 @@ class Render3dPanel final : public Panel {
       v["solution_batch"] = std::to_string(s.batch);
       v["waypoints"] = std::to_string(s.path.size());
     }
+    if (s_.queryMode()) queryValues(run.trace, v);
     if (s_.config == "sample") {
       const TraceSample s = t.sample(s_.sample);
       v["sample"] = std::to_string(s.id);
@@ -86,6 +101,26 @@ class Render3dPanel final : public Panel {
   }
 
  private:
+  // The query the panel draws, found as render3d finds it.
+  void queryValues(const std::string& trace, std::map<std::string, std::string>& v) const {
+    TraceFrames frames(trace);
+    std::uint64_t n = s_.query.value_or(0);
+    if (!s_.pick.empty()) {
+      const auto picked = pickQuery(frames.trace(), parsePickRule(s_.pick));
+      if (!picked) throw UsageError("no query of " + trace + " qualifies for --pick " + s_.pick);
+      n = *picked;
+    }
+    const trace::QueryEvent q = frames.query(n);
+    v["query"] = std::to_string(q.query);
+    v["vertex"] = std::to_string(q.vertex);
+    v["query_batch"] = std::to_string(q.batch);
+    v["k"] = std::to_string(q.k);
+    v["query_steps"] = std::to_string(q.steps.size());
+    v["chosen"] = std::to_string(q.chosen_step);
+    v["ball_phi"] = format("%.2f", q.steps.front().phi);
+    v["chosen_phi"] = format("%.2f", q.steps[q.chosen_step].phi);
+  }
+
   std::string stem_;
   Render3dSettings s_;
 };
@@ -107,14 +142,48 @@ std::unique_ptr<Panel> parseRender3dPanel(const PanelSource& p) {
   Render3dSettings s;
   std::string& config = s.config;
   std::vector<std::string>& options = s.options;
+  if (const YAML::Node* n = p.get("query")) {
+    s.query = static_cast<std::uint64_t>(boundedInteger(y, *n, "query", 0, 1L << 62));
+    options.insert(options.end(), {"--query", std::to_string(*s.query)});
+  }
+  if (const YAML::Node* n = p.get("pick")) {
+    if (s.query) y.fail(*n, "give query or pick, not both");
+    s.pick = y.text(*n, "pick");
+    try {
+      parsePickRule(s.pick);
+    } catch (const std::invalid_argument&) {
+      y.fail(*n, "expected pick " + pickRuleNames());
+    }
+    options.insert(options.end(), {"--pick", s.pick});
+  }
+  const bool query = s.queryMode();
+  for (const char* key : {"step", "row", "steps", "samples"}) {
+    if (const YAML::Node* n = p.get(key); n && !query) {
+      y.fail(*n, std::string(key) + " is for a query panel (query: N or pick: RULE)");
+    }
+  }
+  if (const YAML::Node* n = p.get("step")) {
+    s.step = static_cast<std::size_t>(boundedInteger(y, *n, "step", 0, 1000000));
+    options.insert(options.end(), {"--step", std::to_string(*s.step)});
+  }
+  if (const YAML::Node* n = p.get("row")) {
+    if (y.boolean(*n, "row")) options.push_back("--row");
+  }
+  if (const YAML::Node* n = p.get("steps")) {
+    options.insert(options.end(), {"--steps", y.text(*n, "steps")});
+  }
+  if (const YAML::Node* n = p.get("samples")) {
+    if (!y.boolean(*n, "samples")) options.push_back("--no-samples");
+  }
   if (const YAML::Node* n = p.get("config")) {
+    if (query) y.fail(*n, "config is for a configuration panel, not a query's");
     config = y.text(*n, "config");
     if (config != "start" && config != "goal" && config != "transition" && config != "path" &&
         config != "sample") {
       y.fail(*n, "expected config start, goal, transition, path or sample, got '" + config + "'");
     }
   }
-  options.insert(options.end(), {"--config", config});
+  if (!query) options.insert(options.end(), {"--config", config});
   const YAML::Node* sample_node = p.get("sample");
   if (config == "sample") {
     if (!sample_node) y.fail(p.node, "panel " + p.stem + " has config: sample but no sample: ID");
@@ -151,8 +220,9 @@ std::unique_ptr<Panel> parseRender3dPanel(const PanelSource& p) {
   }
   if (const YAML::Node* n = p.get("frame")) {
     const std::string frame = y.text(*n, "frame");
-    if (frame != "scene" && frame != "robot" && frame != "slot") {
-      y.fail(*n, "expected frame scene, robot or slot");
+    if (frame != "scene" && frame != "robot" && frame != "slot" && !(query && frame == "query")) {
+      y.fail(*n, query ? "expected frame query, scene or robot"
+                       : "expected frame scene, robot or slot");
     }
     options.insert(options.end(), {"--frame", frame});
   }
@@ -170,9 +240,19 @@ std::unique_ptr<Panel> parseRender3dPanel(const PanelSource& p) {
                    {"--supersample", std::to_string(boundedInteger(y, *n, "supersample", 1, 8))});
   }
   if (const YAML::Node* n = p.get("ghosts")) {
-    if (config != "path") y.fail(*n, "ghosts is for config: path");
-    options.insert(options.end(),
-                   {"--ghosts", std::to_string(boundedInteger(y, *n, "ghosts", 2, 200))});
+    if (query) {
+      const std::string ghosts = y.text(*n, "ghosts");
+      try {
+        parseChargeGhosts(ghosts);
+      } catch (const std::invalid_argument& e) {
+        y.fail(*n, std::string("ghosts: ") + e.what());
+      }
+      options.insert(options.end(), {"--ghosts", ghosts});
+    } else {
+      if (config != "path") y.fail(*n, "ghosts is for config: path (or a query panel)");
+      options.insert(options.end(),
+                     {"--ghosts", std::to_string(boundedInteger(y, *n, "ghosts", 2, 200))});
+    }
   }
   for (const auto& [key, flag] :
        {std::pair<const char*, const char*>{"highlight", "--no-highlight"},
