@@ -16,8 +16,8 @@ target_link_libraries(fdit_bench_planner PRIVATE fdit::planners fdit::run fdit::
 
 # The programs that time drawing, with the drawing stages only (FDIT_VIZ).
 if(FDIT_VIZ)
-  # Time per 1200x1200 slice frame, PNG and SVG (viz/fdit/viz/slice), on frames of short FDIT* runs
-  # (planned in-process, traced, replayed as `fdit render` replays them).
+  # Time per 1200x1200 slice frame, PNG and SVG (viz/fdit/viz/slice), on frames of short FDIT*
+  # runs (planned in-process, traced, replayed as `fdit render` replays them).
   add_executable(fdit_bench_render render_bench.cpp)
   target_link_libraries(fdit_bench_render PRIVATE fdit::viz_render fdit::viz_replay
     fdit::viz_slice fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit_warnings)
@@ -25,6 +25,12 @@ if(FDIT_VIZ)
   # The robot scene: FCL collision checks per second, the 3D frame and a 20-ghost path image
   # (src/fdit/robot, viz/fdit/viz/arm3d).
   add_executable(fdit_bench_robot robot_bench.cpp)
-  target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::scene fdit::robot
-    fdit::common fdit_warnings)
+  target_link_libraries(fdit_bench_robot PRIVATE fdit::viz_arm3d fdit::viz_osmesa fdit::scene
+    fdit::robot fdit::common fdit_warnings)
+
+  # A query step in 3D: render3d's 1024x768 frame and the inspector's frames with the 3D view
+  # on (viz/fdit/viz/arm3d, gl, inspector), against issue 19's budgets.
+  add_executable(fdit_bench_query3d query3d_bench.cpp)
+  target_link_libraries(fdit_bench_query3d PRIVATE fdit::viz_arm3d fdit::viz_osmesa
+    fdit::viz_inspector_offscreen fdit::viz_replay fdit_warnings)
 endif()

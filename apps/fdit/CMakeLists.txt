@@ -27,8 +27,8 @@ if(FDIT_VIZ)
                            cmd_render.cpp cmd_render3d.cpp)
   target_link_libraries(fdit-draw PRIVATE
     fdit_commands fdit::inspect_cli fdit::bench fdit::scene fdit::robot fdit::process
-    fdit::viz_render fdit::viz_gallery fdit::viz_arm3d fdit::viz_plots
-    fdit::viz_inspector_offscreen CLI11::CLI11 fdit_warnings)
+    fdit::viz_render fdit::viz_gallery fdit::viz_arm3d fdit::viz_osmesa fdit::viz_render3d
+    fdit::viz_plots fdit::viz_inspector_offscreen CLI11::CLI11 fdit_warnings)
   target_precompile_headers(fdit-draw REUSE_FROM fdit_commands)
   set_target_properties(fdit-draw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   add_dependencies(fdit fdit-draw)
