@@ -86,15 +86,19 @@ int main(int argc, char** argv) {
   state.moment = Moment::atQuery(*q, query.chosen_step);
   OffscreenInspector inspector(1600, 1000);
   inspector.capture(session, state, 2);  // set-up and the first frame: not timed
-  float x = 1100;
+  float x = 750;
+  int turned = 0;
   auto turningFrames = [&]() {
-    // Every frame the pointer drags on: the camera turns and the 3D picture is drawn anew.
+    // Every frame the pointer drags on over the 3D picture: the camera turns and the picture
+    // is drawn anew (counted: a frame whose azimuth did not change would flatter the time).
+    const double before = state.orbit_azimuth;
     const auto shot = inspector.capture(session, state, 4, [&x](ImGuiIO& io, int) {
-      x += 7;
-      if (x > 1200) x = 1000;
+      x += 9;
+      if (x > 1000) x = 750;
       io.MousePos = ImVec2(x, 200);
       io.MouseDown[0] = true;
     });
+    if (state.orbit_azimuth != before) ++turned;
     return shot.frame_ms;
   };
   auto stillFrames = [&]() { return inspector.capture(session, state, 4).frame_ms; };
@@ -117,6 +121,9 @@ int main(int argc, char** argv) {
       "inspector 1600x1000, 3D re-drawn every frame: median %.1f ms (%.1f..%.1f), "
       "budget 50 ms: %s\n",
       sb.median, sb.lo, sb.hi, sb.median <= 50 ? "met" : "NOT met");
+  std::printf("(the camera turned in %d of %d re-drawn captures; 3D view at x %.0f..%.0f)\n",
+              turned, repeats, inspector.capture(session, state, 2).layout.view3d.x,
+              inspector.capture(session, state, 2).layout.view3d.right());
   std::printf("inspector 1600x1000, 3D unchanged: median %.1f ms (%.1f..%.1f)\n", sc.median, sc.lo,
               sc.hi);
   std::printf("ratios: re-drawn / unchanged inspector frame %.2f (%.2f..%.2f)\n",
