@@ -3,6 +3,7 @@
 set(FDIT_INSTALL ON)
 add_subdirectory(fdit/common)    # errors with file:line, output files, RNG, YAML access
 add_subdirectory(fdit/process)   # own path, child processes (time-outs, a pool), shell quoting
+add_subdirectory(fdit/plan_protocol)  # `fdit plan` as a child: its command line, its result line
 add_subdirectory(fdit/nn)        # exact k-NN / r-NN under Euclidean and ellipsoidal metrics
 add_subdirectory(fdit/force)     # Coulomb force, ellipsoid shaping, k(q) and r(q)
 add_subdirectory(fdit/validity)  # the StateChecker seam, box worlds, motion checks

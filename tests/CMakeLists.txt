@@ -21,6 +21,7 @@ endfunction()
 # One folder a stage, as in src/ and viz/; each suite links only the libraries it tests.
 add_subdirectory(common)
 add_subdirectory(process)
+add_subdirectory(plan_protocol)
 add_subdirectory(nn)
 add_subdirectory(force)
 add_subdirectory(validity)

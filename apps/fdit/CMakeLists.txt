@@ -9,7 +9,8 @@ add_library(fdit_commands STATIC programs.cpp cmd_bench.cpp cmd_plan.cpp cmd_sce
 target_include_directories(fdit_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdit_commands
   PUBLIC fdit::cli CLI11::CLI11
-  PRIVATE fdit::run fdit::planners fdit::trace fdit::scene fdit::bench fdit::process fdit::common
+  PRIVATE fdit::run fdit::planners fdit::plan_protocol fdit::trace fdit::scene fdit::bench
+          fdit::process fdit::common
           Threads::Threads nlohmann_json::nlohmann_json fdit_warnings)
 # CLI11 costs seconds per translation unit; compile it once.
 target_precompile_headers(fdit_commands PRIVATE <CLI/CLI.hpp>)

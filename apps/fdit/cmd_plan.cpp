@@ -10,7 +10,6 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "fdit/cli/number_checks.h"
@@ -19,6 +18,8 @@
 #include "fdit/common/usage_error.h"
 #include "fdit/common/value_text.h"
 #include "fdit/nn/metric.h"
+#include "fdit/plan_protocol/plan_request.h"
+#include "fdit/plan_protocol/plan_result.h"
 #include "fdit/planners/registry.h"
 #include "fdit/robot/robot_task.h"
 #include "fdit/run/plan_run.h"
@@ -33,20 +34,13 @@ namespace {
 static_assert(scene::kMaxDimension <= nn::kMaxDimension,
               "a scene the loader accepts must fit the planners' nearest-neighbour index");
 
+// What to run (the protocol's request, which parents build their argv from) and what else to
+// do with it.
 struct PlanOptions {
-  std::string scene;
-  int instance = 0;
-  std::string planner = "aitstar";
-  double time = 0;       // 0: the scene's time limit
-  unsigned batches = 0;  // 0: no batch limit
-  std::uint32_t seed = 1;
-  std::vector<std::string> sets;
-  std::string path_out;
-  bool json = false;
+  plan_protocol::PlanRequest run;
+  std::vector<std::string> sets;  // --set name=value, as typed
   bool list_params = false;
   bool verbose = false;
-  std::string trace;  // empty: no trace
-  std::string trace_detail = "full";
 };
 
 std::pair<std::string, std::string> splitSetting(const std::string& s) {
@@ -55,24 +49,6 @@ std::pair<std::string, std::string> splitSetting(const std::string& s) {
     throw UsageError("--set expects name=value, got '" + s + "'");
   }
   return {s.substr(0, eq), s.substr(eq + 1)};
-}
-
-nlohmann::json optionalJson(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-// An OMPL progress property's text as JSON: a whole number or a real one as a number, a value
-// JSON has no number for (inf, nan: "no solution yet") as null, anything else as the text.
-nlohmann::json progressValue(const std::string& text) {
-  if (text.empty()) return text;
-  char* end = nullptr;
-  errno = 0;
-  const long long whole = std::strtoll(text.c_str(), &end, 10);
-  if (end == text.c_str() + text.size() && errno == 0) return whole;
-  const double real = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size()) return text;
-  if (!std::isfinite(real)) return nullptr;
-  return real;
 }
 
 void printHuman(const scene::Scene& scene, const run::RunResult& r, double time_limit) {
@@ -116,7 +92,7 @@ void refuseOverwrites(const PlanOptions& o, const scene::Scene& scene) {
   for (std::size_t i = 0; i < scene.files.size(); ++i) {
     inputs.push_back({i == 0 ? "the --scene file" : "the URDF the scene reads", scene.files[i]});
   }
-  refuseOutputsOverInputs({{"--trace", o.trace}, {"--path", o.path_out}}, inputs);
+  refuseOutputsOverInputs({{"--trace", o.run.trace}, {"--path", o.run.path}}, inputs);
 }
 
 // Checks everything about --trace first, so a mistake leaves no file behind, then creates the
@@ -124,43 +100,73 @@ void refuseOverwrites(const PlanOptions& o, const scene::Scene& scene) {
 std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const scene::Scene& scene,
                                               ompl::base::Planner& planner, double time_limit) {
   trace::TraceWriterOptions options;
-  options.detail = trace::parseDetail(o.trace_detail);
-  trace::traceFormatForPath(o.trace);
+  options.detail = trace::parseDetail(o.run.trace_detail);
+  trace::traceFormatForPath(o.run.trace);
   if (!planners::attachObserver(planner, nullptr)) {
-    throw UsageError("planner " + o.planner + " does not record traces; use eit or fdit");
+    throw UsageError("planner " + o.run.planner + " does not record traces; use eit or fdit");
   }
-  const trace::RunSettings run{o.planner, planners::plannerParameters(planner), o.seed, time_limit,
-                               o.batches};
+  const trace::RunSettings run{o.run.planner, planners::plannerParameters(planner), o.run.seed,
+                               time_limit, o.run.batches};
   auto writer =
-      std::make_unique<trace::TraceWriter>(o.trace, trace::makeHeader(scene, run), options);
+      std::make_unique<trace::TraceWriter>(o.run.trace, trace::makeHeader(scene, run), options);
   planners::attachObserver(planner, writer.get());
   return writer;
+}
+
+// The protocol's answer (plan_result.h): the result, whatever else the planner reports at the
+// end (batches, queries, ..., by OMPL progress property name without its type) and every
+// parameter's value in this run, the defaults and the --set ones alike.
+plan_protocol::PlanResult resultOf(const scene::Scene& scene, const run::RunResult& r,
+                                   double time_limit, const ompl::base::Planner& planner) {
+  plan_protocol::PlanResult p;
+  p.planner = r.planner;
+  p.scene = scene.name;
+  p.instance = scene.instance;
+  p.seed = r.seed;
+  p.time_limit = time_limit;
+  p.solved = r.solved;
+  p.t_init = r.t_init;
+  p.c_init = r.c_init;
+  p.c_final = r.c_final;
+  p.solutions = r.solutions;
+  p.wall_time = r.wall_time;
+  p.states = r.states;
+  p.state_checks = r.state_checks;
+  p.motion_checks = r.motion_checks;
+  for (const auto& [name, property] : planner.getPlannerProgressProperties()) {
+    p.progress.emplace_back(name.substr(0, name.rfind(' ')),
+                            plan_protocol::progressValue(property()));
+  }
+  p.parameters = planners::plannerParameters(planner);
+  return p;
 }
 
 void runPlan(const PlanOptions& o) {
   ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
   // Before any OMPL object exists: every RNG OMPL makes afterwards derives from this seed.
-  ompl::RNG::setSeed(o.seed);
-  auto scene = std::make_shared<const scene::Scene>(scene::loadSceneFile(o.scene, {o.instance}));
+  ompl::RNG::setSeed(o.run.seed);
+  auto scene =
+      std::make_shared<const scene::Scene>(scene::loadSceneFile(o.run.scene, {o.run.instance}));
   run::OmplProblem problem = run::makeOmplProblem(scene);
   std::vector<std::pair<std::string, std::string>> settings;
   for (const auto& s : o.sets) settings.push_back(splitSetting(s));
-  auto planner = planners::makeConfiguredPlanner(o.planner, problem.si, settings, o.batches);
+  auto planner =
+      planners::makeConfiguredPlanner(o.run.planner, problem.si, settings, o.run.batches);
   if (o.list_params) {
     for (const auto& [name, value] : planners::plannerParameters(*planner)) {
       std::cout << name << " = " << value << "\n";
     }
     return;
   }
-  const double time_limit = o.time > 0 ? o.time : scene->time_limit;
+  const double time_limit = o.run.time > 0 ? o.run.time : scene->time_limit;
   refuseOverwrites(o, *scene);
   // Both outputs exist as temporaries from here on and replace their targets only when the
   // run has finished well; whatever happens, a file already at either name stays as it was.
   std::unique_ptr<OutputFile> path_file;
-  if (!o.path_out.empty()) path_file = std::make_unique<OutputFile>(o.path_out);
+  if (!o.run.path.empty()) path_file = std::make_unique<OutputFile>(o.run.path);
   std::unique_ptr<trace::TraceWriter> trace_writer;
   std::unique_ptr<SignalNote> note;
-  if (!o.trace.empty()) {
+  if (!o.run.trace.empty()) {
     trace_writer = openTrace(o, *scene, *planner, time_limit);
     note = std::make_unique<SignalNote>("the trace so far is in " + trace_writer->partialPath() +
                                         " (it reads up to its last batch)");
@@ -184,7 +190,7 @@ void runPlan(const PlanOptions& o) {
     trace_writer->close();
     note.reset();
   }
-  r.planner = o.planner;
+  r.planner = o.run.planner;
   if (path_file) {
     if (r.solved) {
       writePath(*path_file, r);
@@ -192,43 +198,15 @@ void runPlan(const PlanOptions& o) {
       path_file.reset();  // no path: the temporary goes, a file already at that name stays
     }
   }
-  if (o.json) {
-    nlohmann::ordered_json j = {{"planner", r.planner},
-                                {"scene", scene->name},
-                                {"instance", scene->instance},
-                                {"seed", r.seed},
-                                {"time_limit", time_limit},
-                                {"solved", r.solved},
-                                {"t_init", optionalJson(r.t_init)},
-                                {"c_init", optionalJson(r.c_init)},
-                                {"c_final", optionalJson(r.c_final)},
-                                {"solutions", r.solutions},
-                                {"wall_time", r.wall_time},
-                                {"states", r.states},
-                                {"state_checks", r.state_checks},
-                                {"motion_checks", r.motion_checks}};
-    // Whatever else the planner reports (batches, queries, ...) at the end, by OMPL progress
-    // property name without its type; numbers as numbers.
-    nlohmann::json progress = nlohmann::json::object();
-    for (const auto& [name, property] : planner->getPlannerProgressProperties()) {
-      progress[name.substr(0, name.rfind(' '))] = progressValue(property());
-    }
-    j["progress"] = progress;
-    // Every parameter's value in this run, the defaults and the --set ones alike: a number as
-    // a JSON number, anything else (inf, a word) as its text.
-    nlohmann::json parameters = nlohmann::json::object();
-    for (const auto& [name, value] : planners::plannerParameters(*planner)) {
-      parameters[name] = isJsonNumber(value) ? nlohmann::json::parse(value) : nlohmann::json(value);
-    }
-    j["parameters"] = parameters;
-    std::cout << j.dump() << "\n";
+  if (o.run.json) {
+    std::cout << plan_protocol::encodeResultLine(resultOf(*scene, r, time_limit, *planner)) << "\n";
   } else {
     printHuman(*scene, r, time_limit);
   }
-  if (!o.path_out.empty() && !r.solved) {
+  if (!o.run.path.empty() && !r.solved) {
     // The run itself went fine and its result is above; only the path asked for is missing.
     std::cout.flush();
-    std::cerr << "fdit: no solution, so no path was written to " << o.path_out << "\n";
+    std::cerr << "fdit: no solution, so no path was written to " << o.run.path << "\n";
     throw CLI::RuntimeError(1);
   }
 }
@@ -238,34 +216,35 @@ void runPlan(const PlanOptions& o) {
 void addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = addCommand(app, "plan");
-  cmd->add_option("--scene", o->scene, "Scene file (scenes/*.yaml)")->required();
-  cmd->add_option("--instance", o->instance, "Generator instance, 1..N (random_rectangles scenes)")
+  cmd->add_option("--scene", o->run.scene, "Scene file (scenes/*.yaml)")->required();
+  cmd->add_option("--instance", o->run.instance,
+                  "Generator instance, 1..N (random_rectangles scenes)")
       ->check(wholeNumber(1, std::numeric_limits<int>::max()));
   std::string names;
   for (const auto& p : planners::plannerCatalogue()) names += "\n  " + p.name + ": " + p.summary;
-  cmd->add_option("--planner", o->planner, "Planner, one of:" + names)->capture_default_str();
-  cmd->add_option("--time", o->time, "Time limit in seconds (default: the scene's)")
+  cmd->add_option("--planner", o->run.planner, "Planner, one of:" + names)->capture_default_str();
+  cmd->add_option("--time", o->run.time, "Time limit in seconds (default: the scene's)")
       ->check(realNumber({0, kMaxSeconds, true, false}));
-  cmd->add_option("--batches", o->batches,
+  cmd->add_option("--batches", o->run.batches,
                   "Stop after this many batches whatever the time (the reproducible mode; "
                   "--time still bounds the run)")
       ->check(wholeNumber(1, std::numeric_limits<std::uint32_t>::max()));
-  cmd->add_option("--seed", o->seed,
+  cmd->add_option("--seed", o->run.seed,
                   "Random seed, 1 to 4294967295 (OMPL reads 0 as 'no seed'); same seed and "
                   "inputs, same run")
       ->check(wholeNumber(1, std::numeric_limits<std::uint32_t>::max()))
       ->capture_default_str();
   cmd->add_option("--set", o->sets, "Planner parameter name=value (repeatable; see --list-params)");
-  cmd->add_option("--path", o->path_out,
+  cmd->add_option("--path", o->run.path,
                   "Write the solution path, one waypoint per line; a run without a solution "
                   "writes none and exits 1 after its result");
-  cmd->add_flag("--json", o->json, "Print one JSON line instead of the table");
+  cmd->add_flag("--json", o->run.json, "Print one JSON line instead of the table");
   cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
   cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");
-  cmd->add_option("--trace", o->trace,
+  cmd->add_option("--trace", o->run.trace,
                   "Record every decision into a trace file (.jsonl, .jsonl.zst, .fdtrace, "
                   ".fdtrace.zst; eit and fdit only)");
-  cmd->add_option("--trace-detail", o->trace_detail, "full, or summary (no per-charge records)")
+  cmd->add_option("--trace-detail", o->run.trace_detail, "full, or summary (no per-charge records)")
       ->check(CLI::IsMember({"full", "summary"}))
       ->capture_default_str();
   cmd->callback([o] { runPlan(*o); });

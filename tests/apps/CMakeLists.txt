@@ -4,7 +4,8 @@
 # The commands that draw are tested only where the build has them (FDIT_VIZ).
 set(sources test_cli.cpp test_bench_cli.cpp test_trace_cli.cpp test_hardening_cli.cpp
             test_programs_cli.cpp)
-set(libs fdit::bench fdit::trace fdit::scene fdit_test_support nlohmann_json::nlohmann_json)
+set(libs fdit::bench fdit::plan_protocol fdit::trace fdit::scene fdit_test_support
+         nlohmann_json::nlohmann_json)
 if(FDIT_VIZ)
   list(APPEND sources test_render_cli.cpp test_gallery_cli.cpp test_render3d_cli.cpp
                       test_inspect_cli.cpp test_browser_pages.cpp)

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "fdit/plan_protocol/plan_request.h"
+#include "fdit/plan_protocol/plan_result.h"
 #include "support/run_command.h"
 
 namespace fdit {
@@ -65,6 +67,38 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   std::string first;
   std::getline(in, first);
   EXPECT_EQ(first.substr(0, 3), "0.1");  // the path starts at the start state
+}
+
+// The protocol's two halves meet: the argv a parent builds is one fdit plan takes, and the line
+// it answers with reads strictly as what was asked.
+TEST_F(Cli, PlanAnswersAProtocolRequestWithAResultLineThatReads) {
+  plan_protocol::PlanRequest request;
+  request.json = true;
+  request.scene = "scenes/dw-r4.yaml";
+  request.planner = "eit";
+  request.seed = 5;
+  request.batches = 2;
+  request.time = 60;
+  request.settings = {{"samples_per_batch", "50"}, {"rewire_factor", "1.5"}};
+  std::string command;
+  for (const std::string& word : plan_protocol::planCommand(FDIT_BINARY, request)) {
+    command += "'" + word + "' ";
+  }
+  const auto r = runCommand(command + "2>/dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto result = plan_protocol::decodeResultLine(r.output.substr(0, r.output.find('\n')));
+  EXPECT_EQ(result.planner, "eit");
+  EXPECT_EQ(result.seed, 5u);
+  EXPECT_EQ(result.time_limit, 60);
+  const auto value = [&](const std::string& name) {
+    for (const auto& [k, v] : result.parameters) {
+      if (k == name) return v;
+    }
+    return std::string("(none)");
+  };
+  EXPECT_EQ(value("samples_per_batch"), "50");
+  EXPECT_EQ(value("rewire_factor"), "1.5");
+  EXPECT_EQ(value("max_batches"), "2");
 }
 
 TEST_F(Cli, AnUnsolvedRunWithPathPrintsItsResultSaysNoPathWasWrittenAndExits1) {
@@ -145,7 +179,7 @@ TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
   const auto refused = runCommand(fditCommand("bench --from " + bad));
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_NE(refused.output.find(bad + ":1"), std::string::npos) << refused.output;
-  EXPECT_NE(refused.output.find("no field 'solved'"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("no field 'instance'"), std::string::npos) << refused.output;
 }
 
 struct BadRun {

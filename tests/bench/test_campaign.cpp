@@ -15,6 +15,7 @@
 #include "fdit/bench/runs_file.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
+#include "support/plan_results.h"
 
 namespace fdit {
 namespace {
@@ -190,10 +191,15 @@ TEST_F(CampaignTest, ARowCarriesTheCampaignTheRunAndItsCostOverTime) {
   ok.seconds = 0.4;
   ok.date = "2024-01-02T03:04:05Z";
   const bench::Provenance where{"0.1.0", "abc", "1.5.2", "host", "cpu"};
-  const std::string plan =
-      R"({"planner":"eit","scene":"dw-r4","seed":2,"solved":true,"t_init":0.15,"c_init":3,)"
-      R"("c_final":2,"solutions":[[0.15,3],[0.25,2]],"states":10,"progress":{"batches":4}})";
-  const bench::BenchRun r = bench::benchRunFromJson(bench::campaignRow(c, run, ok, where, plan));
+  plan_protocol::PlanResult plan = test::solvedResult();
+  plan.planner = "eit";
+  plan.seed = 2;
+  plan.t_init = 0.15;
+  plan.c_init = 3;
+  plan.c_final = 2;
+  plan.solutions = {{0.15, 3}, {0.25, 2}};
+  plan.progress = {{"batches", std::int64_t{4}}};
+  const bench::BenchRun r = bench::benchRunFromJson(bench::campaignRow(c, run, ok, where, &plan));
   EXPECT_EQ(r.campaign_id, c.id());
   EXPECT_EQ(r.index, 1u);
   EXPECT_EQ(r.campaign_runs, 2u);
@@ -220,7 +226,7 @@ TEST_F(CampaignTest, ARowCarriesTheCampaignTheRunAndItsCostOverTime) {
   killed.status = bench::run_status::kKilled;
   killed.exit = "killed by SIGKILL";
   killed.error = "partial output";
-  const auto line = bench::campaignRow(c, run, killed, where, "");
+  const auto line = bench::campaignRow(c, run, killed, where, nullptr);
   const bench::BenchRun k = bench::benchRunFromJson(line);
   EXPECT_EQ(k.status, "killed");
   EXPECT_FALSE(k.solved);
@@ -230,14 +236,12 @@ TEST_F(CampaignTest, ARowCarriesTheCampaignTheRunAndItsCostOverTime) {
 
 TEST_F(CampaignTest, ResumingDropsALineAPowerCutLeftHalfWritten) {
   const std::string path = (dir_ / "runs.jsonl").string();
-  const std::string whole =
-      R"({"scene":"a","planner":"p","seed":1,"solved":false,"t_init":null,"c_init":null,)"
-      R"("c_final":null})";
+  const std::string whole = plan_protocol::encodeResultLine(test::unsolvedResult());
   {
     bench::RunsAppender out(path);
     out.append(whole);
   }
-  std::ofstream(path, std::ios::app) << R"({"scene":"a","planner":"p","se)";  // cut here
+  std::ofstream(path, std::ios::app) << whole.substr(0, 30);  // cut here
   const auto plain = bench::readRunsFile(path, false);
   EXPECT_EQ(plain.runs.size(), 1u);
   EXPECT_GT(plain.dropped_bytes, 0u);
@@ -268,9 +272,8 @@ TEST_F(CampaignTest, MergingJoinsShardsAndRejectsOverlapsAndOtherCampaigns) {
   bench::RunOutcome end;
   const bench::Provenance where;
   auto row = [&](const bench::Campaign& campaign, std::size_t i) {
-    return bench::campaignRow(campaign, bench::runList(campaign)[i], end, where,
-                              R"({"solved":false,"t_init":null,"c_init":null,"c_final":null,)"
-                              R"("solutions":[]})");
+    const plan_protocol::PlanResult result = test::unsolvedResult();
+    return bench::campaignRow(campaign, bench::runList(campaign)[i], end, where, &result);
   };
   const std::string a = write("a.jsonl", row(c, 2) + "\n" + row(c, 0) + "\n");
   const std::string b = write("b.jsonl", row(c, 1) + "\n");
@@ -303,10 +306,9 @@ TEST_F(CampaignTest, MergingJoinsShardsAndRejectsOverlapsAndOtherCampaigns) {
 // Off a terminal, a plain line every period while runs go (not only as they end), and the
 // last one once. The runs are a stand-in for `fdit plan` that takes 0.8 s and solves nothing.
 TEST_F(CampaignTest, PlainProgressLinesComeEveryPeriodWhileLongRunsGo) {
-  const std::string fake = write("slow-plan.sh",
-                                 "#!/bin/sh\nsleep 0.8\n"
-                                 "echo '{\"solved\":false,\"t_init\":null,\"c_init\":null,"
-                                 "\"c_final\":null}'\n");
+  const std::string fake =
+      write("slow-plan.sh", "#!/bin/sh\nsleep 0.8\necho '" +
+                                plan_protocol::encodeResultLine(test::unsolvedResult()) + "'\n");
   fs::permissions(fake, fs::perms::owner_all);
   const auto c = bench::loadCampaignFile(
       campaign("runs: 2\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n"));

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/cost_curves.h"
 #include "fdit/common/input_error.h"
+#include "support/plan_results.h"
 
 namespace fdit {
 namespace {
@@ -61,40 +63,46 @@ TEST(CostCurves, CurvesStepAtEveryImprovement) {
   EXPECT_EQ(bench::costCurve({{{2.0, 1}}}, 1.0, 0.99).back().solved, 0);
 }
 
-TEST(BenchRecord, ReadsARunLineAndNamesWhatIsWrong) {
-  const bench::BenchRun r = bench::benchRunFromJson(
-      R"({"scene":"dw-r4","planner":"fdit","label":"fdit-ref","seed":3,"instance":0,)"
-      R"("solved":true,"t_init":0.01,"c_init":2.5,"c_final":1.5,"time_limit":0.3,)"
-      R"("solutions":[[0.01,2.5],[0.2,1.5]]})");
-  EXPECT_EQ(r.problem, "dw-r4");
-  EXPECT_EQ(r.planner, "fdit-ref");  // the label, when there is one
+TEST(BenchRecord, ReadsAPlanResultLineAloneAndNamesWhatIsWrong) {
+  const std::string line = plan_protocol::encodeResultLine(test::solvedResult());
+  const bench::BenchRun r = bench::benchRunFromJson(line);
+  EXPECT_EQ(r.problem, "dw-r4");  // the scene names the problem, the planner the row
+  EXPECT_EQ(r.planner, "fdit");
   EXPECT_EQ(r.seed, 3u);
   EXPECT_TRUE(r.solved);
   EXPECT_EQ(r.c_final, 1.5);
   EXPECT_EQ(r.time_limit, 0.3);
   ASSERT_EQ(r.solutions.size(), 2u);
   EXPECT_EQ(r.solutions[1], std::make_pair(0.2, 1.5));
+  EXPECT_EQ(r.progress, (std::vector<std::pair<std::string, double>>{
+                            {"batches", 4}, {"best cost", 1.5}, {"iterations", 9}}));
 
-  auto message = [](const std::string& line) {
+  auto message = [](const std::string& text) {
     try {
-      bench::benchRunFromJson(line);
+      bench::benchRunFromJson(text);
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
     return std::string("(read)");
   };
+  auto edited = [&](const char* field, const nlohmann::json& value) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    j[field] = value;
+    return j.dump();
+  };
+  auto without = [&](const char* field) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    j.erase(field);
+    return j.dump();
+  };
   EXPECT_NE(message("[1, 2]").find("not a JSON object"), std::string::npos);
-  EXPECT_NE(message(R"({"scene":"a","planner":"p","seed":1})").find("no field 'solved'"),
-            std::string::npos);
-  EXPECT_NE(message(R"({"scene":"a","planner":"p","seed":1,"solved":true,"t_init":"x",)"
-                    R"("c_init":null,"c_final":null})")
-                .find("'t_init' is not a number"),
-            std::string::npos);
+  // Strict: nothing missing, nothing unknown, nothing of the wrong type, never a default.
+  EXPECT_NE(message(without("solved")).find("no field 'solved'"), std::string::npos);
+  EXPECT_NE(message(edited("sovled", true)).find("unknown field 'sovled'"), std::string::npos);
+  EXPECT_NE(message(edited("t_init", "x")).find("'t_init' is not a number"), std::string::npos);
 
   const auto path = std::filesystem::temp_directory_path() / "fdit-bench-record.jsonl";
-  std::ofstream(path) << R"({"scene":"a","planner":"p","seed":1,"solved":false,)"
-                      << R"("t_init":null,"c_init":null,"c_final":null})"
-                      << "\n\n{oops\n";
+  std::ofstream(path) << line << "\n\n{oops\n";
   try {
     bench::readBenchRuns(path.string());
     FAIL() << "read a damaged file";

@@ -1,5 +1,6 @@
 #include "fdit/bench/bench_record.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "fdit/bench/cost_curves.h"
 #include "fdit/common/infinity.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/json_fields.h"
 #include "fdit/common/json_parse.h"
 #include "fdit/common/value_text.h"
 
@@ -15,72 +17,143 @@ namespace fdit::bench {
 namespace {
 
 using Json = nlohmann::json;
+using Ordered = nlohmann::ordered_json;
+using plan_protocol::PlanResult;
 
-const Json& member(const Json& j, const char* name) {
-  const auto it = j.find(name);
-  if (it == j.end()) throw std::invalid_argument(std::string("no field '") + name + "'");
-  return *it;
+// A runs file's line: the campaign's fields, the run's result (plan_result.h), its cost over
+// time and its provenance, in this order (bench/README.md, "Runs files").
+const std::vector<std::string> kCampaignFields = {
+    "campaign", "campaign_id", "index", "campaign_runs", "problem",  "label",
+    "planner",  "overrides",   "run",   "seed",          "instance", "time_limit",
+    "batches",  "status",      "exit",  "seconds",       "date"};
+const std::vector<std::string> kTrailingFields = {"cost_over_time", "fdit_version", "fdit_commit",
+                                                  "ompl_version",   "host",         "cpu"};
+// The result fields a run without a result (any status but ok) writes, and its last lines.
+const std::vector<std::string> kNoResultFields = {"scene",  "solved",  "t_init",
+                                                  "c_init", "c_final", "solutions"};
+constexpr const char* kError = "error";
+
+std::vector<std::string> joined(std::initializer_list<const std::vector<std::string>*> lists) {
+  std::vector<std::string> all;
+  for (const auto* l : lists) all.insert(all.end(), l->begin(), l->end());
+  return all;
 }
 
-std::optional<double> optionalNumber(const Json& j, const char* name) {
-  const Json& v = member(j, name);
-  if (v.is_null()) return std::nullopt;
-  if (!v.is_number()) {
-    throw std::invalid_argument(std::string("field '") + name + "' is not a number or null");
-  }
-  return v.get<double>();
-}
-
-std::vector<std::pair<std::string, std::string>> textPairs(const Json& j, const char* name) {
+std::vector<std::pair<std::string, std::string>> textPairs(const Json& object) {
   std::vector<std::pair<std::string, std::string>> out;
-  const auto it = j.find(name);
-  if (it == j.end() || it->is_null()) return out;
-  if (!it->is_object())
-    throw std::invalid_argument(std::string("field '") + name + "' is not an object");
-  for (const auto& [k, v] : it->items()) {
+  for (const auto& [k, v] : object.items()) {
+    if (!v.is_string() && !v.is_number()) {
+      throw std::invalid_argument("the value of '" + k + "' is not a number or text");
+    }
     out.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
   }
   return out;
 }
 
-std::string text(const Json& j, const char* name) {
-  const auto it = j.find(name);
-  return it == j.end() || it->is_null() ? std::string() : it->get<std::string>();
+// The result's fields of a BenchRun.
+void takeResult(const PlanResult& p, BenchRun& r) {
+  r.solved = p.solved;
+  r.t_init = p.t_init;
+  r.c_init = p.c_init;
+  r.c_final = p.c_final;
+  r.solutions = p.solutions;
+  r.wall_time = p.wall_time;
+  r.states = p.states;
+  r.state_checks = p.state_checks;
+  r.motion_checks = p.motion_checks;
+  r.parameters = p.parameters;
+  for (const auto& [name, value] : p.progress) {
+    if (const auto* whole = std::get_if<std::int64_t>(&value)) {
+      r.progress.emplace_back(name, static_cast<double>(*whole));
+    } else if (const auto* real = std::get_if<double>(&value)) {
+      r.progress.emplace_back(name, *real);
+    }
+  }
 }
 
-// What a campaign adds to `fdit plan --json`'s line; every field may be absent (older files, or
-// lines written by hand).
-void readCampaignFields(const Json& j, BenchRun& r) {
-  r.status = j.value("status", std::string(run_status::kOk));
-  r.exit = text(j, "exit");
-  r.planner_name = j.contains("planner") ? j["planner"].get<std::string>() : r.planner;
-  r.campaign = text(j, "campaign");
-  r.campaign_id = text(j, "campaign_id");
-  if (j.contains("index")) r.index = j["index"].get<std::size_t>();
-  r.campaign_runs = j.value("campaign_runs", std::size_t{0});
-  r.run = j.value("run", 0);
-  r.batches = j.value("batches", 0u);
-  r.seconds = j.value("seconds", 0.0);
-  r.wall_time = j.value("wall_time", 0.0);
-  r.states = j.value("states", std::uint64_t{0});
-  r.state_checks = j.value("state_checks", std::uint64_t{0});
-  r.motion_checks = j.value("motion_checks", std::uint64_t{0});
-  r.overrides = textPairs(j, "overrides");
-  r.parameters = textPairs(j, "parameters");
-  if (const auto p = j.find("progress"); p != j.end() && p->is_object()) {
-    for (const auto& [k, v] : p->items()) {
-      if (v.is_number()) r.progress.emplace_back(k, v.get<double>());
+// A line `fdit plan --json` printed, read alone (`fdit bench --from` takes those too): the
+// scene names the problem and the planner the row.
+BenchRun fromResultLine(const std::string& line) {
+  const PlanResult p = plan_protocol::decodeResultLine(line);
+  BenchRun r;
+  r.problem = p.scene;
+  r.planner = r.planner_name = p.planner;
+  r.instance = p.instance;
+  r.seed = p.seed;
+  r.time_limit = p.time_limit;
+  takeResult(p, r);
+  return r;
+}
+
+BenchRun fromCampaignRow(const Json& j, const std::string& line) {
+  const JsonFields f(j);
+  BenchRun r;
+  r.status = f.text("status");
+  const bool ok = r.status == run_status::kOk;
+  const auto& result = plan_protocol::resultFields();
+  const std::vector<std::string> error_field = {kError};
+  f.expectOnly(joined({&kCampaignFields, &result, &kTrailingFields, &error_field}));
+  f.expectAll(joined({&kCampaignFields, ok ? &result : &kNoResultFields, &kTrailingFields}));
+  if (ok && f.has(kError)) throw std::invalid_argument("a run with status ok has an 'error'");
+  if (!ok) {
+    for (const std::string& k : result) {
+      if (f.has(k) &&
+          std::find(kNoResultFields.begin(), kNoResultFields.end(), k) == kNoResultFields.end() &&
+          std::find(kCampaignFields.begin(), kCampaignFields.end(), k) == kCampaignFields.end()) {
+        throw std::invalid_argument("a run with status " + r.status + " has a result field '" + k +
+                                    "'");
+      }
     }
   }
-  if (const auto c = j.find("cost_over_time"); c != j.end() && c->is_object()) {
-    r.cost_interval = member(*c, "interval").get<double>();
-    for (const Json& v : member(*c, "costs")) {
-      r.costs.push_back(v.is_null() ? kInfinity : v.get<double>());
+  r.campaign = f.text("campaign");
+  r.campaign_id = f.text("campaign_id");
+  r.index = f.whole<std::size_t>("index");
+  r.campaign_runs = f.whole<std::size_t>("campaign_runs");
+  r.problem = f.text("problem");
+  r.planner = f.text("label");
+  r.planner_name = f.text("planner");
+  r.overrides = textPairs(f.object("overrides"));
+  r.run = f.whole<int>("run");
+  r.seed = f.whole<unsigned>("seed");
+  r.instance = f.whole<int>("instance");
+  r.time_limit = f.real("time_limit");
+  r.batches = f.whole<unsigned>("batches");
+  r.exit = f.text("exit");
+  r.seconds = f.real("seconds");
+  r.date = f.text("date");
+  if (ok) {
+    // The result as `fdit plan --json` printed it: its own fields, and the four the campaign's
+    // fields hold for it.
+    Json printed = Json::object();
+    for (const std::string& k : result) printed[k] = j.at(k);
+    takeResult(plan_protocol::decodeResultLine(printed.dump()), r);
+  } else {
+    f.text("scene");
+    r.solved = f.flag("solved");
+    r.t_init = f.optionalReal("t_init");
+    r.c_init = f.optionalReal("c_init");
+    r.c_final = f.optionalReal("c_final");
+    if (!f.array("solutions").empty()) {
+      throw std::invalid_argument("a run with status " + r.status + " has solutions");
     }
+    if (f.has(kError)) f.text(kError);
   }
-  r.provenance = {text(j, "fdit_version"), text(j, "fdit_commit"), text(j, "ompl_version"),
-                  text(j, "host"), text(j, "cpu")};
-  r.date = text(j, "date");
+  const Json& costs = f.object("cost_over_time");
+  const JsonFields c(costs);
+  c.expectOnly({"interval", "costs"});
+  r.cost_interval = c.real("interval");
+  for (const Json& v : c.array("costs")) {
+    if (!v.is_null() && !v.is_number()) {
+      throw std::invalid_argument(
+          "field 'cost_over_time.costs' holds an item that is not a "
+          "number or null");
+    }
+    r.costs.push_back(v.is_null() ? kInfinity : v.get<double>());
+  }
+  r.provenance = {f.text("fdit_version"), f.text("fdit_commit"), f.text("ompl_version"),
+                  f.text("host"), f.text("cpu")};
+  r.line = line;
+  return r;
 }
 
 }  // namespace
@@ -98,10 +171,10 @@ std::vector<double> sampleCosts(const std::vector<std::pair<double, double>>& so
 }
 
 std::string campaignRow(const Campaign& campaign, const PlannedRun& run, const RunOutcome& outcome,
-                        const Provenance& provenance, const std::string& plan_json) {
-  using Ordered = nlohmann::ordered_json;
-  const Ordered plan = plan_json.empty() ? Ordered::object() : parseOrderedJsonText(plan_json);
-  if (!plan.is_object()) throw std::invalid_argument("a run's result is not a JSON object");
+                        const Provenance& provenance, const PlanResult* result) {
+  if ((outcome.status == run_status::kOk) != (result != nullptr)) {
+    throw std::logic_error("a run has a result exactly when its status is ok");
+  }
   const Problem& problem = campaign.problems.at(run.problem);
   const PlannerSpec& spec = campaign.planners.at(run.planner).spec;
   // Which run of what it is first, then what `fdit plan --json` said, then where it was made.
@@ -126,20 +199,20 @@ std::string campaignRow(const Campaign& campaign, const PlannedRun& run, const R
   j["exit"] = outcome.exit;
   j["seconds"] = outcome.seconds;
   j["date"] = outcome.date;
-  if (outcome.status == run_status::kOk) {
-    for (const auto& [k, v] : plan.items()) {
+  std::vector<std::pair<double, double>> solutions;
+  if (result) {
+    // The campaign's planner, seed, instance and time limit stand for the result's.
+    const Ordered printed = parseOrderedJsonText(plan_protocol::encodeResultLine(*result));
+    for (const auto& [k, v] : printed.items()) {
       if (!j.contains(k)) j[k] = v;
     }
+    solutions = result->solutions;
   } else {
     j["scene"] = problem.name;
     j["solved"] = false;
     for (const char* k : {"t_init", "c_init", "c_final"}) j[k] = nullptr;
     j["solutions"] = Ordered::array();
-    if (!outcome.error.empty()) j["error"] = outcome.error;
-  }
-  std::vector<std::pair<double, double>> solutions;
-  for (const auto& s : j["solutions"]) {
-    solutions.emplace_back(s.at(0).get<double>(), s.at(1).get<double>());
+    if (!outcome.error.empty()) j[kError] = outcome.error;
   }
   Ordered costs = Ordered::array();
   for (double c : sampleCosts(solutions, campaign.progress_interval, problem.time_limit)) {
@@ -162,34 +235,8 @@ BenchRun benchRunFromJson(const std::string& line) {
     throw std::invalid_argument(e.what());
   }
   if (!j.is_object()) throw std::invalid_argument("not a JSON object");
-  try {
-    BenchRun r;
-    r.problem = j.contains("problem") ? j["problem"].get<std::string>()
-                                      : member(j, "scene").get<std::string>();
-    r.planner = j.contains("label") ? j["label"].get<std::string>()
-                                    : member(j, "planner").get<std::string>();
-    r.instance = j.value("instance", 0);
-    r.seed = member(j, "seed").get<unsigned>();
-    r.solved = member(j, "solved").get<bool>();
-    r.t_init = optionalNumber(j, "t_init");
-    r.c_init = optionalNumber(j, "c_init");
-    r.c_final = optionalNumber(j, "c_final");
-    r.time_limit = j.value("time_limit", 0.0);
-    // Lines written before runs recorded their history have none; plots need it.
-    if (j.contains("solutions")) {
-      for (const Json& s : j["solutions"]) {
-        if (!s.is_array() || s.size() != 2 || !s[0].is_number() || !s[1].is_number()) {
-          throw std::invalid_argument("field 'solutions' holds an item that is not [time, cost]");
-        }
-        r.solutions.emplace_back(s[0].get<double>(), s[1].get<double>());
-      }
-    }
-    readCampaignFields(j, r);
-    r.line = line;
-    return r;
-  } catch (const Json::exception& e) {
-    throw std::invalid_argument(std::string("a field of the wrong type: ") + e.what());
-  }
+  if (!j.contains("campaign")) return fromResultLine(line);
+  return fromCampaignRow(j, line);
 }
 
 std::vector<BenchRun> readBenchRuns(const std::string& path) {

@@ -45,7 +45,7 @@ struct BenchRun {
   double time_limit = 0;
   std::vector<std::pair<double, double>> solutions;  // (seconds, cost) improvements, if recorded
 
-  // Written by campaigns; older files have none of it (status then reads "ok").
+  // Written by campaigns; a line `fdit plan --json` printed alone has none of it (status ok).
   std::string status = run_status::kOk;
   std::string exit;          // how the process ended ("exit code 0", "killed by SIGKILL", …)
   std::string planner_name;  // the planner the label stands for

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "fdit/bench/bench_record.h"
@@ -18,6 +19,7 @@
 #include "fdit/bench/runs_file.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/plan_protocol/plan_result.h"
 #include "fdit/process/child_process.h"
 #include "fdit/process/shell_quote.h"
 
@@ -56,12 +58,6 @@ class InterruptFlag {
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
 };
-
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::string clock(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
@@ -196,17 +192,19 @@ std::string progressText(std::size_t done, std::size_t total, std::size_t failed
   return s;
 }
 
-std::vector<std::string> planCommand(const std::string& fdit, const Campaign& c,
-                                     const PlannedRun& r) {
+plan_protocol::PlanRequest planRequest(const Campaign& c, const PlannedRun& r) {
   const Problem& problem = c.problems.at(r.problem);
   const PlannerSpec& spec = c.planners.at(r.planner).spec;
-  std::vector<std::string> argv = {
-      fdit, "plan", "--json", "--scene", problem.scene_file, "--planner", spec.planner};
-  argv.insert(argv.end(), {"--seed", std::to_string(r.seed), "--time", exact(problem.time_limit)});
-  if (r.instance) argv.insert(argv.end(), {"--instance", std::to_string(r.instance)});
-  if (c.batches) argv.insert(argv.end(), {"--batches", std::to_string(c.batches)});
-  for (const auto& [k, v] : spec.parameters) argv.insert(argv.end(), {"--set", k + "=" + v});
-  return argv;
+  plan_protocol::PlanRequest request;
+  request.json = true;
+  request.scene = problem.scene_file;
+  request.instance = r.instance;
+  request.planner = spec.planner;
+  request.seed = r.seed;
+  request.time = problem.time_limit;
+  request.batches = c.batches;
+  request.settings = spec.parameters;
+  return request;
 }
 
 CampaignOutcome runCampaign(const Campaign& c, const RunnerOptions& o) {
@@ -256,7 +254,7 @@ CampaignOutcome runCampaign(const Campaign& c, const RunnerOptions& o) {
   double total_work = 0;
   for (const PlannedRun& r : todo) {
     process::Command command;
-    command.argv = planCommand(o.fdit, c, r);
+    command.argv = plan_protocol::planCommand(o.fdit, planRequest(c, r));
     command.timeout = c.problems[r.problem].time_limit + c.timeout_margin;
     command.grace = 1;
     jobs.push_back({command, {}});
@@ -296,19 +294,17 @@ CampaignOutcome runCampaign(const Campaign& c, const RunnerOptions& o) {
       end.status = run_status::kFailed;
       if (result.exit_code == 0) end.exit = "exit code 0 but no result line";
     }
-    if (end.status != run_status::kOk) {
-      line.clear();
-      end.error = tail(result.output, 12);
+    std::optional<plan_protocol::PlanResult> printed;
+    if (end.status == run_status::kOk) {
+      try {
+        printed = plan_protocol::decodeResultLine(line);
+      } catch (const plan_protocol::ResultLineError& e) {  // a result line that is not one
+        end.status = run_status::kFailed;
+        end.exit += ", and its result line did not read (" + std::string(e.what()) + ")";
+      }
     }
-    std::string row;
-    try {
-      row = campaignRow(c, r, end, o.provenance, line);
-    } catch (const std::exception& e) {  // a result line that is not one
-      end.status = run_status::kFailed;
-      end.exit += ", and its result line did not read (" + std::string(e.what()) + ")";
-      end.error = tail(result.output, 12);
-      row = campaignRow(c, r, end, o.provenance, "");
-    }
+    if (end.status != run_status::kOk) end.error = tail(result.output, 12);
+    const std::string row = campaignRow(c, r, end, o.provenance, printed ? &*printed : nullptr);
     if (out) out->append(row);
     made.push_back(benchRunFromJson(row));
     ++outcome.ran;

@@ -17,6 +17,7 @@
 
 #include "fdit/bench/benchmark.h"
 #include "fdit/bench/campaign.h"
+#include "fdit/plan_protocol/plan_request.h"
 
 namespace fdit::bench {
 
@@ -55,9 +56,8 @@ class CampaignInterrupted : public std::runtime_error {
 // when it holds runs of another campaign.
 CampaignOutcome runCampaign(const Campaign& campaign, const RunnerOptions& options);
 
-// The `fdit plan` command line of one run.
-std::vector<std::string> planCommand(const std::string& fdit, const Campaign& campaign,
-                                     const PlannedRun& run);
+// What one run asks `fdit plan` for (plan_protocol::planCommand makes its command line).
+plan_protocol::PlanRequest planRequest(const Campaign& campaign, const PlannedRun& run);
 
 // One progress line: "[#####-----]  50 %  10/20 runs  1 failed  0:12 gone  ETA 0:12"; the bar
 // when `bar_width` > 0.

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "fdit/common/content_hash.h"
+#include "fdit/plan_protocol/plan_request.h"
 #include "fdit/viz/gallery/read_file.h"
 #include "fdit/viz/render/option_text.h"
 
@@ -35,15 +36,18 @@ RunFiles runFiles(const RunSpec& spec, const std::string& folder) {
 }
 
 std::vector<std::string> planArguments(const RunSpec& r, const RunFiles& files) {
-  std::vector<std::string> a{"plan", "--scene", r.scene};
-  if (r.instance) a.insert(a.end(), {"--instance", std::to_string(r.instance)});
-  a.insert(a.end(), {"--planner", r.planner, "--seed", std::to_string(r.seed), "--batches",
-                     std::to_string(r.batches), "--time", formatNumber(r.time)});
-  for (const auto& [name, value] : r.sets) a.insert(a.end(), {"--set", name + "=" + value});
-  a.insert(a.end(), {"--trace", files.trace});
-  if (r.detail != "full") a.insert(a.end(), {"--trace-detail", r.detail});
-  if (!files.path.empty()) a.insert(a.end(), {"--path", files.path});
-  return a;
+  plan_protocol::PlanRequest request;
+  request.scene = r.scene;
+  request.instance = r.instance;
+  request.planner = r.planner;
+  request.seed = r.seed;
+  request.batches = r.batches;
+  request.time = r.time;
+  request.settings = r.sets;
+  request.trace = files.trace;
+  request.trace_detail = r.detail;
+  request.path = files.path;
+  return plan_protocol::planArguments(request);
 }
 
 }  // namespace fdit::viz::gallery
