@@ -3,6 +3,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -141,6 +143,32 @@ plan_protocol::PlanResult resultOf(const scene::Scene& scene, const run::RunResu
   return p;
 }
 
+// One line a parameter: its name, type, OMPL range, default, its value here when --set changed
+// it, and what it does.
+void listParameters(const std::string& name, const ompl::base::Planner& planner,
+                    const ompl::base::SpaceInformationPtr& si) {
+  const auto params = planners::describeParameters(name, planner, si);
+  std::vector<std::array<std::string, 4>> cells = {{"parameter", "type", "range", "default"}};
+  for (const auto& p : params) {
+    cells.push_back(
+        {p.name, p.type, p.range,
+         p.value == p.default_text ? p.default_text : p.default_text + " (here " + p.value + ")"});
+  }
+  std::array<std::size_t, 4> width{};
+  for (const auto& row : cells) {
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    std::string line;
+    for (std::size_t c = 0; c < cells[i].size(); ++c) {
+      line += cells[i][c] + std::string(width[c] - cells[i][c].size() + 2, ' ');
+    }
+    line += i == 0 ? "description" : params[i - 1].description;
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    std::cout << line << "\n";
+  }
+}
+
 void runPlan(const PlanOptions& o) {
   ompl::msg::setLogLevel(o.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
   // Before any OMPL object exists: every RNG OMPL makes afterwards derives from this seed.
@@ -152,12 +180,7 @@ void runPlan(const PlanOptions& o) {
   for (const auto& s : o.sets) settings.push_back(splitSetting(s));
   auto planner =
       planners::makeConfiguredPlanner(o.run.planner, problem.si, settings, o.run.batches);
-  if (o.list_params) {
-    for (const auto& [name, value] : planners::plannerParameters(*planner)) {
-      std::cout << name << " = " << value << "\n";
-    }
-    return;
-  }
+  if (o.list_params) return listParameters(o.run.planner, *planner, problem.si);
   const double time_limit = o.run.time > 0 ? o.run.time : scene->time_limit;
   refuseOverwrites(o, *scene);
   // Both outputs exist as temporaries from here on and replace their targets only when the
@@ -239,7 +262,9 @@ void addPlanCommand(CLI::App& app) {
                   "Write the solution path, one waypoint per line; a run without a solution "
                   "writes none and exits 1 after its result");
   cmd->add_flag("--json", o->run.json, "Print one JSON line instead of the table");
-  cmd->add_flag("--list-params", o->list_params, "List the planner's parameters and stop");
+  cmd->add_flag("--list-params", o->list_params,
+                "List the planner's parameters (type, range, default, description; the value "
+                "here when --set changed it) and stop");
   cmd->add_flag("-v,--verbose", o->verbose, "Let OMPL log at info level");
   cmd->add_option("--trace", o->run.trace,
                   "Record every decision into a trace file (.jsonl, .jsonl.zst, .fdtrace, "

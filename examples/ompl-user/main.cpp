@@ -61,10 +61,15 @@ int main(int argc, char** argv) {
   pdef->setStartAndGoalStates(start, goal, 0.001);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
-  // FDIT* (the elliptical neighbour search on the project's EIT* core); "eit" would be false.
-  auto planner = std::make_shared<fdit::planners::ForceInformedTrees>(si, true, "fdit");
+  // FDIT* (the elliptical neighbour search on the project's EIT* core); kKnn would be EIT*.
+  auto planner = std::make_shared<fdit::planners::ForceInformedTrees>(
+      si, fdit::planners::NeighbourSearch::kElliptical);
+  // Typed settings, checked against each parameter's range when set (by name and text, through
+  // planner->params().setParam("max_batches", "5"), is the same).
   const unsigned batches = 5;  // a short run that ends the same on every machine
-  planner->params().setParam("max_batches", std::to_string(batches));
+  fdit::planners::Settings settings = planner->settings();
+  settings.core.max_batches = batches;
+  planner->setSettings(settings);
   planner->setProblemDefinition(pdef);
   planner->setup();
 

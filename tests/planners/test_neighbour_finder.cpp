@@ -34,7 +34,7 @@ struct Mouth {
 
 NeighbourParams fdit() {
   NeighbourParams p;
-  p.elliptical = true;
+  p.search = NeighbourSearch::kElliptical;
   return p;
 }
 
@@ -330,7 +330,7 @@ TEST(NeighbourFinder, AuthorsStopRuleOnRandomScenes) {
   setVariant(Variant::kReference, core, p);
   p.charge_pool = ChargePool::kGraph;  // this test fills the graph only
   p.widen_final_query = false;         // the kept step's valid members are the neighbours
-  p.elliptical = true;
+  p.search = NeighbourSearch::kElliptical;
   std::size_t fallbacks = 0, later_rises = 0, full = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     StableRng rng(seed);

@@ -3,17 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <regex>
 
 #include "fdit/planners/parameter_table.h"
 
 namespace fdit::planners {
 namespace {
 
-struct Settings {
-  CoreParams core;
-  NeighbourParams neighbours;
-  Variant variant = Variant::kPaper;
-  std::vector<ParameterRow> rows = parameterTable(core, neighbours, variant);
+// Rows bound to settings of their own.
+struct Table : Settings {
+  std::vector<ParameterRow> rows = parameterTable(*this);
 
   const ParameterRow& row(const std::string& name) const {
     for (const auto& r : rows) {
@@ -24,17 +23,65 @@ struct Settings {
 };
 
 TEST(ParameterTable, EveryValueReadsBackAsItIsWritten) {
-  Settings s;
+  Table s;
   for (const ParameterRow& r : s.rows) {
     const std::string text = r.get();
     r.set(text);
     EXPECT_EQ(r.get(), text) << r.name;
-    EXPECT_FALSE(r.allowed.empty()) << r.name;
+    EXPECT_EQ(r.default_text, text) << r.name;
+  }
+}
+
+// Each row is typed, with a range in OMPL's syntax, a default and one line of description.
+TEST(ParameterTable, EveryRowHasATypeAnOmplRangeADefaultAndADescription) {
+  Table s;
+  const std::regex number("-?[0-9]+(\\.[0-9]*)?|inf");
+  for (const ParameterRow& r : s.rows) {
+    SCOPED_TRACE(r.name);
+    EXPECT_FALSE(r.description.empty());
+    EXPECT_EQ(r.description.find('\n'), std::string::npos);
+    EXPECT_FALSE(r.accepts.empty());
+    EXPECT_FALSE(r.default_text.empty());
+    switch (r.type) {
+      case ParameterType::kFlag:
+        EXPECT_EQ(r.range, "0,1");
+        break;
+      case ParameterType::kWhole:
+      case ParameterType::kReal: {
+        // "lo:step:hi", a double's bounds with a point (OMPL deduces the type from it).
+        const auto a = r.range.find(':'), b = r.range.rfind(':');
+        ASSERT_NE(a, b);
+        for (const std::string& part :
+             {r.range.substr(0, a), r.range.substr(a + 1, b - a - 1), r.range.substr(b + 1)}) {
+          EXPECT_TRUE(std::regex_match(part, number)) << part;
+          if (r.type == ParameterType::kReal && part != "inf") {
+            EXPECT_NE(part.find('.'), std::string::npos) << part;
+          } else if (r.type == ParameterType::kWhole) {
+            EXPECT_EQ(part.find('.'), std::string::npos) << part;
+          }
+        }
+        break;
+      }
+      case ParameterType::kChoice: {
+        // Every word of the range is a value the row takes, the default among them.
+        std::string words = r.range + ",";
+        bool has_default = false;
+        for (std::size_t at; (at = words.find(',')) != std::string::npos; words.erase(0, at + 1)) {
+          const std::string word = words.substr(0, at);
+          if (r.name != "variant") {
+            EXPECT_NO_THROW(r.set(word)) << word;
+          }
+          has_default = has_default || word == r.default_text;
+        }
+        EXPECT_TRUE(has_default);
+        break;
+      }
+    }
   }
 }
 
 TEST(ParameterTable, DefaultsAreThePapersSettingsInTheirUsualWords) {
-  Settings s;
+  Table s;
   std::map<std::string, std::string> expected{{"samples_per_batch", "200"},
                                               {"rewire_factor", "1.001"},
                                               {"use_k_nearest", "1"},
@@ -62,7 +109,7 @@ TEST(ParameterTable, DefaultsAreThePapersSettingsInTheirUsualWords) {
 }
 
 TEST(ParameterTable, TypedValuesFollowTheText) {
-  Settings s;
+  Table s;
   s.row("ellipse").set("oriented");
   s.row("stop_rule").set("rise");
   s.row("nn_index").set("gnat");
@@ -71,7 +118,7 @@ TEST(ParameterTable, TypedValuesFollowTheText) {
   EXPECT_EQ(s.neighbours.ellipse, EllipseModel::kOriented);
   EXPECT_EQ(s.neighbours.stop_rule, StopRule::kRise);
   EXPECT_EQ(s.core.nn_index, nn::Structure::kGnat);
-  EXPECT_TRUE(s.neighbours.elliptical);
+  EXPECT_EQ(s.neighbours.search, NeighbourSearch::kElliptical);
   EXPECT_EQ(s.neighbours.max_steps, 100u);
   EXPECT_THROW(s.row("max_steps").set("101"), std::invalid_argument);
   EXPECT_EQ(s.neighbours.max_steps, 100u);  // a refused value changes nothing
@@ -104,7 +151,7 @@ const std::map<std::string, std::string> kReference{{"use_k_nearest", "0"},
                                                     {"neighbour_set", "charges"}};
 
 TEST(ParameterTable, TheVariantSetsTheAuthorsSwitchesAndBack) {
-  Settings s;
+  Table s;
   std::map<std::string, std::string> paper;
   for (const auto& [name, text] : kReference) paper[name] = s.row(name).get();
   // Set away from both first: `paper` must set every row back, not only the ones that differ.
@@ -122,7 +169,7 @@ TEST(ParameterTable, TheVariantSetsTheAuthorsSwitchesAndBack) {
 
 // Rows are applied in order: one set after `variant` wins, one set before it is overwritten.
 TEST(ParameterTable, ARowSetAfterTheVariantWins) {
-  Settings s;
+  Table s;
   s.row("use_k_nearest").set("1");
   s.row("variant").set("reference");
   EXPECT_FALSE(s.core.use_k_nearest);
@@ -133,14 +180,14 @@ TEST(ParameterTable, ARowSetAfterTheVariantWins) {
 
 // normalise was a flag: 0 and 1 still read (as off and after_pull) and are written as words.
 TEST(ParameterTable, NormaliseReadsTheOldFlagValues) {
-  Settings s;
+  Table s;
   EXPECT_EQ(s.row("normalise").get(), "off");
   s.row("normalise").set("1");
-  EXPECT_EQ(s.neighbours.normalise, Normalise::kAfterPull);
+  EXPECT_EQ(s.neighbours.normalise, force::Normalisation::kAfterPull);
   EXPECT_EQ(s.row("normalise").get(), "after_pull");
   s.row("normalise").set("0");
-  EXPECT_EQ(s.neighbours.normalise, Normalise::kOff);
-  EXPECT_EQ(s.row("normalise").allowed, "off,after_pull,before_pull");
+  EXPECT_EQ(s.neighbours.normalise, force::Normalisation::kOff);
+  EXPECT_EQ(s.row("normalise").range, "off,after_pull,before_pull");
   try {
     s.row("normalise").set("2");
     FAIL() << "accepted";
@@ -150,7 +197,7 @@ TEST(ParameterTable, NormaliseReadsTheOldFlagValues) {
 }
 
 TEST(ParameterTable, RefusalsNameTheParameterTheTextAndTheRange) {
-  Settings s;
+  Table s;
   try {
     s.row("v_min").set("1.5");
     FAIL() << "accepted";

@@ -9,8 +9,7 @@ if(FDIT_HAVE_OMPL_EIT)
   list(APPEND sources ompl_eit.cpp)
 endif()
 fdit_add_library(planners FOLDER fdit/planners SOURCES ${sources}
-  PUBLIC fdit_ompl fdit::common fdit::nn fdit::trace_records
-  PRIVATE fdit::force)
+  PUBLIC fdit_ompl fdit::common fdit::force fdit::nn fdit::trace_records)
 if(FDIT_HAVE_OMPL_EIT)
   target_compile_definitions(fdit_planners PRIVATE FDIT_HAVE_OMPL_EIT)
 endif()

@@ -9,7 +9,9 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <type_traits>
 
+#include "fdit/common/value_text.h"
 #include "fdit/planners/informed/informed_search.h"
 #include "fdit/planners/parameter_table.h"
 
@@ -101,13 +103,15 @@ class OmplSearchContext final : public SearchContext {
   std::chrono::steady_clock::time_point t0_;
 };
 
-ForceInformedTrees::ForceInformedTrees(const ob::SpaceInformationPtr& si, bool elliptical,
+ForceInformedTrees::ForceInformedTrees(const ob::SpaceInformationPtr& si, NeighbourSearch search,
                                        const std::string& name)
-    : ob::Planner(si, name) {
+    : ob::Planner(si, !name.empty()                            ? name
+                      : search == NeighbourSearch::kElliptical ? "FDITstar"
+                                                               : "EITstar") {
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = true;
   specs_.canReportIntermediateSolutions = true;
-  nbr_.elliptical = elliptical;
+  settings_.neighbours.search = search;
   declareParameters();
   addPlannerProgressProperty("iterations INTEGER", [this] {
     return std::to_string(search_ ? search_->counters().iterations : 0);
@@ -132,11 +136,78 @@ ForceInformedTrees::ForceInformedTrees(const ob::SpaceInformationPtr& si, bool e
 
 ForceInformedTrees::~ForceInformedTrees() = default;
 
+namespace {
+
+// A row as OMPL's ParamSet holds a parameter of type T: typed (its setter takes and its getter
+// gives a T, and its range is the row's in OMPL's syntax), but text is read and written by the
+// row, as strictly as `--set` reads it: OMPL's own cast would read "1e9" as 1 and wrap "-1".
+template <class T>
+class RowParam final : public ob::SpecificParam<T> {
+ public:
+  explicit RowParam(const ParameterRow& row)
+      : ob::SpecificParam<T>(
+            row.name, [&row](T value) { row.set(textOf(value)); },
+            [&row] { return valueOf(row.get()); }),
+        row_(row) {
+    this->setRangeSuggestion(row.range);
+  }
+  bool setValue(const std::string& text) override {
+    try {
+      row_.set(text);
+      return true;
+    } catch (const std::invalid_argument& e) {
+      OMPL_WARN("%s", e.what());
+      return false;
+    }
+  }
+  std::string getValue() const override { return row_.get(); }
+
+ private:
+  static std::string textOf(T value) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      return value;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return value ? "1" : "0";
+    } else if constexpr (std::is_same_v<T, double>) {
+      return formatReal(value);
+    } else {
+      return std::to_string(value);
+    }
+  }
+  static T valueOf(const std::string& text) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      return text;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return text == "1";
+    } else if constexpr (std::is_same_v<T, double>) {
+      return readReal("", text, {});
+    } else {
+      return static_cast<T>(std::stoul(text));
+    }
+  }
+
+  const ParameterRow& row_;
+};
+
+}  // namespace
+
 void ForceInformedTrees::declareParameters() {
-  for (ParameterRow& row : parameterTable(core_, nbr_, variant_)) {
-    params_.declareParam<std::string>(row.name, row.set, row.get);
-    params_[row.name].setRangeSuggestion(row.allowed);
-    rows_.push_back(std::move(row));
+  rows_ = parameterTable(settings_);
+  for (const ParameterRow& row : rows_) {
+    switch (row.type) {
+      case ParameterType::kFlag:
+        params_.add(std::make_shared<RowParam<bool>>(row));
+        break;
+      case ParameterType::kWhole:
+        params_.add(std::make_shared<RowParam<unsigned int>>(row));
+        break;
+      case ParameterType::kReal:
+        params_.add(std::make_shared<RowParam<double>>(row));
+        break;
+      case ParameterType::kChoice:
+        params_.add(std::make_shared<RowParam<std::string>>(row));
+        break;
+    }
   }
 }
 
@@ -145,6 +216,11 @@ void ForceInformedTrees::setParameter(const std::string& name, const std::string
     if (row.name == name) return row.set(text);
   }
   throw std::invalid_argument("no parameter '" + name + "'");
+}
+
+void ForceInformedTrees::setSettings(const Settings& settings) {
+  checkSettings(settings);
+  settings_ = settings;
 }
 
 void ForceInformedTrees::setObserver(trace::PlannerObserver* observer) {
@@ -191,7 +267,8 @@ ob::PlannerStatus ForceInformedTrees::solve(const ob::PlannerTerminationConditio
       return std::vector<double>(v, v + n);
     };
     context_ = std::make_unique<planners::OmplSearchContext>(*this, si_, pdef_);
-    search_ = std::make_unique<planners::InformedSearch>(*context_, core_, nbr_, n, coords(goal));
+    search_ = std::make_unique<planners::InformedSearch>(*context_, settings_.core,
+                                                         settings_.neighbours, n, coords(goal));
     search_->setObserver(observer_);
     search_->addStart(coords(start).data());
     search_->addGoal(coords(goal).data());

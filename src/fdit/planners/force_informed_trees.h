@@ -22,10 +22,16 @@ class OmplSearchContext;
 // class, so that EIT* and FDIT* differ only in the parameters a trace records (registered as
 // `eit` and `fdit`; every FDIT* mechanism can be switched on its own). Needs an R^n state
 // space and the path-length objective.
+//
+// Its parameters (parameter_table.h) are set three ways, all checked alike: by name and text
+// through OMPL's ParamSet (`params().setParam("phi_max", "0.2")`, typed: bool, int, double, or
+// an enum's word) or setParameter, and typed, through settings() and setSettings().
 class ForceInformedTrees : public ompl::base::Planner {
  public:
-  ForceInformedTrees(const ompl::base::SpaceInformationPtr& si, bool elliptical,
-                     const std::string& name);
+  // FDIT* (NeighbourSearch::kElliptical, named "FDITstar" unless `name` says otherwise) or
+  // EIT* (kKnn, "EITstar"), with the paper's settings.
+  ForceInformedTrees(const ompl::base::SpaceInformationPtr& si, NeighbourSearch search,
+                     const std::string& name = "");
   ~ForceInformedTrees() override;
 
   void setup() override;
@@ -37,12 +43,18 @@ class ForceInformedTrees : public ompl::base::Planner {
   // The instrumentation seam; null (the default) costs a pointer test per event.
   void setObserver(trace::PlannerObserver* observer);
 
-  const planners::CoreParams& coreParams() const { return core_; }
-  const planners::NeighbourParams& neighbourParams() const { return nbr_; }
+  // Every setting, typed. setSettings checks each against its row's range first and throws
+  // std::invalid_argument naming the first one outside it, changing nothing; it sets what it
+  // is given (`variant` is only recorded: planners::setVariant sets the rows it stands for).
+  // Call before solve().
+  const Settings& settings() const { return settings_; }
+  void setSettings(const Settings& settings);
   // Sets a parameter from its text as ParamSet does, but a value it refuses throws
   // std::invalid_argument with a message naming the parameter, the text and what it allows
   // (ParamSet only returns false).
   void setParameter(const std::string& name, const std::string& text);
+  // The rows, with each one's type, range, default and description (`fdit plan --list-params`).
+  const std::vector<ParameterRow>& parameterRows() const { return rows_; }
 
   double bestCost() const;
   std::uint64_t queryCount() const;
@@ -51,10 +63,8 @@ class ForceInformedTrees : public ompl::base::Planner {
  private:
   void declareParameters();
 
-  planners::CoreParams core_;
-  planners::NeighbourParams nbr_;
-  Variant variant_ = Variant::kPaper;
-  std::vector<ParameterRow> rows_;
+  Settings settings_;
+  std::vector<ParameterRow> rows_;  // bound to settings_
   trace::PlannerObserver* observer_ = nullptr;
   std::unique_ptr<planners::OmplSearchContext> context_;
   std::unique_ptr<planners::InformedSearch> search_;

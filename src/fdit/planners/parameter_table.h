@@ -1,5 +1,10 @@
 #pragma once
 
+// The EIT*/FDIT* planner's parameters as rows: one row a parameter, with its type, its range in
+// OMPL's syntax, its default and a one-line description, bound to the typed field it sets. The
+// planner declares its OMPL ParamSet from the rows, `fdit plan --list-params` prints them, and
+// tests/planners checks the parameter tables of README.md and docs/design.md against them.
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -8,20 +13,33 @@
 
 namespace fdit::planners {
 
-// One parameter of the EIT*/FDIT* planner as OMPL's ParamSet shows it: text in, text out.
-// `set` reads the text once (fdit/common/value_text.h) and throws std::invalid_argument naming
-// the parameter, the text and what it allows; the planner then holds typed values only.
+// How OMPL names the types (its ParamSet: bool, int, double, and enums as text).
+enum class ParameterType : std::uint8_t { kFlag, kWhole, kReal, kChoice };
+const char* typeName(ParameterType type);  // "bool", "int", "double", "enum"
+
 struct ParameterRow {
   std::string name;
-  std::string allowed;  // the range suggestion: "axis,oriented", "a number in (0, 1]", ...
+  ParameterType type = ParameterType::kChoice;
+  // OMPL's range suggestion: "0,1" for a flag, "lo:step:hi" for numbers, "a,b,c" for a choice.
+  // Exactly what is accepted is `accepts` (a number's range may be open, or have an extra
+  // value such as -1).
+  std::string range;
+  std::string accepts;       // "a number in (0, 1]", "one of axis, oriented, arm", ...
+  std::string default_text;  // the value before anything is set, as text
+  std::string description;   // one line
+  // Text in, text out. `set` reads the text once (fdit/common/value_text.h) and throws
+  // std::invalid_argument naming the parameter, the text and what it allows, changing nothing.
   std::function<void(const std::string&)> set;
   std::function<std::string()> get;
 };
 
-// Every parameter, bound to the settings it changes. `variant` switches several of them at
-// once (setVariant).
-std::vector<ParameterRow> parameterTable(CoreParams& core, NeighbourParams& neighbours,
-                                         Variant& variant);
+// Every parameter, bound to `settings` (which must outlive the rows); the defaults are the
+// values `settings` holds now. `variant` switches several rows at once (setVariant).
+std::vector<ParameterRow> parameterTable(Settings& settings);
+
+// Throws std::invalid_argument naming the first field of `settings` outside its row's range
+// (the same message as setting its text), e.g. "v_min: expected a number in (0, 1], got '0'".
+void checkSettings(const Settings& settings);
 
 // Sets the switches the two readings of FDIT* differ in: the paper's, or what the authors'
 // public code does (docs/design.md, "The authors' code").

@@ -12,6 +12,7 @@
 #include "fdit/common/value_text.h"
 #include "fdit/planners/baselines.h"
 #include "fdit/planners/force_informed_trees.h"
+#include "fdit/planners/parameter_table.h"
 
 namespace fdit::planners {
 namespace {
@@ -27,9 +28,13 @@ struct Entry {
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
       {{"fdit", "FDIT*: the EIT* core with force-directed elliptical neighbours (traced)"},
-       [](const auto& si) { return std::make_shared<ForceInformedTrees>(si, true, "FDITstar"); }},
+       [](const auto& si) {
+         return std::make_shared<ForceInformedTrees>(si, NeighbourSearch::kElliptical);
+       }},
       {{"eit", "EIT*: this project's EIT* core with plain k-nearest neighbours (traced)"},
-       [](const auto& si) { return std::make_shared<ForceInformedTrees>(si, false, "EITstar"); }},
+       [](const auto& si) {
+         return std::make_shared<ForceInformedTrees>(si, NeighbourSearch::kKnn);
+       }},
       {{"rrtconnect", "OMPL RRT-Connect (bidirectional, not anytime)"}, makeRrtConnect},
       {{"informed-rrtstar", "OMPL Informed RRT* (5 % goal bias, k-nearest)"}, makeInformedRrtStar},
       {{"bitstar", "OMPL BIT* (200 samples a batch, k-nearest, pruning)"}, makeBitStar},
@@ -172,6 +177,31 @@ std::vector<std::pair<std::string, std::string>> plannerParameters(
   std::map<std::string, std::string> values;
   planner.params().getParams(values);
   return {values.begin(), values.end()};
+}
+
+std::vector<ParameterInfo> describeParameters(
+    const std::string& name, const ompl::base::Planner& planner,
+    const std::shared_ptr<ompl::base::SpaceInformation>& si) {
+  std::vector<ParameterInfo> out;
+  if (const auto* ours = dynamic_cast<const ForceInformedTrees*>(&planner)) {
+    for (const ParameterRow& row : ours->parameterRows()) {
+      out.push_back(
+          {row.name, typeName(row.type), row.range, row.default_text, row.get(), row.description});
+    }
+    return out;
+  }
+  namespace ob = ompl::base;
+  const auto fresh = makePlanner(name, si);
+  for (const std::string& n : parameterNames(planner)) {
+    const ob::GenericParam& p = *planner.params().getParam(n);
+    const char* type = dynamic_cast<const ob::SpecificParam<bool>*>(&p)          ? "bool"
+                       : dynamic_cast<const ob::SpecificParam<double>*>(&p)      ? "double"
+                       : dynamic_cast<const ob::SpecificParam<std::string>*>(&p) ? "text"
+                                                                                 : "int";
+    out.push_back({n, type, p.getRangeSuggestion(), fresh->params().getParam(n)->getValue(),
+                   p.getValue(), ""});
+  }
+  return out;
 }
 
 }  // namespace fdit::planners

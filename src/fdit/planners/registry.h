@@ -50,4 +50,20 @@ bool attachObserver(ompl::base::Planner& planner, trace::PlannerObserver* observ
 std::vector<std::pair<std::string, std::string>> plannerParameters(
     const ompl::base::Planner& planner);
 
+// A parameter as `fdit plan --list-params` shows it.
+struct ParameterInfo {
+  std::string name;
+  std::string type;          // bool, int, double, enum (text: a type OMPL does not name)
+  std::string range;         // OMPL's range suggestion
+  std::string default_text;  // its value in a planner just made
+  std::string value;         // its value in `planner`
+  std::string description;   // one line; empty for the OMPL baselines' parameters
+};
+
+// Every parameter of `planner` (made by makePlanner(name, si), then perhaps set): ours in the
+// order of their rows, an OMPL baseline's by name.
+std::vector<ParameterInfo> describeParameters(
+    const std::string& name, const ompl::base::Planner& planner,
+    const std::shared_ptr<ompl::base::SpaceInformation>& si);
+
 }  // namespace fdit::planners

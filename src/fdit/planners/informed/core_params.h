@@ -3,13 +3,11 @@
 #include <cstdint>
 #include <limits>
 
+#include "fdit/force/coulomb.h"
+#include "fdit/force/rgg_parameters.h"
 #include "fdit/nn/point_index.h"
 
 namespace fdit::planners {
-
-// [k_constant] k_rgg in k(q) = ceil(eta k_rgg log q): paper: e (1 + 1/n) | ompl: floor(e + e/n),
-// the integer OMPL's EIT* and the authors' code store it in.
-enum class KConstant : std::uint8_t { kPaper, kOmpl };
 
 // The EIT* core's settings (OMPL ParamSet names in brackets). Defaults are the paper's.
 struct CoreParams {
@@ -25,7 +23,9 @@ struct CoreParams {
   // [nn_index] the nearest-neighbour structure: auto (k-d tree up to R^12, else a scan),
   // kdtree, scan, or gnat (OMPL's, as OMPL's EIT* uses; for comparisons).
   nn::Structure nn_index = nn::Structure::kAuto;
-  KConstant k_constant = KConstant::kPaper;  // [k_constant]
+  // [k_constant] k_rgg in k(q) = ceil(eta k_rgg log q): paper: e (1 + 1/n) | ompl: floor(e +
+  // e/n), the integer OMPL's EIT* and the authors' code store it in.
+  force::NearestCountConstant k_constant = force::NearestCountConstant::kPaper;
   // [reverse_when_forward_empty] the reverse search goes on when the forward queue is empty
   // (OMPL >= 2.0's EIT*) | 0: it stops then too (the authors' 1.5.2-era tree).
   bool reverse_when_forward_empty = true;
@@ -43,9 +43,6 @@ enum class BaseMetric : std::uint8_t { kEuclidean, kPlanarArm };
 // short along the force (an ablation: near a wall the force is the wall's push, so `along`
 // reaches into the wall and `across` runs beside it).
 enum class Stretch : std::uint8_t { kAlong, kAcross };
-// [normalise] off | after_pull: unit-length resultant (after the goal pull) | before_pull:
-// the charges' sum to unit length, the unit pull added, unit length again (the authors').
-enum class Normalise : std::uint8_t { kOff, kAfterPull, kBeforePull };
 // [keep] which step's charge set is kept: last (the paper) | best (lowest Phi).
 enum class KeepRule : std::uint8_t { kLast, kBest };
 // [neighbour_set] which samples become neighbours once the metric is chosen: charges, the
@@ -72,11 +69,13 @@ enum class ChargeCount : std::uint8_t { kTotal, kValid };
 // without the starts and goals.
 enum class ChargePool : std::uint8_t { kGraph, kAllDrawn };
 
-// How a vertex's neighbours are found. `knn` is EIT*'s plain (Euclidean) neighbour set;
-// `elliptical` is FDIT*'s force-directed search over valid and invalid samples
-// (docs/design.md, "How the project reads the paper").
+// [neighbours] How a vertex's neighbours are found: knn, EIT*'s plain (Euclidean) neighbour
+// set (the planner `eit`) | elliptical, FDIT*'s force-directed search over valid and invalid
+// samples (`fdit`; docs/design.md, "How the project reads the paper").
+enum class NeighbourSearch : std::uint8_t { kKnn, kElliptical };
+
 struct NeighbourParams {
-  bool elliptical = false;  // [neighbours] knn | elliptical
+  NeighbourSearch search = NeighbourSearch::kKnn;  // [neighbours]
   // [invalid_charges] keep in-collision samples as negative charges (FDIT*); when off the
   // charge set holds only valid samples and Phi is always 0.
   bool invalid_charges = true;
@@ -94,7 +93,9 @@ struct NeighbourParams {
   StopRule stop_rule = StopRule::kThreshold;
   double falloff = -1;     // [falloff] p in 1/r^p; -1: n - 1 (Coulomb in R^n)
   bool goal_pull = false;  // [goal_pull] add a unit pull toward the goal
-  Normalise normalise = Normalise::kOff;
+  // [normalise] off | after_pull: unit-length resultant (after the goal pull) | before_pull:
+  // the charges' sum to unit length, the unit pull added, unit length again (the authors').
+  force::Normalisation normalise = force::Normalisation::kOff;
   bool widen_final_query = false;  // [widen_final_query] final query with k^(log2 n) samples,
                                    // intersected with the plain k-NN of valid samples
   BaseMetric metric = BaseMetric::kEuclidean;
@@ -109,5 +110,13 @@ struct NeighbourParams {
 
 // [variant] which reading of FDIT* the switches above start from.
 enum class Variant : std::uint8_t { kPaper, kReference };
+
+// Everything the planner is set to, typed: what its parameter rows read and write
+// (parameter_table.h) and what C++ callers get and set (ForceInformedTrees::settings()).
+struct Settings {
+  CoreParams core;
+  NeighbourParams neighbours;
+  Variant variant = Variant::kPaper;
+};
 
 }  // namespace fdit::planners

@@ -24,7 +24,7 @@ InformedSearch::InformedSearch(SearchContext& context, const CoreParams& core,
 }
 
 bool InformedSearch::keepsEveryDrawnSample() const {
-  return nbr_.elliptical && nbr_.charge_pool == ChargePool::kAllDrawn;
+  return nbr_.search == NeighbourSearch::kElliptical && nbr_.charge_pool == ChargePool::kAllDrawn;
 }
 
 void InformedSearch::updateNeighbourhood(double measure) {
@@ -33,10 +33,7 @@ void InformedSearch::updateNeighbourhood(double measure) {
   Neighbourhood nh{0, 0, !core_.use_k_nearest};
   // k also where only the elliptical search counts by it (elliptical_k=always).
   if (core_.use_k_nearest || nbr_.elliptical_k == EllipticalCount::kAlways) {
-    nh.k = force::nearestCount(q, n, core_.rewire_factor,
-                               core_.k_constant == KConstant::kOmpl
-                                   ? force::NearestCountConstant::kOmplInteger
-                                   : force::NearestCountConstant::kPaper);
+    nh.k = force::nearestCount(q, n, core_.rewire_factor, core_.k_constant);
   }
   if (nh.by_radius) nh.radius = force::connectionRadius(q, n, core_.rewire_factor, measure);
   finder_.setNeighbourhood(nh);
@@ -171,12 +168,13 @@ const std::vector<VertexId>& InformedSearch::neighbours(VertexId v, bool reverse
   Vertex& vx = graph_.vertex(v);
   // Without reverse_elliptical the reverse search asks the plain query: into a list of its
   // own (per_search), or into the one list, whichever search comes first (shared).
-  const bool plain_reverse = reverse && nbr_.elliptical && !nbr_.reverse_elliptical;
+  const bool plain_reverse =
+      reverse && nbr_.search == NeighbourSearch::kElliptical && !nbr_.reverse_elliptical;
   const bool separate = plain_reverse && nbr_.neighbour_cache == NeighbourCache::kPerSearch;
   std::uint64_t& tag = separate ? vx.reverse_neighbours_tag : vx.neighbours_tag;
   std::vector<VertexId>& cache = separate ? vx.reverse_neighbours : vx.neighbours;
   if (tag != graph_.tag()) {
-    const bool elliptical = nbr_.elliptical && !plain_reverse;
+    const bool elliptical = nbr_.search == NeighbourSearch::kElliptical && !plain_reverse;
     trace::QueryEvent* rec = observer_ ? &query_record_ : nullptr;
     finder_.find(v, elliptical, cache, rec, observer_ && observer_->wantsCharges());
     tag = graph_.tag();
@@ -533,7 +531,7 @@ void InformedSearch::improveApproximation() {
     return;
   }
   const std::size_t n = graph_.dimension();
-  const bool keep_invalid = nbr_.elliptical && nbr_.invalid_charges;
+  const bool keep_invalid = nbr_.search == NeighbourSearch::kElliptical && nbr_.invalid_charges;
   // Draw until the batch has its valid samples; the invalid ones drawn on the way are FDIT*'s
   // charges. A batch interrupted by the clock stays pending for the next call.
   while (pending_valid_count_ < core_.batch_size) {

@@ -141,17 +141,7 @@ void NeighbourFinder::resultant(const double* x, Step& step) {
   force::ForceOptions options;
   options.falloff = falloff_;
   options.goal = params_.goal_pull ? goal_.data() : nullptr;
-  switch (params_.normalise) {
-    case Normalise::kOff:
-      options.normalise = force::Normalisation::kOff;
-      break;
-    case Normalise::kAfterPull:
-      options.normalise = force::Normalisation::kAfterPull;
-      break;
-    case Normalise::kBeforePull:
-      options.normalise = force::Normalisation::kBeforePull;
-      break;
-  }
+  options.normalise = params_.normalise;
   if (base_.kind() != nn::Metric::Kind::kEuclidean) {
     // The falloff in the ball's distance; the vectors stay coordinate differences.
     distances_.resize(m);
