@@ -14,17 +14,31 @@ option(FDIT_BUILD_BENCH "Build the benchmark programs" ON)
 option(FDIT_WERROR "Treat the project's own warnings as errors" OFF)
 option(FDIT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; everything with ASan + UBSan)" OFF)
 option(FDIT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The inspector as a web page (scripts/web.sh configures it with Emscripten): the core stages
+# that read traces and the inspector only: no planner, nothing that starts a process, no Cairo,
+# OSMesa or fontconfig.
+option(FDIT_WEB "Build only the web inspector (Emscripten, scripts/web.sh)" OFF)
+if(FDIT_WEB)
+  set(FDIT_BUILD_TESTS OFF)
+  set(FDIT_BUILD_BENCH OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FditSanitizers)
-include(FditDependencies)
+if(FDIT_WEB)
+  include(FditWebDependencies)
+else()
+  include(FditDependencies)
+endif()
 include(FditWarnings)
 include(FditLibrary)
 
 add_subdirectory(src)   # the core: scene -> plan -> trace -> bench records
 add_subdirectory(viz)   # everything that draws, from traces and records
-add_subdirectory(apps)  # the executables: fdit, fdit-inspect
-include(FditInstall)
+add_subdirectory(apps)  # the executables: fdit, fdit-inspect (the web page: fdit-inspect-web)
+if(NOT FDIT_WEB)
+  include(FditInstall)
+endif()
 if(FDIT_BUILD_TESTS OR FDIT_BUILD_BENCH)
   add_subdirectory(tests/support)  # fixtures the tests and the benchmarks share
 endif()

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
 # --tests: also what only the tests use: pandas for the README's Python example, Chromium for
-# the browser test of the HTML pages (tests/browser), poppler-utils to look at PDF figures,
-# clang for the fuzz targets (libFuzzer; scripts/fuzz.sh).
+# the browser tests of the HTML pages and the web inspector (tests/browser), poppler-utils to
+# look at PDF figures, clang for the fuzz targets (libFuzzer; scripts/fuzz.sh), and what
+# --web installs (the test command builds the web inspector, whose test opens it).
+# --web: Debian's emscripten, for the web inspector (scripts/web.sh).
 # --cluster: also Slurm (slurm-wlm, munge) and GNU parallel, for the tests of the campaign
 # scripts (scripts/slurm/, scripts/parallel/); CI installs them, a workstation rarely needs them
 # (Debian's slurmd and munge packages start their services where systemd runs).
@@ -16,9 +18,10 @@ packages=(
 )
 for option in "$@"; do
   case $option in
-    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang) ;;
+    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang emscripten dpkg-dev) ;;
+    --web) packages+=(emscripten dpkg-dev) ;;
     --cluster) packages+=(slurm-wlm munge parallel) ;;
-    *) echo "usage: $0 [--tests] [--cluster]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--tests] [--web] [--cluster]" >&2; exit 2 ;;
   esac
 done
 missing=()

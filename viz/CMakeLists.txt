@@ -1,5 +1,15 @@
 # The drawing stages, one library each. They read traces, scenes and benchmark records through
 # the core libraries and never plan; nothing in src/ links them.
+if(FDIT_WEB)
+  # The web inspector: the figure and the inspector's UI, nothing that draws to files through
+  # Cairo or OSMesa (cmake/FditWebDependencies.cmake has ImGui).
+  add_subdirectory(fdit/viz/common)
+  add_subdirectory(fdit/viz/slice)
+  add_subdirectory(fdit/viz/replay)
+  add_subdirectory(fdit/viz/render)
+  add_subdirectory(fdit/viz/inspector)
+  return()
+endif()
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # pulls in stb, which it needs
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 

@@ -17,6 +17,7 @@
 #include "fdit/trace/trace_diff.h"
 #include "fdit/trace/trace_index.h"
 #include "fdit/trace/trace_reader.h"
+#include "fdit/trace/trace_verdict.h"
 #include "fdit/trace/trace_writer.h"
 
 namespace fdit::cli {
@@ -199,27 +200,9 @@ void runInfo(const InfoOptions& o) {
 // Exit codes: 0 valid, 1 truncated (valid up to the cut), 2 damaged or inconsistent.
 void runValidate(const std::string& file) {
   TraceReader reader(file);
-  ReplayState state;
-  Record r;
-  std::uint64_t counts[kEventTypeCount] = {};
-  RecordKey key;
-  while (reader.advance(key)) {
-    decodeChecked(reader, state, r);
-    ++counts[static_cast<int>(typeOf(r.event))];
-  }
-  std::ostringstream what;
-  what << state.records() << " records (";
-  for (int t = 1; t < kEventTypeCount; ++t) {
-    what << (t > 1 ? ", " : "") << counts[t] << " " << typeName(static_cast<EventType>(t));
-  }
-  what << ")";
-  if (reader.truncated()) {
-    std::cout << file << ": truncated after byte " << reader.truncatedAt()
-              << (reader.compressed() ? " of the decompressed data" : "") << "; the " << what.str()
-              << " before the cut are valid\n";
-    throw CLI::RuntimeError(1);
-  }
-  std::cout << file << ": valid " << reader.header().schema << ", " << what.str() << "\n";
+  const TraceIndex index = TraceIndex::build(reader);  // decodes and replays every record
+  std::cout << traceVerdict(file, reader, index) << "\n";
+  if (index.truncated()) throw CLI::RuntimeError(1);
 }
 
 struct ConvertOptions {

@@ -5,10 +5,13 @@ fdit_add_test(fdit_test_apps
   SOURCES test_cli.cpp test_bench_cli.cpp test_trace_cli.cpp test_render_cli.cpp
           test_gallery_cli.cpp
           test_render3d_cli.cpp test_inspect_cli.cpp test_hardening_cli.cpp
-          test_browser_pages.cpp
+          test_browser_pages.cpp test_web_inspector.cpp
   LIBS fdit::bench fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
        fdit_test_support_viz nlohmann_json::nlohmann_json)
 add_dependencies(fdit_test_apps fdit)
+# The web inspector scripts/web.sh builds (a build of its own, with Emscripten).
+target_compile_definitions(fdit_test_apps PRIVATE
+  FDIT_WEB_PAGE="${PROJECT_SOURCE_DIR}/build-web/fdit-inspect.html")
 if(TARGET fdit-inspect)
   target_compile_definitions(fdit_test_apps PRIVATE FDIT_INSPECT_BINARY="$<TARGET_FILE:fdit-inspect>")
   add_dependencies(fdit_test_apps fdit-inspect)

@@ -37,6 +37,11 @@ FLAGS = [
 ]
 
 
+# WebGL 2 without a GPU: ANGLE on SwiftShader, Chromium's software renderer (in place of
+# --disable-gpu, which leaves a page no WebGL).
+WEBGL_FLAGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
+
+
 def find_chromium():
     """The browser to run: $FDIT_CHROMIUM (None if that is not a program), else chromium
     (Debian) or a Chrome on PATH."""
@@ -55,8 +60,11 @@ class ProtocolError(RuntimeError):
 
 
 class Browser:
-    def __init__(self, executable, timeout=30.0):
+    def __init__(self, executable, timeout=30.0, webgl=False):
         self.timeout = timeout
+        flags = [f for f in FLAGS if not (webgl and f == "--disable-gpu")]
+        if webgl:
+            flags += WEBGL_FLAGS
         self.profile = tempfile.mkdtemp(prefix="fdit-chromium-")
         to_child_r, self._to_child = os.pipe()
         self._from_child, from_child_w = os.pipe()
@@ -69,7 +77,7 @@ class Browser:
 
         self.log = open(os.path.join(self.profile, "chromium.log"), "wb")
         self.process = subprocess.Popen(
-            [executable, *FLAGS, "--user-data-dir=" + self.profile, "about:blank"],
+            [executable, *flags, "--user-data-dir=" + self.profile, "about:blank"],
             stdin=subprocess.DEVNULL, stdout=self.log, stderr=self.log,
             preexec_fn=wire, pass_fds=(3, 4))  # kept when the others are closed
         os.close(to_child_r)

@@ -132,12 +132,12 @@ double YamlAccess::nonNegative(const YAML::Node& node, const std::string& what) 
   return v;
 }
 
-long YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
+std::int64_t YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, "expected an integer for " + what + ", got " + describe(node));
   const std::string& s = node.Scalar();
   char* end = nullptr;
   errno = 0;
-  const long v = std::strtol(s.c_str(), &end, 10);
+  const long long v = std::strtoll(s.c_str(), &end, 10);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
     fail(node, "expected an integer for " + what + ", got " + describe(node));
   }

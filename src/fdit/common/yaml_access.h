@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
+
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -35,7 +37,8 @@ class YamlAccess {
   double number(const YAML::Node& node, const std::string& what) const;
   double positive(const YAML::Node& node, const std::string& what) const;
   double nonNegative(const YAML::Node& node, const std::string& what) const;
-  long integer(const YAML::Node& node, const std::string& what) const;
+  // 64 bits on every target (a long has 32 in WebAssembly).
+  std::int64_t integer(const YAML::Node& node, const std::string& what) const;
   std::string text(const YAML::Node& node, const std::string& what) const;
   bool boolean(const YAML::Node& node, const std::string& what) const;
   // A sequence of numbers; `length` 0 accepts any non-empty length.

@@ -59,8 +59,8 @@ class SceneParser {
     if (root["name"]) s.name = y_.text(root["name"], "name");
     if (root["description"]) s.description = y_.text(root["description"], "description");
     const YAML::Node dim = y_.require(root, "dimension", "the scene");
-    const long n = y_.integer(dim, "dimension");
-    if (n < 1 || n > static_cast<long>(kMaxDimension)) {
+    const std::int64_t n = y_.integer(dim, "dimension");
+    if (n < 1 || n > static_cast<std::int64_t>(kMaxDimension)) {
       y_.fail(dim, "expected a dimension from 1 to " + std::to_string(kMaxDimension) +
                        " (the planners' nearest-neighbour index holds at most " +
                        std::to_string(kMaxDimension) + " coordinates)");
@@ -201,8 +201,8 @@ class SceneParser {
     box.lower = s.lower;
     box.upper = s.upper;
     for (const auto& kv : span) {
-      const long axis = y_.integer(kv.first, what + " span axis");
-      if (axis < 0 || axis >= static_cast<long>(s.dimension)) {
+      const std::int64_t axis = y_.integer(kv.first, what + " span axis");
+      if (axis < 0 || axis >= static_cast<std::int64_t>(s.dimension)) {
         y_.fail(kv.first, what + ": axis " + std::to_string(axis) + " is outside 0.." +
                               std::to_string(s.dimension - 1));
       }
@@ -260,7 +260,7 @@ class SceneParser {
     p.dimension = s.dimension;
     if (g["count"]) {
       // Checked before it is narrowed, so 2^32 + 5 is not 5; at most the scene's box limit.
-      const long count = y_.integer(g["count"], "count");
+      const std::int64_t count = y_.integer(g["count"], "count");
       const auto max_boxes = limitValue(Limit::kSceneBoxes);
       if (count < 0 || static_cast<std::uint64_t>(count) > max_boxes) {
         y_.fail(g["count"], "expected a count from 0 to " + std::to_string(max_boxes) + ", " +
@@ -276,16 +276,16 @@ class SceneParser {
       p.min_side = side[0];
       p.max_side = side[1];
     }
-    long base_seed = 1;
+    std::int64_t base_seed = 1;
     if (g["seed"]) {
       base_seed = y_.integer(g["seed"], "seed");
-      if (base_seed < 0 || base_seed > 4294967295L) {
+      if (base_seed < 0 || base_seed > 4294967295LL) {
         y_.fail(g["seed"], "expected a seed from 0 to 4294967295");
       }
     }
     int instances = 1;
     if (g["instances"]) {
-      const long n = y_.integer(g["instances"], "instances");
+      const std::int64_t n = y_.integer(g["instances"], "instances");
       if (n < 1 || n > 1000000) y_.fail(g["instances"], "expected 1 to 1000000 instances");
       instances = static_cast<int>(n);
     }

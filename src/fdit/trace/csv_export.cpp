@@ -8,6 +8,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "fdit/common/number_chars.h"
 #include "fdit/common/output_file.h"
 #include "fdit/trace/trace_reader.h"
 
@@ -32,8 +33,7 @@ class Table {
       buf_ += "nan";
     } else {
       char digits[32];
-      const auto r = std::to_chars(digits, digits + sizeof digits, v);
-      buf_.append(digits, r.ptr);
+      buf_.append(digits, shortestChars(digits, digits + sizeof digits, v));
     }
     return *this;
   }

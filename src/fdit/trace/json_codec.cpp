@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fdit/common/json_parse.h"
+#include "fdit/common/number_chars.h"
 #include "fdit/trace/schema.h"
 
 namespace fdit::trace {
@@ -149,8 +150,7 @@ class JsonEmitter {
       out_ += "-0.0";  // "-0" would read back as the integer 0
     } else {
       char buf[32];
-      const auto r = std::to_chars(buf, buf + sizeof buf, x);
-      out_.append(buf, r.ptr);
+      out_.append(buf, shortestChars(buf, buf + sizeof buf, x));
     }
   }
   template <class T>

@@ -76,7 +76,6 @@ class TraceReader {
   std::uint64_t buf_offset_ = 0;
   std::size_t pos_ = 0;   // first byte not yet framed
   std::size_t scan_ = 0;  // JSON: bytes from pos_ already searched for '\n'
-  bool eof_ = false;
 
   std::string_view record_;  // the record advance() found (JSON: without '\n')
   std::uint64_t record_offset_ = 0;

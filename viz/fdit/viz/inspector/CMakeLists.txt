@@ -3,14 +3,24 @@
 # in a window with GLFW (apps/fdit-inspect, a program of its own because it links libGL, which
 # must stay out of an OSMesa process).
 
-# The UI, its Canvas backend and the state it changes: no GL.
-fdit_add_library(viz_inspector FOLDER fdit/viz/inspector
-  SOURCES imgui_canvas.cpp inspect_options.cpp inspector_context.cpp inspector_fonts.cpp
-          inspector_session.cpp inspector_state.cpp inspector_ui.cpp polygon_fill.cpp
-          trace_navigator.cpp ui_dimension_panel.cpp ui_query_panel.cpp ui_run_panel.cpp
-          ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view_panel.cpp
+# The UI, its Canvas backend and the state it changes: no GL. Its fonts are found through
+# fontconfig, or in the web page, where they are embedded.
+set(sources
+  imgui_canvas.cpp inspect_options.cpp inspector_context.cpp inspector_fonts.cpp
+  inspector_link.cpp inspector_session.cpp inspector_state.cpp inspector_ui.cpp polygon_fill.cpp
+  trace_navigator.cpp ui_dimension_panel.cpp ui_query_panel.cpp ui_run_panel.cpp
+  ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view_panel.cpp)
+if(FDIT_WEB)
+  list(APPEND sources font_files_embedded.cpp)
+else()
+  list(APPEND sources font_files_fontconfig.cpp)
+endif()
+fdit_add_library(viz_inspector FOLDER fdit/viz/inspector SOURCES ${sources}
   PUBLIC fdit::viz_common fdit::viz_render fdit::viz_replay fdit::viz_slice PkgConfig::IMGUI
-  PRIVATE fdit::common fdit::process PkgConfig::FONTCONFIG)
+  PRIVATE fdit::common fdit::process $<$<NOT:$<BOOL:${FDIT_WEB}>>:PkgConfig::FONTCONFIG>)
+if(FDIT_WEB)
+  return()  # the page is its own front end (apps/fdit-inspect-web)
+endif()
 
 # Offscreen: OSMesa and our own GL 3 renderer, nothing that asks for libGL. A library of its
 # own so that the window program never links it.

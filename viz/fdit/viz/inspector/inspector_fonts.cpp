@@ -1,6 +1,5 @@
 #include "fdit/viz/inspector/inspector_fonts.h"
 
-#include <fontconfig/fontconfig.h>
 #include <imgui.h>
 #include <stb_truetype.h>
 
@@ -8,6 +7,8 @@
 #include <iterator>
 #include <optional>
 #include <vector>
+
+#include "fdit/viz/inspector/font_files.h"
 
 namespace fdit::viz {
 namespace {
@@ -28,29 +29,6 @@ const ImWchar kGlyphs[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x1D62, 0x1D62, 0x201
 constexpr float kRegularSizes[] = {13, 18, 25, 34};
 constexpr float kBoldSizes[] = {13, 18, 25};
 constexpr float kItalicSizes[] = {18, 25};
-
-// The file of the face fontconfig picks for `pattern` if it is the DejaVu family asked for.
-std::optional<std::string> dejaVuFile(const char* pattern) {
-  FcPattern* asked = FcNameParse(reinterpret_cast<const FcChar8*>(pattern));
-  if (asked == nullptr) return std::nullopt;
-  FcConfigSubstitute(nullptr, asked, FcMatchPattern);
-  FcDefaultSubstitute(asked);
-  FcResult result = FcResultNoMatch;
-  FcPattern* found = FcFontMatch(nullptr, asked, &result);
-  FcPatternDestroy(asked);
-  if (found == nullptr) return std::nullopt;
-  std::optional<std::string> file;
-  FcChar8* family = nullptr;
-  FcChar8* path = nullptr;
-  // fontconfig always answers with something; only DejaVu has every glyph above.
-  if (FcPatternGetString(found, FC_FAMILY, 0, &family) == FcResultMatch &&
-      FcPatternGetString(found, FC_FILE, 0, &path) == FcResultMatch &&
-      std::string(reinterpret_cast<const char*>(family)).rfind("DejaVu", 0) == 0) {
-    file = reinterpret_cast<const char*>(path);
-  }
-  FcPatternDestroy(found);
-  return file;
-}
 
 // (ascent - descent) / em of the font in `file`, from its own tables; 1 if it cannot be read.
 double linePerEm(const std::string& file) {
@@ -88,11 +66,11 @@ ImFont* InspectorFonts::figureFont(double size, bool bold_face, bool italic_face
 
 InspectorFonts loadInspectorFonts(ImFontAtlas& atlas, float ui_size) {
   InspectorFonts fonts;
-  FcInit();
-  const auto sans = dejaVuFile("DejaVu Sans");
-  const auto sans_bold = dejaVuFile("DejaVu Sans:bold");
-  const auto sans_italic = dejaVuFile("DejaVu Sans:oblique");
-  const auto mono = dejaVuFile("DejaVu Sans Mono");
+  const DejaVuFiles files = findDejaVuFiles();
+  const auto& sans = files.sans;
+  const auto& sans_bold = files.bold;
+  const auto& sans_italic = files.oblique;
+  const auto& mono = files.mono;
   if (!sans) {
     fonts.warning =
         "DejaVu Sans was not found (Debian: fonts-dejavu-core); using ImGui's own font, "

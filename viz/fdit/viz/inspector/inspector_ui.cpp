@@ -104,6 +104,7 @@ InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& sta
   drawDimensionPanel(ui);
   drawViewPanel(ui, layout.view);
   ImGui::End();
+  copy_button_ = ui.copy_button;
 
   adopt(next);
   return layout;

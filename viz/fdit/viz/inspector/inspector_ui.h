@@ -31,10 +31,15 @@ class InspectorUi {
   // trace cannot make leaves it as it was and says why in the timeline). Returns the layout.
   InspectorLayout draw(InspectorSession& session, InspectorState& state);
 
+  // Where the last frame drew the "copy" button of the `fdit render` line (ImGui's units;
+  // empty when hidden): for a front end's tests, which press it as a user would.
+  const Rect& copyButton() const { return copy_button_; }
+
  private:
   const InspectorFonts& fonts_;
   std::string status_;  // the last refusal or note, shown in the timeline
   int pick_rule_ = 0;   // the timeline's choice of --pick rule
+  Rect copy_button_;
 };
 
 }  // namespace fdit::viz

@@ -25,6 +25,8 @@ struct UiFrame {
   // Its figure as the view laid it out (nullptr until the view is drawn, or when it could
   // not be): which axes the slice shows when the state leaves them to the figure.
   const SliceFigure* figure = nullptr;
+  // Where the view panel's "copy" button was drawn (empty when the panel is closed).
+  Rect copy_button{};
 };
 
 // ui_slice_view.cpp: the figure on the page `page` (screen units), a pointer read-out and the

@@ -84,6 +84,8 @@ void drawRenderLine(UiFrame& ui, const Rect& page) {
   ImGui::PopTextWrapPos();
   ImGui::PopFont();
   if (ImGui::SmallButton("copy")) ImGui::SetClipboardText(line.c_str());
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  ui.copy_button = {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fdit/common/number_chars.h"
 #include "fdit/common/value_text.h"
 
 namespace fdit::viz {
@@ -63,12 +64,11 @@ namespace {
 
 double parseNumber(const std::string& text, const std::string& what) {
   const std::string t = trimmed(text);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value)) {
+  const std::optional<double> value = parseDouble(t);
+  if (!value || !std::isfinite(*value)) {
     throw std::invalid_argument("expected a number for " + what + ", got " + quotedInput(text));
   }
-  return value;
+  return *value;
 }
 
 std::size_t parseIndex(const std::string& text, const char* what = "an axis index") {
@@ -229,8 +229,9 @@ const char* offSlabName(OffSlab off_slab) {
 
 std::string formatNumber(double value) {
   char text[32];
-  const auto [end, ec] = std::to_chars(text, text + sizeof text, value);
-  return ec == std::errc() ? std::string(text, end) : std::to_string(value);
+  const char* end = std::isfinite(value) ? shortestChars(text, text + sizeof text, value) : nullptr;
+  return end != nullptr ? std::string(text, static_cast<std::size_t>(end - text))
+                        : std::to_string(value);
 }
 
 std::string formatNumbers(const std::vector<double>& values) {

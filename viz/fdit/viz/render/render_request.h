@@ -57,6 +57,10 @@ struct RenderResult {
 
 class TraceFrames;
 
+// UsageError, in the command line's words, unless the figure's axes and slice point fit a run
+// of dimension `n`.
+void checkFits(const FigureOptions& options, std::size_t n);
+
 // The frame the request names: its query found by the pick rule when it has one, the step
 // the chosen one when none is given, the title set. Errors as renderTrace's.
 SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& request);

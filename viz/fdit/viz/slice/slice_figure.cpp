@@ -1,6 +1,5 @@
 #include "fdit/viz/slice/slice_figure.h"
 
-#include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/figure_drawing.h"
 #include "fdit/viz/slice/figure_plan.h"
 #include "fdit/viz/slice/svg_canvas.h"
@@ -92,17 +91,6 @@ void SliceFigure::drawLegend(Canvas& canvas, const Rect& block) const {
 void writeSliceSvg(const SliceFrame& frame, const FigureOptions& options, const std::string& path) {
   const SliceFigure figure(frame, options);
   writeSvgFile(path, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
-}
-
-void writeSlicePng(const SliceFrame& frame, const FigureOptions& options, const std::string& path,
-                   double dpi) {
-  const SliceFigure figure(frame, options);
-  writePngFile(path, figure.page(), dpi, [&figure](Canvas& c) { figure.draw(c); });
-}
-
-void writeSlicePdf(const SliceFrame& frame, const FigureOptions& options, const std::string& path) {
-  const SliceFigure figure(frame, options);
-  writePdfFile(path, figure.page(), [&figure](Canvas& c) { figure.draw(c); });
 }
 
 }  // namespace fdit::viz

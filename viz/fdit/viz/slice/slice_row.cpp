@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/offset_canvas.h"
 #include "fdit/viz/slice/svg_canvas.h"
 
@@ -68,18 +67,6 @@ void writeSliceRowSvg(const std::vector<SliceFrame>& frames, const FigureOptions
                       const std::string& path) {
   const SliceRow row(frames, options);
   writeSvgFile(path, row.page(), [&row](Canvas& c) { row.draw(c); });
-}
-
-void writeSliceRowPng(const std::vector<SliceFrame>& frames, const FigureOptions& options,
-                      const std::string& path, double dpi) {
-  const SliceRow row(frames, options);
-  writePngFile(path, row.page(), dpi, [&row](Canvas& c) { row.draw(c); });
-}
-
-void writeSliceRowPdf(const std::vector<SliceFrame>& frames, const FigureOptions& options,
-                      const std::string& path) {
-  const SliceRow row(frames, options);
-  writePdfFile(path, row.page(), [&row](Canvas& c) { row.draw(c); });
 }
 
 }  // namespace fdit::viz

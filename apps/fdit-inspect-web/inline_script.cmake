@@ -1,0 +1,16 @@
+# cmake -DSHELL=shell.html -DSCRIPT=program.js -DOUT=page.html -P inline_script.cmake
+# The page: the shell with the program's script in place of its marker comment.
+file(READ ${SHELL} shell)
+file(READ ${SCRIPT} script)
+string(FIND "${script}" "</script" closing)
+if(NOT closing EQUAL -1)
+  message(FATAL_ERROR "${SCRIPT} holds '</script', which would end its inline <script> early")
+endif()
+set(marker "<!--fdit-inspect-web.js-->")
+string(FIND "${shell}" "${marker}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "${SHELL} has no ${marker}")
+endif()
+string(REPLACE "${marker}" "<script>\n${script}\n</script>" page "${shell}")
+file(WRITE ${OUT}.part "${page}")
+file(RENAME ${OUT}.part ${OUT})
