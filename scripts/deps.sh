@@ -4,7 +4,8 @@
 # the browser tests of the HTML pages and the web inspector (tests/browser), poppler-utils to
 # look at PDF figures, clang for the fuzz targets (libFuzzer; scripts/fuzz.sh), and what
 # --web installs (the test command builds the web inspector, whose test opens it).
-# --web: Debian's emscripten, for the web inspector (scripts/web.sh).
+# --web: Debian's emscripten and fonttools (to cut the embedded fonts), for the web inspector
+# (scripts/web.sh).
 # --cluster: also Slurm (slurm-wlm, munge) and GNU parallel, for the tests of the campaign
 # scripts (scripts/slurm/, scripts/parallel/); CI installs them, a workstation rarely needs them
 # (Debian's slurmd and munge packages start their services where systemd runs).
@@ -18,8 +19,8 @@ packages=(
 )
 for option in "$@"; do
   case $option in
-    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang emscripten dpkg-dev) ;;
-    --web) packages+=(emscripten dpkg-dev) ;;
+    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang emscripten dpkg-dev fonttools) ;;
+    --web) packages+=(emscripten dpkg-dev fonttools) ;;
     --cluster) packages+=(slurm-wlm munge parallel) ;;
     *) echo "usage: $0 [--tests] [--web] [--cluster]" >&2; exit 2 ;;
   esac

@@ -21,9 +21,10 @@
 #include "web_page.h"
 
 namespace fdit::viz::web {
-namespace {
 
 GLFWwindow* window = nullptr;
+
+namespace {
 
 // ImGui 1.86 keeps a key as down or up, read once a frame: a press and its release that
 // arrive between two frames (a quick tap, a test's key press) would never show. Key events
@@ -56,10 +57,6 @@ void onChar(GLFWwindow* w, unsigned int c) {
 }
 void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
-  page().wake();
-}
-void onScroll(GLFWwindow* w, double dx, double dy) {
-  ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
   page().wake();
 }
 void onCursor(GLFWwindow*, double, double) {
@@ -111,6 +108,12 @@ void frame() {
                static_cast<float>(kPanelBackground.b), 1);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  // The font atlas is on the GPU after the first frame; its pixels (megabytes at the sizes
+  // the figure uses) need not stay in the page's memory too.
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.Fonts->TexPixelsAlpha8 != nullptr || io.Fonts->TexPixelsRGBA32 != nullptr) {
+    io.Fonts->ClearTexData();
+  }
   p.endFrame();
 }
 
@@ -120,6 +123,14 @@ void frame() {
 // The page's script: the canvas changed size (the line above it came or went).
 extern "C" EMSCRIPTEN_KEEPALIVE void fdit_resized() {
   fdit::viz::web::fitCanvas();
+}
+
+// The page's script: the wheel turned, in steps up and right (positive), as native GLFW
+// counts them. (Emscripten 3.1.6's GLFW hands on the browser's pixels, downwards, which
+// scrolls the wrong way and a hundred times too far; the page takes the wheel itself.)
+extern "C" EMSCRIPTEN_KEEPALIVE void fdit_wheel(double right, double up) {
+  ImGui_ImplGlfw_ScrollCallback(fdit::viz::web::window, right, up);
+  fdit::viz::web::page().wake();
 }
 
 int main() {
@@ -144,7 +155,6 @@ int main() {
   glfwSetKeyCallback(window, onKey);
   glfwSetCharCallback(window, onChar);
   glfwSetMouseButtonCallback(window, onMouseButton);
-  glfwSetScrollCallback(window, onScroll);
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetCursorEnterCallback(window, onEnter);
   glfwSetWindowFocusCallback(window, onFocus);

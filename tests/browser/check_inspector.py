@@ -143,6 +143,17 @@ def check_main_page(browser, args, check, width, height):
     browser.call("Browser.grantPermissions",
                  {"permissions": ["clipboardReadWrite", "clipboardSanitizedWrite"]})
     state = page.eval("fditInspector.state()")
+    for _ in range(12):  # the panels scroll: the wheel over them, as a user would
+        x, y, w, h = state["copy_button"]
+        if w > 0 and 0 <= y and y + h <= height:
+            break
+        page.call("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": width - 100,
+                                               "y": 60})
+        time.sleep(0.05)
+        page.call("Input.dispatchMouseEvent", {"type": "mouseWheel", "x": width - 100,
+                                               "y": 60, "deltaX": 0, "deltaY": 200})
+        time.sleep(0.15)
+        state = page.eval("fditInspector.state()")
     x, y, w, h = state["copy_button"]
     if check.expect(w > 0 and 0 <= y and y + h <= height, "the copy button is on screen: %s"
                     % state["copy_button"]):
