@@ -5,7 +5,8 @@
 // opens its moment, which looks as `fdit inspect --screenshot` draws it; copy puts the
 // `fdit render` line on the clipboard; every encoding opens through the file picker, a file
 // past the page's limit is refused unread; a cut and a damaged trace show the line that
-// `fdit trace validate` prints. Skipped where the page or Chromium is missing, except in CI
+// `fdit trace validate` prints; a robot trace's view, the 3D picture beside the slice, looks as
+// the screenshot's. Skipped where the page or Chromium is missing, except in CI
 // (scripts/test.sh builds the page; scripts/deps.sh --tests installs emscripten and chromium).
 
 #include <gtest/gtest.h>
@@ -71,6 +72,23 @@ TEST(WebInspector, OpensItsTraceMovesLinksMatchesTheScreenshotAndShowsValidateLi
                                       " --size 1280x800 --screenshot reference.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
+  // A robot trace: its view shows the query step in 3D beside the slice.
+  r = runCommand(in_dir + fditCommand("plan --scene " + std::string(FDIT_SOURCE_DIR) +
+                                      "/scenes/darko-shelf.yaml --planner fdit --seed 4 "
+                                      "--batches 2 --trace darko.fdtrace.zst"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::uint64_t robot_query = 0;
+  {
+    viz::TraceFrames frames(dir + "/darko.fdtrace.zst");
+    const auto picked = viz::pickQuery(frames.trace(), viz::PickRule::kMostSteps);
+    ASSERT_TRUE(picked);
+    robot_query = *picked;
+  }
+  r = runCommand(in_dir +
+                 fditCommand("inspect darko.fdtrace.zst --query " + std::to_string(robot_query) +
+                             " --size 1280x800 --screenshot darko-reference.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
   // Every encoding, for the file picker.
   std::vector<std::string> traces;
   for (const char* name : {"every.jsonl", "every.jsonl.zst", "every.fdtrace"}) {
@@ -107,7 +125,8 @@ TEST(WebInspector, OpensItsTraceMovesLinksMatchesTheScreenshotAndShowsValidateLi
 
   const std::string web =
       "bash " + quoted(std::string(FDIT_SOURCE_DIR) + "/scripts/web.sh") + " --embed ";
-  for (const char* name : {"corridor.fdtrace.zst", "cut.fdtrace", "damaged.fdtrace"}) {
+  for (const char* name :
+       {"corridor.fdtrace.zst", "cut.fdtrace", "damaged.fdtrace", "darko.fdtrace.zst"}) {
     const std::string html = fs::path(name).stem().stem().string() + ".html";
     r = runCommand(web + quoted(dir + "/" + name) + " " + quoted(dir + "/" + html));
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -119,7 +138,9 @@ TEST(WebInspector, OpensItsTraceMovesLinksMatchesTheScreenshotAndShowsValidateLi
       " --reference " + quoted(dir + "/reference.png") + " --cut " + quoted(dir + "/cut.html") +
       " --cut-message " + quoted(cut_line) + " --damaged " + quoted(dir + "/damaged.html") +
       " --damaged-message " + quoted(damaged_line) + " --oversized " +
-      quoted(dir + "/big.fdtrace") + " --traces";
+      quoted(dir + "/big.fdtrace") + " --match " + quoted(dir + "/darko.html") +
+      " query=" + std::to_string(robot_query) + " " + quoted(dir + "/darko-reference.png") +
+      " --traces";
   for (const std::string& t : traces) command += " " + quoted(t);
   if (const char* shots = std::getenv("FDIT_TEST_OUTPUT_DIR")) {
     command += " --screenshots " + quoted(std::string(shots) + "/web");
@@ -132,6 +153,23 @@ TEST(WebInspector, OpensItsTraceMovesLinksMatchesTheScreenshotAndShowsValidateLi
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(" 0 failed"), std::string::npos) << r.output;
   fs::remove(dir + "/big.fdtrace");
+
+  // The checker can fail: the picture of another step is not the moment's, a line that is not
+  // validate's is not taken for it.
+  r = runCommand(in_dir +
+                 fditCommand("inspect corridor.fdtrace.zst --query " + std::to_string(query) +
+                             " --step " + std::to_string(step == 0 ? 1 : 0) +
+                             " --size 1280x800 --screenshot other-step.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = runCommand("python3 " +
+                 quoted(std::string(FDIT_SOURCE_DIR) + "/tests/browser/check_inspector.py") +
+                 " --page " + quoted(dir + "/corridor.html") + " --moment " + quoted(moment) +
+                 " --reference " + quoted(dir + "/other-step.png") + " --cut " +
+                 quoted(dir + "/cut.html") + " --cut-message 'cut.fdtrace: valid'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL: the picture matches"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FAIL: the cut trace shows validate's line"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace

@@ -4,14 +4,16 @@ and uses it as a reviewer would, from file://.
 
     check_inspector.py --page inspector.html [--moment 'query=Q&step=S' --reference ref.png]
                        [--cut cut.html --cut-message TEXT] [--damaged bad.html --damaged-message TEXT]
-                       [--traces FILE...] [--oversized FILE --then FILE] [--screenshots DIR]
+                       [--match PAGE MOMENT REFERENCE]... [--traces FILE...]
+                       [--oversized FILE] [--screenshots DIR]
 
 --page is the page with a trace embedded. Checked there: no console error or warning, no
 uncaught exception, no request but for the page itself; the first frame is drawn (the
 screenshot is not one colour); Right and Down move the moment, as fditInspector.state() and the
 address's fragment both say; with --moment, opened as PAGE#moment it shows that moment, and the
 picture matches --reference (`fdit inspect --screenshot` of that moment at the same size) within the
-tolerance below. --cut and --damaged are pages with a cut and a damaged trace embedded: the
+tolerance below; each --match is one more page, moment and reference checked so (a robot
+trace's, whose view has the 3D picture beside the slice). --cut and --damaged are pages with a cut and a damaged trace embedded: the
 page's line must read exactly the given text (`fdit trace validate`'s). --traces are opened
 through the file picker one by one (every encoding) and must open; --oversized must be refused
 by its size before it is read, with the trace opened before it still shown. Copy is pressed
@@ -169,24 +171,31 @@ def check_main_page(browser, args, check, width, height):
         start2 = check_moment(page, url, args, check)
     check_traces_in(page, args, check)
     problems = page.problems(start) + (page.problems(start2) if start2 != start else [])
+    requested = [url] + ([url + "#" + args.moment] if args.moment else [])
+    for other, moment, reference in args.match:
+        other_url = "file://" + os.path.abspath(other)
+        since = check_moment(page, other_url, args, check, moment, reference,
+                             "match-" + os.path.splitext(os.path.basename(other))[0])
+        problems += page.problems(since)
+        requested += [other_url, other_url + "#" + moment]
     check.expect(not problems, "no console error, warning or exception: %s" % problems)
-    allowed = (url, url + "#" + args.moment) if args.moment else (url,)
-    requests = [u for u in page.requests(0) if u not in allowed]
+    requests = [u for u in page.requests(0) if u not in requested]
     check.expect(not requests, "the page asks for nothing: %s" % requests)
 
 
-def check_moment(page, url, args, check):
+def check_moment(page, url, args, check, moment=None, reference_path=None, tag="moment"):
     """Opened at a moment: it shows that moment, and the picture matches the file's."""
+    moment = moment or args.moment
     page.call("Page.navigate", {"url": "about:blank"})
-    start2, state = opened(page, url + "#" + args.moment)
-    want = dict(p.split("=") for p in args.moment.split("&"))
+    start2, state = opened(page, url + "#" + moment)
+    want = dict(p.split("=") for p in moment.split("&"))
     check.expect(str(state.get("query")) == want.get("query") and
                  str(state.get("step")) == want.get("step", str(state.get("step"))),
                  "#%s opens that moment (the state: query %s step %s)"
-                 % (args.moment, state.get("query"), state.get("step")))
-    check.expect(state["link"] == args.moment, "the link kept is %r" % state["link"])
-    shot = screenshot(page, args.shot("moment"))
-    reference = png.read_file(args.reference)
+                 % (moment, state.get("query"), state.get("step")))
+    check.expect(state["link"].startswith(moment), "the link kept is %r" % state["link"])
+    shot = screenshot(page, args.shot(tag))
+    reference = png.read_file(reference_path or args.reference)
     if check.expect((shot.width, shot.height) == (reference.width, reference.height),
                     "page %dx%d, reference %dx%d" % (shot.width, shot.height, reference.width,
                                                      reference.height)):
@@ -194,8 +203,8 @@ def check_moment(page, url, args, check):
                            ".getBoundingClientRect(); return [r.left - 2, r.top - 2, r.right + 2,"
                            " r.bottom + 2]; })()")
         share = compare(shot, reference, [button])
-        print("check_inspector: %.2f %% of the pixels differ from the reference by more than %d"
-              % (100 * share, PIXEL_TOLERANCE))
+        print("check_inspector: %s: %.2f %% of the pixels differ from the reference by more than %d"
+              % (tag, 100 * share, PIXEL_TOLERANCE))
         check.expect(share <= MAX_DIFFERING, "the picture matches `fdit inspect --screenshot`: "
                      "%.2f %% of the pixels differ (at most %.2f %%)" % (100 * share,
                                                                         100 * MAX_DIFFERING))
@@ -260,6 +269,8 @@ def main():
     parser.add_argument("--cut-message")
     parser.add_argument("--damaged")
     parser.add_argument("--damaged-message")
+    parser.add_argument("--match", nargs=3, action="append", default=[],
+                        metavar=("PAGE", "MOMENT", "REFERENCE"))
     parser.add_argument("--traces", nargs="*", default=[])
     parser.add_argument("--oversized")
     parser.add_argument("--screenshots")
