@@ -22,6 +22,10 @@ if(FDIT_WEB)
   set(FDIT_BUILD_TESTS OFF)
   set(FDIT_BUILD_BENCH OFF)
 endif()
+# OFF: the core alone — planners, trace files, scenes, bench and the fdit commands that draw
+# nothing (plan, scene, trace, bench without --plots), with none of Cairo, OSMesa, Dear ImGui,
+# fontconfig or GLFW.
+option(FDIT_VIZ "Build the drawing stages and fdit-draw (render, render3d, inspect, gallery)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FditSanitizers)
@@ -34,8 +38,10 @@ include(FditWarnings)
 include(FditLibrary)
 
 add_subdirectory(src)   # the core: scene -> plan -> trace -> bench records
-add_subdirectory(viz)   # everything that draws, from traces and records
-add_subdirectory(apps)  # the executables: fdit, fdit-inspect (the web page: fdit-inspect-web)
+if(FDIT_VIZ OR FDIT_WEB)
+  add_subdirectory(viz)  # everything that draws, from traces and records
+endif()
+add_subdirectory(apps)  # the executables: fdit, fdit-draw, fdit-inspect (the web page: fdit-inspect-web)
 if(NOT FDIT_WEB)
   include(FditInstall)
 endif()

@@ -10,8 +10,8 @@ endif()
 add_subdirectory(fdit/validity)  # the StateChecker seam, box worlds, motion checks
 add_subdirectory(fdit/robot)     # URDF model, forward kinematics, FCL collision checks
 add_subdirectory(fdit/scene)     # scene files: model, generators, reading, writing, checkers
-add_subdirectory(fdit/trace)     # the trace: records, observer seam, encodings, reader, diff
-if(NOT FDIT_WEB)
+add_subdirectory(fdit/trace)     # trace records (records/: types, observer seam, schema); trace files
+if(NOT FDIT_WEB)  # (the web page reads traces; it never plans)
   add_subdirectory(fdit/planners)  # the EIT*-style core, FDIT*, OMPL baselines, registry
   add_subdirectory(fdit/run)     # one planning run: scene -> OMPL problem -> planner -> result
   add_subdirectory(fdit/bench)   # benchmark records, medians, intervals, tables

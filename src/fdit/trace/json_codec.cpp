@@ -7,7 +7,7 @@
 
 #include "fdit/common/json_parse.h"
 #include "fdit/common/number_chars.h"
-#include "fdit/trace/schema.h"
+#include "fdit/trace/records/schema.h"
 
 namespace fdit::trace {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fdit/trace/events.h"
+#include "fdit/trace/records/events.h"
 #include "fdit/viz/slice/canvas.h"
 #include "fdit/viz/slice/slice_geometry.h"
 
