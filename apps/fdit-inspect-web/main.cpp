@@ -95,12 +95,14 @@ void frame() {
   Page& p = page();
   if (!p.wantsFrame() && keys.empty()) return;
   p.beginFrame();
+  const double start = emscripten_get_now();
   feedKeys();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   p.draw();
   ImGui::Render();
+  const double built = emscripten_get_now();
   int w = 0, h = 0;
   glfwGetFramebufferSize(window, &w, &h);
   glViewport(0, 0, w, h);
@@ -114,7 +116,7 @@ void frame() {
   if (io.Fonts->TexPixelsAlpha8 != nullptr || io.Fonts->TexPixelsRGBA32 != nullptr) {
     io.Fonts->ClearTexData();
   }
-  p.endFrame();
+  p.endFrame(built - start, emscripten_get_now() - built);
 }
 
 }  // namespace

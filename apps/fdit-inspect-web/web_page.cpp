@@ -20,7 +20,8 @@ EM_JS(void, js_copy, (const char* text), { Module.fdit.copy(UTF8ToString(text));
 EM_JS(void, js_say, (const char* text, const char* kind),
       { Module.fdit.say(UTF8ToString(text), UTF8ToString(kind)); });
 EM_JS(void, js_moved, (const char* link, double at), { Module.fdit.moved(UTF8ToString(link), at); });
-EM_JS(void, js_drawn, (double frames, double at), { Module.fdit.drawn(frames, at); });
+EM_JS(void, js_drawn, (double frames, double at, double ui_ms, double gl_ms),
+      { Module.fdit.drawn(frames, at, ui_ms, gl_ms); });
 
 namespace fdit::viz::web {
 namespace {
@@ -179,7 +180,7 @@ void Page::draw() {
   }
 }
 
-void Page::endFrame() {
+void Page::endFrame(double ui_ms, double gl_ms) {
   ++frames_;
   const double now = emscripten_get_now();
   if (session_) {
@@ -189,7 +190,7 @@ void Page::endFrame() {
       js_moved(link_.c_str(), now);
     }
   }
-  js_drawn(static_cast<double>(frames_), now);
+  js_drawn(static_cast<double>(frames_), now, ui_ms, gl_ms);
 }
 
 }  // namespace fdit::viz::web

@@ -48,8 +48,9 @@ class Page {
   bool wantsFrame() const { return due_ > 0; }
   void beginFrame() { --due_; }
   void draw();
-  // After the frame is drawn: the page's script hears of a new moment (the address follows).
-  void endFrame();
+  // After the frame is drawn (the UI built in `ui_ms`, handed to WebGL in `gl_ms`): the
+  // page's script hears of a new moment (the address follows) and of the frame's times.
+  void endFrame(double ui_ms, double gl_ms);
 
  private:
   void say(const std::string& message, const char* kind);

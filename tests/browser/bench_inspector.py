@@ -74,8 +74,8 @@ def main():
             page.call("Page.navigate", {"url": "about:blank"})
             time.sleep(0.2)
             page.open(url)
-            t = wait(page, "(() => { const t = fditInspector.timings();"
-                           " return t.firstFrame !== undefined && t; })()")
+            t = wait(page, "(() => { const t = window.fditInspector && fditInspector.timings();"
+                           " return t && t.firstFrame !== undefined && t; })()")
             firsts.append(t["firstFrame"])
             readies.append(t["ready"])
             reads.append(t["openEnd"] - t["openStart"])
@@ -94,6 +94,7 @@ def main():
         page.key("Home")
         wait(page, "fditInspector.state().kind === 'query'")
         frame_ms, presented_ms = {"ArrowRight": [], "ArrowDown": []}, {"ArrowRight": [], "ArrowDown": []}
+        parts = {"ArrowRight": [], "ArrowDown": []}
         for i in range(args.moves):
             key = "ArrowRight" if i % 2 == 0 else "ArrowDown"
             before = page.eval("fditInspector.state().link")
@@ -103,11 +104,15 @@ def main():
             t = wait(page, "(() => { const t = fditInspector.timings();"
                            " return t.inputToPresented !== fditInspector._lastMove && t; })()", 10)
             frame_ms[key].append(t["inputToFrame"])
+            parts[key].append((t["moveUiMs"], t["moveGlMs"]))
             presented_ms[key].append(t["inputToPresented"])
             time.sleep(0.05)
         for key, what in (("ArrowRight", "step (Right)"), ("ArrowDown", "query (Down)")):
             print("move %s: key to frame drawn, ms: %s" % (what, spread(frame_ms[key])))
-            print("      key to the picture handed on: %s; target <= 50" % spread(presented_ms[key]))
+            print("      key to the next animation frame after it: %s; target <= 50"
+                  % spread(presented_ms[key]))
+            print("      that frame: the UI built %s, handed to WebGL %s"
+                  % (spread([u for u, _ in parts[key]]), spread([g for _, g in parts[key]])))
         problems = page.problems(0)
         if problems:
             print("problems: %s" % problems)
