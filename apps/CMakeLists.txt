@@ -1,4 +1,8 @@
 # The executables, on top of every library: nothing below links them.
+if(FDIT_WEB)
+  add_subdirectory(fdit-inspect-web)  # the inspector as a web page (Emscripten, WebGL2)
+  return()
+endif()
 add_subdirectory(cli)             # CLI glue every command shares (number checks)
 if(FDIT_VIZ)
   add_subdirectory(inspect_cli)   # the inspector's options, for fdit-draw and fdit-inspect

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "fdit/viz/slice/bar_panels.h"
-#include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/offset_canvas.h"
 #include "fdit/viz/slice/text_width.h"
 
@@ -100,28 +99,6 @@ double legendHeightOf(const std::vector<QueryLegendEntry>& entries, double width
   int rows = 0;
   flowLegendSlots(labels, 0, width, 0, font, rows);
   return rows * legendRowHeight(font);
-}
-
-void paste(RasterImage& page, const Rect& at, const RgbImage& picture) {
-  const int x0 = static_cast<int>(std::lround(at.x)), y0 = static_cast<int>(std::lround(at.y));
-  for (int y = 0; y < picture.height; ++y) {
-    const int py = y0 + y;
-    if (py < 0 || py >= page.height) continue;
-    for (int x = 0; x < picture.width; ++x) {
-      const int px = x0 + x;
-      if (px < 0 || px >= page.width) continue;
-      std::copy_n(picture.row(y) + 3 * x, 3,
-                  page.rgb.data() + 3 * (static_cast<std::size_t>(py) * page.width + px));
-    }
-  }
-}
-
-RgbImage toRgb(RasterImage page) {
-  RgbImage out;
-  out.width = page.width;
-  out.height = page.height;
-  out.rgb = std::move(page.rgb);
-  return out;
 }
 
 }  // namespace
@@ -228,57 +205,18 @@ Rect captionedPictureBlock(PageSize page, std::size_t lines) {
   return {0, 0, std::floor(page.width), picture};
 }
 
-RgbImage composeCaptioned(PageSize page, const RgbImage& picture,
-                          const std::vector<std::string>& lines) {
+void drawCaptionLines(Canvas& canvas, PageSize page, const std::vector<std::string>& lines) {
   const Rect block = captionedPictureBlock(page, lines.size());
   const double font = std::min(page.width, page.height) / 36;
   const double size = captionFont(font), line_height = 1.35 * size;
-  RasterImage out = rasterise(page, 96, [&](Canvas& canvas) {
-    canvas.beginGroup("caption");
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      const double fits =
-          (page.width - 1.2 * font) / std::max(1.0, estimateTextWidth(lines[i], size));
-      canvas.text({page.width / 2, block.bottom() + 0.45 * font + (i + 0.5) * line_height},
-                  lines[i],
-                  {size * std::min(1.0, fits), palette::kInk, HAlign::kCentre, VAlign::kMiddle});
-    }
-    canvas.endGroup();
-  });
-  paste(out, block, picture);
-  return toRgb(std::move(out));
-}
-
-RgbImage composeQueryFigure(const QueryFigure& figure, const RgbImage& picture) {
-  RasterImage page =
-      rasterise(figure.page(), 96, [&figure](Canvas& canvas) { figure.drawAnnotations(canvas); });
-  paste(page, figure.picture(), picture);
-  return toRgb(std::move(page));
-}
-
-RgbImage composeQueryRow(const std::vector<const QueryFigure*>& panels,
-                         const std::vector<RgbImage>& pictures) {
-  if (panels.empty() || panels.size() != pictures.size()) {
-    throw std::invalid_argument("a row needs one picture per panel");
+  canvas.beginGroup("caption");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const double fits =
+        (page.width - 1.2 * font) / std::max(1.0, estimateTextWidth(lines[i], size));
+    canvas.text({page.width / 2, block.bottom() + 0.45 * font + (i + 0.5) * line_height}, lines[i],
+                {size * std::min(1.0, fits), palette::kInk, HAlign::kCentre, VAlign::kMiddle});
   }
-  const PageSize one = panels.front()->page();
-  const double font = panels.front()->font();
-  const double width = one.width * static_cast<double>(panels.size());
-  const double pad = 0.6 * font;
-  const double legend = panels.front()->legendHeight(width - 2 * pad);
-  const PageSize page{width, one.height + legend + 2 * pad};
-  RasterImage out = rasterise(page, 96, [&](Canvas& canvas) {
-    for (std::size_t i = 0; i < panels.size(); ++i) {
-      OffsetCanvas column(canvas, {one.width * static_cast<double>(i), 0});
-      panels[i]->drawAnnotations(column);
-    }
-    panels.front()->drawLegend(canvas, {pad, one.height + pad, width - 2 * pad, legend});
-  });
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    Rect at = panels[i]->picture();
-    at.x += one.width * static_cast<double>(i);
-    paste(out, at, pictures[i]);
-  }
-  return toRgb(std::move(out));
+  canvas.endGroup();
 }
 
 }  // namespace fdit::viz

@@ -66,6 +66,9 @@ class QueryFigure {
 // A 3D picture of anything with caption lines under it (render3d's configurations, paths and
 // samples): the block of a `page` the picture gets, and the page composed.
 Rect captionedPictureBlock(PageSize page, std::size_t lines);
+// The caption lines under that block, on `canvas` (a page of `page`).
+void drawCaptionLines(Canvas& canvas, PageSize page, const std::vector<std::string>& lines);
+// (query_compose.cpp, which needs Cairo: not in the web build.)
 RgbImage composeCaptioned(PageSize page, const RgbImage& picture,
                           const std::vector<std::string>& lines);
 
