@@ -7,7 +7,7 @@ target_link_libraries(fdit_test_support PUBLIC fdit::trace fdit::scene PRIVATE f
 # What a figure shows: PNG pixels (read back with Cairo), SVG elements, known frames and traces.
 if(FDIT_BUILD_TESTS)
   add_library(fdit_test_support_viz STATIC known_frames.cpp known_trace.cpp png_pixels.cpp
-                                           svg_scan.cpp)
+                                           svg_scan.cpp svg_text_box.cpp)
   target_include_directories(fdit_test_support_viz PUBLIC ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(fdit_test_support_viz PUBLIC fdit::viz_slice fdit::scene fdit::trace
     PkgConfig::CAIRO PRIVATE fdit::common fdit_warnings)

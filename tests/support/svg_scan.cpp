@@ -110,10 +110,16 @@ SvgDocument scanSvg(const std::string& text) {
       continue;
     }
     if (name == "text") {
-      doc.texts.push_back({unescapeXml((*it)[4]),
-                           {number(a, "x"), number(a, "y")},
-                           number(a, "font-size"),
-                           colourOf(get(a, "fill"))});
+      SvgText t;
+      t.text = unescapeXml((*it)[4]);
+      t.at = {number(a, "x"), number(a, "y")};
+      t.size = number(a, "font-size");
+      t.fill = colourOf(get(a, "fill"));
+      if (!get(a, "text-anchor").empty()) t.anchor = get(a, "text-anchor");
+      t.bold = get(a, "font-weight") == "bold";
+      t.italic = get(a, "font-style") == "italic";
+      t.rotated = !get(a, "transform").empty();
+      doc.texts.push_back(t);
       continue;
     }
     if (name == "rect" && get(a, "width") == "100%") continue;  // the page's backdrop
@@ -122,6 +128,7 @@ SvgDocument scanSvg(const std::string& text) {
     p.fill = colourOf(get(a, "fill"));
     p.stroke = colourOf(get(a, "stroke"));
     p.stroke_width = number(a, "stroke-width");
+    p.dash = number(a, "stroke-dasharray");
     if (name == "circle" || name == "ellipse") {
       p.centre = {number(a, "cx"), number(a, "cy")};
       p.rx = name == "circle" ? number(a, "r") : number(a, "rx");

@@ -18,6 +18,7 @@ struct SvgPath {
   std::string element;  // "circle", "ellipse", "polygon", "polyline", "line", "path", "rect"
   std::optional<Rgba> fill, stroke;
   double stroke_width = 0;
+  double dash = 0;             // stroke-dasharray's length; 0: solid
   std::string commands;        // as path letters: a polygon "MLL...Z", a line "ML", a rect "MLLLZ"
   std::vector<Vec2> points;    // the vertices, in order
   std::vector<Vec2> on_curve;  // circle and ellipse: points along the outline
@@ -28,9 +29,12 @@ struct SvgPath {
 
 struct SvgText {
   std::string text;  // unescaped
-  Vec2 at;
+  Vec2 at;           // on the baseline
   double size = 0;
   std::optional<Rgba> fill;
+  std::string anchor = "start";  // text-anchor: "start", "middle" or "end"
+  bool bold = false, italic = false;
+  bool rotated = false;  // it has a transform
 };
 
 struct SvgDocument {

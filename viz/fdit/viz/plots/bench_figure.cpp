@@ -32,11 +32,21 @@ std::string format(const char* pattern, double v) {
   return text;
 }
 
-// "1 ms", "10 ms", "0.1 s", "1 s", ...: the decades of the log time axis.
-std::string decadeLabel(double t) {
+// "1 ms", "10 ms", "300 ms", "1.2 s", ...: the log time axis's decades and its end.
+std::string timeLabel(double t) {
   if (t < 1e-3 * 0.999) return format("%g \u00B5s", t * 1e6);
   if (t < 0.999) return format("%g ms", t * 1e3);
   return format("%g s", t);
+}
+
+// The smallest of 1, 2, 3 and 5 times a power of ten that is at least t: where a time axis
+// that only has to reach t ends.
+double roundTimeUp(double t) {
+  const double decade = std::pow(10.0, std::floor(std::log10(t)));
+  for (double m : {1.0, 2.0, 3.0, 5.0}) {
+    if (m * decade >= t * (1 - 1e-9)) return m * decade;
+  }
+  return 10 * decade;
 }
 
 }  // namespace
@@ -50,9 +60,10 @@ std::vector<BenchSeries> benchSeries(const std::vector<bench::BenchRun>& runs,
     auto it = at.find(r.planner);
     if (it == at.end()) {
       it = at.emplace(r.planner, series.size()).first;
-      series.push_back({r.planner, {}});
+      series.push_back({r.planner, {}, {}});
     }
     series[it->second].runs.push_back(r.solved ? r.solutions : bench::SolutionHistory{});
+    series[it->second].ends.push_back(r.wall_time);
   }
   return series;
 }
@@ -72,11 +83,30 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
   for (std::size_t n = 1; n <= 100000 && min_runs_ == 0; ++n) {
     if (bench::medianInterval(n, options_.confidence)) min_runs_ = n;
   }
-  // The statistics, and from them the axes' ranges.
-  double first = time_limit_;
-  std::vector<double> costs;
+  // When each planner's runs stopped, and from the last of them where the time axis ends.
+  double latest = 0;
   for (const BenchSeries& s : series_) {
-    curves_.push_back(bench::costCurve(s.runs, time_limit_, options_.confidence));
+    double first_end = time_limit_, last_end = s.runs.empty() ? time_limit_ : 0;
+    for (std::size_t i = 0; i < s.runs.size(); ++i) {
+      double end = i < s.ends.size() && s.ends[i] > 0 ? s.ends[i] : time_limit_;
+      if (!s.runs[i].empty()) end = std::max(end, s.runs[i].back().first);
+      end = std::min(end, time_limit_);  // a solve call returns a little after its limit
+      first_end = std::min(first_end, end);
+      last_end = std::max(last_end, end);
+    }
+    first_end_.push_back(first_end);
+    last_end_.push_back(last_end);
+    latest = std::max(latest, last_end);
+  }
+  t_hi_ = latest >= time_limit_ ? time_limit_ : std::min(time_limit_, roundTimeUp(latest));
+  for (double& end : first_end_) end = std::min(end, t_hi_);
+
+  // The statistics, and from them the axes' ranges.
+  double first = t_hi_;
+  std::vector<double> costs;
+  for (std::size_t k = 0; k < series_.size(); ++k) {
+    const BenchSeries& s = series_[k];
+    curves_.push_back(bench::costCurve(s.runs, last_end_[k], options_.confidence));
     std::vector<double> t_init, c_init;
     for (const bench::SolutionHistory& run : s.runs) {
       if (run.empty() || run.front().first > time_limit_) continue;
@@ -98,9 +128,9 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
       if (std::isfinite(c)) costs.push_back(c);
     }
   }
-  // From the decade below the earliest first solution, at most five decades under the limit.
-  t_lo_ = std::pow(10.0, std::floor(std::log10(std::max(first * 0.9, time_limit_ * 1e-5))));
-  if (!(t_lo_ < time_limit_)) t_lo_ = time_limit_ / 10;
+  // From the decade below the earliest first solution, at most five decades under the end.
+  t_lo_ = std::pow(10.0, std::floor(std::log10(std::max(first * 0.9, t_hi_ * 1e-5))));
+  if (!(t_lo_ < t_hi_)) t_lo_ = t_hi_ / 10;
   if (!costs.empty()) {
     const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
     const double margin = std::max(0.05 * (*hi - *lo), 1e-6 * std::max(1.0, *hi));
@@ -127,7 +157,7 @@ BenchFigure::BenchFigure(std::vector<BenchSeries> series, double time_limit,
 
 double BenchFigure::timeX(double t) const {
   const double u = (std::log10(std::max(t, t_lo_)) - std::log10(t_lo_)) /
-                   (std::log10(time_limit_) - std::log10(t_lo_));
+                   (std::log10(t_hi_) - std::log10(t_lo_));
   return success_plot_.x + u * success_plot_.width;
 }
 
@@ -146,17 +176,34 @@ Vec2 BenchFigure::costPixel(double time, double cost) const {
   return {timeX(time), costY(cost)};
 }
 
+std::vector<std::pair<double, std::string>> BenchFigure::timeLabels() const {
+  const double size = 0.8 * font_, gap = 0.8 * font_;
+  std::vector<std::pair<double, std::string>> labels;
+  std::vector<std::pair<double, double>> taken;  // their x ranges, px
+  const auto offer = [&](double t) {
+    std::string text = timeLabel(t);
+    const double x = timeX(t), half = estimateTextWidth(text, size) / 2;
+    for (const auto& [left, right] : taken) {
+      if (x - half < right + gap && x + half > left - gap) return;
+    }
+    taken.emplace_back(x - half, x + half);
+    labels.emplace_back(t, std::move(text));
+  };
+  offer(t_hi_);  // first: how long the runs were is worth more than a decade beside it
+  for (double t = t_lo_; t <= t_hi_ * 1.0001; t *= 10) offer(t);
+  std::sort(labels.begin(), labels.end());
+  return labels;
+}
+
 void BenchFigure::drawTimeAxis(Canvas& canvas, const Rect& plot, bool title) const {
   const Stroke grid = gridStroke();
-  TextStyle label{0.8 * font_, palette::kInk, HAlign::kCentre, VAlign::kTop};
-  for (double t = t_lo_; t <= time_limit_ * 1.0001; t *= 10) {
+  for (double t = t_lo_; t <= t_hi_ * 1.0001; t *= 10) {
     const double x = timeX(t);
     canvas.line({x, plot.y}, {x, plot.bottom()}, grid);
-    canvas.text({x, plot.bottom() + 0.3 * font_}, decadeLabel(t), label);
   }
-  if (std::abs(std::log10(time_limit_) - std::round(std::log10(time_limit_))) > 1e-9) {
-    const double x = timeX(time_limit_);  // the limit itself, when it is not a decade
-    canvas.text({x, plot.bottom() + 0.3 * font_}, decadeLabel(time_limit_), label);
+  TextStyle label{0.8 * font_, palette::kInk, HAlign::kCentre, VAlign::kTop};
+  for (const auto& [t, text] : timeLabels()) {
+    canvas.text({timeX(t), plot.bottom() + 0.3 * font_}, text, label);
   }
   if (title) {
     label.size = 0.9 * font_;
@@ -173,6 +220,29 @@ void BenchFigure::closePanel(Canvas& canvas, const Rect& plot, const char* y_tit
   title.rotation = -M_PI / 2;  // reads upwards
   canvas.text({plot.x - 3.4 * font_, plot.centre().y}, y_title, title);
   canvas.endGroup();
+}
+
+void BenchFigure::drawCurve(Canvas& canvas, const std::vector<Vec2>& line, std::size_t s) const {
+  const Stroke solid{colourOf(s), 0.16 * font_};
+  Stroke dashed = solid;
+  dashed.dash = 0.5 * font_;
+  const double split = timeX(first_end_[s]);
+  std::vector<Vec2> before, after;
+  for (const Vec2& p : line) {
+    if (p.x <= split && after.empty()) {
+      before.push_back(p);
+      continue;
+    }
+    if (after.empty() && !before.empty()) {  // the segment across the split: cut it there
+      const Vec2 a = before.back();
+      const Vec2 cut{split, a.y + (split - a.x) / (p.x - a.x) * (p.y - a.y)};
+      if (a.x < split) before.push_back(cut);
+      after.push_back(cut);
+    }
+    after.push_back(p);
+  }
+  if (before.size() >= 2) canvas.polyline(before, solid);
+  if (after.size() >= 2) canvas.polyline(after, dashed);
 }
 
 void BenchFigure::drawSuccess(Canvas& canvas) const {
@@ -194,7 +264,7 @@ void BenchFigure::drawSuccess(Canvas& canvas) const {
       line.push_back({timeX(c.time), line.back().y});
       line.push_back(successPixel(c.time, c.solved));
     }
-    canvas.polyline(line, {colourOf(s), 0.16 * font_});
+    drawCurve(canvas, line, s);
   }
   closePanel(canvas, p, "solved");
 }
@@ -245,7 +315,7 @@ void BenchFigure::drawCost(Canvas& canvas) const {
       line.push_back(costPixel(c.time, c.cost.median));
       line.push_back(costPixel(until, c.cost.median));
     }
-    if (line.size() >= 2) canvas.polyline(line, {colourOf(s), 0.16 * font_});
+    if (line.size() >= 2) drawCurve(canvas, line, s);
   }
   // Initial solutions: median time and cost, arms to their intervals.
   for (std::size_t s = 0; s < series_.size(); ++s) {
@@ -304,13 +374,22 @@ std::vector<std::string> BenchFigure::subtitle() const {
   const std::string percent = format("%g", 100 * options_.confidence) + " %";
   const std::string need =
       "a " + percent + " interval needs " + std::to_string(min_runs_) + " runs";
-  if (std::none_of(banded_.begin(), banded_.end(), [](bool b) { return b; })) {
-    return {"medians only: " + need + " a planner, and these have fewer (no bands, no arms)"};
+  std::vector<std::string> lines;
+  if (std::any_of(first_end_.begin(), first_end_.end(),
+                  [this](double end) { return end < t_hi_ * (1 - 1e-9); })) {
+    lines.push_back(
+        "each curve stops where its planner's last run ended; dashed from where its first run "
+        "ended");
   }
-  std::vector<std::string> lines = {"bands: " + percent +
-                                    " interval of the median cost; crosses: median initial "
-                                    "solution, arms its " +
-                                    percent + " intervals"};
+  if (std::none_of(banded_.begin(), banded_.end(), [](bool b) { return b; })) {
+    lines.insert(lines.begin(),
+                 "medians only: " + need + " a planner, and these have fewer (no bands, no arms)");
+    return lines;
+  }
+  lines.insert(lines.begin(), "bands: " + percent +
+                                  " interval of the median cost; crosses: median initial "
+                                  "solution, arms its " +
+                                  percent + " intervals");
   std::string few, unarmed;
   for (std::size_t s = 0; s < series_.size(); ++s) {
     const std::string runs = series_[s].label + " (" + std::to_string(series_[s].runs.size()) + ")";
@@ -324,7 +403,7 @@ std::vector<std::string> BenchFigure::subtitle() const {
   if (!unarmed.empty()) {
     more += (more.empty() ? "" : "; ") + std::string("too few solved for arms: ") + unarmed;
   }
-  if (!more.empty()) lines.push_back(more);
+  if (!more.empty()) lines.insert(lines.begin() + 1, more);
   return lines;
 }
 
