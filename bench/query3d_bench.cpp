@@ -1,9 +1,11 @@
 // A query step in 3D, timed: `fdit render3d --pick most-steps` at 1024x768 with supersample 2
 // (build the view, rasterise, compose caption, legend and bars; no PNG write), and the
-// inspector at 1600x1000 with its 3D view on, re-rendering the 3D picture every frame (the
-// pointer drags the camera round) and showing it again unchanged. Budgets (issue 19): 200 ms a
-// query frame, 50 ms an inspector frame. The two kinds of frame alternate (ABAB...), each
-// measured `repeats` times; medians and the spread (min..max) are printed.
+// inspector at 1600x1000 with its 3D view on, in frames that rasterise the 3D picture anew (the
+// pointer drags the camera round) and in frames that show it again unchanged. The inspector
+// reuses its picture while the camera stays, and a drag's turn is drawn the frame after the
+// pointer moved, so the frames are told apart by whether the 3D view rasterised in them, not
+// by the input. Budgets (issue 19): 200 ms a query frame, 50 ms an inspector frame. The kinds
+// of frame alternate (ABCABC...), `repeats` rounds; medians and the spread (min..max).
 //
 //   fdit_bench_query3d TRACE [repeats]   # TRACE: a full-detail trace of a robot run
 
@@ -85,30 +87,44 @@ int main(int argc, char** argv) {
   InspectorState state;
   state.moment = Moment::atQuery(*q, query.chosen_step);
   OffscreenInspector inspector(1600, 1000);
-  inspector.capture(session, state, 2);  // set-up and the first frame: not timed
-  float x = 750;
-  int turned = 0;
+  const InspectorScreenshot first = inspector.capture(session, state, 2);  // set-up: not timed
+  const Rect view3d = first.layout.view3d;
+  // Over the 3D picture: the caption, legend and bars are under it.
+  const float y = static_cast<float>(view3d.y + 0.3 * view3d.height);
+  float x = static_cast<float>(view3d.x + 0.3 * view3d.width);
+  struct Count {
+    std::size_t frames = 0, rasterised = 0;
+  } turning, still;
+  std::vector<double> a, b, c;
+  // Frames 1.. of a capture (frame 0 may replay the moment), sorted by whether they rasterised.
+  auto sortFrames = [&](const InspectorScreenshot& shot, Count& count) {
+    for (std::size_t i = 1; i < shot.frames_ms.size(); ++i) {
+      ++count.frames;
+      count.rasterised += shot.redrew_3d[i] ? 1 : 0;
+      (shot.redrew_3d[i] ? b : c).push_back(shot.frames_ms[i]);
+    }
+  };
   auto turningFrames = [&]() {
-    // Every frame the pointer drags on over the 3D picture: the camera turns and the picture
-    // is drawn anew (counted: a frame whose azimuth did not change would flatter the time).
-    const double before = state.orbit_azimuth;
-    const auto shot = inspector.capture(session, state, 4, [&x](ImGuiIO& io, int) {
+    // The pointer goes down, then drags on over the 3D picture each frame.
+    const auto shot = inspector.capture(session, state, 6, [&](ImGuiIO& io, int) {
       x += 9;
-      if (x > 1000) x = 750;
-      io.MousePos = ImVec2(x, 200);
+      if (x > view3d.x + 0.7 * view3d.width) x = static_cast<float>(view3d.x + 0.3 * view3d.width);
+      io.MousePos = ImVec2(x, y);
       io.MouseDown[0] = true;
     });
-    if (state.orbit_azimuth != before) ++turned;
-    return shot.frame_ms;
+    sortFrames(shot, turning);
   };
-  auto stillFrames = [&]() { return inspector.capture(session, state, 4).frame_ms; };
+  auto stillFrames = [&]() { sortFrames(inspector.capture(session, state, 4), still); };
 
-  std::vector<double> a, b, c;
   const double load_before = loadAverage();
   for (int i = 0; i < repeats; ++i) {
     a.push_back(queryFrame());
-    b.push_back(turningFrames());
-    c.push_back(stillFrames());
+    turningFrames();
+    stillFrames();
+  }
+  if (b.empty() || c.empty()) {
+    std::fprintf(stderr, "the drag never made the 3D view rasterise (or always did)\n");
+    return 1;
   }
   const double load_after = loadAverage();
   const Spread sa = spread(a), sb = spread(b), sc = spread(c);
@@ -117,16 +133,21 @@ int main(int argc, char** argv) {
               load_before, load_after);
   std::printf("render3d query frame 1024x768 ss2: median %.1f ms (%.1f..%.1f), budget 200 ms: %s\n",
               sa.median, sa.lo, sa.hi, sa.median <= 200 ? "met" : "NOT met");
+  const Rect picture =
+      QueryFigure(frame, buildQueryView(frames.scene(), frame, {}), {view3d.width, view3d.height})
+          .picture();
   std::printf(
-      "inspector 1600x1000, 3D re-drawn every frame: median %.1f ms (%.1f..%.1f), "
-      "budget 50 ms: %s\n",
-      sb.median, sb.lo, sb.hi, sb.median <= 50 ? "met" : "NOT met");
-  std::printf("(the camera turned in %d of %d re-drawn captures; 3D view at x %.0f..%.0f)\n",
-              turned, repeats, inspector.capture(session, state, 2).layout.view3d.x,
-              inspector.capture(session, state, 2).layout.view3d.right());
-  std::printf("inspector 1600x1000, 3D unchanged: median %.1f ms (%.1f..%.1f)\n", sc.median, sc.lo,
-              sc.hi);
-  std::printf("ratios: re-drawn / unchanged inspector frame %.2f (%.2f..%.2f)\n",
+      "inspector 1600x1000, frames that rasterised the 3D picture (%.0fx%.0f px, supersample "
+      "1): median %.1f ms (%.1f..%.1f), budget 50 ms: %s\n",
+      picture.width, picture.height, sb.median, sb.lo, sb.hi, sb.median <= 50 ? "met" : "NOT met");
+  std::printf(
+      "  %zu of the %zu dragging frames rasterised; %zu of the %zu frames without input did\n",
+      turning.rasterised, turning.frames, still.rasterised, still.frames);
+  std::printf(
+      "inspector 1600x1000, frames that showed the 3D picture again: median %.1f ms "
+      "(%.1f..%.1f)\n",
+      sc.median, sc.lo, sc.hi);
+  std::printf("ratios: rasterising / reusing inspector frame %.2f (%.2f..%.2f)\n",
               sb.median / sc.median, sb.lo / sc.hi, sb.hi / sc.lo);
   return 0;
 }

@@ -84,6 +84,14 @@ TEST(InspectorView3d, ShowsTheQueryStepBesideTheSliceAndTurnsWithTheMouse) {
     }
   }
   EXPECT_GT(changed, 2000);
+  // The picture is rasterised only when its camera changed: a drag's turn is drawn the frame
+  // after the pointer moved (frame 2 is the first drag, 3 the first new picture), and frames
+  // without input show the last picture again (what fdit_bench_query3d tells frames apart by).
+  EXPECT_EQ(turned.redrew_3d, (std::vector<bool>{false, false, false, true, true, true}));
+  EXPECT_TRUE(shot.redrew_3d.front());  // the view's first picture
+  const InspectorScreenshot still = inspector.capture(session, state, 4);
+  EXPECT_EQ(still.redrew_3d, std::vector<bool>(4, false));
+  EXPECT_EQ(still.frames_ms.size(), 4u);
   fs::remove_all(dir);
 }
 

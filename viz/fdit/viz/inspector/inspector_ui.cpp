@@ -60,6 +60,10 @@ InspectorLayout inspectorLayout(double width, double height, bool with_3d) {
 InspectorUi::InspectorUi(const InspectorFonts& fonts) : fonts_(fonts) {}
 InspectorUi::~InspectorUi() = default;
 
+std::uint64_t InspectorUi::view3dPictures() const {
+  return view3d_ ? view3d_->pictures() : 0;
+}
+
 InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& state) {
   ImGuiIO& io = ImGui::GetIO();
   const bool with_3d = state.view3d && session.frames().scene().robot != nullptr;

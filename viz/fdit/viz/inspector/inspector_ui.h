@@ -5,6 +5,7 @@
 // beside it. The UI knows no window system or GPU; the front ends (offscreen_inspector.h, the
 // fdit-inspect program) feed it input and draw what it builds.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,9 @@ class InspectorUi {
   // One frame: draws `state` and applies what the keys and widgets ask for to it (a move the
   // trace cannot make leaves it as it was and says why in the timeline). Returns the layout.
   InspectorLayout draw(InspectorSession& session, InspectorState& state);
+  // How many times the 3D view has rasterised its picture (it reuses it while nothing of it
+  // changes): for benchmarks that must know which frames did.
+  std::uint64_t view3dPictures() const;
 
  private:
   const InspectorFonts& fonts_;

@@ -61,6 +61,7 @@ InspectorScreenshot OffscreenInspector::capture(InspectorSession& session, Inspe
   double later = 0;
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::uint64_t pictures = parts_->ui.view3dPictures();
     // No pointer over any window (no hover highlights or tooltips), no keys, unless asked.
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     io.MouseWheel = 0;
@@ -75,7 +76,10 @@ InspectorScreenshot OffscreenInspector::capture(InspectorSession& session, Inspe
     glClear(GL_COLOR_BUFFER_BIT);
     parts_->renderer.render(*ImGui::GetDrawData(), w, h);
     glFinish();
-    (i == 0 ? shot.first_frame_ms : later) += since(t0);
+    const double ms = since(t0);
+    (i == 0 ? shot.first_frame_ms : later) += ms;
+    shot.frames_ms.push_back(ms);
+    shot.redrew_3d.push_back(parts_->ui.view3dPictures() != pictures);
   }
   shot.frame_ms = later / (frames - 1);
   shot.image = parts_->surface.read();

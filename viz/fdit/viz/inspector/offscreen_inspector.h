@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "fdit/viz/common/rgb_image.h"
 #include "fdit/viz/inspector/inspector_session.h"
@@ -21,6 +22,10 @@ struct InspectorScreenshot {
   double setup_ms = 0;        // context, font atlas, shaders
   double first_frame_ms = 0;  // the first frame (replays the moment, lays the figure out)
   double frame_ms = 0;        // mean of the frames after it
+  // Per frame, the first included: its time, and whether the 3D view rasterised its picture
+  // anew in it (rather than showing the last one again).
+  std::vector<double> frames_ms;
+  std::vector<bool> redrew_3d;
 };
 
 class OffscreenInspector {

@@ -4,6 +4,7 @@
 // session and the state drawn this frame and writes what the user asks for into `next`.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,12 +41,14 @@ class View3d {
   View3d();
   ~View3d();
   void draw(UiFrame& ui, const Rect& page);
-  double lastRenderMs() const { return render_ms_; }
+  // How many times the 3D picture has been rasterised; a frame whose query, step, picture size
+  // and camera are the last one's shows the texture again instead.
+  std::uint64_t pictures() const { return pictures_; }
 
  private:
   struct Parts;
   std::unique_ptr<Parts> parts_;
-  double render_ms_ = 0;
+  std::uint64_t pictures_ = 0;
 };
 
 // ui_timeline.cpp: moment read-out, batch / query / step sliders and the move buttons; a

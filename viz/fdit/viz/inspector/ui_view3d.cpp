@@ -1,7 +1,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -106,7 +105,6 @@ void View3d::draw(UiFrame& ui, const Rect& page) {
                          ui.shown.orbit_elevation,
                          ui.shown.orbit_zoom};
     if (!p.picture || !(*p.picture == key)) {
-      const auto t0 = std::chrono::steady_clock::now();
       if (!p.renderer) p.renderer = std::make_unique<GlSceneRenderer>();
       p.target.bind(key.width, key.height);
       p.renderer->draw(p.view->figure.drawing,
@@ -114,8 +112,7 @@ void View3d::draw(UiFrame& ui, const Rect& page) {
                        key.height);
       GlRenderTarget::unbind();
       p.picture = key;
-      render_ms_ =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      ++pictures_;
     }
     const ImVec2 top(origin.x + static_cast<float>(block.x),
                      origin.y + static_cast<float>(block.y));
