@@ -1,5 +1,18 @@
 # The drawing stages, one library each. They read traces, scenes and benchmark records through
 # the core libraries and never plan; nothing in src/ links them.
+if(FDIT_WEB)
+  # The web inspector: the figure, the 3D view's GL drawing code (on WebGL2) and the
+  # inspector's UI, nothing that draws to files through Cairo or OSMesa
+  # (cmake/FditWebDependencies.cmake has ImGui).
+  add_subdirectory(fdit/viz/common)
+  add_subdirectory(fdit/viz/gl)
+  add_subdirectory(fdit/viz/slice)
+  add_subdirectory(fdit/viz/replay)
+  add_subdirectory(fdit/viz/arm3d)
+  add_subdirectory(fdit/viz/render)
+  add_subdirectory(fdit/viz/inspector)
+  return()
+endif()
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # pulls in stb, which it needs
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 

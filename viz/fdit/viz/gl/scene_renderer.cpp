@@ -161,8 +161,8 @@ struct GlSceneRenderer::Gpu {
                           reinterpret_cast<const void*>(3 * sizeof(float)));
     // The per-instance attributes come from the shared instance buffer.
     glBindBuffer(GL_ARRAY_BUFFER, instances);
-    const auto stride = static_cast<GLsizei>(sizeof(Instance));
-    auto attribute = [stride](GLuint location, GLint size, int first_float) {
+    constexpr auto stride = static_cast<GLsizei>(sizeof(Instance));
+    auto attribute = [](GLuint location, GLint size, int first_float) {
       glEnableVertexAttribArray(location);
       glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride,
                             reinterpret_cast<const void*>(first_float * sizeof(float)));

@@ -40,10 +40,15 @@ class InspectorUi {
   // changes): for benchmarks that must know which frames did.
   std::uint64_t view3dPictures() const;
 
+  // Where the last frame drew the "copy" button of the `fdit render` line (ImGui's units;
+  // empty when hidden): for a front end's tests, which press it as a user would.
+  const Rect& copyButton() const { return copy_button_; }
+
  private:
   const InspectorFonts& fonts_;
   std::string status_;  // the last refusal or note, shown in the timeline
   int pick_rule_ = 0;   // the timeline's choice of --pick rule
+  Rect copy_button_;
   // The 3D view's GL objects, made on its first frame in the context current then.
   std::unique_ptr<View3d> view3d_;
 };
