@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages fdit builds against, skipping quietly when all are present.
 # --tests: also what only the tests use: pandas for the README's Python example, Chromium for
 # the browser tests of the HTML pages and the web inspector (tests/browser), poppler-utils to
-# look at PDF figures, clang for the fuzz targets (libFuzzer; scripts/fuzz.sh), and what
+# look at PDF figures, clang for the fuzz targets (libFuzzer; scripts/fuzz.sh), clang-format-14
+# for the format check (scripts/format.sh), and what
 # --web installs (the test command builds the web inspector, whose test opens it).
 # --web: Debian's emscripten and fonttools (to cut the embedded fonts), for the web inspector
 # (scripts/web.sh).
@@ -19,7 +20,7 @@ packages=(
 )
 for option in "$@"; do
   case $option in
-    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang emscripten dpkg-dev fonttools) ;;
+    --tests) packages+=(python3 python3-pandas chromium poppler-utils clang clang-format-14 emscripten dpkg-dev fonttools) ;;
     --web) packages+=(emscripten dpkg-dev fonttools) ;;
     --cluster) packages+=(slurm-wlm munge parallel) ;;
     *) echo "usage: $0 [--tests] [--web] [--cluster]" >&2; exit 2 ;;

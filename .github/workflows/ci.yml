@@ -23,6 +23,8 @@ jobs:
         run: bash scripts/deps.sh --cluster
       - name: Test (bash scripts/test.sh, as the README says)
         run: bash scripts/test.sh
+      - name: Format (clang-format 14 over the tracked sources, scripts/format.sh --check)
+        run: bash scripts/format.sh --check
       - name: The core alone (-DFDIT_VIZ=OFF, scripts/core.sh)
         run: bash scripts/core.sh
       - name: Artifacts (out/artifacts, its pages checked in headless Chromium)

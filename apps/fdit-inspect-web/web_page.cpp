@@ -19,7 +19,8 @@ EM_JS(void, js_ready, (), { Module.fdit.ready(); });
 EM_JS(void, js_copy, (const char* text), { Module.fdit.copy(UTF8ToString(text)); });
 EM_JS(void, js_say, (const char* text, const char* kind),
       { Module.fdit.say(UTF8ToString(text), UTF8ToString(kind)); });
-EM_JS(void, js_moved, (const char* link, double at), { Module.fdit.moved(UTF8ToString(link), at); });
+EM_JS(void, js_moved, (const char* link, double at),
+      { Module.fdit.moved(UTF8ToString(link), at); });
 EM_JS(void, js_drawn, (double frames, double at, double ui_ms, double gl_ms),
       { Module.fdit.drawn(frames, at, ui_ms, gl_ms); });
 

@@ -13,9 +13,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "fdit/inspect_cli/inspect_cli.h"
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/inspect_cli/inspect_cli.h"
 #include "fdit/viz/common/rgb_image.h"
 #include "fdit/viz/inspector/inspector_context.h"
 #include "fdit/viz/inspector/inspector_session.h"

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
-
 #include <initializer_list>
 #include <set>
 #include <string>
