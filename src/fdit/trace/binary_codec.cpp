@@ -249,11 +249,6 @@ class BinaryCursor {
   const char* name_ = "type";
 };
 
-template <class E>
-void decodeEvent(BinaryCursor& c, Record& out) {
-  describe(c, out.event.emplace<E>());
-}
-
 EventType readType(BinaryCursor& c) {
   const unsigned char t = c.byte();
   if (t >= kEventTypeCount) throw DecodeError("unknown record type byte " + std::to_string(t));
@@ -326,24 +321,8 @@ void decodeBinary(std::string_view body, Record& out) {
   BinaryCursor c(body);
   const EventType type = readType(c);
   c.field("seq", out.seq);
-  switch (type) {
-    case EventType::kBatch:
-      decodeEvent<BatchEvent>(c, out);
-      break;
-    case EventType::kQuery:
-      decodeEvent<QueryEvent>(c, out);
-      break;
-    case EventType::kTree:
-      decodeEvent<TreeEvent>(c, out);
-      break;
-    case EventType::kSolution:
-      decodeEvent<SolutionEvent>(c, out);
-      break;
-    case EventType::kEnd:
-      decodeEvent<EndEvent>(c, out);
-      break;
-    case EventType::kHeader:
-      throw DecodeError("a second header record");
+  if (!emplaceEventOfType(type, out.event, [&c](auto& e) { describe(c, e); })) {
+    throw DecodeError("a second header record");
   }
   c.finish();
 }

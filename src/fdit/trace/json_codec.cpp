@@ -451,13 +451,6 @@ EventType readType(JsonFieldReader& r) {
   return typeFromName(name);
 }
 
-template <class E>
-void decodeEvent(JsonFieldReader& r, Record& out) {
-  E& e = out.event.emplace<E>();
-  describe(r, e);
-  r.finish(e, {"type", "seq"});
-}
-
 }  // namespace
 
 void appendJson(std::string& out, const Header& header) {
@@ -534,25 +527,11 @@ void decodeJson(std::string_view line, Record& out) {
   JsonFieldReader r(j, top);
   const EventType type = readType(r);
   r.field("seq", out.seq);
-  switch (type) {
-    case EventType::kBatch:
-      decodeEvent<BatchEvent>(r, out);
-      break;
-    case EventType::kQuery:
-      decodeEvent<QueryEvent>(r, out);
-      break;
-    case EventType::kTree:
-      decodeEvent<TreeEvent>(r, out);
-      break;
-    case EventType::kSolution:
-      decodeEvent<SolutionEvent>(r, out);
-      break;
-    case EventType::kEnd:
-      decodeEvent<EndEvent>(r, out);
-      break;
-    case EventType::kHeader:
-      throw DecodeError("a second header record");
-  }
+  const bool event = emplaceEventOfType(type, out.event, [&r](auto& e) {
+    describe(r, e);
+    r.finish(e, {"type", "seq"});
+  });
+  if (!event) throw DecodeError("a second header record");
 }
 
 namespace {

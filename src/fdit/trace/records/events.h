@@ -166,6 +166,22 @@ constexpr EventType eventTypeOf() {
   }
 }
 
+// The one place a record's type becomes its struct: makes `event` hold the alternative of
+// `type` and hands it to `f` (a generic callable, called as f(BatchEvent&), f(QueryEvent&),
+// ...). False, with `event` untouched, when `type` is the header (no event) or no type at all.
+template <class F, std::size_t I = 0>
+bool emplaceEventOfType(EventType type, Event& event, F&& f) {
+  if constexpr (I < std::variant_size_v<Event>) {
+    if (static_cast<std::size_t>(type) == I + 1) {
+      f(event.template emplace<I>());
+      return true;
+    }
+    return emplaceEventOfType<F, I + 1>(type, event, std::forward<F>(f));
+  } else {
+    return false;
+  }
+}
+
 // "header", "batch", "query", "tree", "solution", "end": the `type` field of a JSON record.
 const char* typeName(EventType type);
 // "add", "rewire", "prune", "invalid_edge": the `kind` field of a tree record.
