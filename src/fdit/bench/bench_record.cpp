@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "fdit/bench/cost_curves.h"
@@ -11,6 +11,7 @@
 #include "fdit/common/input_error.h"
 #include "fdit/common/json_fields.h"
 #include "fdit/common/json_parse.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/value_text.h"
 
 namespace fdit::bench {
@@ -240,8 +241,7 @@ BenchRun benchRunFromJson(const std::string& line) {
 }
 
 std::vector<BenchRun> readBenchRuns(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the benchmark runs file");
+  std::istringstream in(readBoundedFile(path, "the benchmark runs file", Limit::kRunsBytes));
   std::vector<BenchRun> runs;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

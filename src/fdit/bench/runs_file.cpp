@@ -14,6 +14,7 @@
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 
@@ -48,11 +49,7 @@ void RunsAppender::append(const std::string& line) {
 RunsFileContents readRunsFile(const std::string& path, bool repair) {
   RunsFileContents out;
   if (!fs::exists(path)) return out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the runs file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = readBoundedFile(path, "the runs file", Limit::kRunsBytes);
   std::size_t whole = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (!repair && whole < text.size()) {
     // Without a repair, a last line without its newline counts when it reads as a run.

@@ -31,6 +31,8 @@ constexpr LimitInfo kInfo[] = {
     {"FDIT_MAX_RECORD_BYTES", std::uint64_t(16) << 20, true, "for one trace record", "bytes"},
     {"FDIT_MAX_TRACE_EXPANSION", 100, false,
      "times its file's size that a compressed trace may decompress to (beyond 64 MiB)", "times"},
+    {"FDIT_MAX_RUNS_BYTES", std::uint64_t(1) << 30, true, "for a benchmark runs file or OMPL log",
+     "bytes"},
 };
 constexpr int kLimitCount = sizeof kInfo / sizeof kInfo[0];
 

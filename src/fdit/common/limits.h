@@ -14,6 +14,7 @@ enum class Limit {
   kSceneBoxes,      // obstacles of one scene, after its generators ran
   kRecordBytes,     // one trace record (a JSON line, a binary frame), as decoded
   kTraceExpansion,  // decompressed bytes a compressed trace may hold per byte of its file
+  kRunsBytes,       // a benchmark runs file or OMPL log: bytes read
 };
 
 // The limit's value: its environment variable's when set (a whole number from 1; anything else

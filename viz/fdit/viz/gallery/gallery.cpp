@@ -11,12 +11,12 @@
 
 #include "fdit/common/content_hash.h"
 #include "fdit/common/folder_lock.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/output_file.h"
 #include "fdit/process/child_process.h"
 #include "fdit/process/shell_quote.h"
 #include "fdit/trace/trace_index.h"
 #include "fdit/viz/gallery/index_html.h"
-#include "fdit/viz/gallery/read_file.h"
 #include "fdit/viz/gallery/recipe.h"
 
 namespace fdit::viz::gallery {
@@ -37,7 +37,7 @@ bool usableTrace(const std::string& path, const std::string& build) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
   if (!fs::is_regular_file(buildStamp(path), ec)) return false;
-  if (readFile(buildStamp(path), "the build stamp") != build) return false;
+  if (readBoundedFile(buildStamp(path), "the build stamp") != build) return false;
   try {
     trace::IndexedTrace t(path);
     return !t.index().truncated() && t.index().count(trace::EventType::kEnd) == 1;
@@ -136,7 +136,7 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
   createOutputFolder(traces.string());
   createOutputFolder(logs.string());
   GalleryPlan plan;
-  plan.build = contentHash(readFile(o.plan_executable, "the fdit program"));
+  plan.build = fileContentHash(o.plan_executable, "the fdit program");
 
   plan.run_files.resize(all.runs.size());
   plan.run_label.resize(all.runs.size());
