@@ -19,6 +19,7 @@
 
 #include "fdit/bench/ompl_log.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 extern char** environ;
 
@@ -28,22 +29,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-class BenchCli : public ::testing::Test {
+class BenchCli : public test::ScratchFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-bench-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return path(name);
-  }
   // A campaign file on scenes of the source tree.
   std::string campaign(const std::string& name, const std::string& body) {
     return write(name + ".yaml", "name: " + name + "\n" + body);
@@ -122,15 +109,24 @@ class BenchCli : public ::testing::Test {
     std::ifstream in(file);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   }
-
-  fs::path dir_;
 };
+
+// A runs file is read only up to FDIT_MAX_RUNS_BYTES (1 GiB): past it, one line that says the
+// limit and the variable, exit 2.
+TEST_F(BenchCli, ARunsFilePastItsLimitIsOneLineNamingTheVariable) {
+  const std::string runs = write("runs.jsonl", std::string(200, ' ') + "\n");
+  const auto r = runCommand("FDIT_MAX_RUNS_BYTES=100 " + fditCommand("bench --from " + runs));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output, "fdit: error: " + runs +
+                          ": the runs file is larger than the limit of 100 bytes for a benchmark "
+                          "runs file or OMPL log (FDIT_MAX_RUNS_BYTES=<bytes> raises it)\n");
+}
 
 TEST_F(BenchCli, ARunKilledMidWayIsRecordedAndTheCampaignGoesOn) {
   // Runs of 2 s, two at once: time enough to kill one from outside.
   const std::string c = campaign("killed", "runs: 4\nproblems:\n  - {scene: " + scene("dw-r4") +
                                                ", time_limit: 2}\nplanners: [eit]\n");
-  const std::string runs = path("runs.jsonl"), log = path("log.txt");
+  const std::string runs = file("runs.jsonl"), log = file("log.txt");
   const pid_t bench = start({"bench", c, "-j", "2", "--out", runs}, log);
   ASSERT_GT(bench, 0);
   pid_t victim = -1;
@@ -167,7 +163,7 @@ TEST_F(BenchCli, ARunPastItsLimitAndMarginIsStoppedAndRecorded) {
   const std::string c =
       campaign("late", "runs: 2\ntimeout_margin: 0\nproblems:\n  - {scene: " + scene("dw-r4") +
                            ", time_limit: 0.5}\nplanners: [eit]\n");
-  const std::string runs = path("runs.jsonl");
+  const std::string runs = file("runs.jsonl");
   const auto r = runCommand(fditCommand("bench " + c + " -j 2 --out " + runs));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rs = rows(runs);
@@ -184,7 +180,7 @@ TEST_F(BenchCli, ARunPastItsLimitAndMarginIsStoppedAndRecorded) {
 TEST_F(BenchCli, AnInterruptedCampaignResumesWithoutLosingOrRepeatingARun) {
   const std::string c =
       campaign("resume", "runs: 6\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit, fdit]\n");
-  const std::string runs = path("runs.jsonl"), log = path("log.txt");
+  const std::string runs = file("runs.jsonl"), log = file("log.txt");
   const pid_t bench = start({"bench", c, "-j", "2", "--out", runs}, log);
   ASSERT_GT(bench, 0);
   for (int i = 0; i < 1000 && lines(runs) < 3; ++i) std::this_thread::sleep_for(10ms);
@@ -243,11 +239,11 @@ TEST_F(BenchCli, ShardsMergedEqualOneProcessInTheRepeatableMode) {
   const std::string c =
       campaign("shards", "runs: 3\nbatches: 2\nproblems: [" + scene("dw-r4") + ", " +
                              scene("rr-r4") + "]\nplanners: [eit, fdit]\n");
-  const auto whole = runCommand(fditCommand("bench " + c + " -j 2 --out " + path("whole.jsonl")));
+  const auto whole = runCommand(fditCommand("bench " + c + " -j 2 --out " + file("whole.jsonl")));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   std::string shards;
   for (int i = 1; i <= 3; ++i) {
-    const std::string out = path("shard-" + std::to_string(i) + ".jsonl");
+    const std::string out = file("shard-" + std::to_string(i) + ".jsonl");
     const auto r = runCommand(
         fditCommand("bench " + c + " -j 2 --shard " + std::to_string(i) + "/3 --out " + out));
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -255,26 +251,26 @@ TEST_F(BenchCli, ShardsMergedEqualOneProcessInTheRepeatableMode) {
     shards += " " + out;
   }
   const auto merged =
-      runCommand(fditCommand("bench merge" + shards + " --out " + path("merged.jsonl")));
+      runCommand(fditCommand("bench merge" + shards + " --out " + file("merged.jsonl")));
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_EQ(withoutTimes(merged.output), withoutTimes(whole.output)) << merged.output;
-  EXPECT_EQ(lines(path("merged.jsonl")), 12u);
+  EXPECT_EQ(lines(file("merged.jsonl")), 12u);
   const auto from = runCommand(fditCommand("bench --from" + shards));
   EXPECT_EQ(withoutTimes(from.output), withoutTimes(whole.output)) << from.output;
 
   // A shard given twice overlaps itself; another campaign's runs do not join.
-  const auto twice = runCommand(fditCommand("bench merge" + shards + " " + path("shard-2.jsonl")));
+  const auto twice = runCommand(fditCommand("bench merge" + shards + " " + file("shard-2.jsonl")));
   EXPECT_EQ(twice.exit_code, 2) << twice.output;
   EXPECT_NE(twice.output.find("shards must not overlap"), std::string::npos) << twice.output;
   const auto mixed =
-      runCommand(fditCommand("bench merge " + path("shard-1.jsonl") + " " + path("whole.jsonl")));
+      runCommand(fditCommand("bench merge " + file("shard-1.jsonl") + " " + file("whole.jsonl")));
   EXPECT_EQ(mixed.exit_code, 2);  // the same campaign, so these overlap too
   const std::string other = campaign(
       "other", "runs: 1\nbatches: 2\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n");
-  ASSERT_EQ(runCommand(fditCommand("bench " + other + " --out " + path("other.jsonl"))).exit_code,
+  ASSERT_EQ(runCommand(fditCommand("bench " + other + " --out " + file("other.jsonl"))).exit_code,
             0);
   const auto foreign =
-      runCommand(fditCommand("bench merge " + path("shard-1.jsonl") + " " + path("other.jsonl")));
+      runCommand(fditCommand("bench merge " + file("shard-1.jsonl") + " " + file("other.jsonl")));
   EXPECT_EQ(foreign.exit_code, 2) << foreign.output;
   EXPECT_NE(foreign.output.find("a run of campaign other"), std::string::npos) << foreign.output;
 }
@@ -284,19 +280,19 @@ TEST_F(BenchCli, TheReportComesFromTheRunsWithTheCampaignsSettings) {
       "report", "runs: 2\nbatches: 2\nproblems: [" + scene("dw-r4") +
                     "]\nplanners: [eit, eit-r=eit:use_k_nearest=0, {label: f, planner: fdit, "
                     "runs: 1}]\nreport: {title: Tiny table, baselines: [eit]}\n");
-  const std::string runs = path("report.jsonl");
+  const std::string runs = file("report.jsonl");
   const auto made =
-      runCommand(fditCommand("bench " + c + " --out " + runs + " --report " + path("a.md")));
+      runCommand(fditCommand("bench " + c + " --out " + runs + " --report " + file("a.md")));
   ASSERT_EQ(made.exit_code, 0) << made.output;
   const auto again =
-      runCommand(fditCommand("bench " + c + " --from " + runs + " --report " + path("b.md")));
+      runCommand(fditCommand("bench " + c + " --from " + runs + " --report " + file("b.md")));
   ASSERT_EQ(again.exit_code, 0) << again.output;
   auto text = [](const std::string& file) {
     std::ifstream in(file);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
-  const std::string md = text(path("b.md"));
-  EXPECT_EQ(md, text(path("a.md")));  // made while running, or from the runs: the same
+  const std::string md = text(file("b.md"));
+  EXPECT_EQ(md, text(file("a.md")));  // made while running, or from the runs: the same
   EXPECT_NE(md.find("# Tiny table\n"), std::string::npos) << md;
   EXPECT_NE(md.find("## c_init against eit: change of the median in % (p)"), std::string::npos)
       << md;
@@ -304,29 +300,29 @@ TEST_F(BenchCli, TheReportComesFromTheRunsWithTheCampaignsSettings) {
   EXPECT_NE(md.find("| eit-r | `eit:use_k_nearest=0` | 2/2 |"), std::string::npos) << md;
   // --baseline replaces the campaign's; another campaign file than the runs' is refused.
   const auto own = runCommand(
-      fditCommand("bench --from " + runs + " --baseline eit-r --report " + path("c.md")));
+      fditCommand("bench --from " + runs + " --baseline eit-r --report " + file("c.md")));
   ASSERT_EQ(own.exit_code, 0) << own.output;
-  EXPECT_NE(text(path("c.md")).find("## c_init against eit-r"), std::string::npos);
+  EXPECT_NE(text(file("c.md")).find("## c_init against eit-r"), std::string::npos);
   const std::string other =
       campaign("other", "runs: 1\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n");
   const auto wrong =
-      runCommand(fditCommand("bench " + other + " --from " + runs + " --report " + path("d.md")));
+      runCommand(fditCommand("bench " + other + " --from " + runs + " --report " + file("d.md")));
   EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
   EXPECT_NE(wrong.output.find("are of campaign report"), std::string::npos) << wrong.output;
-  EXPECT_FALSE(fs::exists(path("d.md")));
+  EXPECT_FALSE(fs::exists(file("d.md")));
 }
 
 TEST_F(BenchCli, WritesAnOmplLogPerProblemBesideTheRunsThatReadsBackRunByRun) {
   const std::string c = campaign("logs", "runs: 2\nbatches: 2\nproblems: [" + scene("dw-r4") +
                                              ", " + scene("rr-r4") + "]\nplanners: [eit, fdit]\n");
-  const std::string runs = path("logs.jsonl");
+  const std::string runs = file("logs.jsonl");
   const auto r = runCommand(fditCommand("bench " + c + " --out " + runs));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rs = rows(runs);
   for (const std::string problem : {"dw-r4", "rr-r4"}) {
-    const std::string file = path("logs." + problem + ".log");
-    EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
-    const bench::OmplLog log = bench::readOmplLog(file);
+    const std::string path = file("logs." + problem + ".log");
+    EXPECT_NE(r.output.find(path), std::string::npos) << r.output;
+    const bench::OmplLog log = bench::readOmplLog(path);
     EXPECT_EQ(log.experiment, "logs-" + problem);
     ASSERT_EQ(log.planners.size(), 2u);
     for (const auto& planner : log.planners) {
@@ -366,7 +362,7 @@ TEST_F(BenchCli, ARowRecordsTheSpecTheMakersTheMachineTheDateAndTheCostOverTime)
                                      scene("dw-r4") +
                                      "]\n"
                                      "planners: [\"r=eit:use_k_nearest=0,rewire_factor=1.2\"]\n");
-  const std::string runs = path("record.jsonl");
+  const std::string runs = file("record.jsonl");
   const auto r = runCommand(fditCommand("bench " + c + " --out " + runs));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rs = rows(runs);
@@ -411,11 +407,11 @@ TEST_F(BenchCli, ACampaignFileMistakeIsOneLineWithItsPlace) {
       << r.output;
   const std::string spec =
       campaign("spec", "problems: [" + scene("dw-r4") + "]\nplanners: ['x=fdit:forse=0']\n");
-  const auto s = runCommand(fditCommand("bench " + spec + " --out " + path("r.jsonl")));
+  const auto s = runCommand(fditCommand("bench " + spec + " --out " + file("r.jsonl")));
   EXPECT_EQ(s.exit_code, 2) << s.output;
   EXPECT_NE(s.output.find("planner spec 'x': unknown parameter 'forse'"), std::string::npos)
       << s.output;
-  EXPECT_FALSE(fs::exists(path("r.jsonl")));
+  EXPECT_FALSE(fs::exists(file("r.jsonl")));
 }
 
 }  // namespace

@@ -8,34 +8,15 @@
 #include "fdit/plan_protocol/plan_request.h"
 #include "fdit/plan_protocol/plan_result.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Cli : public ::testing::Test {
+class Cli : public test::ScratchFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::size_t filesInDir() const {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
-  }
-
-  fs::path dir_;
 };
 
 // Bounded in batches, not seconds: AIT* at the scene's 0.3 s found no path on a loaded machine
@@ -206,12 +187,12 @@ TEST_P(CliBadInput, ExitsWithCode2AndLeavesNoFiles) {
     for (auto at = args.find(key); at != std::string::npos; at = args.find(key))
       args.replace(at, key.size(), value);
   }
-  const std::size_t before = filesInDir();
+  const std::size_t before = entries();
   const auto r = runCommand(fditCommand(args));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  EXPECT_EQ(filesInDir(), before);
+  EXPECT_EQ(entries(), before);
 }
 
 INSTANTIATE_TEST_SUITE_P(

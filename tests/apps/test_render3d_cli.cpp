@@ -6,25 +6,15 @@
 
 #include "support/png_pixels.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Render3dCli : public ::testing::Test {
+class Render3dCli : public test::ScratchFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-render3d-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
 };
 
 TEST_F(Render3dCli, DrawsTheGoalWithNoDisplay) {

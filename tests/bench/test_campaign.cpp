@@ -16,28 +16,15 @@
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
 #include "support/plan_results.h"
+#include "support/scratch_folder.h"
 
 namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
 
-class CampaignTest : public ::testing::Test {
+class CampaignTest : public test::ScratchFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-campaign-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
   // A campaign file whose scene paths point into the source tree.
   std::string campaign(const std::string& body) { return write("c.yaml", "name: test\n" + body); }
   static std::string scene(const std::string& name) {
@@ -54,8 +41,6 @@ class CampaignTest : public ::testing::Test {
     }
     return "(read)";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CampaignTest, ReadsProblemsPlannersAndRunCounts) {

@@ -1,7 +1,7 @@
 #pragma once
 
-// Shared by the trace suites: a scratch folder per test, an observer that keeps what it is
-// given, and synthetic traces written in each of the four formats.
+// Shared by the trace suites: a scratch folder per test (scratch_folder.h), an observer that
+// keeps what it is given, and synthetic traces written in each of the four formats.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@
 #include "fdit/trace/trace_reader.h"
 #include "fdit/trace/trace_writer.h"
 #include "support/read_file.h"
+#include "support/scratch_folder.h"
 #include "support/synthetic_trace.h"
 
 namespace fdit::trace {
@@ -101,20 +102,8 @@ inline void spit(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-class TraceTest : public ::testing::Test {
+class TraceTest : public test::ScratchFolder {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "-" + info->name();
-    for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    dir_ = std::filesystem::temp_directory_path() / ("fdit-trace-" + name);
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-
   // Writes the spec's run to `name`; returns what the planner side reported.
   std::vector<Record> writeSynthetic(const std::string& name, const SyntheticRunSpec& spec,
                                      TraceWriterOptions options = {}) {
@@ -125,8 +114,6 @@ class TraceTest : public ::testing::Test {
     writer.close();
     return rec.records;
   }
-
-  std::filesystem::path dir_;
 };
 
 }  // namespace fdit::trace

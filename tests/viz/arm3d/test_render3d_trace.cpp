@@ -18,6 +18,7 @@
 #include "support/robot_fixture.h"
 #include "support/robot_trace.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace fdit {
 namespace {
@@ -29,19 +30,13 @@ constexpr int kWidth = 320, kHeight = 240;
 // Eye and target in metres: the robot seen from the front right, all of it inside the image.
 const std::string kLook = "look:0.6,-3.2,1.4,-0.1,0.1,0.6";
 
-class Render3dTrace : public ::testing::Test {
+class Render3dTrace : public test::ScratchFolder {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-render3d-trace-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchFolder::SetUp();
     trace_ = file("run.jsonl");
     robot::testing::writeShelfTrace(trace_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
 
   // render3d with no DISPLAY, from the test's folder: no scenes/ there, so nothing but the
   // trace can supply the scene.
@@ -76,7 +71,6 @@ class Render3dTrace : public ::testing::Test {
         png.width(), png.height(), is);
   }
 
-  fs::path dir_;
   std::string trace_;
 };
 
