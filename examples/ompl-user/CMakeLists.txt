@@ -1,4 +1,4 @@
-# An OMPL program of its own that plans with FDIT* from an installed fdit:
+# An OMPL program of its own that plans with FDIT* from an installed fdit (README.md here):
 #   cmake -S examples/ompl-user -B build-example -DCMAKE_PREFIX_PATH=<fdit install prefix>
 #   cmake --build build-example && build-example/ompl-user out.fdtrace
 cmake_minimum_required(VERSION 3.22)
