@@ -122,6 +122,58 @@ TEST_F(BenchCli, ARunsFilePastItsLimitIsOneLineNamingTheVariable) {
                           "runs file or OMPL log (FDIT_MAX_RUNS_BYTES=<bytes> raises it)\n");
 }
 
+// `--resume --runs N` with N above the file's count extends the campaign: the runs made keep their
+// results under the new id; fewer runs, or another campaign, are refused saying why.
+TEST_F(BenchCli, ResumingWithMoreRunsExtendsTheCampaignAndSaysWhatChanged) {
+  const std::string c = campaign(
+      "grow", "runs: 1\nbatches: 1\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit, fdit]\n");
+  const std::string runs = file("grow.jsonl");
+  const auto first = runCommand(fditCommand("bench " + c + " --progress lines --out " + runs));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const auto before = rows(runs);
+  ASSERT_EQ(before.size(), 2u);
+
+  const auto more =
+      runCommand(fditCommand("bench " + c + " --runs 3 --resume --progress lines --out " + runs));
+  ASSERT_EQ(more.exit_code, 0) << more.output;
+  EXPECT_NE(more.output.find("holds 2 runs of campaign grow (1 per problem and planner, id " +
+                             before[0]["campaign_id"].get<std::string>() +
+                             "); --runs 3 extends it to 6 runs"),
+            std::string::npos)
+      << more.output;
+  EXPECT_NE(more.output.find("4 runs of campaign grow (2 already done)"), std::string::npos)
+      << more.output;
+  const auto after = rows(runs);
+  ASSERT_EQ(after.size(), 6u);
+  std::set<std::size_t> indices;
+  for (const auto& row : after) {
+    EXPECT_EQ(row["campaign_id"], after[0]["campaign_id"]);
+    EXPECT_EQ(row["campaign_runs"], 6);
+    indices.insert(row["index"].get<std::size_t>());
+  }
+  EXPECT_EQ(indices, (std::set<std::size_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_NE(after[0]["campaign_id"], before[0]["campaign_id"]);
+  for (std::size_t i = 0; i < before.size(); ++i) {  // the runs made before, as they were
+    for (const char* field : {"label", "run", "index", "c_init", "solutions", "date"}) {
+      EXPECT_EQ(after[i][field], before[i][field]) << field;
+    }
+  }
+
+  const auto fewer = runCommand(fditCommand("bench " + c + " --runs 2 --resume --out " + runs));
+  EXPECT_EQ(fewer.exit_code, 2) << fewer.output;
+  EXPECT_NE(fewer.output.find("with 3 runs per problem and planner; --runs 2 asks for fewer"),
+            std::string::npos)
+      << fewer.output;
+  const auto other =
+      runCommand(fditCommand("bench " + c + " --runs 3 --batches 2 --resume --out " + runs));
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find(": its runs stop after 1 batches, this campaign's after 2; --resume "
+                              "continues the same campaign only, or one with more --runs"),
+            std::string::npos)
+      << other.output;
+  EXPECT_EQ(rows(runs).size(), 6u);  // refusals change nothing
+}
+
 TEST_F(BenchCli, ARunKilledMidWayIsRecordedAndTheCampaignGoesOn) {
   // Runs of 2 s, two at once: time enough to kill one from outside.
   const std::string c = campaign("killed", "runs: 4\nproblems:\n  - {scene: " + scene("dw-r4") +
@@ -210,12 +262,16 @@ TEST_F(BenchCli, AnInterruptedCampaignResumesWithoutLosingOrRepeatingARun) {
   EXPECT_EQ(indices.size(), 12u);  // every run once
   EXPECT_EQ(*indices.rbegin(), 11u);
 
-  // A campaign file that is not that campaign is not resumed into it.
+  // A campaign file that is not that campaign is not resumed into it, and the refusal says why.
   const std::string other =
-      campaign("resume", "runs: 7\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit, fdit]\n");
+      campaign("resume", "runs: 6\nproblems: [" + scene("dw-r4") +
+                             "]\nplanners: [eit, fdit-r=fdit:use_k_nearest=0]\n");
   const auto refused = runCommand(fditCommand("bench " + other + " --resume --out " + runs));
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_NE(refused.output.find(runs + ":1: a run of campaign resume"), std::string::npos)
+      << refused.output;
+  EXPECT_NE(refused.output.find(": its planner spec fdit is not in this one; --resume"),
+            std::string::npos)
       << refused.output;
 }
 

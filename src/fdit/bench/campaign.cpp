@@ -226,6 +226,24 @@ int Campaign::runsOf(std::size_t problem, std::size_t planner) const {
   return runs;
 }
 
+int uniformRuns(const Campaign& c) {
+  int n = 0;
+  for (std::size_t p = 0; p < c.problems.size(); ++p) {
+    for (std::size_t q = 0; q < c.planners.size(); ++q) {
+      if (n && c.runsOf(p, q) != n) return 0;
+      n = c.runsOf(p, q);
+    }
+  }
+  return n;
+}
+
+Campaign withRuns(Campaign c, int runs) {
+  c.runs = runs;
+  for (Problem& p : c.problems) p.runs = 0;
+  for (PlannerEntry& e : c.planners) e.runs = 0;
+  return c;
+}
+
 std::string Campaign::id() const {
   std::ostringstream s;
   s << "fdit-campaign/1\n"

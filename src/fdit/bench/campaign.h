@@ -75,6 +75,11 @@ Campaign campaignOf(const std::vector<std::string>& scene_files,
                     const std::vector<PlannerSpec>& planners, int runs, double time_scale,
                     unsigned batches);
 
+// The runs of every problem and planner when they are all the same, else 0.
+int uniformRuns(const Campaign& campaign);
+// The campaign with `runs` runs of every problem and planner (as `--runs` makes it).
+Campaign withRuns(Campaign campaign, int runs);
+
 // One run of the campaign.
 struct PlannedRun {
   std::size_t index = 0;  // position in the campaign's run list

@@ -10,15 +10,21 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/bench/machine.h"
 #include "fdit/bench/runs_file.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/json_parse.h"
+#include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/common/value_text.h"
 #include "fdit/plan_protocol/plan_result.h"
 #include "fdit/process/child_process.h"
 #include "fdit/process/shell_quote.h"
@@ -171,6 +177,97 @@ class Progress {
   Clock::time_point start_, last_line_, estimated_;
 };
 
+std::string specText(const std::string& planner,
+                     const std::vector<std::pair<std::string, std::string>>& parameters) {
+  std::string s = planner;
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    s += (i ? "," : ":") + parameters[i].first + "=" + parameters[i].second;
+  }
+  return s;
+}
+
+// What makes the campaign of the runs file's `runs` another one than `c`, as far as its lines
+// tell: the first run whose name, batch limit, problem, time limit or planner spec is not this
+// campaign's; else the run counts, what this campaign lists beyond the file's, or a scene
+// file's content, which the lines do not hold.
+std::string whatDiffers(const Campaign& c, const std::vector<BenchRun>& runs) {
+  for (const BenchRun& run : runs) {
+    if (run.campaign_id.empty()) return "a line there is one fdit plan printed, of no campaign";
+    if (run.campaign != c.name) return "it is campaign " + run.campaign + ", this is " + c.name;
+    if (run.batches != c.batches) {
+      return "its runs stop after " + std::to_string(run.batches) + " batches, this campaign's " +
+             (c.batches ? "after " + std::to_string(c.batches) : "at their time limit");
+    }
+    const auto problem = std::find_if(c.problems.begin(), c.problems.end(),
+                                      [&](const Problem& p) { return p.name == run.problem; });
+    if (problem == c.problems.end()) return "its problem " + run.problem + " is not in this one";
+    if (problem->time_limit != run.time_limit) {
+      return run.problem + "'s time limit is " + formatReal(run.time_limit) + " s there, " +
+             formatReal(problem->time_limit) + " s here";
+    }
+    const auto spec =
+        std::find_if(c.planners.begin(), c.planners.end(),
+                     [&](const PlannerEntry& e) { return e.spec.label == run.planner; });
+    if (spec == c.planners.end()) return "its planner spec " + run.planner + " is not in this one";
+    const std::string there = specText(run.planner_name, run.overrides);
+    const std::string here = specText(spec->spec.planner, spec->spec.parameters);
+    if (there != here) return "spec " + run.planner + " is " + there + " there, " + here + " here";
+  }
+  return "the run counts, the problems or planners this one lists beyond it, or a scene file's "
+         "content differ";
+}
+
+// `--resume` with more runs per problem and planner than the runs file's campaign, which is this
+// campaign otherwise (its id with the file's count is the file's id): the file's runs keep their
+// results, are stamped with this campaign's id, length and their place in its longer run list
+// (the file rewritten whole, atomically), and the rest are made; a line says what changed. A file
+// of this very campaign, or of another one, is left to the caller's check.
+void extendGrownCampaign(const Campaign& c, const std::string& out, RunsFileContents& existing,
+                         std::ostream& log) {
+  if (existing.runs.empty()) return;
+  const std::string old_id = existing.runs.front().campaign_id;
+  const std::string id = c.id();
+  if (old_id == id) return;
+  for (const BenchRun& r : existing.runs) {
+    if (r.campaign_id != old_id || !r.index) return;
+  }
+  const int now = uniformRuns(c);
+  const std::size_t cells = c.problems.size() * c.planners.size();
+  const std::size_t had_total = existing.runs.front().campaign_runs;
+  if (now == 0 || cells == 0 || had_total % cells != 0) return;
+  const int had = static_cast<int>(had_total / cells);
+  if (withRuns(c, had).id() != old_id) return;
+  if (had > now) {
+    throw UsageError(out + " holds campaign " + c.name + " with " + std::to_string(had) +
+                     " runs per problem and planner; --runs " + std::to_string(now) +
+                     " asks for fewer, which is another campaign: give another --out (or read "
+                     "those runs with --from)");
+  }
+  const std::vector<PlannedRun> list = runList(c);
+  std::map<std::tuple<std::string, std::string, int>, std::size_t> place;
+  for (const PlannedRun& r : list) {
+    place[{c.problems[r.problem].name, c.planners[r.planner].spec.label, r.run}] = r.index;
+  }
+  OutputFile file(out);
+  for (std::size_t i = 0; i < existing.runs.size(); ++i) {
+    BenchRun& r = existing.runs[i];
+    const auto at = place.find({r.problem, r.planner, r.run});
+    if (at == place.end()) return;  // not a run of this campaign after all: the caller says so
+    nlohmann::ordered_json j = parseOrderedJsonText(r.line);
+    j["campaign_id"] = id;
+    j["campaign_runs"] = list.size();
+    j["index"] = at->second;
+    r = benchRunFromJson(j.dump());
+    file.stream() << r.line << "\n";
+    existing.lines[i] = static_cast<int>(i) + 1;
+  }
+  file.commit();
+  log << "fdit bench: " << out << " holds " << existing.runs.size() << " runs of campaign "
+      << c.name << " (" << had << " per problem and planner, id " << old_id << "); --runs " << now
+      << " extends it to " << list.size() << " runs (id " << id
+      << "): they keep their results, stamped with the new id and their place in the list\n";
+}
+
 }  // namespace
 
 std::string progressText(std::size_t done, std::size_t total, std::size_t failed, double elapsed,
@@ -226,13 +323,16 @@ CampaignOutcome runCampaign(const Campaign& c, const RunnerOptions& o) {
       log << "fdit bench: " << o.out << ": its last line was cut short (" << existing.dropped_bytes
           << " bytes); dropped it, that run is made again\n";
     }
+    if (o.resume) extendGrownCampaign(c, o.out, existing, log);
     for (std::size_t i = 0; i < existing.runs.size(); ++i) {
       BenchRun& r = existing.runs[i];
       if (r.campaign_id != id || !r.index) {
         throw InputError({o.out, existing.lines[i], 0},
                          "a run of campaign " + (r.campaign.empty() ? "(none)" : r.campaign) +
                              " (id " + r.campaign_id + "), not of " + c.name + " (id " + id +
-                             ") from " + c.source + "; --resume continues the same campaign only");
+                             ") from " + c.source + ": " + whatDiffers(c, existing.runs) +
+                             "; --resume continues the same campaign only, or one with more "
+                             "--runs");
       }
       if (done.insert(*r.index).second) kept.push_back(std::move(r));
     }
