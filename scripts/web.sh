@@ -237,18 +237,18 @@ if ! built imgui; then
   mkdir -p "$prefix/include/stb" "$prefix/include/imgui/backends" "$web/third/gen"
   cp "$stb"/stb_truetype.h "$stb"/stb_rect_pack.h "$prefix/include/stb/"
   cp "$src"/*.h "$prefix/include/imgui/"
-  cp "$src"/backends/imgui_impl_glfw.h "$src"/backends/imgui_impl_opengl3.h \
-    "$src"/backends/imgui_impl_opengl3_loader.h "$prefix/include/imgui/backends/"
+  cp "$src"/backends/imgui_impl_glfw.h "$prefix/include/imgui/backends/"
   printf '%s\n' '#define STB_TRUETYPE_IMPLEMENTATION' '#define STB_RECT_PACK_IMPLEMENTATION' \
     '#include <stb_rect_pack.h>' '#include <stb_truetype.h>' >"$web/third/gen/stb.c"
   archive stb emcc -I"$prefix/include/stb" -- "$web/third/gen/stb.c"
-  # WebGL2 is OpenGL ES 3.0; GLFW's header is Emscripten's own.
-  archive imgui em++ -std=c++17 -I"$src" -DIMGUI_IMPL_OPENGL_ES3 \
+  # Input through its GLFW backend (GLFW's header is Emscripten's own); fdit draws the UI with
+  # a renderer of its own (viz/fdit/viz/inspector/gl3_renderer.h).
+  archive imgui em++ -std=c++17 -I"$src" \
     -DIMGUI_DISABLE_STB_RECT_PACK_IMPLEMENTATION -DIMGUI_STB_RECT_PACK_FILENAME='<stb_rect_pack.h>' \
     -DIMGUI_DISABLE_STB_TRUETYPE_IMPLEMENTATION -DIMGUI_STB_TRUETYPE_FILENAME='<stb_truetype.h>' \
     -I"$prefix/include/stb" -- \
     "$src"/imgui.cpp "$src"/imgui_draw.cpp "$src"/imgui_tables.cpp "$src"/imgui_widgets.cpp \
-    "$src"/backends/imgui_impl_glfw.cpp "$src"/backends/imgui_impl_opengl3.cpp
+    "$src"/backends/imgui_impl_glfw.cpp
   mark imgui
 fi
 

@@ -1,12 +1,12 @@
 // fdit-inspect-web: the inspector in a browser tab — the same library as the window and the
-// screenshot (fdit::viz_inspector), on Emscripten's GLFW and ImGui's OpenGL 3 backend over
-// WebGL2. The page around it (shell.html) brings traces in (an embedded one, a dropped or
-// chosen file) and keeps the address's fragment on the moment shown; this side opens them,
-// draws when something happened and answers the page's questions (web_api.h).
+// screenshot (fdit::viz_inspector), on Emscripten's GLFW (ImGui's GLFW backend for input) and
+// WebGL2, drawn by the screenshot's own renderer (gl3_renderer.h says why not ImGui's). The page
+// around it (shell.html) brings traces in (an embedded one, a dropped or chosen file) and keeps the
+// address's fragment on the moment shown; this side opens them, draws when something happened and
+// answers the page's questions (web_api.h).
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <emscripten.h>
 #include <emscripten/html5.h>
 #include <imgui.h>
@@ -16,13 +16,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string_view>
 #include <vector>
 
+#include "fdit/viz/inspector/gl3_renderer.h"
 #include "web_page.h"
 
 namespace fdit::viz::web {
 
 GLFWwindow* window = nullptr;
+std::unique_ptr<Gl3Renderer> renderer;
 
 namespace {
 
@@ -91,13 +95,41 @@ EM_BOOL onResize(int, const EmscriptenUiEvent*, void*) {
   return EM_FALSE;
 }
 
+// What a frame's draw data would put on the canvas, as one number: its lists' vertices,
+// indices and commands, and the canvas size.
+std::size_t pictureHash(const ImDrawData& data, int width, int height) {
+  std::size_t h = std::hash<int>()(width) * 31 + std::hash<int>()(height);
+  auto mix = [&h](const void* bytes, std::size_t size) {
+    h = h * 1099511628211u ^
+        std::hash<std::string_view>()(std::string_view(static_cast<const char*>(bytes), size));
+  };
+  for (int n = 0; n < data.CmdListsCount; ++n) {
+    const ImDrawList* list = data.CmdLists[n];
+    mix(list->VtxBuffer.Data, static_cast<std::size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+    mix(list->IdxBuffer.Data, static_cast<std::size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+      const std::uintptr_t fields[] = {reinterpret_cast<std::uintptr_t>(cmd.GetTexID()),
+                                       cmd.ElemCount,
+                                       cmd.IdxOffset,
+                                       cmd.VtxOffset,
+                                       static_cast<std::uintptr_t>(cmd.ClipRect.x),
+                                       static_cast<std::uintptr_t>(cmd.ClipRect.y),
+                                       static_cast<std::uintptr_t>(cmd.ClipRect.z),
+                                       static_cast<std::uintptr_t>(cmd.ClipRect.w)};
+      mix(fields, sizeof fields);
+    }
+  }
+  return h;
+}
+
+std::optional<std::size_t> shown_picture;  // the hash of what the canvas shows
+
 void frame() {
   Page& p = page();
   if (!p.wantsFrame() && keys.empty()) return;
   p.beginFrame();
   const double start = emscripten_get_now();
   feedKeys();
-  ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   p.draw();
@@ -105,17 +137,21 @@ void frame() {
   const double built = emscripten_get_now();
   int w = 0, h = 0;
   glfwGetFramebufferSize(window, &w, &h);
+  // A frame that would draw what the canvas already shows is not drawn: SwiftShader (a browser
+  // without a GPU) spends tens of ms on each, and the frames ImGui needs to settle after an
+  // input mostly repeat the one before. The 3D view's picture is a texture the draw data does
+  // not show, so with it every frame is drawn.
+  const std::size_t picture = pictureHash(*ImGui::GetDrawData(), w, h);
+  if (!p.shows3d() && shown_picture == picture) {
+    p.endFrame(built - start, 0);
+    return;
+  }
+  shown_picture = picture;
   glViewport(0, 0, w, h);
   glClearColor(static_cast<float>(kPanelBackground.r), static_cast<float>(kPanelBackground.g),
                static_cast<float>(kPanelBackground.b), 1);
   glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  // The font atlas is on the GPU after the first frame; its pixels (megabytes at the sizes
-  // the figure uses) need not stay in the page's memory too.
-  ImGuiIO& io = ImGui::GetIO();
-  if (io.Fonts->TexPixelsAlpha8 != nullptr || io.Fonts->TexPixelsRGBA32 != nullptr) {
-    io.Fonts->ClearTexData();
-  }
+  renderer->render(*ImGui::GetDrawData(), w, h);
   p.endFrame(built - start, emscripten_get_now() - built);
 }
 
@@ -160,8 +196,19 @@ int main() {
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetCursorEnterCallback(window, onEnter);
   glfwSetWindowFocusCallback(window, onFocus);
-  if (!ImGui_ImplGlfw_InitForOpenGL(window, false) || !ImGui_ImplOpenGL3_Init("#version 300 es")) {
-    page().refuseToStart("ImGui's OpenGL ES 3 backend does not start on this canvas");
+  if (!ImGui_ImplGlfw_InitForOpenGL(window, false)) {
+    page().refuseToStart("ImGui's GLFW backend does not start on this canvas");
+    return 1;
+  }
+  try {
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Build();
+    renderer = std::make_unique<fdit::viz::Gl3Renderer>(fdit::viz::GlslDialect::kGlslEs300);
+    // The atlas is on the GPU now; its pixels (megabytes at the sizes the figure uses) need
+    // not stay in the page's memory too.
+    io.Fonts->ClearTexData();
+  } catch (const std::exception& e) {
+    page().refuseToStart(e.what());
     return 1;
   }
   page().useBrowserClipboard();

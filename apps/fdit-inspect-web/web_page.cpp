@@ -19,7 +19,8 @@ EM_JS(void, js_ready, (), { Module.fdit.ready(); });
 EM_JS(void, js_copy, (const char* text), { Module.fdit.copy(UTF8ToString(text)); });
 EM_JS(void, js_say, (const char* text, const char* kind),
       { Module.fdit.say(UTF8ToString(text), UTF8ToString(kind)); });
-EM_JS(void, js_moved, (const char* link, double at), { Module.fdit.moved(UTF8ToString(link), at); });
+EM_JS(void, js_moved, (const char* link, double at),
+      { Module.fdit.moved(UTF8ToString(link), at); });
 EM_JS(void, js_drawn, (double frames, double at, double ui_ms, double gl_ms),
       { Module.fdit.drawn(frames, at, ui_ms, gl_ms); });
 
@@ -61,6 +62,9 @@ Page& page() {
 
 void Page::start() {
   context_ = std::make_unique<InspectorContext>();
+  // The atlas (built on the first frame) as tall as its glyphs need, not the next power of
+  // two: WebGL 2 takes any size, and the page's memory keeps its high-water mark.
+  ImGui::GetIO().Fonts->Flags |= ImFontAtlasFlags_NoPowerOfTwoHeight;
   ui_ = std::make_unique<InspectorUi>(context_->fonts());
   if (!context_->fonts().warning.empty()) say(context_->fonts().warning, "error");
 }
@@ -146,6 +150,10 @@ std::string Page::stateJson() const {
   // The page's memory: what WebAssembly has (it only grows) and what malloc hands out now.
   j["heap_bytes"] = emscripten_get_heap_size();
   j["heap_in_use"] = mallinfo().uordblks;
+  const ImGuiIO& io = ImGui::GetIO();
+  j["atlas"] = {io.Fonts->TexWidth, io.Fonts->TexHeight};
+  j["vertices"] = io.MetricsRenderVertices;  // of the last frame
+  j["indices"] = io.MetricsRenderIndices;
   if (session_) {
     const trace::IndexedTrace& trace = session_->frames().trace();
     const Moment& m = state_.moment;
@@ -178,6 +186,10 @@ void Page::draw() {
     ImGui::ErrorCheckEndFrameRecover(nullptr);
     say(e.what(), "error");
   }
+}
+
+bool Page::shows3d() const {
+  return session_ && state_.view3d && session_->frames().scene().robot != nullptr;
 }
 
 void Page::endFrame(double ui_ms, double gl_ms) {

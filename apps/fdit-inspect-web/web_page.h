@@ -48,6 +48,8 @@ class Page {
   bool wantsFrame() const { return due_ > 0; }
   void beginFrame() { --due_; }
   void draw();
+  // Whether the view has the 3D picture beside the slice (a robot trace).
+  bool shows3d() const;
   // After the frame is drawn (the UI built in `ui_ms`, handed to WebGL in `gl_ms`): the
   // page's script hears of a new moment (the address follows) and of the frame's times.
   void endFrame(double ui_ms, double gl_ms);

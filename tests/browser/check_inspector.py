@@ -15,7 +15,8 @@ picture matches --reference (`fdit inspect --screenshot` of that moment at the s
 tolerance below; each --match is one more page, moment and reference checked so (a robot
 trace's, whose view has the 3D picture beside the slice). --cut and --damaged are pages with a cut and a damaged trace embedded: the
 page's line must read exactly the given text (`fdit trace validate`'s). --traces are opened
-through the file picker one by one (every encoding) and must open; --oversized must be refused
+one by one (every encoding), dropped on the page and chosen with its file picker in turn, and
+must open; --oversized must be refused
 by its size before it is read, with the trace opened before it still shown. Copy is pressed
 and the clipboard must hold the `fdit render` line.
 
@@ -214,13 +215,20 @@ def check_moment(page, url, args, check, moment=None, reference_path=None, tag="
 def check_traces_in(page, args, check):
     """Every encoding through the file picker; then a file past the limit, refused unread."""
     # Every encoding through the file picker; then a file past the limit, refused unread.
-    for path in args.traces:
-        doc = page.call("DOM.getDocument")["root"]["nodeId"]
-        node = page.call("DOM.querySelector", {"nodeId": doc, "selector": "#file"})["nodeId"]
-        page.call("DOM.setFileInputFiles", {"files": [os.path.abspath(path)], "nodeId": node})
+    for i, path in enumerate(args.traces):
         name = os.path.basename(path)
+        if i % 2 == 0:  # dropped on the page, as a file from the desktop
+            how = "a drop opens "
+            data = {"items": [], "files": [os.path.abspath(path)], "dragOperationsMask": 1}
+            for kind in ("dragEnter", "dragOver", "drop"):
+                page.call("Input.dispatchDragEvent", {"type": kind, "x": 300, "y": 300, "data": data})
+        else:  # chosen with the page's file picker
+            how = "the picker opens "
+            doc = page.call("DOM.getDocument")["root"]["nodeId"]
+            node = page.call("DOM.querySelector", {"nodeId": doc, "selector": "#file"})["nodeId"]
+            page.call("DOM.setFileInputFiles", {"files": [os.path.abspath(path)], "nodeId": node})
         try:
-            s = wait_until(page, lambda s: s.get("trace") == name, "the picker opens " + name, 10)
+            s = wait_until(page, lambda s: s.get("trace") == name, how + name, 10)
             check.expect(s["message"] == "", "%s opens without a line: %r" % (name, s["message"]))
         except cdp.ProtocolError as e:
             check.expect(False, str(e))

@@ -1,10 +1,12 @@
 #pragma once
 
 // Draws ImGui's draw data with OpenGL 3.3 core (or ES 3.0: the shaders come in both dialects,
-// gl/gl_program.h): a small renderer of our own for the offscreen inspector. ImGui's prebuilt
-// OpenGL 3 backend cannot be used there: its loader looks for libGL, which must not enter an OSMesa
-// process (docs/design.md, "Toolchain facts"); this one calls the gl* functions libOSMesa exports.
-// The windowed fdit-inspect uses ImGui's own backend.
+// gl/gl_program.h): a small renderer of our own for the offscreen inspector and the web page.
+// ImGui's prebuilt OpenGL 3 backend cannot be used offscreen: its loader looks for libGL, which
+// must not enter an OSMesa process (docs/design.md, "Toolchain facts"); this one calls the gl*
+// functions libOSMesa exports. In a browser, ImGui's backend reads a dozen GL states back every
+// frame to restore them, each a round trip to the GPU process (36 ms a frame on SwiftShader);
+// this one sets what it needs and reads nothing. The windowed fdit-inspect uses ImGui's own.
 
 #include <cstdint>
 
