@@ -27,6 +27,7 @@ import argparse
 import base64
 import json
 import os
+import re
 import sys
 import time
 
@@ -166,6 +167,9 @@ def check_main_page(browser, args, check, width, height):
         want = "--query %s --step %s" % (state.get("query"), state.get("step"))
         check.expect(copied.startswith("fdit render " + state["trace"]) and want in copied,
                      "copy puts the moment's `fdit render` line on the clipboard: %r" % copied)
+        size = re.search(r" --size (\S+)", copied)
+        check.expect(size is None or re.fullmatch(r"[0-9]+x[0-9]+", size.group(1)),
+                     "the copied --size is whole pixels: %r" % (size and size.group(1)))
 
     start2 = start
     if args.moment:

@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <cmath>
+#include <regex>
+#include <string>
+
 #include "fdit/viz/inspector/offscreen_inspector.h"
+#include "fdit/viz/render/render_request.h"
 #include "support/known_trace.h"
 
 namespace fdit::viz {
@@ -60,6 +65,26 @@ TEST_F(InspectorInput, TheWheelOverThePlotZoomsAboutThePointer) {
   const RenderRequest r = session_->renderRequest(state_, page, "x.png");
   ASSERT_TRUE(r.figure.window);
   EXPECT_DOUBLE_EQ(r.figure.window->lower.x, w.lower.x);
+}
+
+TEST_F(InspectorInput, TheCopiedCommandHasAWholePixelSize) {
+  // 0.28 of 1280 is 358.4: once a view of 921.6 px and `--size 921.5999999999999x682`.
+  for (const auto& [width, height] : {std::pair{1280.0, 800.0}, std::pair{1366.0, 768.0},
+                                      std::pair{1111.0, 777.0}, std::pair{1280.5, 720.25}}) {
+    for (const bool with_3d : {false, true}) {
+      const InspectorLayout l = inspectorLayout(width, height, with_3d);
+      for (const Rect& r : {l.view, l.timeline, l.side, l.view3d}) {
+        for (const double v : {r.x, r.y, r.width, r.height}) {
+          EXPECT_EQ(v, std::round(v)) << width << "x" << height << (with_3d ? " with 3D" : "");
+        }
+      }
+      const RenderRequest request =
+          session_->renderRequest(state_, {l.view.width, l.view.height}, "figure.png");
+      std::string line;
+      for (const std::string& word : renderArguments(request)) line += " " + word;
+      EXPECT_TRUE(std::regex_search(line, std::regex(" --size [0-9]+x[0-9]+ "))) << line;
+    }
+  }
 }
 
 }  // namespace

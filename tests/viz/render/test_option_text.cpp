@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "fdit/viz/render/option_text.h"
@@ -107,6 +108,18 @@ TEST(RenderArguments, NameEveryChangedOptionOnceAndJoinDashValues) {
   batch.batch = 3;
   EXPECT_EQ(renderArguments(batch),
             (std::vector<std::string>{"t.jsonl", "--batch", "3", "--out", "b.svg"}));
+}
+
+TEST(RenderArguments, WriteTheSizeInWholePixels) {
+  RenderRequest r;
+  r.trace = "t.jsonl";
+  r.out = "f.png";
+  r.figure.page = {921.5999999999999, 682};
+  const std::vector<std::string> words = renderArguments(r);
+  const auto size = std::find(words.begin(), words.end(), "--size");
+  ASSERT_NE(size, words.end());
+  ASSERT_NE(size + 1, words.end());
+  EXPECT_EQ(*(size + 1), "922x682");
 }
 
 TEST(RenderArguments, StepFilesAreNumbered) {

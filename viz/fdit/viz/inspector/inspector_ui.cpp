@@ -41,8 +41,12 @@ void place(const Rect& r) {
 }  // namespace
 
 InspectorLayout inspectorLayout(double width, double height, bool with_3d) {
+  // Whole pixels throughout: the view's size is the page of the `fdit render` line it offers
+  // to copy, and a command line's --size takes whole pixels.
+  width = std::floor(width);
+  height = std::floor(height);
   // The panel column holds tables of numbers: about 60 characters of the panel font.
-  const double side = std::clamp(0.28 * width, 320.0, 470.0);
+  const double side = std::round(std::clamp(0.28 * width, 320.0, 470.0));
   // Four rows of widgets; a narrow timeline puts the query finders on a fifth.
   const double timeline = timelineIsNarrow(width - side) ? 146 : 118;
   InspectorLayout l;

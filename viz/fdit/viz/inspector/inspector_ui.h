@@ -18,7 +18,8 @@ namespace fdit::viz {
 struct InspectorFonts;
 
 // Where the windows go on a display of `width` x `height` (ImGui's units): the panel column
-// at the right, the timeline under the view, the slice's page filling the view.
+// at the right, the timeline under the view, the slice's page filling the view. Every side
+// is a whole number of units.
 struct InspectorLayout {
   Rect view, timeline, side;
   Rect view3d;  // with a 3D view: the right part of the view's area (zero width without)

@@ -2,6 +2,7 @@
 // inspector offers as "the same figure as a file". A file of its own, apart from the drawing
 // (render_request.cpp), so the web inspector has it without Cairo.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,9 @@ std::vector<std::string> renderArguments(const RenderRequest& r) {
   const std::string layers = formatLayers(o.layers);
   if (!layers.empty()) add("--layers", layers);
   if (o.page.width != defaults.page.width || o.page.height != defaults.page.height) {
-    add("--size", formatNumber(o.page.width) + "x" + formatNumber(o.page.height));
+    // A page laid out in fractional units is drawn by the command at whole pixels.
+    auto px = [](double side) { return std::to_string(std::lround(side)); };
+    add("--size", px(o.page.width) + "x" + px(o.page.height));
   }
   if (o.font_scale != defaults.font_scale) add("--font-scale", formatNumber(o.font_scale));
   if (r.dpi != 96) add("--dpi", formatNumber(r.dpi));
