@@ -1,5 +1,7 @@
 // A query step in 3D, timed: `fdit render3d --pick most-steps` at 1024x768 with supersample 2
-// (build the view, rasterise, compose caption, legend and bars; no PNG write), and the
+// (build the view, rasterise, compose caption, legend and bars, encode the PNG in memory;
+// each stage timed, and the frame again in a new OSMesa context as each `fdit render3d`
+// process draws it: context, shader compilation and the JIT's code for each state), and the
 // inspector at 1600x1000 with its 3D view on, in frames that rasterise the 3D picture anew (the
 // pointer drags the camera round) and in frames that show it again unchanged. The inspector
 // reuses its picture while the camera stays, and a drag's turn is drawn the frame after the
@@ -15,12 +17,14 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "fdit/viz/arm3d/camera.h"
 #include "fdit/viz/arm3d/query_figure.h"
 #include "fdit/viz/arm3d/query_view.h"
+#include "fdit/viz/common/png_writer.h"
 #include "fdit/viz/inspector/offscreen_inspector.h"
 #include "fdit/viz/osmesa/offscreen_view.h"
 #include "fdit/viz/replay/query_pick.h"
@@ -67,20 +71,51 @@ int main(int argc, char** argv) {
   const fdit::trace::QueryEvent query = frames.query(*q);
   SliceFrame frame = frames.frame(Moment::atQuery(*q, query.chosen_step));
 
+  // The stages of a query frame, timed one by one (ms): view (forward kinematics of the
+  // charges, samples and search-area configurations, the arm's solids), layout (caption,
+  // legend, bars, camera), raster (OSMesa/llvmpipe at supersample 2, read back and averaged),
+  // compose (Cairo annotations with the picture pasted in), png (encoded in memory).
+  enum Stage { kView, kLayout, kRaster, kCompose, kPng, kStages };
+  const char* const stage_names[kStages] = {"view", "layout", "raster", "compose", "png"};
+  std::vector<double> stage_ms[kStages];
   OffscreenView offscreen;
-  auto queryFrame = [&]() {
+  auto queryFrame = [&](OffscreenView& view3d) {
     const auto t0 = Clock::now();
+    auto t = t0;
+    auto lap = [&](Stage s) {
+      const auto now = Clock::now();
+      stage_ms[s].push_back(std::chrono::duration<double, std::milli>(now - t).count());
+      t = now;
+    };
     QueryViewOptions options;
     options.decades = queryDecades(frame);
     const QueryView view = buildQueryView(frames.scene(), frame, options);
+    lap(kView);
     const QueryFigure figure(frame, view, {1024, 768});
     const Rect& block = figure.picture();
     const Camera camera = cameraFromSpec("oblique", queryFraming(view), block.width / block.height);
     ViewSize size{static_cast<int>(block.width), static_cast<int>(block.height), 2};
-    const RgbImage picture = offscreen.render(view.figure.drawing, camera, size);
+    lap(kLayout);
+    const RgbImage picture = view3d.render(view.figure.drawing, camera, size);
+    lap(kRaster);
     const RgbImage page = composeQueryFigure(figure, picture);
     if (page.width != 1024) std::abort();
+    lap(kCompose);
+    std::ostringstream png;
+    writePngRgb(png, page.width, page.height, 96, [&page](int y) { return page.row(y); });
+    lap(kPng);
     return ms(t0);
+  };
+  // A frame in a view made for it, as each `fdit render3d` process draws: with the OSMesa
+  // context's creation and the shaders' compilation (not part of the stages above).
+  std::vector<double> cold;
+  auto coldFrame = [&]() {
+    const auto t0 = Clock::now();
+    OffscreenView fresh;
+    const std::size_t before = stage_ms[kView].size();
+    queryFrame(fresh);
+    for (auto& s : stage_ms) s.resize(before);
+    cold.push_back(ms(t0));
   };
 
   InspectorSession session(argv[1]);
@@ -118,7 +153,7 @@ int main(int argc, char** argv) {
 
   const double load_before = loadAverage();
   for (int i = 0; i < repeats; ++i) {
-    a.push_back(queryFrame());
+    a.push_back(queryFrame(offscreen));
     turningFrames();
     stillFrames();
   }
@@ -126,13 +161,26 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "the drag never made the 3D view rasterise (or always did)\n");
     return 1;
   }
+  // After the rest: a new context, once gone, leaves none current for the inspector's.
+  for (int i = 0; i < repeats; ++i) coldFrame();
   const double load_after = loadAverage();
   const Spread sa = spread(a), sb = spread(b), sc = spread(c);
   std::printf("query %llu of %s (%zu steps), %d repeats, interleaved; load %.2f -> %.2f\n",
               static_cast<unsigned long long>(*q), argv[1], query.steps.size(), repeats,
               load_before, load_after);
-  std::printf("render3d query frame 1024x768 ss2: median %.1f ms (%.1f..%.1f), budget 200 ms: %s\n",
-              sa.median, sa.lo, sa.hi, sa.median <= 200 ? "met" : "NOT met");
+  std::printf(
+      "render3d query frame 1024x768 ss2, with PNG encoding: median %.1f ms (%.1f..%.1f), "
+      "budget 200 ms: %s\n",
+      sa.median, sa.lo, sa.hi, sa.hi <= 200 ? "met (every frame)" : "NOT met by every frame");
+  std::printf("  stages, median (min..max) ms:");
+  for (int s = 0; s < kStages; ++s) {
+    const Spread st = spread(stage_ms[s]);
+    std::printf(" %s %.1f (%.1f..%.1f)", stage_names[s], st.median, st.lo, st.hi);
+  }
+  const Spread sk = spread(cold);
+  std::printf(
+      "\n  in a new OSMesa context (as each render3d process): median %.1f ms (%.1f..%.1f)\n",
+      sk.median, sk.lo, sk.hi);
   const Rect picture =
       QueryFigure(frame, buildQueryView(frames.scene(), frame, {}), {view3d.width, view3d.height})
           .picture();

@@ -39,34 +39,42 @@ void main() {
 }
 )";
 
-// Lit: a key light, a fill light and ambient, with a little specular. Grid: lines every
-// 0.25 m and stronger ones every metre, anti-aliased by their screen-space width.
-const char* kFragmentShader = R"(
+// Lit: a key light, a fill light and ambient, with a little specular. No `discard`: a
+// software rasteriser (llvmpipe, SwiftShader) tests depth before it shades only for shaders
+// that never discard, and the solids hide most of what is drawn behind them.
+const char* kLitFragmentShader = R"(
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
 uniform vec3 u_eye;
 uniform vec3 u_key;
 uniform vec3 u_fill;
-uniform int u_grid;
 out vec4 o_color;
-float lines(vec2 p) {
-  vec2 g = abs(fract(p - 0.5) - 0.5) / fwidth(p);
-  return 1.0 - min(min(g.x, g.y), 1.0);
-}
 void main() {
-  if (u_grid == 1) {
-    float a = max(0.35 * lines(v_world.xy * 4.0), 0.7 * lines(v_world.xy));
-    if (a < 0.01) discard;
-    o_color = vec4(v_color.rgb, a * v_color.a);
-    return;
-  }
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;
   float diffuse = 0.62 * max(dot(n, u_key), 0.0) + 0.22 * max(dot(n, u_fill), 0.0) + 0.28;
   float specular = 0.18 * pow(max(dot(n, normalize(u_key + v)), 0.0), 48.0);
   o_color = vec4(min(v_color.rgb * diffuse + vec3(specular), vec3(1.0)), v_color.a);
+}
+)";
+
+// The ground grid, a program of its own: lines every 0.25 m and stronger ones every metre,
+// anti-aliased by their screen-space width; between them nothing.
+const char* kGridFragmentShader = R"(
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_color;
+out vec4 o_color;
+float lines(vec2 p) {
+  vec2 g = abs(fract(p - 0.5) - 0.5) / fwidth(p);
+  return 1.0 - min(min(g.x, g.y), 1.0);
+}
+void main() {
+  float a = max(0.35 * lines(v_world.xy * 4.0), 0.7 * lines(v_world.xy));
+  if (a < 0.01) discard;
+  o_color = vec4(v_color.rgb, a * v_color.a);
 }
 )";
 
@@ -103,26 +111,28 @@ MeshKey meshKey(const DrawItem& item) {
 }
 
 struct GpuMesh {
-  GLuint vao = 0, vbo = 0;
-  GLsizei count = 0;
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLsizei count = 0;  // indices
 };
 
 }  // namespace
 
 struct GlSceneRenderer::Gpu {
-  GLuint program = 0;
+  GLuint lit = 0, grid_program = 0;
   GLuint instances = 0;  // one stream buffer, refilled for each draw call
   std::map<MeshKey, GpuMesh> meshes;
   GpuMesh grid;
-  GLint u_view_projection = -1, u_eye = -1, u_key = -1, u_fill = -1, u_grid = -1;
+  GLint u_view_projection = -1, u_eye = -1, u_key = -1, u_fill = -1;
+  GLint u_grid_view_projection = -1;
 
   explicit Gpu(GlslDialect dialect) {
-    program = linkGlProgram(dialect, kVertexShader, kFragmentShader, "3D view");
-    u_view_projection = glGetUniformLocation(program, "u_view_projection");
-    u_eye = glGetUniformLocation(program, "u_eye");
-    u_key = glGetUniformLocation(program, "u_key");
-    u_fill = glGetUniformLocation(program, "u_fill");
-    u_grid = glGetUniformLocation(program, "u_grid");
+    lit = linkGlProgram(dialect, kVertexShader, kLitFragmentShader, "3D view");
+    u_view_projection = glGetUniformLocation(lit, "u_view_projection");
+    u_eye = glGetUniformLocation(lit, "u_eye");
+    u_key = glGetUniformLocation(lit, "u_key");
+    u_fill = glGetUniformLocation(lit, "u_fill");
+    grid_program = linkGlProgram(dialect, kVertexShader, kGridFragmentShader, "3D view grid");
+    u_grid_view_projection = glGetUniformLocation(grid_program, "u_view_projection");
     glGenBuffers(1, &instances);
     meshes[{Shape::kBox, false}] = upload(unitBox());
     meshes[{Shape::kCylinder, false}] = upload(unitCylinder());
@@ -138,15 +148,18 @@ struct GlSceneRenderer::Gpu {
   ~Gpu() {
     auto release = [](GpuMesh& m) {
       glDeleteBuffers(1, &m.vbo);
+      glDeleteBuffers(1, &m.ibo);
       glDeleteVertexArrays(1, &m.vao);
     };
     for (auto& [key, mesh] : meshes) release(mesh);
     release(grid);
     glDeleteBuffers(1, &instances);
-    glDeleteProgram(program);
+    glDeleteProgram(lit);
+    glDeleteProgram(grid_program);
   }
 
-  GpuMesh upload(const Mesh& m) const {
+  GpuMesh upload(const Mesh& triangles) const {
+    const IndexedMesh m = indexedMesh(triangles);
     GpuMesh g;
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
@@ -154,6 +167,11 @@ struct GlSceneRenderer::Gpu {
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(float)),
                  m.vertices.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);  // part of the vertex array's state
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint16_t)),
+                 m.indices.data(), GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
@@ -172,7 +190,7 @@ struct GlSceneRenderer::Gpu {
     for (int c = 0; c < 3; ++c) attribute(6 + c, 3, 16 + 3 * c);
     attribute(9, 4, 25);
     glBindVertexArray(0);
-    g.count = m.count();
+    g.count = static_cast<GLsizei>(m.indices.size());
     return g;
   }
 
@@ -182,7 +200,8 @@ struct GlSceneRenderer::Gpu {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.size() * sizeof(Instance)),
                  batch.data(), GL_STREAM_DRAW);
     glBindVertexArray(mesh.vao);
-    glDrawArraysInstanced(GL_TRIANGLES, 0, mesh.count, static_cast<GLsizei>(batch.size()));
+    glDrawElementsInstanced(GL_TRIANGLES, mesh.count, GL_UNSIGNED_SHORT, nullptr,
+                            static_cast<GLsizei>(batch.size()));
   }
 
   // Every item of one layer, one call a mesh.
@@ -192,7 +211,7 @@ struct GlSceneRenderer::Gpu {
     for (const auto& [key, batch] : batches) drawInstances(meshes.at(key), batch);
   }
 
-  void drawGrid(const DrawList& drawing) const {
+  void drawGrid(const DrawList& drawing, const Eigen::Matrix4f& view_projection) const {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     if (!drawing.items.empty()) c = drawing.bounds().center();
     DrawItem plane;
@@ -200,9 +219,10 @@ struct GlSceneRenderer::Gpu {
     plane.size = Eigen::Vector3d(8.0, 8.0, 1.0);
     plane.pose = Eigen::Translation3d(c.x(), c.y(), 0.0015) * Eigen::Isometry3d::Identity();
     plane.color = {0.35, 0.36, 0.38, 0.8};
-    glUniform1i(u_grid, 1);
+    glUseProgram(grid_program);
+    glUniformMatrix4fv(u_grid_view_projection, 1, GL_FALSE, view_projection.data());
     drawInstances(grid, {instanceOf(plane)});
-    glUniform1i(u_grid, 0);
+    glUseProgram(lit);
   }
 };
 
@@ -220,7 +240,7 @@ void GlSceneRenderer::draw(const DrawList& drawing, const Camera& camera, int wi
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
-  glUseProgram(g.program);
+  glUseProgram(g.lit);
 
   const Eigen::Matrix4f vp =
       (camera.projection(static_cast<double>(width) / height) * camera.view()).cast<float>();
@@ -236,7 +256,6 @@ void GlSceneRenderer::draw(const DrawList& drawing, const Camera& camera, int wi
               static_cast<float>(camera.eye.z()));
   glUniform3f(g.u_key, key.x(), key.y(), key.z());
   glUniform3f(g.u_fill, fill.x(), fill.y(), fill.z());
-  glUniform1i(g.u_grid, 0);
 
   // Opaque solids first; then the grid over them; then translucent layers, farthest first.
   glDisable(GL_BLEND);
@@ -251,7 +270,7 @@ void GlSceneRenderer::draw(const DrawList& drawing, const Camera& camera, int wi
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   if (drawing.ground_grid) {
     glDepthMask(GL_FALSE);
-    g.drawGrid(drawing);
+    g.drawGrid(drawing, vp);
   }
   std::vector<std::pair<double, int>> order;
   for (const auto& [id, items] : layers) {

@@ -1,6 +1,8 @@
 #include "fdit/viz/gl/unit_meshes.h"
 
 #include <cmath>
+#include <map>
+#include <stdexcept>
 
 namespace fdit::viz {
 namespace {
@@ -12,6 +14,23 @@ void vertex(Mesh& m, float x, float y, float z, float nx, float ny, float nz) {
 }
 
 }  // namespace
+
+IndexedMesh indexedMesh(const Mesh& mesh) {
+  IndexedMesh out;
+  std::map<std::vector<float>, std::uint16_t> seen;
+  for (std::size_t v = 0; v + 6 <= mesh.vertices.size(); v += 6) {
+    std::vector<float> key(mesh.vertices.begin() + static_cast<std::ptrdiff_t>(v),
+                           mesh.vertices.begin() + static_cast<std::ptrdiff_t>(v + 6));
+    auto found = seen.find(key);
+    if (found == seen.end()) {
+      if (seen.size() > 0xFFFF) throw std::invalid_argument("a mesh of over 65536 vertices");
+      found = seen.emplace(key, static_cast<std::uint16_t>(seen.size())).first;
+      out.vertices.insert(out.vertices.end(), key.begin(), key.end());
+    }
+    out.indices.push_back(found->second);
+  }
+  return out;
+}
 
 Mesh unitBox() {
   Mesh m;

@@ -4,8 +4,10 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace fdit::viz {
 
@@ -44,7 +46,9 @@ void OsmesaSurface::resize(int width, int height) {
     throw std::invalid_argument("the image size must be positive, got " + std::to_string(width) +
                                 "x" + std::to_string(height));
   }
-  rgba_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  // A buffer of the same size is drawn over as it is (GL clears it): not zeroed again, which
+  // at 2048x1536 costs more than the frame's PNG.
+  rgba_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   if (!OSMesaMakeCurrent(context_, rgba_.data(), GL_UNSIGNED_BYTE, width, height)) {
     throw std::runtime_error("OSMesa cannot draw into a " + std::to_string(width) + "x" +
                              std::to_string(height) + " buffer");
@@ -69,19 +73,26 @@ RgbImage OsmesaSurface::read(int supersample) const {
   image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
                    3);
   const int norm = s * s;
+  // Each output row: its s source rows summed into one row of sums first, then s sums at a
+  // time averaged; plain loops over bytes that the compiler vectorises.
+  const std::size_t row_bytes = 4 * static_cast<std::size_t>(width_);
+  std::vector<std::uint16_t> sums(row_bytes);
   for (int y = 0; y < image.height; ++y) {
+    std::fill(sums.begin(), sums.end(), 0);
+    for (int dy = 0; dy < s; ++dy) {
+      const std::uint8_t* src =
+          rgba_.data() + static_cast<std::size_t>(height_ - 1 - (y * s + dy)) * row_bytes;
+      for (std::size_t i = 0; i < row_bytes; ++i)
+        sums[i] = static_cast<std::uint16_t>(sums[i] + src[i]);
+    }
+    std::uint8_t* dst = image.rgb.data() + 3 * static_cast<std::size_t>(y) * image.width;
     for (int x = 0; x < image.width; ++x) {
-      int sum[3] = {0, 0, 0};
-      for (int dy = 0; dy < s; ++dy) {
-        const std::uint8_t* src =
-            rgba_.data() + 4 * (static_cast<std::size_t>(height_ - 1 - (y * s + dy)) * width_ +
-                                static_cast<std::size_t>(x) * s);
-        for (int dx = 0; dx < s; ++dx) {
-          for (int c = 0; c < 3; ++c) sum[c] += src[4 * dx + c];
-        }
+      const std::uint16_t* block = sums.data() + 4 * static_cast<std::size_t>(x) * s;
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int dx = 0; dx < s; ++dx) sum += block[4 * dx + c];
+        dst[3 * x + c] = static_cast<std::uint8_t>((sum + norm / 2) / norm);
       }
-      std::uint8_t* dst = image.rgb.data() + 3 * (static_cast<std::size_t>(y) * image.width + x);
-      for (int c = 0; c < 3; ++c) dst[c] = static_cast<std::uint8_t>((sum[c] + norm / 2) / norm);
     }
   }
   return image;
