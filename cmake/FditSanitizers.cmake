@@ -12,6 +12,8 @@ if(FDIT_SANITIZE OR FDIT_FUZZ)
   if(FDIT_FUZZ)
     list(APPEND fdit_sanitizers -fsanitize=fuzzer-no-link)
   endif()
-  add_compile_options(${fdit_sanitizers} -g)
+  # Line tables are all a report's stack needs (file:line), and they compile and link in a
+  # fraction of the time of full debug information.
+  add_compile_options(${fdit_sanitizers} -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()

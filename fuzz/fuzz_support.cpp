@@ -11,16 +11,29 @@ namespace fdit::fuzz {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// "fdit-fuzz-0000012345": the pid at a fixed width, so that the scratch paths, and every code
+// path that walks them, are the same from one run to the next (a fixed seed then repeats its
+// run exactly: scripts/fuzz-regress.sh).
+std::string scratchName() {
+  char name[32];
+  std::snprintf(name, sizeof name, "fdit-fuzz-%010d", static_cast<int>(::getpid()));
+  return name;
+}
+
+}  // namespace
+
 const std::string& scratchFolder() {
   static const std::string dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("fdit-fuzz-" + std::to_string(::getpid()));
+    const fs::path d = fs::temp_directory_path() / scratchName();
     fs::create_directories(d / "inputs");
     std::error_code ec;
     fs::create_directory_symlink(fs::path(FDIT_SOURCE_DIR) / "scenes", d / "scenes", ec);
     // Removed at exit; a crashed run leaves it for the reproduction.
     std::atexit([] {
       std::error_code e;
-      fs::remove_all(fs::temp_directory_path() / ("fdit-fuzz-" + std::to_string(::getpid())), e);
+      fs::remove_all(fs::temp_directory_path() / scratchName(), e);
     });
     return d.string();
   }();

@@ -20,8 +20,12 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
 #ifdef FDIT_FUZZ_COMPRESS
-  std::vector<std::uint8_t> packed(ZSTD_compressBound(size));
-  const std::size_t n = ZSTD_compress(packed.data(), packed.size(), data, size, 1);
+  // One compression context for the whole run: making one per input (what ZSTD_compress does)
+  // cost more than the reading it prepares.
+  static ZSTD_CCtx* const cctx = ZSTD_createCCtx();
+  static std::vector<std::uint8_t> packed;
+  packed.resize(ZSTD_compressBound(size));
+  const std::size_t n = ZSTD_compressCCtx(cctx, packed.data(), packed.size(), data, size, 1);
   if (ZSTD_isError(n)) return 0;
   const std::string path = fdit::fuzz::writeInput("trace.zst", packed.data(), n);
 #else

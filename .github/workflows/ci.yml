@@ -26,10 +26,10 @@ jobs:
       - name: Artifacts (out/artifacts, its pages checked in headless Chromium)
         if: success() || failure()
         run: bash scripts/artifacts.sh
-      - name: Sanitizers (the input-reading stages' suites under ASan + UBSan)
-        run: bash scripts/sanitize.sh --quick
-      - name: Fuzz smoke (20 s of every fuzz target, scripts/fuzz.sh)
-        run: for t in scene trace trace_zstd recipe campaign; do bash scripts/fuzz.sh "$t" 20; done
+      - name: Sanitizers (the whole test suite under ASan + UBSan, build-fuzz/)
+        run: bash scripts/sanitize.sh
+      - name: Fuzz regression (the committed corpus and past findings, then fixed-seed mutations)
+        run: bash scripts/fuzz-regress.sh
       - uses: actions/upload-artifact@v4
         if: success() || failure()
         with:

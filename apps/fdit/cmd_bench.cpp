@@ -55,6 +55,23 @@ struct MergeOptions {
   std::string out, table, plots;
 };
 
+// The problems of some runs, in the order they first appear.
+std::vector<std::string> problemsOf(const std::vector<bench::BenchRun>& runs) {
+  std::vector<std::string> problems;
+  for (const bench::BenchRun& r : runs) {
+    if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
+      problems.push_back(r.problem);
+    }
+  }
+  return problems;
+}
+
+// The plots of one problem: DIR/fig6-PROBLEM.png, .svg and .pdf.
+std::string plotPath(const std::string& dir, const std::string& problem, const char* ext) {
+  return (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();
+}
+constexpr const char* kPlotExtensions[] = {".png", ".svg", ".pdf"};
+
 // One plot per problem (PNG and SVG), from the runs' solution histories; only the rows
 // labelled in `rows` when it names any (ten rows on one plot are more than its colours).
 void writePlots(const std::vector<bench::BenchRun>& all, const std::string& dir,
@@ -72,13 +89,7 @@ void writePlots(const std::vector<bench::BenchRun>& all, const std::string& dir,
     }
   }
   createOutputFolder(dir);
-  std::vector<std::string> problems;
-  for (const bench::BenchRun& r : runs) {
-    if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
-      problems.push_back(r.problem);
-    }
-  }
-  for (const std::string& problem : problems) {
+  for (const std::string& problem : problemsOf(runs)) {
     double limit = 0;
     bool history = false, solved = false;
     std::optional<unsigned> batches;  // the runs' batch limit, when they all share one
@@ -105,30 +116,80 @@ void writePlots(const std::vector<bench::BenchRun>& all, const std::string& dir,
     options.title = problem;
     if (same_batches && batches) options.batches = *batches;
     const viz::BenchFigure figure(viz::benchSeries(runs, problem), limit, options);
-    for (const char* ext : {".png", ".svg", ".pdf"}) {
-      const std::string path = (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();
+    for (const char* ext : kPlotExtensions) {
+      const std::string path = plotPath(dir, problem, ext);
       viz::writeBenchFigure(figure, path);
       std::cout << path << "\n";
     }
   }
 }
 
-// OMPL benchmark logs, one per problem, beside a runs file: out/bench/quick.jsonl gives
-// out/bench/quick.dw-r4.log, … (or in `dir`, named after the campaign).
+// Where the OMPL benchmark logs go, one per problem: beside a runs file (out/bench/quick.jsonl
+// gives out/bench/quick.dw-r4.log, …), or in `dir`, named after the campaign.
+std::string logPrefix(const std::string& runs_file, const std::string& dir,
+                      const std::string& campaign) {
+  namespace fs = std::filesystem;
+  if (!dir.empty())
+    return (fs::path(dir) / ((campaign.empty() ? "bench" : campaign) + ".")).string();
+  const fs::path p(runs_file);
+  return (p.parent_path() / (p.stem().string() + ".")).string();
+}
+
 void writeLogs(const std::vector<bench::BenchRun>& runs, const std::string& runs_file,
                const std::string& dir = "") {
-  namespace fs = std::filesystem;
-  std::string prefix;
-  if (!dir.empty()) {
-    createOutputFolder(dir);
-    const std::string campaign =
-        runs.empty() || runs.front().campaign.empty() ? "bench" : runs.front().campaign;
-    prefix = (fs::path(dir) / (campaign + ".")).string();
-  } else {
-    const fs::path p(runs_file);
-    prefix = (p.parent_path() / (p.stem().string() + ".")).string();
-  }
+  if (!dir.empty()) createOutputFolder(dir);
+  const std::string prefix =
+      logPrefix(runs_file, dir, runs.empty() ? std::string() : runs.front().campaign);
   for (const std::string& path : bench::writeOmplLogs(runs, prefix)) std::cout << path << "\n";
+}
+
+// The files one invocation writes, by the option that names them.
+struct BenchOutputs {
+  std::string runs_file;  // --out (appended run by run)
+  bool logs_beside = false;
+  std::string logs, table, report, plots;
+};
+
+// Every one of those files, named before any run starts, for the one output check: no output
+// replaces an input (the campaign, a scene, a runs file read), none is a device or a FIFO, no
+// two share a name.
+void checkBenchOutputs(const BenchOutputs& o, const std::vector<std::string>& problems,
+                       const std::string& campaign, const std::vector<NamedFile>& inputs) {
+  std::vector<NamedFile> outputs{
+      {"--out", o.runs_file}, {"--table", o.table}, {"--report", o.report}};
+  for (const std::string& problem : problems) {
+    if (o.logs_beside && !o.runs_file.empty()) {
+      outputs.push_back(
+          {"the OMPL log beside --out", logPrefix(o.runs_file, "", campaign) + problem + ".log"});
+    }
+    if (!o.logs.empty()) {
+      outputs.push_back({"--logs", logPrefix("", o.logs, campaign) + problem + ".log"});
+    }
+    if (!o.plots.empty()) {
+      for (const char* ext : kPlotExtensions)
+        outputs.push_back({"--plots", plotPath(o.plots, problem, ext)});
+    }
+  }
+  refuseOutputsOverInputs(outputs, inputs);
+}
+
+std::vector<NamedFile> runsFileInputs(const std::vector<std::string>& files, const char* role) {
+  std::vector<NamedFile> inputs;
+  for (const std::string& f : files) inputs.push_back({role, f});
+  return inputs;
+}
+
+// What a campaign reads: its file (when it has one), every problem's scene (and URDF), the
+// report's anchors.
+std::vector<NamedFile> campaignInputs(const bench::Campaign& c, const std::string& file) {
+  std::vector<NamedFile> inputs{{"the campaign file", file}};
+  for (const bench::Problem& p : c.problems) {
+    for (const std::string& f : p.files) inputs.push_back({"a scene file of the campaign", f});
+  }
+  for (const bench::AnchorSet& a : c.report.anchors) {
+    inputs.push_back({"an anchor file of the report", a.file});
+  }
+  return inputs;
 }
 
 // The Table I report (--report): the campaign file's `report:` settings, unless --baseline
@@ -220,18 +281,27 @@ void runBench(const BenchOptions& o) {
           "(a campaign file only for its report settings)");
     }
     const bench::MergedRuns merged = bench::mergeRunsFiles(o.from);
-    bench::ReportSettings settings;
+    std::vector<NamedFile> inputs = runsFileInputs(o.from, "a --from runs file");
+    std::optional<bench::Campaign> c;
     if (!o.campaign.empty()) {
+      c = campaignOf(o);
+      const std::vector<NamedFile> read = campaignInputs(*c, o.campaign);
+      inputs.insert(inputs.end(), read.begin(), read.end());
+    }
+    const std::string name = merged.runs.empty() ? "" : merged.runs.front().campaign;
+    checkBenchOutputs({"", false, o.logs, o.table, o.report, o.plots}, problemsOf(merged.runs),
+                      name, inputs);
+    bench::ReportSettings settings;
+    if (c) {
       // The campaign file gives the report its settings; it must be the runs' campaign.
-      const bench::Campaign c = campaignOf(o);
       for (const bench::BenchRun& r : merged.runs) {
-        if (r.campaign_id != c.id()) {
+        if (r.campaign_id != c->id()) {
           throw UsageError("the runs in " + o.from.front() + " are of campaign " + r.campaign +
-                           " (id " + r.campaign_id + "), not of " + o.campaign + " (id " + c.id() +
+                           " (id " + r.campaign_id + "), not of " + o.campaign + " (id " + c->id() +
                            "): its scenes, limits, specs or counts differ");
         }
       }
-      settings = c.report;
+      settings = c->report;
     }
     if (!o.logs.empty()) writeLogs(merged.runs, "", o.logs);
     if (!o.report.empty()) writeReport(merged.runs, settings, o);
@@ -249,6 +319,10 @@ void runBench(const BenchOptions& o) {
   if (o.resume && runner.out.empty()) throw UsageError("--resume needs the --out file to continue");
   runner.resume = o.resume;
   if (!o.shard.empty()) runner.shard = bench::parseShard(o.shard);
+  std::vector<std::string> problems;
+  for (const bench::Problem& p : campaign.problems) problems.push_back(p.name);
+  checkBenchOutputs({runner.out, runner.shard.count == 1, o.logs, o.table, o.report, o.plots},
+                    problems, campaign.name, campaignInputs(campaign, o.campaign));
   runner.provenance = provenance();
   runner.progress = o.progress == "bar"     ? bench::ProgressStyle::kBar
                     : o.progress == "lines" ? bench::ProgressStyle::kLines
@@ -271,6 +345,9 @@ void runBench(const BenchOptions& o) {
 
 void runMerge(const MergeOptions& o) {
   const bench::MergedRuns merged = bench::mergeRunsFiles(o.files);
+  checkBenchOutputs({o.out, true, "", o.table, "", o.plots}, problemsOf(merged.runs),
+                    merged.runs.empty() ? "" : merged.runs.front().campaign,
+                    runsFileInputs(o.files, "a runs file being merged"));
   if (!merged.missing.empty()) {
     std::cerr << "fdit bench merge: " << merged.missing.size() << " of " << merged.expected
               << " runs of the campaign are in none of the files (the first: run-list index "

@@ -14,6 +14,7 @@
 
 #include "commands.h"
 #include "fdit/cli/number_checks.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/signal_note.h"
 #include "fdit/common/usage_error.h"
@@ -118,6 +119,34 @@ void refuseOverwrites(const PlanOptions& o, const scene::Scene& scene) {
   refuseOutputsOverInputs({{"--trace", o.trace}, {"--path", o.path_out}}, inputs);
 }
 
+// A trace is worth writing only if it reads back: a batch record larger than the record
+// limit (FDIT_MAX_RECORD_BYTES) makes every reader refuse the trace from that batch on.
+void refuseUnreadableBatches(const trace::RunSettings& run, std::size_t dimension) {
+  for (const auto& [name, value] : run.parameters) {
+    if (name != "samples_per_batch") continue;
+    const std::uint64_t samples = std::strtoull(value.c_str(), nullptr, 10);
+    const std::uint64_t bytes = trace::batchRecordBytesAtLeast(samples, dimension);
+    if (bytes > limitValue(Limit::kRecordBytes)) {
+      throw UsageError("--trace: samples_per_batch=" + value + " in " + std::to_string(dimension) +
+                       "-D makes batch records of at least " + formatBytes(bytes) + ", above " +
+                       describeLimit(Limit::kRecordBytes) +
+                       ", so no reader would read the trace past its first batch; raise the "
+                       "limit (when reading it too) or draw fewer samples a batch");
+    }
+  }
+}
+
+// After the run: a record past the limit all the same (a JSON line is longer than the bound
+// above) is said, with the limit that reads it.
+void warnOfLargeRecords(const trace::TraceWriter& writer) {
+  const trace::LargestRecord& r = writer.largestRecord();
+  if (r.bytes <= limitValue(Limit::kRecordBytes)) return;
+  std::cerr << "fdit: warning: record " << r.seq << " of " << writer.path() << " (a "
+            << trace::typeName(r.type) << " record) is " << formatBytes(r.bytes) << ", above "
+            << describeLimit(Limit::kRecordBytes) << "; reading the trace needs "
+            << "FDIT_MAX_RECORD_BYTES=" << r.bytes << " or more\n";
+}
+
 // Checks everything about --trace first, so a mistake leaves no file behind, then creates the
 // trace (its header written) and attaches it to the planner.
 std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const scene::Scene& scene,
@@ -130,6 +159,7 @@ std::unique_ptr<trace::TraceWriter> openTrace(const PlanOptions& o, const scene:
   }
   const trace::RunSettings run{o.planner, planners::plannerParameters(planner), o.seed, time_limit,
                                o.batches};
+  refuseUnreadableBatches(run, scene.dimension);
   auto writer =
       std::make_unique<trace::TraceWriter>(o.trace, trace::makeHeader(scene, run), options);
   planners::attachObserver(planner, writer.get());
@@ -182,6 +212,7 @@ void runPlan(const PlanOptions& o) {
     planners::attachObserver(*planner, nullptr);
     trace_writer->close();
     note.reset();
+    warnOfLargeRecords(*trace_writer);
   }
   r.planner = o.planner;
   if (path_file) {

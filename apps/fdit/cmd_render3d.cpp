@@ -11,8 +11,10 @@
 #include "commands.h"
 #include "fdit/cli/number_checks.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/common/value_text.h"
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/scene/scene_file.h"
@@ -42,19 +44,24 @@ struct Render3dOptions {
   std::string out;
 };
 
-// A path as `fdit plan --path` writes it: one waypoint a line, joint values apart by spaces.
+// A path as `fdit plan --path` writes it: one waypoint a line, joint values apart by spaces,
+// each a finite decimal number (value_text's rule, as --set reads numbers). The file is read
+// like every other a user names: a regular file within FDIT_MAX_INPUT_BYTES.
 std::vector<viz::Configuration> readPathFile(const std::string& file, std::size_t dimension) {
-  std::ifstream in(file);
-  if (!in)
-    throw InputError({file, 0, 0}, std::string("cannot read the path: ") + std::strerror(errno));
+  std::istringstream in(readBoundedFile(file, "the path file"));
   std::vector<viz::Configuration> path;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     std::istringstream values(line);
     viz::Configuration q;
-    double v = 0;
-    while (values >> v) q.push_back(v);
-    if (!values.eof()) throw InputError({file, number, 0}, "expected numbers, got '" + line + "'");
+    std::string word;
+    while (values >> word) {
+      try {
+        q.push_back(readReal("a joint value", word, RealRange::finite()));
+      } catch (const std::invalid_argument&) {
+        throw InputError({file, number, 0}, "expected finite numbers, got " + quotedInput(word));
+      }
+    }
     if (q.empty()) continue;
     if (q.size() != dimension) {
       throw InputError({file, number, 0}, "expected " + std::to_string(dimension) +
@@ -71,14 +78,10 @@ viz::Configuration parseJoints(const std::string& list, std::size_t dimension) {
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
     try {
-      q.push_back(std::stod(item, &used));
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size()) {
-      throw UsageError("--config joints=...: '" + item + "' is not a number");
+      q.push_back(readReal("q", item, RealRange::finite()));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--config joints=...: " + quotedInput(item) + " is not a finite number");
     }
   }
   if (q.size() != dimension) {
@@ -249,6 +252,15 @@ void runRender3d(const Render3dOptions& o) {
     throw UsageError("--size " + quotedInput(o.size) + ": " + e.what());
   }
   size.supersample = o.supersample;
+  if (o.out.size() < 4 || o.out.compare(o.out.size() - 4, 4, ".png") != 0) {
+    throw UsageError("--out " + o.out + ": render3d writes PNG images, so the name ends in .png");
+  }
+  try {
+    viz::checkViewBudget(size);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--size " + o.size + " with --supersample " + std::to_string(o.supersample) +
+                     ": " + e.what());
+  }
   const Inputs in = loadInputs(o);
   std::vector<NamedFile> inputs{{"the input trace", o.trace}, {"the --path file", o.path_file}};
   for (std::size_t i = 0; i < in.scene.files.size(); ++i) {

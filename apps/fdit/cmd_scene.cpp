@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <iostream>
 
 #include "commands.h"
@@ -23,8 +24,15 @@ void runSceneCheck(const SceneCheckOptions& o) {
   const auto checker = scene::makeStateChecker(s);
   StableRng rng(12345);
   std::vector<double> q(s.dimension);
-  int free = 0;
-  for (int i = 0; i < o.samples; ++i) {
+  // The estimate is bounded in time as a run is: a world of many boxes (a robot's most of all,
+  // each state a collision test of every link) stops at the budget with what it has.
+  constexpr double kBudgetSeconds = 5;
+  const auto stop = std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(kBudgetSeconds));
+  int free = 0, drawn = 0;
+  for (; drawn < o.samples; ++drawn) {
+    if (drawn % 256 == 255 && std::chrono::steady_clock::now() >= stop) break;
     for (std::size_t a = 0; a < s.dimension; ++a) q[a] = rng.uniform(s.lower[a], s.upper[a]);
     free += checker->isValid(q.data()) ? 1 : 0;
   }
@@ -61,8 +69,13 @@ void runSceneCheck(const SceneCheckOptions& o) {
             << "\n"
             << "  resolution     " << s.resolution << "\n"
             << "  time limit     " << s.time_limit << " s\n"
-            << "  free fraction  " << static_cast<double>(free) / o.samples << " (estimated from "
-            << o.samples << " uniform samples)\n";
+            << "  free fraction  " << static_cast<double>(free) / drawn << " (estimated from "
+            << drawn << " uniform samples";
+  if (drawn < o.samples) {
+    std::cout << " of the " << o.samples << " asked for: the estimate's " << kBudgetSeconds
+              << " s ran out";
+  }
+  std::cout << ")\n";
 }
 
 }  // namespace
@@ -75,7 +88,8 @@ void addSceneCommand(CLI::App& app) {
   check->add_option("file", o->file, "Scene file")->required();
   check->add_option("--instance", o->instance, "Generator instance, 1..N")
       ->check(cli::wholeNumber(1, std::numeric_limits<int>::max()));
-  check->add_option("--samples", o->samples, "Samples for the free-fraction estimate")
+  check->add_option("--samples", o->samples,
+                    "Samples for the free-fraction estimate (it stops after 5 s with those drawn)")
       ->check(cli::wholeNumber(1, 100'000'000))
       ->capture_default_str();
   check->callback([o] { runSceneCheck(*o); });

@@ -258,13 +258,16 @@ void runConvert(const ConvertOptions& o) {
 
 struct DiffOptions {
   std::string a, b;
+  bool decisions_only = false;
 };
 
-// Like diff(1): exit 0 when every decision is the same, 1 when the runs part somewhere.
+// Like diff(1): exit 0 when the runs are the same — their set-up (planner, scene, seed,
+// parameters, ...) and every decision — and 1 when they differ anywhere; with
+// --decisions-only, the set-up may differ (eit against fdit on one seed).
 void runDiff(const DiffOptions& o) {
   const trace::TraceDiff d = trace::diffTraces(o.a, o.b);
   std::cout << trace::describeDiff(d);
-  if (d.first) throw CLI::RuntimeError(1);
+  if (d.first || (!o.decisions_only && !d.header.empty())) throw CLI::RuntimeError(1);
 }
 
 struct QueryOptions {
@@ -342,9 +345,13 @@ void addTraceCommand(CLI::App& app) {
   CLI::App* d = trace->add_subcommand(
       "diff",
       "Where two runs part: header differences, the first record whose decisions differ "
-      "(wall-clock fields aside), neighbour sets of matching queries; exit 0 same, 1 differ");
+      "(wall-clock fields aside), neighbour sets of matching queries; exit 0 when the headers "
+      "and every decision are the same, 1 when either differs");
   d->add_option("a", diff->a, "First trace")->required();
   d->add_option("b", diff->b, "Second trace")->required();
+  d->add_flag("--decisions-only", diff->decisions_only,
+              "Exit 0 when every decision is the same even if the headers differ (planner, "
+              "seed, parameters: e.g. eit against fdit)");
   d->callback([diff] { runDiff(*diff); });
 
   auto query = std::make_shared<QueryOptions>();

@@ -4,7 +4,7 @@
 fdit_add_test(fdit_test_apps
   SOURCES test_cli.cpp test_bench_cli.cpp test_trace_cli.cpp test_render_cli.cpp
           test_gallery_cli.cpp
-          test_render3d_cli.cpp test_inspect_cli.cpp test_hardening_cli.cpp
+          test_render3d_cli.cpp test_inspect_cli.cpp test_hardening_cli.cpp test_outputs_cli.cpp test_limits_cli.cpp
           test_browser_pages.cpp
   LIBS fdit::bench fdit::trace fdit::scene fdit::viz_gallery fdit::viz_inspector fdit_test_support
        fdit_test_support_viz nlohmann_json::nlohmann_json)

@@ -134,7 +134,7 @@ TEST_F(Hardening, AnUnwritableOutputIsOneLineAndExitCode2) {
       "cannot write " + nowhere + ".jsonl");
   fs::create_directory(file("folder.png"));
   expectRefused("render " + t + " --out " + file("folder.png"),
-                "cannot write " + file("folder.png") + ": it is a folder");
+                "--out " + file("folder.png") + ": it is a folder");
 }
 
 // Finding 6: folders a command creates (gallery --out, bench --out and --plots, trace export
@@ -149,7 +149,7 @@ TEST_F(Hardening, AnOutputFolderThatCannotBeMadeAndAnOversizedRowAreOneLine) {
   expectRefused("bench --scene " + kCorridor + " --planner eit --runs 1 --out " + t + "/b.jsonl",
                 "cannot create the folder " + t + ": ");
   expectRefused("render " + t + " --pick most-steps --row --size 5000x5000 --out " + file("r.png"),
-                "px, and a raster image is at most 32767 px each way");
+                "px, and it is drawn at most 32767 px each way");
 }
 
 // Finding 10: a 300-digit number in a flag is quoted by its first 40 characters only.
@@ -239,7 +239,9 @@ TEST_F(Hardening, SceneValuesThePlannerCannotHandleAreOneLine) {
   spit(file("dup.yaml"), scene_text + "time_limit: 5\n");
   expectRefused("scene check " + file("dup.yaml"), "duplicate key 'time_limit' (first at line");
   expectRefused("scene check " + dir_.string(), "cannot read the scene file: it is a folder");
-  expectRefused("scene check /dev/zero", "larger than the limit of 4 MiB");
+  expectRefused("scene check /dev/zero",
+                "/dev/zero: cannot read the scene file: it is a character device, not a regular "
+                "file");
 }
 
 // Finding 9: validate, info and render agree on what is valid, and validate checks values.

@@ -107,7 +107,7 @@ TEST_F(InspectCli, BadInputIsOneMessageAndExitCodeTwo) {
   const auto missing =
       runCommand(fditCommand("inspect " + out("no-such.jsonl") + " --screenshot " + png));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
-  EXPECT_NE(missing.output.find("no-such.jsonl: cannot open the trace"), std::string::npos)
+  EXPECT_NE(missing.output.find("no-such.jsonl: cannot read the trace"), std::string::npos)
       << missing.output;
   EXPECT_EQ(lines(missing.output), 1u) << missing.output;
 }

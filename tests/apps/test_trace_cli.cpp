@@ -288,6 +288,25 @@ TEST_F(TraceTest, DiffFindsWhereTwoRunsPartAndNothingInTheSameRun) {
   EXPECT_NE(cut.output.find("B ends here; A goes on"), std::string::npos) << cut.output;
   EXPECT_NE(cut.output.find("(truncated)"), std::string::npos) << cut.output;
 
+  // Runs whose set-up differs are not the same run even where every decision agrees: the same
+  // run at summary detail differs in its header alone. --decisions-only asks about the
+  // decisions alone (the old behaviour, for eit against fdit on one seed).
+  const auto summary = fdit("plan --scene " + scene("dw-r4.yaml") +
+                            " --planner fdit --seed 3 --batches 3 --time 30 --trace-detail "
+                            "summary --trace " +
+                            file("summary.fdtrace"));
+  ASSERT_EQ(summary.exit_code, 0) << summary.output;
+  const auto detail = fdit("trace diff " + file("fdit.fdtrace") + " " + file("summary.fdtrace"));
+  EXPECT_EQ(detail.exit_code, 1) << detail.output;
+  EXPECT_NE(detail.output.find("header      detail: full -> summary"), std::string::npos)
+      << detail.output;
+  EXPECT_NE(detail.output.find("first       none"), std::string::npos) << detail.output;
+  const auto decisions =
+      fdit("trace diff --decisions-only " + file("fdit.fdtrace") + " " + file("summary.fdtrace"));
+  EXPECT_EQ(decisions.exit_code, 0) << decisions.output;
+  const auto help = fdit("trace diff --help");
+  EXPECT_NE(help.output.find("1 when either differs"), std::string::npos) << help.output;
+
   const auto bad = fdit("trace diff " + file("fdit.fdtrace") + " " + file("none.fdtrace"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("none.fdtrace"), std::string::npos) << bad.output;

@@ -2,6 +2,7 @@
 // after a cut, merging shards.
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,45 @@ TEST_F(CampaignTest, MistakesNameTheLine) {
             "of 1000000 runs of one campaign; lower runs or split it");
   EXPECT_NE(error("problems: [/dev/zero]\nplanners: [eit]\n").find("no scene file /dev/zero"),
             std::string::npos);
+}
+
+// Issue 22, findings 5 and 6: what decides a campaign's memory and time is checked when it is
+// read, with the key and the limit: a time scale past the flag's, a margin that overflows the
+// deadline, a cost sampled a million million times, a scene path past a file name.
+TEST_F(CampaignTest, WhatDecidesMemoryOrTimeIsCheckedWithItsLimit) {
+  const std::string problems = "problems: [" + scene("dw-r4") + "]\nplanners: [eit]\n";
+  EXPECT_EQ(error("time_scale: 1e300\n" + problems),
+            "2:13: expected a time_scale of at most 1000 (as --time-scale)");
+  EXPECT_EQ(error("timeout_margin: 1e12\n" + problems),
+            "2:17: expected a timeout_margin of at most 1e+06 s (a longer one overflows the "
+            "run's deadline)");
+  EXPECT_EQ(error("progress_interval: 0.000001\nproblems:\n  - {scene: " + scene("dw-r4") +
+                  ", time_limit: 1000000}\nplanners: [eit]\n"),
+            "4:5: problem dw-r4: progress_interval 1e-06 s over its time limit of 1e+06 s "
+            "samples a run's cost 1e+12 times, above the limit of 100000 a run; raise "
+            "progress_interval to at least 10 s");
+  EXPECT_EQ(error("time_scale: 1000\nproblems:\n  - {scene: " + scene("dw-r4") +
+                  ", time_limit: 100000}\nplanners: [eit]\n"),
+            "4:5: problem dw-r4: its time limit after the time scale is 1e+08 s, above the "
+            "1e+06 s a run may take");
+  // A fuzzer's find: a scene path of 300 characters threw the file system's "File name too
+  // long" past every check.
+  EXPECT_NE(error("problems: [" + std::string(300, 'x') + ".yaml]\nplanners: [eit]\n")
+                .find("no scene file"),
+            std::string::npos);
+}
+
+// Finding 6: a child that exits 2 refused its input; that is "failed" even where its time-out
+// came too (the margin that overflowed made every run "timeout").
+TEST(CampaignStatus, ExitCodeTwoIsFailedAndTheRestAsTheyEnded) {
+  EXPECT_STREQ(bench::runStatus(2, 0, true, false), "failed");
+  EXPECT_STREQ(bench::runStatus(2, 0, false, false), "failed");
+  EXPECT_STREQ(bench::runStatus(0, SIGTERM, true, false), "timeout");
+  EXPECT_STREQ(bench::runStatus(0, 9, false, false), "killed");
+  EXPECT_STREQ(bench::runStatus(0, 11, false, false), "crashed");
+  EXPECT_STREQ(bench::runStatus(0, 0, false, false), "failed");
+  EXPECT_STREQ(bench::runStatus(1, 0, false, true), "failed");
+  EXPECT_STREQ(bench::runStatus(0, 0, false, true), "ok");
 }
 
 TEST_F(CampaignTest, ACampaignFileIsReadUpToTheInputLimit) {

@@ -20,16 +20,19 @@ TEST(Limits, SayTheLimitAndHowToRaiseIt) {
   EXPECT_EQ(formatBytes(std::uint64_t(3) << 30), "3 GiB");
 }
 
-TEST(Limits, ABoundedReadStopsAtTheLimitEvenOnAnEndlessDevice) {
+TEST(Limits, ABoundedReadStopsAtTheLimit) {
+  const auto f = std::filesystem::temp_directory_path() / "fdit-limits-big.txt";
+  std::ofstream(f) << std::string((std::size_t(4) << 20) + 1, 'x');
   try {
-    readBoundedFile("/dev/zero", "the scene file");
+    readBoundedFile(f.string(), "the scene file");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.where().file, "/dev/zero");
+    EXPECT_EQ(e.where().file, f.string());
     EXPECT_NE(std::string(e.what()).find("the scene file is larger than the limit of 4 MiB"),
               std::string::npos)
         << e.what();
   }
+  std::filesystem::remove(f);
 }
 
 TEST(Limits, AFolderOrAMissingFileIsNamed) {

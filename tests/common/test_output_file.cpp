@@ -103,5 +103,53 @@ TEST_F(OutputFileTest, TwoOutputsOfOneNameAreRefusedEvenBeforeTheyExist) {
   }
 }
 
+// Issue 22, finding 2: as root, renaming over /dev/null replaced the device with a file; a FIFO
+// at an output's name would be replaced the same way. Anything but a regular file is refused,
+// through a link too, before a temporary is made.
+TEST_F(OutputFileTest, ADeviceAFifoOrASocketIsNoOutput) {
+  ASSERT_EQ(::mkfifo(file("fifo").c_str(), 0600), 0);
+  fs::create_symlink("/dev/null", file("null-link"));
+  for (const auto& [path, kind] :
+       {std::pair<std::string, std::string>{"/dev/null", "a character device"},
+        {file("fifo"), "a FIFO"},
+        {file("null-link"), "a character device"}}) {
+    try {
+      refuseOutputsOverInputs({{"--path", path}}, {});
+      ADD_FAILURE() << path;
+    } catch (const UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), "--path " + path + ": it is " + kind +
+                                           ", not a regular file; an output is a regular file "
+                                           "or a name not yet taken");
+    }
+    EXPECT_THROW(OutputFile{path}, UsageError) << path;
+  }
+  struct stat st;
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_EQ(entries(), 2u);  // the FIFO and the link, no temporary beside them
+}
+
+// Finding 5: a name of 240-255 characters failed only at the temporary ("File name too
+// long"); it is refused first, with the limit.
+TEST_F(OutputFileTest, ANameTooLongForItsTemporaryIsRefusedWithTheLimit) {
+  const std::string fits = file(std::string(236, 'a') + ".png");  // 240 characters
+  EXPECT_NO_THROW(refuseOutputsOverInputs({{"--out", fits}}, {}));
+  const std::string longer = file(std::string(237, 'a') + ".png");
+  try {
+    refuseOutputsOverInputs({{"--out", longer}}, {});
+    ADD_FAILURE();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("its file name has 241 characters; an output's may have "
+                                         "at most 240"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(OutputFile{longer}, UsageError);
+  OutputFile ok(fits);
+  ok.stream() << "x";
+  ok.commit();
+  EXPECT_EQ(slurp(fits), "x");
+}
+
 }  // namespace
 }  // namespace fdit

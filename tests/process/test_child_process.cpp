@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -120,6 +121,18 @@ TEST(ChildProcess, AChildThatEndsInTimeIsNotTimedOut) {
   EXPECT_TRUE(r.ok());
   EXPECT_FALSE(r.timed_out);
   EXPECT_LT(r.seconds, 10);
+}
+
+// Issue 22, finding 6: a time-out of 1e12 s overflowed the deadline into the past, so every
+// child was ended at once and recorded as timed out. A time-out past the clock's range is none.
+TEST(ChildProcess, ATimeOutPastTheClocksRangeNeverEndsTheChild) {
+  for (const double timeout : {1e12, 1e300, std::numeric_limits<double>::infinity()}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Result r = run(shell("sleep 0.3; exit 2", timeout));
+    EXPECT_FALSE(r.timed_out) << timeout;
+    EXPECT_EQ(r.exit_code, 2) << timeout;
+    EXPECT_GE(secondsSince(t0), 0.3) << timeout;
+  }
 }
 
 TEST(ChildProcess, SelfExecutableIsThisTestProgram) {

@@ -176,5 +176,62 @@ TEST(Kinematics, UnusableUrdfIsAnInputErrorNamingTheFile) {
   EXPECT_THROW(RobotModel::fromUrdf(floating, "f.urdf"), InputError);
 }
 
+// Issue 22, finding 4: urdfdom drops a shape it cannot read (a box of size "nan nan nan", an
+// origin of "nan") and logs an error, so the body silently vanished; and it reads 1e308 as a
+// number. Geometry and limits must be finite and of a robot's size.
+std::string urdfError(const std::string& urdf) {
+  try {
+    RobotModel::fromUrdf(urdf, "r.urdf");
+  } catch (const InputError& e) {
+    return e.message();
+  }
+  return "";
+}
+
+std::string oneLink(const std::string& collision) {
+  return "<robot name='r'><link name='a'><collision>" + collision + "</collision></link></robot>";
+}
+
+std::string twoLinks(const std::string& joint) {
+  return "<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='revolute'>"
+         "<parent link='a'/><child link='b'/>" +
+         joint + "</joint></robot>";
+}
+
+TEST(Kinematics, GeometryAndLimitsMustBeFiniteAndOfARobotsSize) {
+  const std::string box = "<geometry><box size='1 1 1'/></geometry>";
+  EXPECT_EQ(urdfError(oneLink(box)), "");
+  EXPECT_NE(urdfError(oneLink("<geometry><box size='nan nan nan'/></geometry>"))
+                .find("cannot read the URDF: Unable to parse component [nan] to a double"),
+            std::string::npos);
+  EXPECT_NE(urdfError(oneLink("<origin xyz='nan 0 0'/>" + box)).find("cannot read the URDF"),
+            std::string::npos);
+  EXPECT_EQ(urdfError(oneLink("<geometry><box size='1e308 1 1'/></geometry>")),
+            "collision 1 of link 'a' has a size that is not a positive number up to 10000 m");
+  EXPECT_EQ(urdfError(oneLink("<geometry><sphere radius='0'/></geometry>")),
+            "collision 1 of link 'a' has a size that is not a positive number up to 10000 m");
+  EXPECT_EQ(urdfError(oneLink("<origin xyz='1e9 0 0'/>" + box)),
+            "collision 1 of link 'a' has an origin that is not finite numbers within 10000 m");
+  const std::string axis = "<axis xyz='0 0 1'/>";
+  EXPECT_EQ(urdfError(twoLinks(axis + "<limit lower='-1' upper='1' effort='1' velocity='1'/>")),
+            "");
+  EXPECT_EQ(urdfError(twoLinks(axis + "<limit lower='-1e300' upper='1' effort='1' velocity='1'/>")),
+            "joint 'j' has limits that are not finite numbers within 10000");
+  EXPECT_EQ(urdfError(twoLinks("<origin xyz='0 0 1e300'/>" + axis +
+                               "<limit lower='-1' upper='1' effort='1' velocity='1'/>")),
+            "joint 'j' has an origin that is not finite numbers within 10000 m");
+}
+
+TEST(Kinematics, ARobotOfMoreThanAThousandShapesIsRefused) {
+  std::string urdf = "<robot name='r'><link name='a'>";
+  for (int i = 0; i < 1001; ++i) {
+    urdf += "<collision><geometry><sphere radius='0.1'/></geometry></collision>";
+  }
+  urdf += "</link></robot>";
+  EXPECT_EQ(urdfError(urdf),
+            "the robot has more than 1000 collision and visual shapes; every state check tests "
+            "pairs of them");
+}
+
 }  // namespace
 }  // namespace fdit::robot

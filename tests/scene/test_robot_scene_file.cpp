@@ -135,7 +135,7 @@ TEST(RobotSceneFile, OtherMistakesAreInputErrorsAtTheirNode) {
       {"dimension: 8\n", "dimension: 8\nobstacles: []\n", "put its boxes in robot.world", 2},
       {"resolution: 0.0018\n", "resolution: 0.0018\nmotion_check: exact\n",
        "needs motion_check: discrete", 6},
-      {"size: [4, 4, 0.05]", "size: [4, 0, 0.05]", "positive edge lengths", 10},
+      {"size: [4, 4, 0.05]", "size: [4, 0, 0.05]", "edge lengths above 0", 10},
       {"xyz: [0, 0, -0.025]", "xyz: [0, 0]", "a list of 3 numbers", 10},
       {"  urdf: darko/darko.urdf\n", "  urdf_text: \"<robot name='r'>\"\n", "in robot.urdf_text",
        7},

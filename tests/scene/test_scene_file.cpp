@@ -192,7 +192,8 @@ TEST(SceneFile, AFileThatIsNoSceneIsNotEchoed) {
 TEST(SceneFile, AFolderOrADeviceIsNamedAsSuch) {
   for (const auto& [path, expected] :
        {std::pair<std::string, std::string>{"/tmp", "cannot read the scene file: it is a folder"},
-        {"/dev/zero", "the scene file is larger than the limit of 4 MiB"}}) {
+        {"/dev/zero",
+         "cannot read the scene file: it is a character device, not a regular file"}}) {
     try {
       scene::loadSceneFile(path);
       ADD_FAILURE() << path;

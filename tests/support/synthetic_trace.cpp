@@ -71,6 +71,8 @@ class SyntheticRun {
       Sample s;
       s.id = next_id_++;
       s.x = randomVector(0, 1);
+      // Samples 0 and 1 are the scene's start and goal (syntheticHeader), as a reader checks.
+      if (s.id <= 1) s.x.assign(spec_.dimension, s.id == 0 ? 0.1 : 0.9);
       s.valid = s.id <= 1 || rng_.uniform01() >= spec_.invalid_fraction;
       invalid_ += s.valid ? 0 : 1;
       valid_[s.id] = s.valid;

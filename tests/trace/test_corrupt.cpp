@@ -126,7 +126,7 @@ TEST_F(TraceTest, FilesThatAreNoTraceSaySo) {
   EXPECT_NE(errorOf(file("yaml.jsonl")).find("not a fdit trace"), std::string::npos);
   spit(file("event.jsonl"), "{\"type\":\"batch\",\"seq\":0}\n");
   EXPECT_NE(errorOf(file("event.jsonl")).find("not a fdit trace header"), std::string::npos);
-  EXPECT_NE(errorOf(file("missing.jsonl")).find("cannot open the trace"), std::string::npos);
+  EXPECT_NE(errorOf(file("missing.jsonl")).find("cannot read the trace"), std::string::npos);
 }
 
 TEST_F(TraceTest, RecordsOutOfOrderAreErrors) {

@@ -169,10 +169,13 @@ std::vector<Event> fullEvents() {
   b.k = 12;
   b.radius = 5e-324;  // the smallest denormal
   b.pruned = {};
-  b.added = {{0, {0.1, 0.2}, true},
-             {1, {-0.0, 1.0 / 3.0}, true},
-             {2, {2.5e-8, 1e21}, false},
-             {3, {123456789012345678.0, 0.5}, true}};
+  // Samples 0 and 1 are the embedded scene's start and goal, and every sample lies within the
+  // header's bounds (the reader checks both); the others hold doubles that are hard to write.
+  b.added = {{0, {0, 0.05}, true},
+             {1, {1, 0.05}, true},
+             {2, {2.5e-8, 5e-324}, false},
+             {3, {123456789012345678.0, 1.0 / 30.0}, true},
+             {4, {-0.0, 0.1}, true}};
   b.wall_time = 0.00123;
 
   QueryEvent q;
@@ -180,7 +183,7 @@ std::vector<Event> fullEvents() {
   q.batch = 0;
   q.query = 0;
   q.vertex = 3;
-  q.centre = {123456789012345678.0, 0.5};
+  q.centre = {123456789012345678.0, 1.0 / 30.0};
   q.k = 3;
   q.elliptical = true;
   RefinementStep s0;
@@ -231,7 +234,7 @@ std::vector<Event> fullEvents() {
   end.batch = 1;
   end.reason = "batch limit";
   end.wall_time = 0.5;
-  end.samples = 4;
+  end.samples = 5;
   end.invalid_samples = 1;
   end.queries = 1;
   end.refinement_steps = 2;

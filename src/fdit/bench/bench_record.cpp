@@ -1,13 +1,14 @@
 #include "fdit/bench/bench_record.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "fdit/bench/cost_curves.h"
 #include "fdit/common/infinity.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/input_file.h"
 #include "fdit/common/json_parse.h"
 #include "fdit/common/value_text.h"
 
@@ -193,8 +194,7 @@ BenchRun benchRunFromJson(const std::string& line) {
 }
 
 std::vector<BenchRun> readBenchRuns(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the benchmark runs file");
+  std::istringstream in(readInputFile(path, "the benchmark runs file"));
   std::vector<BenchRun> runs;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

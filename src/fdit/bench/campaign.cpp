@@ -1,15 +1,18 @@
 #include "fdit/bench/campaign.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
+#include "fdit/common/command_path.h"
 #include "fdit/common/content_hash.h"
 #include "fdit/common/limits.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/common/value_text.h"
 #include "fdit/common/yaml_access.h"
 #include "fdit/scene/scene_file.h"
 
@@ -24,18 +27,16 @@ bool isLabel(const std::string& s) {
   });
 }
 
-// The path as the runs will name it: relative to the working directory when it lies below it.
-std::string commandPath(const fs::path& base, const std::string& file) {
-  const fs::path p = fs::weakly_canonical(base / file);
-  const fs::path rel = p.lexically_relative(fs::current_path());
-  return !rel.empty() && *rel.begin() != ".." ? rel.string() : p.string();
-}
-
 std::string exact(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
+
+// As --time-scale: a scale beyond it is a typo, not a plan.
+constexpr double kMaxTimeScale = 1000;
+// Samples of one run's cost over time (`cost_over_time` in its row): a row stays a few MB.
+constexpr double kMaxCostSamples = 100000;
 
 // The most runs one campaign may list: its run list is built whole (and a runs file of a
 // million rows is already more than a machine plans in a week).
@@ -51,6 +52,25 @@ std::string tooManyRuns(const Campaign& c) {
   return "the campaign lists " + std::to_string(total) + " runs (problems x planners x runs), " +
          "above the limit of " + std::to_string(kMaxCampaignRuns) +
          " runs of one campaign; lower runs or split it";
+}
+
+// "" when one run of a problem with this time limit is something the campaign can make and
+// record, else why not: the child's --time stops at kMaxTimeLimit, and its cost over time is
+// sampled every progress_interval into the run's row.
+std::string runCost(const std::string& problem, double time_limit, double progress_interval) {
+  if (time_limit > scene::kMaxTimeLimit) {
+    return "problem " + problem + ": its time limit after the time scale is " + formatReal(time_limit) +
+           " s, above the " + formatReal(scene::kMaxTimeLimit) + " s a run may take";
+  }
+  const double samples = time_limit / progress_interval;
+  if (samples > kMaxCostSamples) {
+    return "problem " + problem + ": progress_interval " + formatReal(progress_interval) +
+           " s over its time limit of " + formatReal(time_limit) + " s samples a run's cost " +
+           formatReal(std::ceil(samples)) + " times, above the limit of " + formatReal(kMaxCostSamples) +
+           " a run; raise progress_interval to at least " + formatReal(time_limit / kMaxCostSamples) +
+           " s";
+  }
+  return "";
 }
 
 int runCount(const YamlAccess& y, const YAML::Node& node, const std::string& what) {
@@ -78,7 +98,13 @@ class CampaignReader {
       y_.fail(root["name"], "expected a campaign name of letters, digits, '-', '_', '.', '+'");
     }
     if (root["runs"]) c.runs = runCount(y_, root["runs"], "runs");
-    if (root["time_scale"]) c.time_scale = y_.positive(root["time_scale"], "time_scale");
+    if (root["time_scale"]) {
+      c.time_scale = y_.positive(root["time_scale"], "time_scale");
+      if (c.time_scale > kMaxTimeScale) {
+        y_.fail(root["time_scale"],
+                "expected a time_scale of at most " + formatReal(kMaxTimeScale) + " (as --time-scale)");
+      }
+    }
     if (root["batches"]) {
       const long b = y_.integer(root["batches"], "batches");
       if (b < 0 || b > 100000) y_.fail(root["batches"], "expected batches from 0 to 100000");
@@ -89,6 +115,11 @@ class CampaignReader {
     }
     if (root["timeout_margin"]) {
       c.timeout_margin = y_.nonNegative(root["timeout_margin"], "timeout_margin");
+      if (c.timeout_margin > scene::kMaxTimeLimit) {
+        y_.fail(root["timeout_margin"], "expected a timeout_margin of at most " +
+                                            formatReal(scene::kMaxTimeLimit) +
+                                            " s (a longer one overflows the run's deadline)");
+      }
     }
     if (overrides_.runs > 0) c.runs = overrides_.runs;
     if (overrides_.time_scale > 0) c.time_scale = overrides_.time_scale;
@@ -125,7 +156,7 @@ class CampaignReader {
       if (overrides_.runs > 0) p.runs = 0;
     }
     p.scene_file = commandPath(base_, y_.text(scene, "a problem's scene file"));
-    if (!fs::is_regular_file(p.scene_file)) y_.fail(scene, "no scene file " + p.scene_file);
+    if (!isRegularFile(p.scene_file)) y_.fail(scene, "no scene file " + p.scene_file);
     const scene::Scene s = scene::loadSceneFile(p.scene_file);
     p.name = name.empty() ? s.name : name;
     if (!isLabel(p.name)) {
@@ -137,7 +168,10 @@ class CampaignReader {
     }
     p.scene_hash = s.source_hash;
     p.time_limit = (limit > 0 ? limit : s.time_limit) * c.time_scale;
+    const std::string cost = runCost(p.name, p.time_limit, c.progress_interval);
+    if (!cost.empty()) y_.fail(node, cost);
     p.instance_count = s.instance_count;
+    p.files = s.files;
     return p;
   }
 
@@ -200,7 +234,7 @@ class CampaignReader {
         AnchorSet s;
         const YAML::Node file = y_.require(entry, "file", "an anchor set");
         s.file = commandPath(base_, y_.text(file, "anchor file"));
-        if (!fs::is_regular_file(s.file)) y_.fail(file, "no anchor file " + s.file);
+        if (!isRegularFile(s.file)) y_.fail(file, "no anchor file " + s.file);
         const YAML::Node planners = y_.require(entry, "planners", "an anchor set");
         y_.requireMap(planners, "an anchor set's planners (our label: their planner)");
         for (const auto& kv : planners) {
@@ -263,7 +297,9 @@ Campaign campaignOf(const std::vector<std::string>& scene_files,
       if (q.name == s.name) throw UsageError("two scenes are named " + s.name + ": " + file);
     }
     c.problems.push_back(
-        {s.name, file, s.source_hash, s.time_limit * time_scale, s.instance_count, 0});
+        {s.name, file, s.source_hash, s.time_limit * time_scale, s.instance_count, 0, s.files});
+    const std::string cost = runCost(s.name, c.problems.back().time_limit, c.progress_interval);
+    if (!cost.empty()) throw UsageError(cost);
   }
   for (const PlannerSpec& spec : planners) {
     for (const PlannerEntry& e : c.planners) {

@@ -21,6 +21,7 @@ struct Problem {
   double time_limit = 0;   // seconds, after the time scale
   int instance_count = 0;  // generator instances the scene offers; runs cycle through them
   int runs = 0;            // > 0: runs of every planner on this problem, whatever the planner says
+  std::vector<std::string> files;  // what loading the scene read: its file, then any URDF
 };
 
 struct PlannerEntry {

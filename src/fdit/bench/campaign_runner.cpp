@@ -196,6 +196,14 @@ std::string progressText(std::size_t done, std::size_t total, std::size_t failed
   return s;
 }
 
+const char* runStatus(int exit_code, int signal, bool timed_out, bool has_result_line) {
+  if (signal == 0 && exit_code == 2) return run_status::kFailed;
+  if (timed_out) return run_status::kTimeout;
+  if (signal != 0) return fromOutside(signal) ? run_status::kKilled : run_status::kCrashed;
+  if (exit_code != 0 || !has_result_line) return run_status::kFailed;
+  return run_status::kOk;
+}
+
 std::vector<std::string> planCommand(const std::string& fdit, const Campaign& c,
                                      const PlannedRun& r) {
   const Problem& problem = c.problems.at(r.problem);
@@ -288,13 +296,9 @@ CampaignOutcome runCampaign(const Campaign& c, const RunnerOptions& o) {
     end.seconds = result.seconds;
     end.date = utcDate(std::time(nullptr) - static_cast<std::time_t>(std::lround(result.seconds)));
     std::string line = resultLine(result.output);
-    if (result.timed_out) {
-      end.status = run_status::kTimeout;
-    } else if (result.signal != 0) {
-      end.status = fromOutside(result.signal) ? run_status::kKilled : run_status::kCrashed;
-    } else if (result.exit_code != 0 || line.empty()) {
-      end.status = run_status::kFailed;
-      if (result.exit_code == 0) end.exit = "exit code 0 but no result line";
+    end.status = runStatus(result.exit_code, result.signal, result.timed_out, !line.empty());
+    if (end.status == run_status::kFailed && result.exit_code == 0) {
+      end.exit = "exit code 0 but no result line";
     }
     if (end.status != run_status::kOk) {
       line.clear();

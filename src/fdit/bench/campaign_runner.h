@@ -55,6 +55,13 @@ class CampaignInterrupted : public std::runtime_error {
 // when it holds runs of another campaign.
 CampaignOutcome runCampaign(const Campaign& campaign, const RunnerOptions& options);
 
+// The status (run_status) a run's row records, from how its process ended and whether it
+// printed a result line: exit code 2 is fdit's refusal of its input and so "failed", whatever
+// else happened; a time-out, a signal of its own ("crashed") or from outside ("killed"), any
+// other exit code or no result line ("failed").
+// `signal` 0 when it exited by itself.
+const char* runStatus(int exit_code, int signal, bool timed_out, bool has_result_line);
+
 // The `fdit plan` command line of one run.
 std::vector<std::string> planCommand(const std::string& fdit, const Campaign& campaign,
                                      const PlannedRun& run);

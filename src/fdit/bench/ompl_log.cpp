@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -12,6 +11,7 @@
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/input_file.h"
 #include "fdit/common/output_file.h"
 
 namespace fdit::bench {
@@ -466,11 +466,7 @@ OmplLog parseOmplLog(const std::string& text, const std::string& file_label) {
 }
 
 OmplLog readOmplLog(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the log");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseOmplLog(text.str(), path);
+  return parseOmplLog(readInputFile(path, "the log"), path);
 }
 
 }  // namespace fdit::bench

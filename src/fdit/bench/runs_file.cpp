@@ -1,19 +1,20 @@
 #include "fdit/bench/runs_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/common/input_error.h"
+#include "fdit/common/input_file.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 
@@ -23,8 +24,17 @@ namespace fs = std::filesystem;
 RunsAppender::RunsAppender(std::string path) : path_(std::move(path)) {
   const fs::path parent = fs::path(path_).parent_path();
   if (!parent.empty()) createOutputFolder(parent.string());
-  fd_ = open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  checkOutputTarget("cannot append to " + path_, path_);
+  // O_NONBLOCK: should a FIFO appear at the name after the check, opening it does not wait.
+  fd_ = open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NONBLOCK, 0644);
   if (fd_ < 0) throw UsageError("cannot append to " + path_ + ": " + std::strerror(errno));
+  struct stat st;
+  if (fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    close(fd_);
+    fd_ = -1;
+    throw UsageError("cannot append to " + path_ + ": it is not a regular file");
+  }
+  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
 }
 
 RunsAppender::~RunsAppender() {
@@ -47,12 +57,9 @@ void RunsAppender::append(const std::string& line) {
 
 RunsFileContents readRunsFile(const std::string& path, bool repair) {
   RunsFileContents out;
-  if (!fs::exists(path)) return out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the runs file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return out;  // a name the file system refuses reads below
+  const std::string text = readInputFile(path, "the runs file");
   std::size_t whole = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (!repair && whole < text.size()) {
     // Without a repair, a last line without its newline counts when it reads as a run.
@@ -93,7 +100,8 @@ MergedRuns mergeRunsFiles(const std::vector<std::string>& paths) {
   std::string id, name;
   Where first_id{"", 0};
   for (const std::string& path : paths) {
-    if (!fs::exists(path)) throw InputError({path, 0, 0}, "no such runs file");
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError({path, 0, 0}, "no such runs file");
     const RunsFileContents contents = readRunsFile(path, false);
     const std::vector<BenchRun>& runs = contents.runs;
     if (runs.empty()) throw InputError({path, 0, 0}, "holds no runs");

@@ -1,15 +1,13 @@
 #include "fdit/common/limits.h"
 
-#include <sys/stat.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
 #include <mutex>
 
 #include "fdit/common/input_error.h"
+#include "fdit/common/input_file.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/common/value_text.h"
 
@@ -31,6 +29,8 @@ constexpr LimitInfo kInfo[] = {
     {"FDIT_MAX_RECORD_BYTES", std::uint64_t(16) << 20, true, "for one trace record", "bytes"},
     {"FDIT_MAX_TRACE_EXPANSION", 100, false,
      "times its file's size that a compressed trace may decompress to (beyond 64 MiB)", "times"},
+    {"FDIT_MAX_IMAGE_BYTES", std::uint64_t(1) << 30, true, "for the pixels of one image in memory",
+     "bytes"},
 };
 constexpr int kLimitCount = sizeof kInfo / sizeof kInfo[0];
 
@@ -79,12 +79,7 @@ std::string describeLimit(Limit limit) {
 }
 
 std::string readBoundedFile(const std::string& path, const std::string& what, Limit limit) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw InputError({path}, "cannot read " + what + ": it is a folder");
-  }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError({path}, "cannot read " + what + ": " + std::strerror(errno));
+  const FileHandle f = openInputFile(path, what);
   const std::uint64_t max = limitValue(limit);
   std::string text;
   char buf[1 << 16];

@@ -14,6 +14,7 @@ enum class Limit {
   kSceneBoxes,      // obstacles of one scene, after its generators ran
   kRecordBytes,     // one trace record (a JSON line, a binary frame), as decoded
   kTraceExpansion,  // decompressed bytes a compressed trace may hold per byte of its file
+  kImageBytes,      // the pixel buffers of one image being drawn (--size x --dpi, --supersample)
 };
 
 // The limit's value: its environment variable's when set (a whole number from 1; anything else
@@ -28,8 +29,8 @@ std::string describeLimit(Limit limit);
 std::string formatBytes(std::uint64_t bytes);
 
 // The file `path` as text, at most limitValue(limit) bytes of it. Throws InputError naming the
-// file when it cannot be read, is a folder, or holds more than the limit (a device such as
-// /dev/zero too: reading stops at the limit). `what` names it in messages ("the scene file").
+// file when it cannot be read, is not a regular file (openInputFile: a folder, a FIFO, a
+// device), or holds more than the limit. `what` names it in messages ("the scene file").
 std::string readBoundedFile(const std::string& path, const std::string& what,
                             Limit limit = Limit::kInputBytes);
 

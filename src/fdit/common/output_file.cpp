@@ -5,12 +5,15 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <optional>
+#include <map>
 #include <random>
+#include <tuple>
 
+#include "fdit/common/input_file.h"
 #include "fdit/common/usage_error.h"
 
 namespace fdit {
@@ -27,39 +30,67 @@ std::string randomSuffix() {
   return s;
 }
 
-struct FileId {
-  dev_t dev;
-  ino_t ino;
-  bool operator==(const FileId& o) const { return dev == o.dev && ino == o.ino; }
+// What decides whether two names are one file: an existing file by device and inode (so
+// through symbolic and hard links), a name not yet taken by its path with every existing
+// folder and link resolved.
+struct FileKey {
+  bool exists = false;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string resolved;
+  bool operator<(const FileKey& o) const {
+    return std::tie(exists, dev, ino, resolved) < std::tie(o.exists, o.dev, o.ino, o.resolved);
+  }
 };
 
-std::optional<FileId> fileId(const std::string& path) {
+FileKey keyOf(const std::string& path) {
+  FileKey k;
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
-  return FileId{st.st_dev, st.st_ino};
-}
-
-// The path with every existing folder and link resolved, for files that do not exist yet.
-std::string resolved(const std::string& path) {
+  if (::stat(path.c_str(), &st) == 0) {
+    k.exists = true;
+    k.dev = st.st_dev;
+    k.ino = st.st_ino;
+    return k;
+  }
   std::error_code ec;
-  fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  return ec ? fs::absolute(path).lexically_normal().string() : p.string();
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  k.resolved = ec ? fs::absolute(path).lexically_normal().string() : p.string();
+  return k;
 }
 
-bool sameFile(const std::string& a, const std::string& b) {
-  const auto ia = fileId(a), ib = fileId(b);
-  if (ia && ib) return *ia == *ib;
-  if (ia || ib) return false;  // one exists, the other does not
-  return resolved(a) == resolved(b);
+// What is at `path` when it is there but is no regular file ("a FIFO", ...), through links;
+// "" for a regular file or nothing at all.
+std::string specialKindAt(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return "";
+  return specialFileKind(st.st_mode);
 }
+
+// ".<6 letters>.partial": what claimTemporaryBeside adds to a target's name.
+constexpr std::size_t kTemporarySuffix = 15;
 
 }  // namespace
 
-std::string claimTemporaryBeside(const std::string& target) {
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) {
-    throw UsageError("cannot write " + target + ": it is a folder");
+void checkOutputTarget(const std::string& label, const std::string& path) {
+  const std::string kind = specialKindAt(path);
+  if (kind == "a folder") throw UsageError(label + ": it is a folder");
+  if (!kind.empty()) {
+    throw UsageError(label + ": it is " + kind +
+                     ", not a regular file; an output is a regular file or a name not yet taken");
   }
+  const std::size_t name = fs::path(path).filename().string().size();
+  if (name + kTemporarySuffix > NAME_MAX) {
+    throw UsageError(label + ": its file name has " + std::to_string(name) +
+                     " characters; an output's may have at most " +
+                     std::to_string(NAME_MAX - kTemporarySuffix) + " (the file system's " +
+                     std::to_string(NAME_MAX) + " less the " + std::to_string(kTemporarySuffix) +
+                     " of the '.partial' name it is written under first)");
+  }
+}
+
+std::string claimTemporaryBeside(const std::string& target) {
+  // Renaming over a device or a FIFO would replace it (as root, /dev/null itself).
+  checkOutputTarget("cannot write " + target, target);
   for (int attempt = 0;; ++attempt) {
     std::string name = target + "." + randomSuffix() + ".partial";
     const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -114,18 +145,23 @@ void OutputFile::commit() {
 
 void refuseOutputsOverInputs(const std::vector<NamedFile>& outputs,
                              const std::vector<NamedFile>& inputs) {
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    const NamedFile& out = outputs[i];
+  std::map<FileKey, const NamedFile*> read, written;
+  for (const NamedFile& in : inputs) {
+    if (!in.path.empty()) read.emplace(keyOf(in.path), &in);
+  }
+  for (const NamedFile& out : outputs) {
     if (out.path.empty()) continue;
-    for (const NamedFile& in : inputs) {
-      if (in.path.empty() || !sameFile(out.path, in.path)) continue;
-      throw UsageError(out.role + " " + out.path + " would replace " + in.role +
-                       (in.path == out.path ? "" : " (" + in.path + ")") +
+    checkOutputTarget(out.role + " " + out.path, out.path);
+    const FileKey key = keyOf(out.path);
+    if (const auto in = read.find(key); in != read.end()) {
+      const NamedFile& i = *in->second;
+      throw UsageError(out.role + " " + out.path + " would replace " + i.role +
+                       (i.path == out.path ? "" : " (" + i.path + ")") +
                        "; an output never replaces an input, so choose another name");
     }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (outputs[j].path.empty() || !sameFile(out.path, outputs[j].path)) continue;
-      throw UsageError(out.role + " " + out.path + " is also the " + outputs[j].role +
+    const auto [other, fresh] = written.emplace(key, &out);
+    if (!fresh) {
+      throw UsageError(out.role + " " + out.path + " is also the " + other->second->role +
                        " file; give each output a name of its own");
     }
   }

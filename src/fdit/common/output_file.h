@@ -11,9 +11,16 @@
 
 namespace fdit {
 
+// Throws UsageError when `path` cannot take an output: something other than a regular file is
+// there (through links: a folder, a FIFO, a device, a socket), or its file name is too long
+// once the temporary's ".xxxxxx.partial" is added. `label` begins the message: "--path
+// /dev/null: it is a character device, not a regular file; an output is a regular file or a
+// name not yet taken".
+void checkOutputTarget(const std::string& label, const std::string& path);
+
 // Creates a new, empty file "<target>.<random>.partial" beside `target` (exclusively: two runs
 // never share one) and returns its name. Throws UsageError when it cannot be created (no such
-// folder, no permission) or when `target` is a folder.
+// folder, no permission) or when `target` is not a regular file (checkOutputTarget).
 std::string claimTemporaryBeside(const std::string& target);
 
 // Creates the folder `dir` and its parents where missing (an output folder: --out, --csv,
@@ -54,11 +61,12 @@ struct NamedFile {
   std::string path;
 };
 
-// Throws UsageError when an output is one of the inputs — the same file by device and inode,
-// so through symbolic and hard links too — or when two outputs name the same file, e.g.
+// The one output policy every command follows, called before any work with every file the
+// command reads and writes. Throws UsageError when an output is not a regular file where it
+// exists (checkOutputTarget), when it is one of the inputs — the same file by device and
+// inode, so through symbolic and hard links too — or when two outputs name the same file, e.g.
 // "--path corridor.yaml would replace the --scene file; an output never replaces an input, so
-// choose another name". Empty paths
-// are skipped. Call it before any work, with every file the command reads and writes.
+// choose another name". Empty paths are skipped.
 void refuseOutputsOverInputs(const std::vector<NamedFile>& outputs,
                              const std::vector<NamedFile>& inputs);
 

@@ -58,7 +58,13 @@ bool RealRange::contains(double v) const {
 
 std::string RealRange::describe() const {
   std::string d;
-  if (std::isinf(hi)) {
+  if (std::isinf(lo) && std::isinf(hi)) {
+    if (lo_open && hi_open) {
+      d = "a finite number";
+    } else {
+      d = std::string("a number (or ") + (lo_open ? "inf" : hi_open ? "-inf" : "inf or -inf") + ")";
+    }
+  } else if (std::isinf(hi)) {
     d = "a number " + std::string(lo_open ? "> " : ">= ") + numberText(lo);
     if (!hi_open) d += " (or inf)";
   } else if (std::isinf(lo)) {

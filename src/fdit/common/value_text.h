@@ -40,6 +40,7 @@ struct RealRange {
   static RealRange atLeast(double lo) { return {lo, kInf, false, true}; }
   static RealRange above(double lo) { return {lo, kInf, true, true}; }
   static RealRange between(double lo, double hi) { return {lo, hi}; }
+  static RealRange finite() { return {-kInf, kInf, true, true}; }
   RealRange orInfinity() const { return {lo, hi, lo_open, false, has_extra, extra}; }
   RealRange orValue(double v) const { return {lo, hi, lo_open, hi_open, true, v}; }
   bool contains(double v) const;

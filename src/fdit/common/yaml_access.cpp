@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <map>
 
+#include "fdit/common/value_text.h"
+
 namespace fdit {
 namespace {
 
@@ -110,14 +112,17 @@ YAML::Node YamlAccess::require(const YAML::Node& map, const char* key,
 
 double YamlAccess::number(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, "expected a number for " + what + ", got " + describe(node));
-  const std::string& s = node.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
+  // README, "Numbers are read strictly": a plain (unquoted) decimal number, as --set reads
+  // one: no hex (0x10), no quoted text ("0.5"), no inf or nan, nothing past a double's range.
+  if (node.Tag() == "!") {
+    fail(node, "expected a number for " + what + ", got the quoted text " + describe(node) +
+                   " (write numbers without quotes)");
+  }
+  try {
+    return readReal(what, node.Scalar(), RealRange::finite());
+  } catch (const std::invalid_argument&) {
     fail(node, "expected a finite number for " + what + ", got " + describe(node));
   }
-  return v;
 }
 
 double YamlAccess::positive(const YAML::Node& node, const std::string& what) const {
@@ -135,10 +140,14 @@ double YamlAccess::nonNegative(const YAML::Node& node, const std::string& what) 
 long YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, "expected an integer for " + what + ", got " + describe(node));
   const std::string& s = node.Scalar();
+  // Decimal digits with an optional minus, unquoted, as --set reads a count.
+  const std::size_t digits = !s.empty() && s[0] == '-' ? 1 : 0;
+  bool ok = node.Tag() != "!" && s.size() > digits && s.size() <= 20;
+  for (std::size_t i = digits; i < s.size(); ++i) ok = ok && s[i] >= '0' && s[i] <= '9';
   char* end = nullptr;
   errno = 0;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
+  const long v = ok ? std::strtol(s.c_str(), &end, 10) : 0;
+  if (!ok || end != s.c_str() + s.size() || errno == ERANGE) {
     fail(node, "expected an integer for " + what + ", got " + describe(node));
   }
   return v;

@@ -26,7 +26,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr Clock::time_point kNever = Clock::time_point::max();
 
+// `seconds` after `t`; kNever when that lies past the clock's range (a time-out of 1e12 s
+// would otherwise wrap into the past and end the child at once).
 Clock::time_point after(Clock::time_point t, double seconds) {
+  const double room = std::chrono::duration<double>(kNever - t).count();
+  if (!(seconds < room / 2)) return kNever;
   return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 

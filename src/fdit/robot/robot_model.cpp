@@ -32,6 +32,24 @@ class ErrorCollector final : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// Lengths and positions a robot may have, in metres (and joint limits, in metres or radians):
+// beyond them the collision library's arithmetic loses its precision, and no robot is that
+// large. Shapes of one robot: every state check tests pairs of them.
+constexpr double kMaxExtent = 1e4;
+constexpr std::size_t kMaxShapes = 1000;
+
+bool finiteWithin(double v, double bound) {
+  return std::isfinite(v) && std::abs(v) <= bound;
+}
+
+bool finitePose(const urdf::Pose& p) {
+  const auto& t = p.position;
+  const auto& r = p.rotation;
+  return finiteWithin(t.x, kMaxExtent) && finiteWithin(t.y, kMaxExtent) &&
+         finiteWithin(t.z, kMaxExtent) && std::isfinite(r.x) && std::isfinite(r.y) &&
+         std::isfinite(r.z) && std::isfinite(r.w);
+}
+
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
@@ -50,8 +68,16 @@ class ModelBuilder {
   }
 
   Primitive primitive(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
-                      const std::string& where) const {
+                      const std::string& where) {
     if (!g) fail(where + " has no geometry");
+    if (!finitePose(origin)) {
+      fail(where + " has an origin that is not finite numbers within " +
+           std::to_string(static_cast<int>(kMaxExtent)) + " m");
+    }
+    if (++shapes_ > kMaxShapes) {
+      fail("the robot has more than " + std::to_string(kMaxShapes) +
+           " collision and visual shapes; every state check tests pairs of them");
+    }
     Primitive p;
     p.origin = toIsometry(origin);
     switch (g->type) {
@@ -76,7 +102,12 @@ class ModelBuilder {
       default:
         fail(where + " is a mesh; only box, cylinder and sphere primitives are supported");
     }
-    if (!(p.size.minCoeff() > 0)) fail(where + " has a zero or negative size");
+    for (int i = 0; i < 3; ++i) {
+      if (!(p.size[i] > 0 && p.size[i] <= kMaxExtent)) {
+        fail(where + " has a size that is not a positive number up to " +
+             std::to_string(static_cast<int>(kMaxExtent)) + " m");
+      }
+    }
     return p;
   }
 
@@ -109,6 +140,10 @@ class ModelBuilder {
     out.name = j.name;
     out.parent = parent;
     out.child = child;
+    if (!finitePose(j.parent_to_joint_origin_transform)) {
+      fail("joint '" + j.name + "' has an origin that is not finite numbers within " +
+           std::to_string(static_cast<int>(kMaxExtent)) + " m");
+    }
     out.origin = toIsometry(j.parent_to_joint_origin_transform);
     if (j.mimic)
       fail("joint '" + j.name + "' mimics another joint; mimic joints are not supported");
@@ -129,6 +164,7 @@ class ModelBuilder {
              "prismatic");
     }
     const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+    if (!axis.allFinite()) fail("joint '" + j.name + "' has an axis that is not finite numbers");
     if (!(axis.norm() > 1e-9)) fail("joint '" + j.name + "' has a zero axis");
     out.axis = axis.normalized();
     if (j.type == urdf::Joint::CONTINUOUS) {
@@ -139,6 +175,10 @@ class ModelBuilder {
       if (!j.limits) fail("joint '" + j.name + "' has no <limit>");
       out.lower = j.limits->lower;
       out.upper = j.limits->upper;
+      if (!finiteWithin(out.lower, kMaxExtent) || !finiteWithin(out.upper, kMaxExtent)) {
+        fail("joint '" + j.name + "' has limits that are not finite numbers within " +
+             std::to_string(static_cast<int>(kMaxExtent)));
+      }
       if (!(out.lower < out.upper)) {
         fail("joint '" + j.name + "' has limits [" + std::to_string(out.lower) + ", " +
              std::to_string(out.upper) + "]; expected lower < upper");
@@ -174,7 +214,10 @@ class ModelBuilder {
     } catch (const std::exception& e) {
       fail(std::string("cannot read the URDF: ") + e.what());
     }
-    if (!model_) {
+    // urdfdom drops an element it cannot read (a box of size "nan nan nan", an origin of
+    // "1e999") with an error on the console and returns the rest: any error refuses the file,
+    // or a body would silently go missing.
+    if (!model_ || !errors.text().empty()) {
       fail("cannot read the URDF" + (errors.text().empty() ? "" : ": " + errors.text()));
     }
     auto root = model_->getRoot();
@@ -187,6 +230,7 @@ class ModelBuilder {
   std::vector<Link> model_links_;
   std::vector<Joint> joints_;
   std::vector<int> variables_;
+  std::size_t shapes_ = 0;  // primitives so far, against kMaxShapes
 };
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -113,43 +113,53 @@ std::vector<validity::Box> corridorWalls(const CorridorParams& p) {
 bool connectedInPlane(const std::vector<validity::Box>& boxes, const std::vector<double>& start,
                       const std::vector<double>& goal, double cell) {
   const int n = static_cast<int>(std::ceil(1.0 / cell));
-  std::vector<char> blocked(static_cast<std::size_t>(n) * n, 0);
-  auto index = [n](int i, int j) { return static_cast<std::size_t>(j) * n + i; };
+  // The n x n cells with a blocked border all round, so the search tests no bounds: cell (i, j)
+  // is at index(i, j), its neighbours one step or one row of `w` away.
+  const int w = n + 2;
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * w, 0);
+  auto index = [w](int i, int j) { return static_cast<std::size_t>(j + 1) * w + (i + 1); };
+  for (int k = 0; k < w; ++k) {
+    blocked[k] = blocked[static_cast<std::size_t>(w - 1) * w + k] = 1;
+    blocked[static_cast<std::size_t>(k) * w] = blocked[static_cast<std::size_t>(k) * w + w - 1] = 1;
+  }
+  // Cells [i*cell, (i+1)*cell] that touch the closed box: an interval of i and one of j, found
+  // from a cell beyond each end inwards.
+  auto touched = [n, cell](double lo, double hi, int& first, int& last) {
+    first = std::max(0, static_cast<int>(std::floor(lo / cell)) - 1);
+    last = std::min(n - 1, static_cast<int>(std::floor(hi / cell)) + 1);
+    while (first <= last && !((first + 1) * cell >= lo && first * cell <= hi)) ++first;
+    while (last >= first && !((last + 1) * cell >= lo && last * cell <= hi)) --last;
+  };
   for (const validity::Box& b : boxes) {
-    // Cells [i*cell, (i+1)*cell] that touch the closed box.
-    const int i0 = std::max(0, static_cast<int>(std::floor(b.lower[0] / cell)) - 1);
-    const int i1 = std::min(n - 1, static_cast<int>(std::floor(b.upper[0] / cell)) + 1);
-    const int j0 = std::max(0, static_cast<int>(std::floor(b.lower[1] / cell)) - 1);
-    const int j1 = std::min(n - 1, static_cast<int>(std::floor(b.upper[1] / cell)) + 1);
+    int i0, i1, j0, j1;
+    touched(b.lower[0], b.upper[0], i0, i1);
+    touched(b.lower[1], b.upper[1], j0, j1);
+    if (i0 > i1) continue;
     for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        const bool touches = (i + 1) * cell >= b.lower[0] && i * cell <= b.upper[0] &&
-                             (j + 1) * cell >= b.lower[1] && j * cell <= b.upper[1];
-        if (touches) blocked[index(i, j)] = 1;
-      }
+      std::fill_n(blocked.begin() + static_cast<std::ptrdiff_t>(index(i0, j)), i1 - i0 + 1, 1);
     }
   }
   auto cellOf = [&](const std::vector<double>& p) {
     const int i = std::clamp(static_cast<int>(p[0] / cell), 0, n - 1);
     const int j = std::clamp(static_cast<int>(p[1] / cell), 0, n - 1);
-    return std::make_pair(i, j);
+    return index(i, j);
   };
-  const auto [si, sj] = cellOf(start);
-  const auto [gi, gj] = cellOf(goal);
-  if (blocked[index(si, sj)] || blocked[index(gi, gj)]) return false;
-  std::deque<std::pair<int, int>> open{{si, sj}};
-  blocked[index(si, sj)] = 2;
-  while (!open.empty()) {
-    const auto [i, j] = open.front();
-    open.pop_front();
-    if (i == gi && j == gj) return true;
-    const int di[4] = {1, -1, 0, 0};
-    const int dj[4] = {0, 0, 1, -1};
-    for (int d = 0; d < 4; ++d) {
-      const int a = i + di[d], c = j + dj[d];
-      if (a < 0 || c < 0 || a >= n || c >= n || blocked[index(a, c)]) continue;
-      blocked[index(a, c)] = 2;
-      open.emplace_back(a, c);
+  const std::size_t from = cellOf(start), to = cellOf(goal);
+  if (blocked[from] || blocked[to]) return false;
+  // Breadth first over the free cells; a visited cell is marked blocked.
+  std::vector<std::uint32_t> open;
+  open.reserve(static_cast<std::size_t>(n) * n);
+  open.push_back(static_cast<std::uint32_t>(from));
+  blocked[from] = 2;
+  const std::ptrdiff_t steps[4] = {1, -1, w, -w};
+  for (std::size_t head = 0; head < open.size(); ++head) {
+    const std::size_t c = open[head];
+    if (c == to) return true;
+    for (const std::ptrdiff_t d : steps) {
+      const std::size_t next = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + d);
+      if (blocked[next]) continue;
+      blocked[next] = 2;
+      open.push_back(static_cast<std::uint32_t>(next));
     }
   }
   return false;

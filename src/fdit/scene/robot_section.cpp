@@ -17,15 +17,34 @@ std::string folderOf(const std::string& path) {
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
+// Metres a world box may be long or lie from the origin, as a URDF's shapes (robot_model.cpp):
+// beyond that the collision tests lose their precision.
+constexpr double kMaxExtent = 1e4;
+
 std::array<double, 3> triple(const YamlAccess& y, const YAML::Node& node, const std::string& what) {
   const auto v = y.numbers(node, 3, what);
   return {v[0], v[1], v[2]};
 }
 
+std::array<double, 3> position(const YamlAccess& y, const YAML::Node& node,
+                               const std::string& what) {
+  const auto v = triple(y, node, what);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (std::abs(v[i]) > kMaxExtent) {
+      y.fail(node[i], "expected " + what + " within " + std::to_string(static_cast<int>(kMaxExtent)) +
+                          " m of the origin");
+    }
+  }
+  return v;
+}
+
 Eigen::Vector3d boxSize(const YamlAccess& y, const YAML::Node& node, const std::string& what) {
   const auto v = y.numbers(node, 3, what);
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!(v[i] > 0)) y.fail(node[i], "expected positive edge lengths for " + what);
+    if (!(v[i] > 0 && v[i] <= kMaxExtent)) {
+      y.fail(node[i], "expected edge lengths above 0 and up to " +
+                          std::to_string(static_cast<int>(kMaxExtent)) + " m for " + what);
+    }
   }
   return {v[0], v[1], v[2]};
 }
@@ -40,7 +59,7 @@ robot::Rgb color(const YamlAccess& y, const YAML::Node& node, const std::string&
 
 robot::Pose pose(const YamlAccess& y, const YAML::Node& map, const std::string& what) {
   robot::Pose p;
-  p.xyz = triple(y, y.require(map, "xyz", what), what + " xyz");
+  p.xyz = position(y, y.require(map, "xyz", what), what + " xyz");
   if (map["rpy"]) p.rpy = triple(y, map["rpy"], what + " rpy");
   return p;
 }
@@ -78,6 +97,11 @@ void readUrdf(const YamlAccess& y, const YAML::Node& section, robot::RobotTask& 
 
 void readWorld(const YamlAccess& y, const YAML::Node& list, robot::RobotTask& task) {
   if (!list.IsSequence()) y.fail(list, "expected robot.world to be a list of boxes");
+  // The limit of box worlds holds here too: every state check tests the robot against each.
+  if (list.size() > limitValue(Limit::kSceneBoxes)) {
+    y.fail(list, "robot.world lists " + std::to_string(list.size()) + " boxes, above " +
+                     describeLimit(Limit::kSceneBoxes));
+  }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node b = list[i];
     const std::string what = "world box " + std::to_string(i + 1);

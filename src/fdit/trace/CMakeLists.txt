@@ -1,6 +1,6 @@
 fdit_add_library(trace FOLDER fdit/trace
   SOURCES binary_codec.cpp byte_source.cpp csv_export.cpp events.cpp header.cpp json_codec.cpp
-          replay.cpp trace_diff.cpp trace_index.cpp trace_reader.cpp trace_writer.cpp
+          replay.cpp run_frame.cpp trace_diff.cpp trace_index.cpp trace_reader.cpp trace_writer.cpp
   PUBLIC fdit::scene
   PRIVATE fdit::common zstd::libzstd_shared PkgConfig::DEFLATE nlohmann_json::nlohmann_json
           Threads::Threads)  # the trace writer encodes on a thread of its own

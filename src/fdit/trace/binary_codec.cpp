@@ -1,5 +1,7 @@
 #include "fdit/trace/binary_codec.h"
 
+#include <optional>
+
 #include <libdeflate.h>
 
 #include <algorithm>
@@ -301,6 +303,23 @@ std::uint32_t frameChecksum(std::string_view body) {
   // The CRC-32 of zlib and PNG; libdeflate's runs several times faster than zlib's (it uses
   // the CPU's carry-less multiply), which a full trace's writing and reading both feel.
   return libdeflate_crc32(0, body.data(), body.size());
+}
+
+std::optional<std::size_t> wholeFrameWithin(std::string_view bytes, std::uint64_t seq) {
+  for (std::size_t at = 1; at + kFrameHeaderSize < bytes.size(); ++at) {
+    const std::uint8_t type = static_cast<std::uint8_t>(bytes[at + kFrameHeaderSize]);
+    if (type == 0 || type >= kEventTypeCount) continue;  // cheap: most offsets end here
+    const FrameHeader h = readFrameHeader(bytes.data() + at);
+    if (h.body_size == 0 || h.body_size > bytes.size() - at - kFrameHeaderSize) continue;
+    const std::string_view body = bytes.substr(at + kFrameHeaderSize, h.body_size);
+    try {
+      if (peekBinary(body).seq != seq) continue;
+    } catch (const DecodeError&) {
+      continue;
+    }
+    if (frameChecksum(body) == h.checksum) return at;
+  }
+  return std::nullopt;
 }
 
 Header decodeBinaryHeader(std::string_view body) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -38,6 +39,12 @@ struct FrameHeader {
 };
 FrameHeader readFrameHeader(const char* bytes);  // kFrameHeaderSize bytes
 std::uint32_t frameChecksum(std::string_view body);
+
+// Where, after its first byte, `bytes` holds a whole frame of record `seq` whose checksum
+// matches: what tells a damaged frame length from a file cut short. A cut file ends inside its
+// last frame; a frame that claims more bytes than the file has, with a whole later record
+// inside those bytes, has had its length damaged.
+std::optional<std::size_t> wholeFrameWithin(std::string_view bytes, std::uint64_t seq);
 
 // Decoding a body whose checksum matched; problems throw DecodeError / SchemaError.
 Header decodeBinaryHeader(std::string_view body);

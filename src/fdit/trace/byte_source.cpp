@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "fdit/common/input_error.h"
+#include "fdit/common/input_file.h"
 #include "fdit/common/limits.h"
 
 namespace fdit::trace {
@@ -145,8 +146,7 @@ ByteSource::~ByteSource() {
 }
 
 std::unique_ptr<ByteSource> ByteSource::open(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError({path}, std::string("cannot open the trace: ") + std::strerror(errno));
+  std::FILE* f = openInputFile(path, "the trace").release();  // a regular file only
   std::fseek(f, 0, SEEK_END);
   const long size = std::ftell(f);
   std::fseek(f, 0, SEEK_SET);

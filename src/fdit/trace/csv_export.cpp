@@ -131,8 +131,15 @@ CsvExport exportCsv(const std::string& trace_path, const std::string& dir) {
   const Header& h = reader.header();
   const std::size_t n = h.dimension;
   const std::filesystem::path out(dir);
-  createOutputFolder(dir);
   auto file = [&out](const char* name) { return out / (std::string(name) + ".csv"); };
+  // Before any table is begun: none may replace the trace (d/samples.csv --csv d) or a device.
+  std::vector<NamedFile> outputs;
+  for (const char* name : {"run", "batches", "samples", "queries", "steps", "charges", "neighbours",
+                           "tree", "solutions"}) {
+    outputs.push_back({"--csv", file(name).string()});
+  }
+  refuseOutputsOverInputs(outputs, {{"the input trace", trace_path}});
+  createOutputFolder(dir);
 
   Table batches(file("batches"), {"batch", "iteration", "k", "radius", "informed_measure",
                                   "best_cost", "added", "added_invalid", "pruned", "wall_time"});

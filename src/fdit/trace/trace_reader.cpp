@@ -85,19 +85,21 @@ TraceReader::TraceReader(const std::string& path)
                                " are not finite numbers with lower below upper");
     }
   }
-  // The embedded scene is what renderers draw against: it must read back, as the run's.
+  // The embedded scene is what renderers draw against: it must read back, as the run's, and
+  // the records are checked against it and the header (run_frame.h).
   if (!h.scene_yaml.empty()) {
     try {
       const scene::Scene s = scene::loadSceneText(h.scene_yaml, "the embedded scene");
-      if (s.dimension != h.dimension) {
-        fail(record_offset_, "header: the embedded scene is " + std::to_string(s.dimension) +
-                                 "-D but the header says " + std::to_string(h.dimension) + "-D");
-      }
+      const std::string mismatch = RunFrame::sceneMismatch(h, s);
+      if (!mismatch.empty()) fail(record_offset_, "header: " + mismatch);
+      frame_ = RunFrame(h, &s);
     } catch (const InputError& e) {
       if (e.where().file != "the embedded scene") throw;
       fail(record_offset_,
            std::string("header: the scene embedded in the trace cannot be rebuilt: ") + e.what());
     }
+  } else {
+    frame_ = RunFrame(h, nullptr);
   }
   whole_end_ = buf_offset_ + pos_;
 }
@@ -189,6 +191,7 @@ bool TraceReader::advance(RecordKey& key) {
     if (seen_end_ && pos_ < buf_.size()) {
       fail(whole_end_, "bytes after the end record");
     }
+    checkCutFrame();
     truncated_ = !seen_end_ || source_->endedInsideFrame();
     return false;
   }
@@ -206,10 +209,32 @@ bool TraceReader::advance(RecordKey& key) {
   return true;
 }
 
+void TraceReader::checkCutFrame() {
+  // A plain binary file that ends inside a frame: cut short, unless the frame's length is what
+  // is wrong (a compressed file's frames have zstd's own checksums).
+  if (encoding_ != Encoding::kBinary || source_->compressed() || buf_.size() - pos_ <= kFrameHeaderSize) {
+    return;
+  }
+  const std::string_view rest = std::string_view(buf_).substr(pos_);
+  if (const auto next = wholeFrameWithin(rest, next_seq_ + 1)) {
+    ++record_number_;
+    fail(buf_offset_ + pos_,
+         "frame length " + std::to_string(readFrameHeader(rest.data()).body_size) +
+             " reaches past the end of the file, but record " + std::to_string(next_seq_ + 1) +
+             " follows whole at byte " + std::to_string(buf_offset_ + pos_ + *next) +
+             ": the length is damaged");
+  }
+}
+
 void TraceReader::checkKey(const RecordKey& key) {
   if (key.seq != next_seq_) {
     fail(record_offset_, "seq " + std::to_string(key.seq) + " where " + std::to_string(next_seq_) +
                              " was expected");
+  }
+  if (key.seq == 0 && (key.type != EventType::kBatch || key.batch != 0)) {
+    fail(record_offset_, std::string("the first record is a ") + typeName(key.type) +
+                             " record of batch " + std::to_string(key.batch) +
+                             "; a run begins with batch 0, its start and goals");
   }
   ++next_seq_;
   if (ordered_ && key.iteration < last_.iteration) {
@@ -270,10 +295,14 @@ void TraceReader::checkRecord(const Record& r) const {
       need(allFinite(b->added[i].x),
            "added[" + std::to_string(i) + "].x has a coordinate that is not a finite number");
     }
+    const std::string mismatch = frame_.batchMismatch(*b);
+    need(mismatch.empty(), mismatch);
   } else if (const auto* q = std::get_if<QueryEvent>(&r.event)) {
     need(q->centre.size() == n, "centre has " + std::to_string(q->centre.size()) +
                                     " coordinates; the trace's dimension is " + dim);
     need(allFinite(q->centre), "centre has a coordinate that is not a finite number");
+    const std::string outside = frame_.centreMismatch(q->centre);
+    need(outside.empty(), "centre " + outside);
     need(q->steps.empty() || q->chosen_step < q->steps.size(),
          "chosen_step " + std::to_string(q->chosen_step) + " but only " +
              std::to_string(q->steps.size()) + " steps");

@@ -12,6 +12,7 @@
 
 #include "fdit/trace/byte_source.h"
 #include "fdit/trace/record_codec.h"
+#include "fdit/trace/run_frame.h"
 
 namespace fdit::trace {
 
@@ -65,11 +66,13 @@ class TraceReader {
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const;
   std::string place(std::uint64_t offset) const;
   void checkKey(const RecordKey& key);
+  void checkCutFrame();
   void checkRecord(const Record& r) const;
 
   std::unique_ptr<ByteSource> source_;
   std::uint64_t max_record_;  // Limit::kRecordBytes
   Header header_;
+  RunFrame frame_;  // what the records must agree with: the header's bounds, start and goal
   Encoding encoding_ = Encoding::kJsonLines;
 
   std::string buf_;  // decoded bytes [buf_offset_, buf_offset_ + size)

@@ -126,13 +126,21 @@ class RecordEncoder {
 
   template <class E>
   void add(std::uint64_t seq, const E& e, bool flush_now) {
+    const std::size_t before = buffer_.size();
     if (format_.encoding == Encoding::kJsonLines) {
       appendJson(buffer_, seq, e, encode_);
     } else {
       appendBinary(buffer_, seq, e, encode_);
     }
+    // What a reader measures against its record limit: the line without its newline, or the
+    // frame's body.
+    const std::size_t record =
+        buffer_.size() - before - (format_.encoding == Encoding::kJsonLines ? 1 : kFrameHeaderSize);
+    if (record > largest_.bytes) largest_ = {record, seq, eventTypeOf<E>()};
     if (flush_now || buffer_.size() >= flush_bytes_) flush();
   }
+
+  const LargestRecord& largest() const { return largest_; }
 
   void flush() {
     if (buffer_.empty()) return;
@@ -151,6 +159,7 @@ class RecordEncoder {
   EncodeOptions encode_;
   TraceSink sink_;
   std::string buffer_;
+  LargestRecord largest_;
 };
 
 // Runs a RecordEncoder on its own thread: the planner's thread only copies each record into
@@ -318,6 +327,13 @@ void TraceWriter::flush() {
   encoder_->flush();
 }
 
+std::uint64_t batchRecordBytesAtLeast(std::uint64_t samples, std::size_t dimension) {
+  // Each sample: its coordinates as 8-byte doubles, and at least a byte each for its id, the
+  // length of its coordinates and its valid flag. JSON Lines writes a random double in ~18
+  // characters, so its records are larger still.
+  return samples * (8 * static_cast<std::uint64_t>(dimension) + 3);
+}
+
 void TraceWriter::finish() {
   std::exception_ptr failure;
   try {
@@ -326,6 +342,7 @@ void TraceWriter::finish() {
     failure = std::current_exception();
   }
   worker_.reset();
+  largest_ = encoder_->largest();
   try {
     encoder_->close();
   } catch (...) {

@@ -40,6 +40,18 @@ struct TraceWriterOptions {
   int zstd_level = 1;  // random doubles compress little; level 1 writes fastest at ~ the same size
 };
 
+// The longest record a writer wrote, measured as a reader measures it against
+// FDIT_MAX_RECORD_BYTES (a JSON line without its newline, a binary frame's body).
+struct LargestRecord {
+  std::uint64_t bytes = 0;
+  std::uint64_t seq = 0;
+  EventType type = EventType::kHeader;
+};
+
+// The fewest bytes a batch record adding `samples` samples of `dimension` coordinates takes in
+// either encoding: what `fdit plan --trace` compares with the record limit before the run.
+std::uint64_t batchRecordBytesAtLeast(std::uint64_t samples, std::size_t dimension);
+
 class RecordEncoder;
 class EncoderThread;
 
@@ -82,6 +94,8 @@ class TraceWriter : public PlannerObserver {
   const std::string& partialPath() const { return partial_; }
   const Header& header() const { return header_; }
   std::uint64_t events() const { return seq_; }
+  // After close(), keepPartial() or discard(): the longest event record written.
+  const LargestRecord& largestRecord() const { return largest_; }
 
  private:
   enum class State { kOpen, kCommitted, kKept, kDiscarded };
@@ -100,6 +114,7 @@ class TraceWriter : public PlannerObserver {
   std::unique_ptr<RecordEncoder> encoder_;
   std::unique_ptr<EncoderThread> worker_;  // set when options.background
   std::uint64_t seq_ = 0;
+  LargestRecord largest_;
 };
 
 }  // namespace fdit::trace

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fdit/viz/arm3d/unit_meshes.h"
+#include "fdit/viz/common/image_budget.h"
 #include "fdit/viz/gl/gl_program.h"
 #include "fdit/viz/gl/osmesa_surface.h"
 
@@ -180,6 +181,15 @@ ViewSize parseViewSize(const std::string& text) {
   return size;
 }
 
+void checkViewBudget(const ViewSize& size) {
+  // llvmpipe's largest framebuffer; in memory, the colour and depth buffers of the
+  // supersampled view (4 bytes a pixel each) and the image read back from them.
+  constexpr int kMaxSide = 16384;
+  constexpr std::uint64_t kBytesPerPixel = 4 + 4 + 4;
+  const double s = size.supersample;
+  checkImageBudget(size.width * s, size.height * s, kBytesPerPixel, kMaxSide);
+}
+
 OffscreenView::OffscreenView() : impl_(std::make_unique<Impl>()) {}
 OffscreenView::~OffscreenView() = default;
 
@@ -188,6 +198,7 @@ RgbImage OffscreenView::render(const DrawList& drawing, const Camera& camera,
   if (size.width < 1 || size.height < 1 || size.supersample < 1) {
     throw std::invalid_argument("3D view: size and supersampling must be positive");
   }
+  checkViewBudget(size);
   const int s = size.supersample, w = size.width * s, h = size.height * s;
   Impl& m = *impl_;
   m.makeCurrent(w, h);

@@ -19,6 +19,11 @@ struct ViewSize {
 // std::invalid_argument saying what was expected; callers add where the text came from.
 ViewSize parseViewSize(const std::string& text);
 
+// Throws std::invalid_argument when the view, supersampled, is more than OSMesa draws (16384
+// px a side) or than the image memory limit allows (FDIT_MAX_IMAGE_BYTES): what render()
+// checks first, and what a command checks before it reads anything.
+void checkViewBudget(const ViewSize& size);
+
 // Rasterises draw lists with OSMesa (Mesa's software OpenGL, no display or GPU needed):
 // shaded, lit primitives, a grid on z = 0, translucent ghosts each drawn as one layer. The
 // context is made on the first render and reused. One view per thread.

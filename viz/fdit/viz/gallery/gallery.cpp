@@ -11,12 +11,12 @@
 
 #include "fdit/common/content_hash.h"
 #include "fdit/common/folder_lock.h"
+#include "fdit/common/input_file.h"
 #include "fdit/common/output_file.h"
 #include "fdit/process/child_process.h"
 #include "fdit/process/shell_quote.h"
 #include "fdit/trace/trace_index.h"
 #include "fdit/viz/gallery/index_html.h"
-#include "fdit/viz/gallery/read_file.h"
 #include "fdit/viz/gallery/recipe.h"
 
 namespace fdit::viz::gallery {
@@ -37,7 +37,7 @@ bool usableTrace(const std::string& path, const std::string& build) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
   if (!fs::is_regular_file(buildStamp(path), ec)) return false;
-  if (readFile(buildStamp(path), "the build stamp") != build) return false;
+  if (readInputFile(buildStamp(path), "the build stamp") != build) return false;
   try {
     trace::IndexedTrace t(path);
     return !t.index().truncated() && t.index().count(trace::EventType::kEnd) == 1;
@@ -136,7 +136,7 @@ GalleryPlan planGallery(const GalleryOptions& o, const Recipes& all, std::ostrea
   createOutputFolder(traces.string());
   createOutputFolder(logs.string());
   GalleryPlan plan;
-  plan.build = contentHash(readFile(o.executable, "the fdit program"));
+  plan.build = contentHash(readInputFile(o.executable, "the fdit program"));
 
   plan.run_files.resize(all.runs.size());
   plan.run_label.resize(all.runs.size());
@@ -388,11 +388,36 @@ void writeIndex(const GalleryOptions& o, std::vector<IndexFigure> figures, Galle
   writeIndexHtml(report.index, figures, footer.str());
 }
 
+// The one output check before anything runs: no file the gallery or its jobs write (a figure,
+// a run's trace or path, the index) replaces a recipe or a scene, is a device, or is too long
+// a name.
+void checkGalleryOutputs(const GalleryOptions& o, const Recipes& all) {
+  const fs::path out(o.out);
+  std::vector<NamedFile> inputs, outputs{{"the index", (out / "index.html").string()},
+                                         {"the index", (out / "index.json").string()}};
+  for (const Recipe& r : all.recipes) {
+    inputs.push_back({"the recipe", r.file});
+    for (const RecipePanel& p : r.panels) {
+      for (const std::string& f : p.panel->files(o.out)) {
+        outputs.push_back({"panel " + p.stem + " (--out)", f});
+      }
+    }
+  }
+  for (const RunSpec& run : all.runs) {
+    inputs.push_back({"a recipe's scene", run.scene});
+    const RunFiles files = runFiles(run, (out / "traces").string());
+    outputs.push_back({"a run's trace (--out)", files.trace});
+    outputs.push_back({"a run's path (--out)", files.path});
+  }
+  refuseOutputsOverInputs(outputs, inputs);
+}
+
 }  // namespace
 
 GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   const auto t0 = Clock::now();
   const Recipes all = loadRecipes(o.recipes, o.only);
+  checkGalleryOutputs(o, all);
   createOutputFolder(o.out);
   const FolderLock lock(o.out, "fdit gallery");
   GalleryPlan plan = planGallery(o, all, progress);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "fdit/common/command_path.h"
 #include "fdit/common/limits.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/scene/scene_file.h"
@@ -15,18 +16,18 @@ namespace {
 
 const char* const kPanelCommon[] = {"name", "kind", "caption", "run", "for_each"};
 
+// The most panels one recipe makes (for_each included): each is a process and files, and a
+// figure of more panels than this is a typo (for_each: {batch: [1..100000]}).
+constexpr std::size_t kMaxPanels = 1000;
+// The longest stem (figure-panel) a file name begins with: file names stay below the file
+// system's 255 characters with a panel's suffixes ("-step12.png") and the ".xxxxxx.partial"
+// an output is first written under.
+constexpr std::size_t kMaxStem = 200;
+
 bool isName(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
   });
-}
-
-// The scene's path as the commands will name it: relative to the working directory when it
-// lies below it.
-std::string commandPath(const fs::path& recipe_dir, const std::string& scene) {
-  const fs::path p = fs::weakly_canonical(recipe_dir / scene);
-  const fs::path rel = p.lexically_relative(fs::current_path());
-  return !rel.empty() && *rel.begin() != ".." ? rel.string() : p.string();
 }
 
 RunSpec parseRun(const YamlAccess& y, const YAML::Node& node, const fs::path& recipe_dir) {
@@ -42,7 +43,7 @@ RunSpec parseRun(const YamlAccess& y, const YAML::Node& node, const fs::path& re
     if (i < 0) y.fail(node["instance"], "expected an instance 1 or more (0: the default)");
     r.instance = static_cast<int>(i);
   }
-  if (!fs::exists(r.scene)) y.fail(scene, "no scene file " + r.scene);
+  if (!isRegularFile(r.scene)) y.fail(scene, "no scene file " + r.scene);
   scene::loadSceneFile(r.scene, {r.instance});  // its own mistakes, at its own lines
   if (node["planner"]) r.planner = y.text(node["planner"], "run.planner");
   if (r.planner != "fdit" && r.planner != "eit") {
@@ -106,8 +107,11 @@ class RecipeLoader {
     recipe.file = file;
     const YAML::Node figure = y.require(root, "figure", "the recipe");
     recipe.figure = y.text(figure, "figure");
-    if (!isName(recipe.figure)) {
-      y.fail(figure, "expected a figure name of a-z, 0-9, '-' and '_' (it begins file names)");
+    if (!isName(recipe.figure) || recipe.figure.size() > kMaxStem) {
+      y.fail(figure,
+             "expected a figure name of a-z, 0-9, '-' and '_' (it begins file names), at "
+             "most " +
+                 std::to_string(kMaxStem) + " characters");
     }
     if (!figures_.insert(recipe.figure).second) {
       y.fail(figure, "figure '" + recipe.figure + "' is also made by another recipe");
@@ -151,6 +155,12 @@ class RecipeLoader {
       each = Expansion{kv.first.as<std::string>(), {}};
       if (!kv.second.IsSequence() || kv.second.size() == 0) {
         y.fail(kv.second, "expected a list of values for for_each." + each->key);
+      }
+      if (kv.second.size() + recipe.panels.size() > kMaxPanels) {
+        y.fail(kv.second, "for_each." + each->key + " lists " + std::to_string(kv.second.size()) +
+                              " values; a recipe makes at most " + std::to_string(kMaxPanels) +
+                              " panels (each one a process), " +
+                              std::to_string(recipe.panels.size()) + " before this one");
       }
       for (const YAML::Node& v : kv.second) each->values.push_back(v);
       if (name.find("{" + each->key + "}") == std::string::npos) {
@@ -196,8 +206,18 @@ class RecipeLoader {
                "expected a panel name of a-z, 0-9, '-' and '_', got '" + panel_name + "'");
       }
       source.stem = recipe.figure + "-" + panel_name;
+      if (source.stem.size() > kMaxStem) {
+        y.fail(name_node, "the panel's files would begin with a name of " +
+                              std::to_string(source.stem.size()) + " characters (figure-panel); " +
+                              "at most " + std::to_string(kMaxStem) +
+                              " keep them within the file system's 255 with their suffixes");
+      }
       if (!stems_.insert(source.stem).second) {
         y.fail(name_node, "two panels would both write " + source.stem + ".*");
+      }
+      if (recipe.panels.size() == kMaxPanels) {
+        y.fail(name_node, "a recipe makes at most " + std::to_string(kMaxPanels) +
+                              " panels (each one a process); this is one more");
       }
       RecipePanel panel;
       panel.stem = source.stem;
@@ -239,15 +259,17 @@ std::string substitute(const std::string& text, const std::string& key, const st
 
 Recipes loadRecipes(const std::string& path, const std::vector<std::string>& only) {
   std::vector<std::string> files;
-  if (fs::is_directory(path)) {
-    for (const auto& entry : fs::directory_iterator(path)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& entry : fs::directory_iterator(path, ec)) {
+      if (entry.is_regular_file(ec) && entry.path().extension() == ".yaml") {
         files.push_back(entry.path().string());
       }
     }
+    if (ec) throw UsageError("cannot list the recipes in " + path + ": " + ec.message());
     std::sort(files.begin(), files.end());
     if (files.empty()) throw UsageError("no recipes (*.yaml) in " + path);
-  } else if (fs::is_regular_file(path)) {
+  } else if (isRegularFile(path)) {
     files.push_back(path);
   } else {
     throw UsageError("no recipe file or folder " + path);

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "fdit/common/content_hash.h"
-#include "fdit/viz/gallery/read_file.h"
+#include "fdit/common/input_file.h"
 #include "fdit/viz/render/option_text.h"
 
 namespace fdit::viz::gallery {
@@ -11,7 +11,7 @@ namespace fdit::viz::gallery {
 std::string cacheKey(const RunSpec& r) {
   // Every field that changes the run; the version too, since the planner may change with it.
   std::string text = "fdit " FDIT_VERSION "\nscene " +
-                     contentHash(readFile(r.scene, "the scene file")) + "\ninstance " +
+                     contentHash(readInputFile(r.scene, "the scene file")) + "\ninstance " +
                      std::to_string(r.instance) + "\nplanner " + r.planner + "\nseed " +
                      std::to_string(r.seed) + "\nbatches " + std::to_string(r.batches) + "\ntime " +
                      formatNumber(r.time) + "\ndetail " + r.detail + "\n";

@@ -10,6 +10,7 @@
 #include "fdit/viz/render/html_stepper.h"
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/replay/trace_frames.h"
+#include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/slice_figure.h"
 #include "fdit/viz/slice/slice_row.h"
 #include "fdit/viz/slice/svg_canvas.h"
@@ -21,8 +22,28 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// Axes and the slice point must fit the run; said in the command line's words.
-void checkFits(const FigureOptions& o, std::size_t n) {
+// The most a --window may magnify the run's bounds: beyond it the bounds and samples lie so
+// many pixels away that Cairo's fixed-point coordinates overflow ("invalid matrix") or its
+// dashed strokes take minutes.
+constexpr double kMaxZoom = 1e9;
+
+// Axes, the slice point and the window must fit the run; said in the command line's words.
+void checkFits(const FigureOptions& o, const scene::Scene& scene) {
+  const std::size_t n = scene.dimension;
+  if (o.window) {
+    double extent = 0;
+    for (std::size_t a = 0; a < n; ++a) extent = std::max(extent, scene.upper[a] - scene.lower[a]);
+    const double span = std::min(o.window->upper.x - o.window->lower.x,
+                                 o.window->upper.y - o.window->lower.y);
+    if (!(span * kMaxZoom >= extent)) {
+      std::ostringstream m;
+      m.precision(6);
+      m << "--window spans " << span << ", less than 1/" << kMaxZoom
+        << " of the run's bounds (" << extent << " along their widest axis): a plot that "
+        << "magnified draws nothing it could show; widen the window";
+      throw UsageError(m.str());
+    }
+  }
   if (o.axes && (o.axes->first >= n || o.axes->second >= n)) {
     throw UsageError("--dims " + std::to_string(o.axes->first) + "," +
                      std::to_string(o.axes->second) + " does not fit the run: it is " +
@@ -222,7 +243,7 @@ SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
   if (!r.steps.empty() && !r.row && !r.all_steps) {
     throw UsageError("--steps chooses the steps that --row or --all-steps draws; give one");
   }
-  checkFits(r.figure, frames.scene().dimension);
+  checkFits(r.figure, frames.scene());
   Moment moment;
   moment.kind = r.moment;
   moment.batch = r.batch;
@@ -251,6 +272,16 @@ SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
 RenderResult renderTrace(const RenderRequest& r) {
   const ImageFormat format = imageFormatOf(r.out);  // before the trace is read
   refuseOutputsOverInputs({{"--out", r.out}}, {{"the input trace", r.trace}});
+  if (format == ImageFormat::kPng) {
+    // What one panel costs; a --row's width is known, and checked, once its steps are.
+    try {
+      checkRasterSize(r.figure.page, r.dpi);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--size " + formatNumber(r.figure.page.width) + "x" +
+                       formatNumber(r.figure.page.height) + " at --dpi " + formatNumber(r.dpi) +
+                       ": " + e.what());
+    }
+  }
   if (format == ImageFormat::kHtml && r.row) {
     throw UsageError(
         "--row draws one image; write it as .png or .svg (an .html page steps "
@@ -265,7 +296,7 @@ RenderResult renderTrace(const RenderRequest& r) {
           "--all-batches draws the state after every batch; it takes no --query, "
           "--pick, --step(s), --time, --final, --row or --all-steps");
     }
-    checkFits(r.figure, frames.scene().dimension);
+    checkFits(r.figure, frames.scene());
     std::vector<std::pair<std::string, SliceFrame>> batches;
     for (std::uint32_t b : frames.index().batchNumbers()) {
       Moment m;

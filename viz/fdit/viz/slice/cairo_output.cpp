@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fdit/common/output_file.h"
+#include "fdit/viz/common/image_budget.h"
 #include "fdit/viz/common/png_writer.h"
 #include "fdit/viz/slice/cairo_canvas.h"
 
@@ -40,6 +41,20 @@ void drawOn(cairo_surface_t* surface, double scale, const DrawFunction& draw,
 
 }  // namespace
 
+void checkRasterSize(PageSize page, double dpi) {
+  // Cairo's image surfaces stop at 32767 px a side, and its own message names no size. In
+  // memory: the surface's 4 bytes a pixel and the 3 of the RGB copy the PNG is written from.
+  constexpr int kMaxSide = 32767;
+  constexpr std::uint64_t kBytesPerPixel = 4 + 3;
+  const double scale = dpi / 96.0;
+  try {
+    checkImageBudget(page.width * scale, page.height * scale, kBytesPerPixel, kMaxSide);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(e.what()) +
+                                ": choose a smaller --size or --dpi (or draw SVG or PDF)");
+  }
+}
+
 RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw) {
   checkPageSize(page);
   if (!(dpi >= 10) || dpi > 2400) {
@@ -50,15 +65,7 @@ RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw) {
   image.width = static_cast<int>(std::lround(page.width * scale));
   image.height = static_cast<int>(std::lround(page.height * scale));
   image.dpi = dpi;
-  // Cairo's image surfaces stop at 32767 px a side; a row of wide panels (or a high DPI)
-  // reaches that long before the memory runs out, and Cairo's own message names neither.
-  constexpr int kMaxSide = 32767;
-  if (image.width > kMaxSide || image.height > kMaxSide) {
-    throw std::invalid_argument("the image would be " + std::to_string(image.width) + " x " +
-                                std::to_string(image.height) +
-                                " px, and a raster image is at most " + std::to_string(kMaxSide) +
-                                " px each way: choose a smaller --size (or draw SVG or PDF)");
-  }
+  checkRasterSize(page, dpi);
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height),
                      &cairo_surface_destroy);
   checkStatus(cairo_surface_status(surface.get()), "cannot create an image surface");

@@ -20,6 +20,11 @@ struct RasterImage {
   }
 };
 
+// Throws std::invalid_argument when a `page` at `dpi` is more pixels than a raster is drawn
+// with (Cairo's 32767 a side, the image memory limit): what rasterise checks first, and what
+// a command checks before it reads anything.
+void checkRasterSize(PageSize page, double dpi);
+
 // Rasterises (Cairo image surface, antialiased) onto white at `dpi`.
 RasterImage rasterise(PageSize page, double dpi, const DrawFunction& draw);
 void writePng(std::ostream& out, const RasterImage& image);
