@@ -8,6 +8,7 @@
 #include "fdit/robot/robot_task.h"
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/scene/scene_file.h"
+#include "programs.h"
 
 namespace fdit::cli {
 namespace {
@@ -81,15 +82,16 @@ void runSceneCheck(const SceneCheckOptions& o) {
 }  // namespace
 
 void addSceneCommand(CLI::App& app) {
-  CLI::App* scene = app.add_subcommand("scene", "Work with scene files");
+  CLI::App* scene = addCommand(app, "scene");
   scene->require_subcommand(1);
   auto o = std::make_shared<SceneCheckOptions>();
   CLI::App* check = scene->add_subcommand("check", "Load and check a scene, print a summary");
   check->add_option("file", o->file, "Scene file")->required();
   check->add_option("--instance", o->instance, "Generator instance, 1..N")
       ->check(cli::wholeNumber(1, std::numeric_limits<int>::max()));
-  check->add_option("--samples", o->samples,
-                    "Samples for the free-fraction estimate (it stops after 5 s with those drawn)")
+  check
+      ->add_option("--samples", o->samples,
+                   "Samples for the free-fraction estimate (it stops after 5 s with those drawn)")
       ->check(cli::wholeNumber(1, 100'000'000))
       ->capture_default_str();
   check->callback([o] { runSceneCheck(*o); });

@@ -5,35 +5,18 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "fdit/plan_protocol/plan_request.h"
+#include "fdit/plan_protocol/plan_result.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace fdit {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Cli : public ::testing::Test {
+class Cli : public test::ScratchFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::size_t filesInDir() const {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
-  }
-
-  fs::path dir_;
 };
 
 // Bounded in batches, not seconds: AIT* at the scene's 0.3 s found no path on a loaded machine
@@ -65,6 +48,38 @@ TEST_F(Cli, PlanJsonHasTheDocumentedFields) {
   std::string first;
   std::getline(in, first);
   EXPECT_EQ(first.substr(0, 3), "0.1");  // the path starts at the start state
+}
+
+// The protocol's two halves meet: the argv a parent builds is one fdit plan takes, and the line
+// it answers with reads strictly as what was asked.
+TEST_F(Cli, PlanAnswersAProtocolRequestWithAResultLineThatReads) {
+  plan_protocol::PlanRequest request;
+  request.json = true;
+  request.scene = "scenes/dw-r4.yaml";
+  request.planner = "eit";
+  request.seed = 5;
+  request.batches = 2;
+  request.time = 60;
+  request.settings = {{"samples_per_batch", "50"}, {"rewire_factor", "1.5"}};
+  std::string command;
+  for (const std::string& word : plan_protocol::planCommand(FDIT_BINARY, request)) {
+    command += "'" + word + "' ";
+  }
+  const auto r = runCommand(command + "2>/dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto result = plan_protocol::decodeResultLine(r.output.substr(0, r.output.find('\n')));
+  EXPECT_EQ(result.planner, "eit");
+  EXPECT_EQ(result.seed, 5u);
+  EXPECT_EQ(result.time_limit, 60);
+  const auto value = [&](const std::string& name) {
+    for (const auto& [k, v] : result.parameters) {
+      if (k == name) return v;
+    }
+    return std::string("(none)");
+  };
+  EXPECT_EQ(value("samples_per_batch"), "50");
+  EXPECT_EQ(value("rewire_factor"), "1.5");
+  EXPECT_EQ(value("max_batches"), "2");
 }
 
 TEST_F(Cli, AnUnsolvedRunWithPathPrintsItsResultSaysNoPathWasWrittenAndExits1) {
@@ -120,6 +135,7 @@ TEST_F(Cli, PlanJsonListsEverySolutionImprovement) {
 }
 
 TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
+  if (!kBuildDraws) GTEST_SKIP() << "--plots draws; this build has no drawing commands";
   const std::string runs = (dir_ / "runs.jsonl").string(), plots = (dir_ / "plots").string();
   const auto made = runCommand(fditCommand(
       "bench --scene scenes/dw-r4.yaml --planner eit --planner fdit --runs 3 -j 2 --out " + runs +
@@ -144,7 +160,7 @@ TEST_F(Cli, BenchWritesRunsTableAndPlotsAndRedrawsThemFromItsRuns) {
   const auto refused = runCommand(fditCommand("bench --from " + bad));
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_NE(refused.output.find(bad + ":1"), std::string::npos) << refused.output;
-  EXPECT_NE(refused.output.find("no field 'solved'"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("no field 'instance'"), std::string::npos) << refused.output;
 }
 
 struct BadRun {
@@ -171,12 +187,12 @@ TEST_P(CliBadInput, ExitsWithCode2AndLeavesNoFiles) {
     for (auto at = args.find(key); at != std::string::npos; at = args.find(key))
       args.replace(at, key.size(), value);
   }
-  const std::size_t before = filesInDir();
+  const std::size_t before = entries();
   const auto r = runCommand(fditCommand(args));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  EXPECT_EQ(filesInDir(), before);
+  EXPECT_EQ(entries(), before);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -74,8 +74,9 @@ TEST_F(Limits, RecordsOfAnotherRunBehindAHeaderAreRefusedByEveryReader) {
   const std::string a = slurp(corridor), b = slurp(other);
   spit(file("spliced.jsonl"), a.substr(0, a.find('\n') + 1) + b.substr(b.find('\n') + 1));
   const std::string spliced = file("spliced.jsonl");
-  const std::string why = "is not the start (0.1, 0.15) of the embedded scene; the records are "
-                          "not of this header's run";
+  const std::string why =
+      "is not the start (0.1, 0.15) of the embedded scene; the records are "
+      "not of this header's run";
   expectRefused("trace validate " + spliced, why);
   expectRefused("trace info " + spliced, why);
   expectRefused("render " + spliced + " --out " + file("x.png"), why);
@@ -106,9 +107,10 @@ TEST_F(Limits, RobotGeometryIsFiniteAndItsWorldCountsAgainstTheBoxLimit) {
                 "FDIT_MAX_SCENE_BOXES=2");
   expectRefused("plan --scene " + ok + " --planner eit --time 1", "robot.world lists 3 boxes",
                 "FDIT_MAX_SCENE_BOXES=2");
-  expectRefused("scene check " +
-                    robotScene("far.yaml", "  world:\n    - {size: [1e300, 1, 1], xyz: [0, 0, 0]}\n"),
-                "expected edge lengths above 0 and up to 10000 m for world box 1 size");
+  expectRefused(
+      "scene check " +
+          robotScene("far.yaml", "  world:\n    - {size: [1e300, 1, 1], xyz: [0, 0, 0]}\n"),
+      "expected edge lengths above 0 and up to 10000 m for world box 1 size");
 }
 
 // Finding 4, the time: the free-fraction estimate of `scene check` stops at its budget like a
@@ -153,7 +155,8 @@ TEST_F(Limits, ImageSizesWindowsAndNamesAreCheckedBeforeAnyWork) {
 TEST_F(Limits, GalleryNamesAndForEachAreBoundedWhenTheRecipeIsRead) {
   const std::string run =
       "run: {scene: " + scene("corridor-2d.yaml") + ", planner: eit, batches: 1}\n";
-  spit(file("long.yaml"), "figure: " + std::string(300, 'f') + "\n" + run + "panels:\n  - name: a\n");
+  spit(file("long.yaml"),
+       "figure: " + std::string(300, 'f') + "\n" + run + "panels:\n  - name: a\n");
   expectRefused("gallery " + file("long.yaml") + " --out " + file("g"),
                 "long.yaml:1:9: expected a figure name of a-z, 0-9, '-' and '_' (it begins file "
                 "names), at most 200 characters");
@@ -165,7 +168,8 @@ TEST_F(Limits, GalleryNamesAndForEachAreBoundedWhenTheRecipeIsRead) {
   for (int i = 1; i <= 100000; ++i) values += (i > 1 ? "," : "") + std::to_string(i);
   spit(file("many.yaml"), "figure: f\n" + run +
                               "panels:\n  - {name: 'b{batch}', kind: slice, moment: batch, "
-                              "for_each: {batch: [" + values + "]}}\n");
+                              "for_each: {batch: [" +
+                              values + "]}}\n");
   expectRefused("gallery " + file("many.yaml") + " --out " + file("g"),
                 "for_each.batch lists 100000 values; a recipe makes at most 1000 panels (each one "
                 "a process), 0 before this one");
@@ -177,10 +181,10 @@ TEST_F(Limits, TheSmallerFindings) {
   // A damaged frame length mid-file is damage, not a cut (exit 2, not 1 with 0 records).
   const std::string bin = planned("corridor-2d.yaml", "t.fdtrace");
   std::string bytes = slurp(bin);
-  const std::size_t header = 8 + 8 + (static_cast<unsigned char>(bytes[8]) |
-                                      static_cast<unsigned char>(bytes[9]) << 8 |
-                                      static_cast<unsigned char>(bytes[10]) << 16 |
-                                      static_cast<unsigned char>(bytes[11]) << 24);
+  const std::size_t header =
+      8 + 8 +
+      (static_cast<unsigned char>(bytes[8]) | static_cast<unsigned char>(bytes[9]) << 8 |
+       static_cast<unsigned char>(bytes[10]) << 16 | static_cast<unsigned char>(bytes[11]) << 24);
   bytes[header + 2] = '\x7f';  // the first record's length: now about 8 MB, past the file's end
   spit(file("damaged.fdtrace"), bytes);
   expectRefused("trace validate " + file("damaged.fdtrace"),
@@ -215,8 +219,9 @@ TEST_F(Limits, TheSmallerFindings) {
                 "v_min");
 
   // render3d writes PNG: another extension is refused, not written as PNG bytes under it.
-  expectRefused("render3d --scene " + scene("darko-shelf.yaml") + " --out " + file("x.jpg"),
-                "--out " + file("x.jpg") + ": render3d writes PNG images, so the name ends in .png");
+  expectRefused(
+      "render3d --scene " + scene("darko-shelf.yaml") + " --out " + file("x.jpg"),
+      "--out " + file("x.jpg") + ": render3d writes PNG images, so the name ends in .png");
   EXPECT_FALSE(fs::exists(file("x.jpg")));
 
   // A batch record past the record limit: refused before the run (it would not read back).
@@ -233,8 +238,7 @@ TEST_F(Limits, TheSmallerFindings) {
                            "FDIT_MAX_RECORD_BYTES=3000");
   EXPECT_EQ(warned.exit_code, 0) << warned.output;
   EXPECT_NE(warned.output.find("(a batch record) is "), std::string::npos) << warned.output;
-  EXPECT_NE(warned.output.find("reading the trace needs FDIT_MAX_RECORD_BYTES="),
-            std::string::npos)
+  EXPECT_NE(warned.output.find("reading the trace needs FDIT_MAX_RECORD_BYTES="), std::string::npos)
       << warned.output;
 }
 

@@ -36,7 +36,7 @@ TEST(InputFile, AFifoIsRefusedAtOnceWithoutWaitingForAWriter) {
   EXPECT_EQ(errorOf(fifo.string()),
             fifo.string() + ": cannot read the scene file: it is a FIFO, not a regular file");
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
-  EXPECT_THROW(readInputFile(fifo.string(), "the runs file"), InputError);
+  EXPECT_THROW(readBoundedFile(fifo.string(), "the runs file", Limit::kRunsBytes), InputError);
   fs::remove(fifo);
 }
 
@@ -64,7 +64,6 @@ TEST(InputFile, ARegularFileThroughALinkReadsWhole) {
   std::ofstream(dir / "a.txt") << "dimension: 2\n";
   fs::create_symlink(dir / "a.txt", dir / "link.txt");
   EXPECT_EQ(readBoundedFile((dir / "link.txt").string(), "x"), "dimension: 2\n");
-  EXPECT_EQ(readInputFile((dir / "link.txt").string(), "x"), "dimension: 2\n");
   fs::remove_all(dir);
 }
 

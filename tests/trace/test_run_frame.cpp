@@ -95,8 +95,8 @@ TEST_F(RunFrameTest, ARunBeginsWithBatchZero) {
   QueryEvent q;
   q.vertex = 0;
   q.centre = {0.1, 0.2};
-  EXPECT_NE(errorOf(unitHeader(), {q}).find(
-                "the first record is a query record of batch 0; a run begins with batch 0"),
+  EXPECT_NE(errorOf(unitHeader(), {q})
+                .find("the first record is a query record of batch 0; a run begins with batch 0"),
             std::string::npos);
   BatchEvent b = firstBatch({0.1, 0.2}, {0.9, 0.8});
   b.batch = 3;

@@ -59,16 +59,17 @@ std::string tooManyRuns(const Campaign& c) {
 // sampled every progress_interval into the run's row.
 std::string runCost(const std::string& problem, double time_limit, double progress_interval) {
   if (time_limit > scene::kMaxTimeLimit) {
-    return "problem " + problem + ": its time limit after the time scale is " + formatReal(time_limit) +
-           " s, above the " + formatReal(scene::kMaxTimeLimit) + " s a run may take";
+    return "problem " + problem + ": its time limit after the time scale is " +
+           formatReal(time_limit) + " s, above the " + formatReal(scene::kMaxTimeLimit) +
+           " s a run may take";
   }
   const double samples = time_limit / progress_interval;
   if (samples > kMaxCostSamples) {
     return "problem " + problem + ": progress_interval " + formatReal(progress_interval) +
            " s over its time limit of " + formatReal(time_limit) + " s samples a run's cost " +
-           formatReal(std::ceil(samples)) + " times, above the limit of " + formatReal(kMaxCostSamples) +
-           " a run; raise progress_interval to at least " + formatReal(time_limit / kMaxCostSamples) +
-           " s";
+           formatReal(std::ceil(samples)) + " times, above the limit of " +
+           formatReal(kMaxCostSamples) + " a run; raise progress_interval to at least " +
+           formatReal(time_limit / kMaxCostSamples) + " s";
   }
   return "";
 }
@@ -101,8 +102,8 @@ class CampaignReader {
     if (root["time_scale"]) {
       c.time_scale = y_.positive(root["time_scale"], "time_scale");
       if (c.time_scale > kMaxTimeScale) {
-        y_.fail(root["time_scale"],
-                "expected a time_scale of at most " + formatReal(kMaxTimeScale) + " (as --time-scale)");
+        y_.fail(root["time_scale"], "expected a time_scale of at most " +
+                                        formatReal(kMaxTimeScale) + " (as --time-scale)");
       }
     }
     if (root["batches"]) {
@@ -258,6 +259,24 @@ int Campaign::runsOf(std::size_t problem, std::size_t planner) const {
   if (problems.at(problem).runs > 0) return problems[problem].runs;
   if (planners.at(planner).runs > 0) return planners[planner].runs;
   return runs;
+}
+
+int uniformRuns(const Campaign& c) {
+  int n = 0;
+  for (std::size_t p = 0; p < c.problems.size(); ++p) {
+    for (std::size_t q = 0; q < c.planners.size(); ++q) {
+      if (n && c.runsOf(p, q) != n) return 0;
+      n = c.runsOf(p, q);
+    }
+  }
+  return n;
+}
+
+Campaign withRuns(Campaign c, int runs) {
+  c.runs = runs;
+  for (Problem& p : c.problems) p.runs = 0;
+  for (PlannerEntry& e : c.planners) e.runs = 0;
+  return c;
 }
 
 std::string Campaign::id() const {

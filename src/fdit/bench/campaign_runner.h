@@ -17,6 +17,7 @@
 
 #include "fdit/bench/benchmark.h"
 #include "fdit/bench/campaign.h"
+#include "fdit/plan_protocol/plan_request.h"
 
 namespace fdit::bench {
 
@@ -62,9 +63,8 @@ CampaignOutcome runCampaign(const Campaign& campaign, const RunnerOptions& optio
 // `signal` 0 when it exited by itself.
 const char* runStatus(int exit_code, int signal, bool timed_out, bool has_result_line);
 
-// The `fdit plan` command line of one run.
-std::vector<std::string> planCommand(const std::string& fdit, const Campaign& campaign,
-                                     const PlannedRun& run);
+// What one run asks `fdit plan` for (plan_protocol::planCommand makes its command line).
+plan_protocol::PlanRequest planRequest(const Campaign& campaign, const PlannedRun& run);
 
 // One progress line: "[#####-----]  50 %  10/20 runs  1 failed  0:12 gone  ETA 0:12"; the bar
 // when `bar_width` > 0.

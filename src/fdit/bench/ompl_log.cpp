@@ -11,7 +11,7 @@
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/common/input_error.h"
-#include "fdit/common/input_file.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/output_file.h"
 
 namespace fdit::bench {
@@ -466,7 +466,7 @@ OmplLog parseOmplLog(const std::string& text, const std::string& file_label) {
 }
 
 OmplLog readOmplLog(const std::string& path) {
-  return parseOmplLog(readInputFile(path, "the log"), path);
+  return parseOmplLog(readBoundedFile(path, "the log", Limit::kRunsBytes), path);
 }
 
 }  // namespace fdit::bench

@@ -14,7 +14,7 @@
 
 #include "fdit/bench/bench_record.h"
 #include "fdit/common/input_error.h"
-#include "fdit/common/input_file.h"
+#include "fdit/common/limits.h"
 #include "fdit/common/output_file.h"
 #include "fdit/common/usage_error.h"
 
@@ -59,7 +59,7 @@ RunsFileContents readRunsFile(const std::string& path, bool repair) {
   RunsFileContents out;
   std::error_code ec;
   if (!fs::exists(path, ec)) return out;  // a name the file system refuses reads below
-  const std::string text = readInputFile(path, "the runs file");
+  const std::string text = readBoundedFile(path, "the runs file", Limit::kRunsBytes);
   std::size_t whole = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (!repair && whole < text.size()) {
     // Without a repair, a last line without its newline counts when it reads as a run.

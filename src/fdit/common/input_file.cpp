@@ -49,19 +49,4 @@ FileHandle openInputFile(const std::string& path, const std::string& what) {
   return FileHandle(f);
 }
 
-std::string readInputFile(const std::string& path, const std::string& what) {
-  const FileHandle f = openInputFile(path, what);
-  std::string text;
-  char buf[1 << 16];
-  for (;;) {
-    const std::size_t n = std::fread(buf, 1, sizeof buf, f.get());
-    if (n == 0) break;
-    text.append(buf, n);
-  }
-  if (std::ferror(f.get())) {
-    throw InputError({path}, "cannot read " + what + ": " + std::strerror(errno));
-  }
-  return text;
-}
-
 }  // namespace fdit

@@ -30,9 +30,4 @@ std::string specialFileKind(mode_t mode);
 // messages ("the scene file", "the trace").
 FileHandle openInputFile(const std::string& path, const std::string& what);
 
-// The whole of an input file as text, through openInputFile (so never from a FIFO or a
-// device), with no size limit of its own: for files the user's own runs made (a runs file, a
-// log). Size-limited inputs use readBoundedFile (limits.h).
-std::string readInputFile(const std::string& path, const std::string& what);
-
 }  // namespace fdit

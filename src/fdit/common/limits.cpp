@@ -29,6 +29,8 @@ constexpr LimitInfo kInfo[] = {
     {"FDIT_MAX_RECORD_BYTES", std::uint64_t(16) << 20, true, "for one trace record", "bytes"},
     {"FDIT_MAX_TRACE_EXPANSION", 100, false,
      "times its file's size that a compressed trace may decompress to (beyond 64 MiB)", "times"},
+    {"FDIT_MAX_RUNS_BYTES", std::uint64_t(1) << 30, true, "for a benchmark runs file or OMPL log",
+     "bytes"},
     {"FDIT_MAX_IMAGE_BYTES", std::uint64_t(1) << 30, true, "for the pixels of one image in memory",
      "bytes"},
 };

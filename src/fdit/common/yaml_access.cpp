@@ -137,7 +137,7 @@ double YamlAccess::nonNegative(const YAML::Node& node, const std::string& what) 
   return v;
 }
 
-long YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
+std::int64_t YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, "expected an integer for " + what + ", got " + describe(node));
   const std::string& s = node.Scalar();
   // Decimal digits with an optional minus, unquoted, as --set reads a count.
@@ -146,7 +146,7 @@ long YamlAccess::integer(const YAML::Node& node, const std::string& what) const 
   for (std::size_t i = digits; i < s.size(); ++i) ok = ok && s[i] >= '0' && s[i] <= '9';
   char* end = nullptr;
   errno = 0;
-  const long v = ok ? std::strtol(s.c_str(), &end, 10) : 0;
+  const long long v = ok ? std::strtoll(s.c_str(), &end, 10) : 0;
   if (!ok || end != s.c_str() + s.size() || errno == ERANGE) {
     fail(node, "expected an integer for " + what + ", got " + describe(node));
   }

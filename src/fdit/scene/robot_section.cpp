@@ -31,8 +31,8 @@ std::array<double, 3> position(const YamlAccess& y, const YAML::Node& node,
   const auto v = triple(y, node, what);
   for (std::size_t i = 0; i < 3; ++i) {
     if (std::abs(v[i]) > kMaxExtent) {
-      y.fail(node[i], "expected " + what + " within " + std::to_string(static_cast<int>(kMaxExtent)) +
-                          " m of the origin");
+      y.fail(node[i], "expected " + what + " within " +
+                          std::to_string(static_cast<int>(kMaxExtent)) + " m of the origin");
     }
   }
   return v;

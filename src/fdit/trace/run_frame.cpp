@@ -61,8 +61,8 @@ std::string RunFrame::sceneMismatch(const Header& header, const scene::Scene& em
 std::string RunFrame::centreMismatch(const std::vector<double>& x) const {
   for (std::size_t a = 0; a < x.size() && a < lower_.size(); ++a) {
     if (!(x[a] >= lower_[a] && x[a] <= upper_[a])) {
-      return "lies outside the header's bounds " + interval(lower_[a], upper_[a]) +
-             " along axis " + std::to_string(a);
+      return "lies outside the header's bounds " + interval(lower_[a], upper_[a]) + " along axis " +
+             std::to_string(a);
     }
   }
   return "";

@@ -212,7 +212,8 @@ bool TraceReader::advance(RecordKey& key) {
 void TraceReader::checkCutFrame() {
   // A plain binary file that ends inside a frame: cut short, unless the frame's length is what
   // is wrong (a compressed file's frames have zstd's own checksums).
-  if (encoding_ != Encoding::kBinary || source_->compressed() || buf_.size() - pos_ <= kFrameHeaderSize) {
+  if (encoding_ != Encoding::kBinary || source_->compressed() ||
+      buf_.size() - pos_ <= kFrameHeaderSize) {
     return;
   }
   const std::string_view rest = std::string_view(buf_).substr(pos_);

@@ -11,13 +11,14 @@
 #include "fdit/scene/scene_checkers.h"
 #include "fdit/viz/arm3d/arm_figure.h"
 #include "fdit/viz/arm3d/camera.h"
-#include "fdit/viz/arm3d/draw_list.h"
+#include "fdit/viz/gl/draw_list.h"
 #include "support/arm_pixels.h"
 #include "support/png_pixels.h"
 #include "support/read_file.h"
 #include "support/robot_fixture.h"
 #include "support/robot_trace.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace fdit {
 namespace {
@@ -29,19 +30,13 @@ constexpr int kWidth = 320, kHeight = 240;
 // Eye and target in metres: the robot seen from the front right, all of it inside the image.
 const std::string kLook = "look:0.6,-3.2,1.4,-0.1,0.1,0.6";
 
-class Render3dTrace : public ::testing::Test {
+class Render3dTrace : public test::ScratchFolder {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fdit-render3d-trace-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchFolder::SetUp();
     trace_ = file("run.jsonl");
     robot::testing::writeShelfTrace(trace_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
 
   // render3d with no DISPLAY, from the test's folder: no scenes/ there, so nothing but the
   // trace can supply the scene.
@@ -51,7 +46,7 @@ class Render3dTrace : public ::testing::Test {
   }
   // The robot alone at 320x240 through kLook, so every pixel is robot or background.
   CommandResult robotAlone(const std::string& args, const std::string& out) const {
-    return render3d(trace_ + " " + args + " --no-world --no-grid --camera " + kLook +
+    return render3d(trace_ + " " + args + " --no-world --no-grid --no-caption --camera " + kLook +
                     " --size 320x240 --out " + out);
   }
   void expectRobotAt(const std::string& png_file, const std::vector<double>& q,
@@ -76,7 +71,6 @@ class Render3dTrace : public ::testing::Test {
         png.width(), png.height(), is);
   }
 
-  fs::path dir_;
   std::string trace_;
 };
 

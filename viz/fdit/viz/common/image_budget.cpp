@@ -14,7 +14,8 @@ void checkImageBudget(double width, double height, std::uint64_t bytes_per_pixel
     throw std::invalid_argument("the image would be " + size + ", and it is drawn at most " +
                                 std::to_string(max_side) + " px each way");
   }
-  const double bytes = std::round(width) * std::round(height) * static_cast<double>(bytes_per_pixel);
+  const double bytes =
+      std::round(width) * std::round(height) * static_cast<double>(bytes_per_pixel);
   if (bytes > static_cast<double>(limitValue(Limit::kImageBytes))) {
     throw std::invalid_argument("the image would be " + size + ", " +
                                 formatBytes(static_cast<std::uint64_t>(bytes)) +
