@@ -108,19 +108,41 @@ fuzz() {
     -artifact_prefix="build-fuzz/crashes/$target-" "$@" \
     "$corpus" "${inputs[@]}" "$seeds"
 }
-if [ "$runs" = 0 ]; then
-  fuzz -max_total_time="$seconds" "$@"
-  exit
-fi
-# --runs N: chunks until N executions, each going on from the corpus the one before grew.
-done_runs=0
-chunks=0
-while [ "$done_runs" -lt "$runs" ]; do
-  log=build-fuzz/fuzz-$target-chunk.log
-  fuzz -max_total_time="$chunk" -runs=$((runs - done_runs)) "$@" 2>&1 | tee "$log"
-  made=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  [ -n "$made" ] && [ "$made" -gt 0 ] || { echo "scripts/fuzz.sh: a chunk made no executions" >&2; exit 1; }
-  done_runs=$((done_runs + made))
+# The last line, whatever the mode: executions, their rate over the time the fuzzer ran
+# (loading the corpus included), and the findings this run left in build-fuzz/crashes/.
+findings_before=$(find build-fuzz/crashes -name "$target-*" -type f | wc -l)
+done_runs=0 chunks=0 fuzz_seconds=0 status=0
+summary() {
+  local findings rate
+  findings=$(($(find build-fuzz/crashes -name "$target-*" -type f | wc -l) - findings_before))
+  rate=$(awk -v n="$done_runs" -v s="$fuzz_seconds" 'BEGIN { printf "%.0f", (s > 0 ? n / s : 0) }')
+  echo "fuzz $target: $done_runs executions in $fuzz_seconds s ($rate exec/s) in $chunks" \
+    "chunk(s), $findings finding(s)$([ "$findings" -gt 0 ] && echo " in build-fuzz/crashes/$target-*")"
+}
+# One libFuzzer process; adds its executions and seconds to the totals.
+chunk() {
+  local log=build-fuzz/fuzz-$target-chunk.log t0=$SECONDS rc=0
+  fuzz "$@" > >(tee "$log") 2>&1 || rc=$?
+  wait
+  fuzz_seconds=$((fuzz_seconds + SECONDS - t0))
   chunks=$((chunks + 1))
-  echo "scripts/fuzz.sh $target: $done_runs of $runs executions after $chunks chunks"
+  local made
+  made=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+  done_runs=$((done_runs + ${made:-0}))
+  return "$rc"
+}
+if [ "$runs" = 0 ]; then
+  chunk -max_total_time="$seconds" "$@" || status=$?
+  summary
+  exit "$status"
+fi
+# --runs N: chunks until N executions, each going on from the corpus the one before grew; a
+# finding ends the run.
+while [ "$done_runs" -lt "$runs" ]; do
+  before=$done_runs
+  chunk -max_total_time="$chunk" -runs=$((runs - done_runs)) "$@" || { status=$?; break; }
+  [ "$done_runs" -gt "$before" ] || { echo "scripts/fuzz.sh: a chunk made no executions" >&2; status=1; break; }
+  echo "scripts/fuzz.sh $target: $done_runs of $runs executions after $chunks chunk(s)"
 done
+summary
+exit "$status"

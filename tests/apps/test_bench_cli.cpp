@@ -454,6 +454,45 @@ TEST_F(BenchCli, ARowRecordsTheSpecTheMakersTheMachineTheDateAndTheCostOverTime)
   }
 }
 
+// Issue 22, findings 5 and 6: a campaign key that decides a run's time or memory is refused
+// when the campaign is read, before any run, with the key and the bound. timeout_margin 1e12
+// overflowed the hard deadline (every run recorded "timeout", solved ones too), time_scale
+// 1e300 passed though the flag stops at 1000, and progress_interval 1e-6 over a limit of 10^6 s
+// ran out of memory.
+TEST_F(BenchCli, CampaignKeysThatDecideTimeOrMemoryAreRefusedBeforeAnyRun) {
+  const std::string problems = "problems: [" + scene("dw-r4") + "]\nplanners: [eit]\n";
+  const auto refused = [&](const std::string& name, const std::string& body) {
+    const std::string c = campaign(name, body);
+    const auto r = runCommand(fditCommand("bench " + c + " --out " + file(name + ".jsonl")));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(file(name + ".jsonl")));
+    return r.output;
+  };
+  EXPECT_EQ(refused("margin", "timeout_margin: 1e12\n" + problems),
+            "fdit: error: " + file("margin.yaml") +
+                ":2:17: expected a timeout_margin of at most 1e+06 s (a longer one overflows the "
+                "run's deadline)\n");
+  EXPECT_EQ(refused("scale", "time_scale: 1e300\n" + problems),
+            "fdit: error: " + file("scale.yaml") +
+                ":2:13: expected a time_scale of at most 1000 (as --time-scale)\n");
+  EXPECT_NE(refused("interval", "progress_interval: 0.000001\nproblems:\n  - {scene: " +
+                                    scene("dw-r4") + ", time_limit: 1000000}\nplanners: [eit]\n")
+                .find(":4:5: problem dw-r4: progress_interval 1e-06 s over its time limit of "
+                      "1e+06 s samples a run's cost 1e+12 times, above the limit of 100000 a run; "
+                      "raise progress_interval to at least 10 s"),
+            std::string::npos);
+  // The margin that is allowed still stops a run at its limit plus the margin, and a run that
+  // ends in time is recorded as it ended, not as a time-out.
+  const std::string c =
+      campaign("wide", "runs: 1\nbatches: 1\ntimeout_margin: 1000000\n" + problems);
+  const auto r = runCommand(fditCommand("bench " + c + " --out " + file("wide.jsonl")));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rs = rows(file("wide.jsonl"));
+  ASSERT_EQ(rs.size(), 1u);
+  EXPECT_EQ(rs[0]["status"], "ok") << rs[0].dump();
+}
+
 TEST_F(BenchCli, ACampaignFileMistakeIsOneLineWithItsPlace) {
   const std::string c = campaign(
       "bad", "problems: [" + scene("dw-r4") + "]\nplanners:\n  - {planner: eit, parameter: {}}\n");

@@ -139,10 +139,14 @@ double YamlAccess::nonNegative(const YAML::Node& node, const std::string& what) 
 
 std::int64_t YamlAccess::integer(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, "expected an integer for " + what + ", got " + describe(node));
+  if (node.Tag() == "!") {
+    fail(node, "expected an integer for " + what + ", got the quoted text " + describe(node) +
+                   " (write numbers without quotes)");
+  }
   const std::string& s = node.Scalar();
-  // Decimal digits with an optional minus, unquoted, as --set reads a count.
+  // Decimal digits with an optional minus, as --set reads a count.
   const std::size_t digits = !s.empty() && s[0] == '-' ? 1 : 0;
-  bool ok = node.Tag() != "!" && s.size() > digits && s.size() <= 20;
+  bool ok = s.size() > digits && s.size() <= 20;
   for (std::size_t i = digits; i < s.size(); ++i) ok = ok && s[i] >= '0' && s[i] <= '9';
   char* end = nullptr;
   errno = 0;
