@@ -10,8 +10,9 @@ target_link_libraries(fdit_bench_knn PRIVATE fdit::nn fdit::force fdit::common f
 add_executable(fdit_bench_trace trace_bench.cpp)
 target_link_libraries(fdit_bench_trace PRIVATE fdit::trace fdit::common fdit_test_support fdit_warnings)
 
-# The planner core on its own index vs on OMPL's GNAT, and the cost of tracing (src/fdit/planners).
-add_executable(fdit_bench_planner planner_bench.cpp)
+# The planner core on its own index vs on OMPL's GNAT, the cost of tracing, the time per
+# neighbour query and FDIT*'s overhead (src/fdit/planners); `fdit_bench_planner --help`.
+add_executable(fdit_bench_planner planner_bench.cpp bench_child.cpp)
 target_link_libraries(fdit_bench_planner PRIVATE fdit::planners fdit::run fdit::scene fdit::trace fdit::common fdit::force fdit_warnings)
 
 # The programs that time drawing, with the drawing stages only (FDIT_VIZ).

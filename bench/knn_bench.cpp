@@ -4,7 +4,7 @@
 // the same queries and are timed by the thread's CPU clock, so other load on a shared machine
 // (time this thread spends descheduled) does not count.
 //
-//   fdit_bench_knn [--quick] [--size N]... [--dim n]... [--queries Q] [--k K]
+//   fdit_bench_knn [--quick] [--size N]... [--dim n]... [--queries Q] [--k K] [--refinement-only]
 //
 // Default: N = 1e4 and 1e5, n = 4, 8, 16, 2000 queries, k = 20. --quick: N = 2000, 20000 and
 // 400 queries (a few seconds). --size / --dim replace the default lists.
@@ -19,13 +19,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <nanoflann.hpp>
 #include <string>
 #include <vector>
 
 #include "fdit/common/rng.h"
+#include "fdit/force/coulomb.h"
 #include "fdit/force/search_shape.h"
 #include "fdit/nn/point_index.h"
+#include "fdit/nn/prefilter.h"
 
 namespace {
 
@@ -47,6 +50,7 @@ struct Options {
   std::size_t queries = 2000;
   std::size_t k = 20;
   std::size_t rhythm_points = 20000;
+  bool refinement_only = false;
 };
 
 struct Problem {
@@ -358,6 +362,80 @@ RhythmTimes plannerRhythm(const Problem& p, std::size_t final_count, std::size_t
   return t;
 }
 
+// FDIT*'s refinement loop on one pool of uniform points (half of them "invalid", signs only):
+// step 0 the Euclidean k nearest, then `steps` times the members' Coulomb force shapes an
+// axis-weighted metric (Definition 1, v_min 0.1) and the k nearest under it become the new
+// members. "unbounded" answers every step from scratch; "bounded" passes the k-th smallest
+// distance among every earlier step's members as the bound (what NeighbourFinder does), which
+// lets the index run its float pass first. Per step CPU microseconds, and whether both give
+// the same members every step.
+struct RefinementTimes {
+  double unbounded = 0, bounded = 0;
+  bool same = true;
+};
+
+RefinementTimes refinementSteps(const Problem& p, Structure structure, std::size_t k,
+                                std::size_t steps) {
+  const std::size_t n = p.n;
+  PointIndex index = makeIndex(p, structure);
+  std::vector<std::int8_t> signs(p.count);
+  for (std::size_t i = 0; i < p.count; ++i) signs[i] = i % 2 ? -1 : 1;
+  RefinementTimes t;
+  std::vector<Neighbour> members, other;
+  std::vector<double> positions, force(n), v(n), known;
+  std::vector<std::int8_t> member_signs;
+  std::vector<Id> seen;
+  for (int bounded = 0; bounded < 2; ++bounded) {
+    double seconds = 0;
+    std::uint64_t searched = 0;
+    for (std::size_t q = 0; q < p.queryCount(); ++q) {
+      const double* x = p.query(q);
+      index.nearest(x, k, Metric::euclidean(n), members);
+      seen.clear();
+      for (std::size_t s = 0; s < steps; ++s) {
+        positions.clear();
+        member_signs.clear();
+        for (const Neighbour& m : members) {
+          positions.insert(positions.end(), p.points.begin() + m.id * n,
+                           p.points.begin() + (m.id + 1) * n);
+          member_signs.push_back(signs[m.id]);
+          seen.push_back(m.id);
+        }
+        const fdit::force::ChargeSet charges{n, members.size(), positions.data(),
+                                             member_signs.data()};
+        fdit::force::ForceOptions options;
+        options.falloff = static_cast<double>(n) - 1;
+        fdit::force::coulombForce(x, charges, options, force.data());
+        fdit::force::axisScales(force.data(), n, 0.1, v.data());
+        const Metric metric = Metric::axisWeighted(v.data(), n);
+        double bound = PointIndex::kUnbounded;
+        if (bounded) {
+          std::sort(seen.begin(), seen.end());
+          seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+          known.clear();
+          for (Id id : seen) known.push_back(metric.squaredDistance(&p.points[id * n], x));
+          std::nth_element(known.begin(), known.begin() + static_cast<std::ptrdiff_t>(k - 1),
+                           known.end());
+          bound = known[k - 1] * (1 + 8 * std::numeric_limits<double>::epsilon());
+        }
+        const double start = threadSeconds();
+        index.nearest(x, k, metric, members, fdit::nn::kNoId, bound);
+        seconds += threadSeconds() - start;
+        ++searched;
+        if (bounded) {
+          index.nearest(x, k, metric, other);  // the unbounded answer, untimed
+          for (std::size_t i = 0; i < members.size(); ++i) {
+            t.same = t.same && other.size() == members.size() && other[i].id == members[i].id &&
+                     other[i].squared_distance == members[i].squared_distance;
+          }
+        }
+      }
+    }
+    (bounded ? t.bounded : t.unbounded) = 1e6 * seconds / static_cast<double>(searched);
+  }
+  return t;
+}
+
 Options parse(int argc, char** argv) {
   Options opt;
   bool sized = false, dimensioned = false;
@@ -377,10 +455,14 @@ Options parse(int argc, char** argv) {
       opt.dimensions.push_back(std::strtoul(argv[++i], nullptr, 10));
     } else if (a == "--queries" && i + 1 < argc) {
       opt.queries = std::strtoul(argv[++i], nullptr, 10);
+    } else if (a == "--refinement-only") {
+      opt.refinement_only = true;
     } else if (a == "--k" && i + 1 < argc) {
       opt.k = std::strtoul(argv[++i], nullptr, 10);
     } else {
-      std::fprintf(stderr, "usage: %s [--quick] [--size N]... [--dim n]... [--queries Q] [--k K]\n",
+      std::fprintf(stderr,
+                   "usage: %s [--quick] [--size N]... [--dim n]... [--queries Q] [--k K] "
+                   "[--refinement-only]\n",
                    argv[0]);
       std::exit(2);
     }
@@ -407,28 +489,49 @@ int main(int argc, char** argv) {
       "faster\n");
   std::vector<std::string> ellipse, euclid, oriented, build;
   for (const std::size_t n : opt.dimensions) {
+    if (opt.refinement_only) break;
     for (const std::size_t count : opt.sizes) {
       const Problem p = makeProblem(n, count, opt.queries, 1000 * n + count);
       benchProblem(opt, p, ellipse, euclid, oriented, build);
       std::fprintf(stderr, "done R^%zu N=%zu\n", n, count);
     }
   }
-  printHeader("Elliptical (axis-weighted, v from random forces, v_min 0.1) k-NN",
-              "dim        N  auto       tree us   scan us  tree-E us  scan/tree  scan/auto  "
-              "auto-ell/auto-E  "
-              "tree=scan");
-  for (const auto& r : ellipse) std::printf("%s\n", r.c_str());
-  printHeader("Euclidean k-NN: ours (auto) vs OMPL GNAT vs linear scan; nanoflann for reference",
-              "dim        N   ours us  gnat us  scan us  gnat/ours scan/ours     tree us  nano us "
-              "tree-ell nano-ell us    agree gnat/scan/nano/ell");
-  for (const auto& r : euclid) std::printf("%s\n", r.c_str());
-  printHeader("Oriented spheroid k-NN (random force direction, coherence uniform in [0,1])",
-              "dim        N    tree us   scan us  scan/tree    tree=scan");
-  for (const auto& r : oriented) std::printf("%s\n", r.c_str());
-  printHeader("Adding N points and building the k-d tree; then adding 200 and one query",
-              "dim        N   build ms  add 200 + first query ms");
-  for (const auto& r : build) std::printf("%s\n", r.c_str());
+  if (!opt.refinement_only) {
+    printHeader("Elliptical (axis-weighted, v from random forces, v_min 0.1) k-NN",
+                "dim        N  auto       tree us   scan us  tree-E us  scan/tree  scan/auto  "
+                "auto-ell/auto-E  "
+                "tree=scan");
+    for (const auto& r : ellipse) std::printf("%s\n", r.c_str());
+    printHeader(
+        "Euclidean k-NN: ours (auto) vs OMPL GNAT vs linear scan; nanoflann for reference",
+        "dim        N   ours us  gnat us  scan us  gnat/ours scan/ours     tree us  nano us "
+        "tree-ell nano-ell us    agree gnat/scan/nano/ell");
+    for (const auto& r : euclid) std::printf("%s\n", r.c_str());
+    printHeader("Oriented spheroid k-NN (random force direction, coherence uniform in [0,1])",
+                "dim        N    tree us   scan us  scan/tree    tree=scan");
+    for (const auto& r : oriented) std::printf("%s\n", r.c_str());
+    printHeader("Adding N points and building the k-d tree; then adding 200 and one query",
+                "dim        N   build ms  add 200 + first query ms");
+    for (const auto& r : build) std::printf("%s\n", r.c_str());
+  }
+  std::printf(
+      "\nRefinement steps (k = %zu, 6 steps a query, %zu queries): us per step, unbounded vs "
+      "bounded\nby the earlier steps' members (float pass: %s)\n",
+      opt.k, std::min<std::size_t>(opt.queries, 400), fdit::nn::prefilterPassName());
+  std::printf("dim        N  structure  unbounded us  bounded us  unbounded/bounded  same\n");
+  for (const std::size_t n : opt.dimensions) {
+    for (const std::size_t count : {std::size_t{1000}, std::size_t{2500}}) {
+      const Problem p = makeProblem(n, count, std::min<std::size_t>(opt.queries, 400), 3 * n);
+      for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {
+        const RefinementTimes t = refinementSteps(p, structure, opt.k, 6);
+        std::printf("R^%-3zu %7zu  %-9s  %12.2f  %10.2f  %16.2fx  %s\n", n, count,
+                    fdit::nn::structureName(structure), t.unbounded, t.bounded,
+                    t.unbounded / t.bounded, t.same ? "yes" : "NO");
+      }
+    }
+  }
 
+  if (opt.refinement_only) return 0;
   std::printf(
       "\nPlanner rhythm: batches of 200 up to N = %zu, each followed by Q elliptical "
       "k-NN queries at\npoints of the set; total CPU ms for the whole run\n",

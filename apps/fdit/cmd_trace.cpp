@@ -242,11 +242,12 @@ void runConvert(const ConvertOptions& o) {
 
 struct DiffOptions {
   std::string a, b;
+  bool exact = false;
 };
 
 // Like diff(1): exit 0 when every decision is the same, 1 when the runs part somewhere.
 void runDiff(const DiffOptions& o) {
-  const trace::TraceDiff d = trace::diffTraces(o.a, o.b);
+  const trace::TraceDiff d = trace::diffTraces(o.a, o.b, trace::DiffOptions{o.exact});
   std::cout << trace::describeDiff(d);
   if (d.first) throw CLI::RuntimeError(1);
 }
@@ -329,6 +330,9 @@ void addTraceCommand(CLI::App& app) {
       "(wall-clock fields aside), neighbour sets of matching queries; exit 0 same, 1 differ");
   d->add_option("a", diff->a, "First trace")->required();
   d->add_option("b", diff->b, "Second trace")->required();
+  d->add_flag("--exact", diff->exact,
+              "Also every other field of every record (steps, charges, counters), wall-clock "
+              "fields aside: for a change meant to leave the run as it was");
   d->callback([diff] { runDiff(*diff); });
 
   auto query = std::make_shared<QueryOptions>();

@@ -455,7 +455,9 @@ TEST(PointIndex, KeepsCoordinatesThroughRebuildsAndRemovals) {
 TEST(PointIndex, ChoosesTheStructureByDimension) {
   EXPECT_EQ(PointIndex(2).structure(), Structure::kKdTree);
   EXPECT_EQ(PointIndex(kKdTreeMaxDimension).structure(), Structure::kKdTree);
-  EXPECT_EQ(PointIndex(kKdTreeMaxDimension + 1).structure(), Structure::kScan);
+  // Above it auto keeps the tree for its leaf order and runs through the blocks in that order.
+  EXPECT_EQ(PointIndex(kKdTreeMaxDimension + 1).structure(), Structure::kKdTree);
+  EXPECT_EQ(PointIndex(16).structure(), Structure::kKdTree);
   EXPECT_EQ(PointIndex(16, Structure::kKdTree).structure(), Structure::kKdTree);
   EXPECT_EQ(PointIndex(2, Structure::kScan).structure(), Structure::kScan);
 }

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <sstream>
+
 #include "planner_run.h"
 #include "support/in_child.h"
 
@@ -56,6 +58,49 @@ TEST(PlannerDecisions, TheReferenceWithItsNeighbourSwitchesTurnedBackIsEit) {
   EXPECT_EQ(decisions("rr-r8", "fdit", back, "3"), eit);
   // The reference itself decides differently: r-disc neighbours, from the first batch on.
   EXPECT_NE(decisions("rr-r8", "fdit", {{"variant", "reference"}}, "3"), eit);
+}
+
+// EIT* uses no force: its records carry none (and the run computes none) unless trace_forces
+// asks, and asking changes no decision. FDIT* records the force of every step either way.
+TEST(PlannerDecisions, AForceIsTracedWhereTheSearchUsesNoneOnlyWhenAsked) {
+  ompl::RNG::setSeed(25);
+  struct Seen {
+    std::string decisions;
+    std::size_t steps = 0, with_force = 0, charges_with_force = 0;
+  };
+  auto seen = [](const char* planner, const Params& params) {
+    const std::string said = runInChild([=] {
+      auto p = params;
+      p.emplace_back("max_batches", "3");
+      const auto run = tracedRun(shippedScene("dw-r4"), planner, 60.0, p);
+      std::size_t steps = 0, with_force = 0, charges = 0;
+      for (const auto& q : run->observer.queries) {
+        for (const auto& st : q.steps) {
+          ++steps;
+          if (!st.resultant.empty()) ++with_force;
+          for (const auto& c : st.charges) charges += !c.force.empty();
+        }
+      }
+      return std::to_string(steps) + " " + std::to_string(with_force) + " " +
+             std::to_string(charges) + "\n" + run->observer.text();
+    });
+    Seen s;
+    std::istringstream in(said);
+    in >> s.steps >> s.with_force >> s.charges_with_force;
+    s.decisions = said.substr(said.find('\n') + 1);
+    return s;
+  };
+  const Seen plain = seen("eit", {});
+  const Seen asked = seen("eit", {{"trace_forces", "1"}});
+  ASSERT_GT(plain.steps, 100u);
+  EXPECT_EQ(plain.with_force, 0u);
+  EXPECT_EQ(plain.charges_with_force, 0u);
+  EXPECT_EQ(asked.steps, plain.steps);
+  EXPECT_EQ(asked.with_force, asked.steps);
+  EXPECT_GT(asked.charges_with_force, 0u);
+  EXPECT_EQ(asked.decisions, plain.decisions);
+  const Seen fdit = seen("fdit", {});
+  EXPECT_EQ(fdit.with_force, fdit.steps);
 }
 
 // `variant` sets its rows when it is read: a row set after it wins, one set before it is

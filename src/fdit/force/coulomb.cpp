@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace fdit::force {
 namespace {
@@ -29,29 +30,45 @@ void scale(double* v, std::size_t count, double factor) {
 
 ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceOptions& options,
                          double* resultant, double* contributions, double* goal_pull) {
+  const std::size_t n = charges.dimension;
+  std::vector<double> offsets(charges.count * n);
+  std::vector<ChargeTerm> terms(charges.count);
+  for (std::size_t c = 0; c < charges.count; ++c) {
+    const double* xc = charges.positions + c * n;
+    double* offset = offsets.data() + c * n;
+    for (std::size_t i = 0; i < n; ++i) offset[i] = xc[i] - x[i];
+    ChargeTerm& t = terms[c];
+    t.offset = offset;
+    t.distance = norm(offset, n);
+    t.given_falloff = options.distances != nullptr;
+    t.falloff_distance = t.given_falloff ? options.distances[c] : t.distance;
+    t.sign = charges.signs[c];
+  }
+  return coulombForceOfTerms(x, n, terms.data(), terms.size(), options, resultant, contributions,
+                             goal_pull);
+}
+
+ForceResult coulombForceOfTerms(const double* x, std::size_t n, const ChargeTerm* charges,
+                                std::size_t count, const ForceOptions& options, double* resultant,
+                                double* contributions, double* goal_pull) {
   const double p = options.falloff;
   if (!(std::isfinite(p) && p >= 0)) {
     throw std::invalid_argument("force::coulombForce: falloff must be finite and >= 0");
   }
-  const std::size_t n = charges.dimension;
-  const double* given = options.distances;
-  auto distanceOf = [&](std::size_t c) {
-    return given ? given[c] : distanceBetween(charges.positions + c * n, x, n);
-  };
   ForceResult result;
   double r_min = 0;
-  for (std::size_t c = 0; c < charges.count; ++c) {
-    const double r = distanceOf(c);
+  for (std::size_t c = 0; c < count; ++c) {
+    const double r = charges[c].falloff_distance;
     if (r > 0 && (r_min == 0 || r < r_min)) r_min = r;
   }
   result.nearest_distance = r_min;
 
   std::fill(resultant, resultant + n, 0.0);
   double magnitude_sum = 0;
-  for (std::size_t c = 0; c < charges.count; ++c) {
-    const double* xc = charges.positions + c * n;
+  for (std::size_t c = 0; c < count; ++c) {
+    const ChargeTerm& charge = charges[c];
     double* out = contributions ? contributions + c * n : nullptr;
-    const double r = distanceOf(c);
+    const double r = charge.falloff_distance;
     if (r == 0) {
       ++result.coincident;
       if (out) std::fill(out, out + n, 0.0);
@@ -59,15 +76,24 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
     }
     // (r_min / r)^p is at most 1; it may underflow to 0 for a far charge, which is then
     // negligible against the nearest one anyway.
-    const double magnitude = std::pow(r_min / r, p);
-    const double factor = (charges.signs[c] < 0 ? -magnitude : magnitude) / r;
+    double magnitude;
+    if (charge.power_memo && charge.power_memo[0] == r_min) {
+      magnitude = charge.power_memo[1];
+    } else {
+      magnitude = std::pow(r_min / r, p);
+      if (charge.power_memo) {
+        charge.power_memo[0] = r_min;
+        charge.power_memo[1] = magnitude;
+      }
+    }
+    const double factor = (charge.sign < 0 ? -magnitude : magnitude) / r;
     for (std::size_t i = 0; i < n; ++i) {
-      const double component = (xc[i] - x[i]) * factor;
+      const double component = charge.offset[i] * factor;
       resultant[i] += component;
       if (out) out[i] = component;
     }
     // |F_c|: the magnitude itself when r is Euclidean (the direction is a unit vector).
-    magnitude_sum += given ? magnitude * distanceBetween(xc, x, n) / r : magnitude;
+    magnitude_sum += charge.given_falloff ? magnitude * charge.distance / r : magnitude;
   }
   if (magnitude_sum > 0) result.coherence = std::min(1.0, norm(resultant, n) / magnitude_sum);
 
@@ -77,7 +103,7 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
     if (length > 0) {
       result.normalisation = 1 / length;
       scale(resultant, n, result.normalisation);
-      scale(contributions, charges.count * n, result.normalisation);
+      scale(contributions, count * n, result.normalisation);
     }
   }
 
@@ -104,7 +130,7 @@ ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceO
       const double factor = 1 / length;
       result.normalisation *= factor;
       scale(resultant, n, factor);
-      scale(contributions, charges.count * n, factor);
+      scale(contributions, count * n, factor);
       scale(goal_pull, n, factor);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "fdit/force/charge_set.h"
 
@@ -61,5 +62,27 @@ struct ForceResult {
 ForceResult coulombForce(const double* x, const ChargeSet& charges, const ForceOptions& options,
                          double* resultant, double* contributions = nullptr,
                          double* goal_pull = nullptr);
+
+// One charge as the law uses it, for a caller that keeps these from one call to the next (the
+// planner's refinement steps share most of their charges): its offset x_c - x, its Euclidean
+// distance |x_c - x|, the distance of the falloff (the same, or the caller's as with
+// ForceOptions::distances), and its sign.
+struct ChargeTerm {
+  const double* offset = nullptr;  // dimension doubles
+  double distance = 0;
+  double falloff_distance = 0;
+  bool given_falloff = false;  // falloff_distance is the caller's, not `distance`
+  std::int8_t sign = 1;
+  // When set: {r_min, (r_min / r)^p} of the last call that used it; the power is computed
+  // again only when r_min differs.
+  double* power_memo = nullptr;
+};
+
+// The same law on prepared charges, with the same operations in the same order: for equal
+// inputs the result is coulombForce's bit for bit. `options.distances` is not read (the terms
+// carry their falloff distances).
+ForceResult coulombForceOfTerms(const double* x, std::size_t dimension, const ChargeTerm* charges,
+                                std::size_t count, const ForceOptions& options, double* resultant,
+                                double* contributions = nullptr, double* goal_pull = nullptr);
 
 }  // namespace fdit::force

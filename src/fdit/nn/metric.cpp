@@ -131,19 +131,12 @@ double Metric::squaredDistance(const double* x, const double* y) const {
              (perpendicular > 0 ? perpendicular : 0.0) * inverse_across_sq_;
     }
     case Kind::kPlanarArm: {
-      // The joints of both arms walked out together; the sum of weighted joint gaps, squared
-      // so that it ranks like the other metrics' values.
-      double angle_x = 0, angle_y = 0, jx_x = 0, jx_y = 0, jy_x = 0, jy_y = 0, sum = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        angle_x += x[i];
-        angle_y += y[i];
-        jx_x += std::cos(angle_x);
-        jx_y += std::sin(angle_x);
-        jy_x += std::cos(angle_y);
-        jy_y += std::sin(angle_y);
-        const double gx = jx_x - jy_x, gy = jx_y - jy_y;
-        sum += inverse_scale_[i] * std::sqrt(gx * gx + gy * gy);
-      }
+      // The sum of weighted joint gaps, squared so that it ranks like the other metrics'
+      // values.
+      double jx_x[kMaxDimension], jy_x[kMaxDimension], jx_y[kMaxDimension], jy_y[kMaxDimension];
+      planarArmJoints(x, n, jx_x, jy_x);
+      planarArmJoints(y, n, jx_y, jy_y);
+      const double sum = planarArmSum(jx_x, jy_x, jx_y, jy_y, inverse_scale_, n);
       return sum * sum;
     }
   }
@@ -152,6 +145,28 @@ double Metric::squaredDistance(const double* x, const double* y) const {
 
 double Metric::distance(const double* x, const double* y) const {
   return std::sqrt(squaredDistance(x, y));
+}
+
+void planarArmJoints(const double* x, std::size_t n, double* jx, double* jy) {
+  double angle = 0, cx = 0, cy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    angle += x[i];
+    cx += std::cos(angle);
+    cy += std::sin(angle);
+    jx[i] = cx;
+    jy[i] = cy;
+  }
+}
+
+double planarArmSum(const double* ax, const double* ay, const double* bx, const double* by,
+                    const double* w, std::size_t n) {
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double gx = ax[i] - bx[i], gy = ay[i] - by[i];
+    const double gap = std::sqrt(gx * gx + gy * gy);
+    sum += w ? w[i] * gap : gap;
+  }
+  return sum;
 }
 
 }  // namespace fdit::nn

@@ -68,4 +68,14 @@ class Metric {
   double direction_[kMaxDimension];
 };
 
+// The planar arm's joint positions, walked out as every arm distance walks them: with
+// t_i = x_0 + ... + x_i, joint i is at (jx[i], jy[i]) = sum_{j<=i} (cos t_j, sin t_j). A
+// point's joints depend on the point alone, so the index and the planner compute them once a
+// point and every distance from them (planarArmSum), bit for bit what squaredDistance gives.
+void planarArmJoints(const double* x, std::size_t n, double* jx, double* jy);
+// sum_i w_i |J_i(a) - J_i(b)| from two arms' joints (w: the link weights, null for all 1);
+// the arm metric's squaredDistance(a, b) is its square.
+double planarArmSum(const double* ax, const double* ay, const double* bx, const double* by,
+                    const double* w, std::size_t n);
+
 }  // namespace fdit::nn

@@ -104,7 +104,11 @@ class BlockScanner {
 
   void scanBlock(std::size_t b) {
     double d2[kBlockLanes];
-    kernel_.distances(store_.block(b), d2);
+    if constexpr (K == Metric::Kind::kPlanarArm) {
+      kernel_.distances(store_.armBlock(b), d2);
+    } else {
+      kernel_.distances(store_.block(b), d2);
+    }
     const Id* ids = store_.blockIds(b);
     for (std::size_t j = 0; j < kBlockLanes; ++j) {
       if (d2[j] <= result_.bound()) result_.offer(d2[j], ids[j]);
@@ -117,14 +121,81 @@ class BlockScanner {
   Result& result_;
 };
 
+// The same with the float pass first (PrefilterKernel): only lanes it keeps get their exact
+// distance. The threshold follows the result's bound as it tightens.
+template <Metric::Kind K, class Result>
+class FilteredBlockScanner {
+ public:
+  FilteredBlockScanner(const PointBlocks& store, const PrefilterKernel<K>& filter,
+                       const Metric& metric, const double* q, Result& result)
+      : store_(store), filter_(filter), metric_(metric), q_(q), result_(result) {}
+
+  double bound() const { return result_.bound(); }
+
+  void scanBlock(std::size_t b) {
+    if (result_.bound() != thresholded_bound_) {
+      thresholded_bound_ = result_.bound();
+      threshold_ = filter_.threshold(thresholded_bound_);
+    }
+    std::uint32_t mask = filter_.candidates(store_.floatBlock(b), threshold_);
+    if (!mask) return;
+    std::uint8_t lanes[kBlockLanes];
+    std::size_t count = 0;
+    while (mask) {
+      lanes[count++] = static_cast<std::uint8_t>(__builtin_ctz(mask));
+      mask &= mask - 1;
+    }
+    double d2[kBlockLanes];
+    filter_.exactLanes(store_.block(b), lanes, count, d2);
+    const Id* ids = store_.blockIds(b);
+    for (std::size_t c = 0; c < count; ++c) {
+      if (d2[c] <= result_.bound()) result_.offer(d2[c], ids[lanes[c]]);
+    }
+  }
+
+ private:
+  const PointBlocks& store_;
+  const PrefilterKernel<K>& filter_;
+  const Metric& metric_;
+  const double* q_;
+  Result& result_;
+  double thresholded_bound_ = std::numeric_limits<double>::quiet_NaN();
+  float threshold_ = 0;
+};
+
+// `descend`: through the tree, then the tail (points added since the tree was built); else
+// every block in order.
+template <class Scanner, class Kernel>
+void scanAll(const PointBlocks& store, const KdTree& tree, const Kernel& kernel, Scanner& scanner,
+             bool descend) {
+  std::size_t b = 0;
+  if (descend) {
+    tree.search(kernel, scanner);
+    b = store.orderedBlocks();
+  }
+  for (; b < store.usedBlocks(); ++b) scanner.scanBlock(b);
+}
+
+// `filtered`: run the float pass first where the metric has one. Only a search that starts
+// from a finite bound asks for it: without one the first blocks are scanned unpruned anyway,
+// and a plain k-NN pays for the pass more than it saves (docs/design.md, reading 10).
 template <Metric::Kind K, class Result>
 void searchWith(const PointBlocks& store, const KdTree& tree, const Metric& metric, const double* q,
-                Result& result) {
+                Result& result, bool filtered, bool descend) {
   const QueryKernel<K> kernel(metric, q, store.dimension());
+  if constexpr (K == Metric::Kind::kEuclidean || K == Metric::Kind::kAxisWeighted) {
+    if (filtered && store.dimension() >= kPrefilterMinDimension &&
+        store.largestMagnitude() < PointBlocks::kFloatCopyLimit) {
+      const PrefilterKernel<K> filter(metric, q, store.dimension(), store.largestMagnitude());
+      if (filter.usable()) {
+        FilteredBlockScanner<K, Result> scanner(store, filter, metric, q, result);
+        scanAll(store, tree, kernel, scanner, descend);
+        return;
+      }
+    }
+  }
   BlockScanner<K, Result> scanner(store, kernel, result);
-  tree.search(kernel, scanner);
-  // The tail: points added since the tree was built (every point, for a linear scan).
-  for (std::size_t b = store.orderedBlocks(); b < store.usedBlocks(); ++b) scanner.scanBlock(b);
+  scanAll(store, tree, kernel, scanner, descend);
 }
 
 }  // namespace
@@ -150,7 +221,11 @@ PointIndex::PointIndex(std::size_t dimension, Structure structure)
          std::to_string(kMaxDimension) + "]");
   }
   if (structure_ == Structure::kAuto) {
-    structure_ = dimension <= kKdTreeMaxDimension ? Structure::kKdTree : Structure::kScan;
+    structure_ = Structure::kKdTree;
+    tree_unbounded_ = dimension <= kKdTreeMaxDimension;
+    tree_bounded_ = dimension < kTreeBoundedMinScanDimension;
+  } else if (structure_ == Structure::kKdTree) {
+    tree_unbounded_ = tree_bounded_ = true;
   }
   if (structure_ == Structure::kGnat) gnat_ = std::make_unique<GnatIndex>(dimension);
 }
@@ -223,19 +298,24 @@ void PointIndex::checkQuery(const double* q, const Metric& metric) const {
 }
 
 template <class Result>
-void PointIndex::search(const double* q, const Metric& metric, Result& result) const {
+void PointIndex::search(const double* q, const Metric& metric, Result& result,
+                        bool filtered) const {
   switch (metric.kind()) {
     case Metric::Kind::kEuclidean:
-      searchWith<Metric::Kind::kEuclidean>(store_, tree_, metric, q, result);
+      searchWith<Metric::Kind::kEuclidean>(store_, tree_, metric, q, result, filtered,
+                                           descends(filtered));
       break;
     case Metric::Kind::kAxisWeighted:
-      searchWith<Metric::Kind::kAxisWeighted>(store_, tree_, metric, q, result);
+      searchWith<Metric::Kind::kAxisWeighted>(store_, tree_, metric, q, result, filtered,
+                                              descends(filtered));
       break;
     case Metric::Kind::kOriented:
-      searchWith<Metric::Kind::kOriented>(store_, tree_, metric, q, result);
+      searchWith<Metric::Kind::kOriented>(store_, tree_, metric, q, result, filtered,
+                                          descends(filtered));
       break;
     case Metric::Kind::kPlanarArm:
-      searchWith<Metric::Kind::kPlanarArm>(store_, tree_, metric, q, result);
+      searchWith<Metric::Kind::kPlanarArm>(store_, tree_, metric, q, result, filtered,
+                                           descends(filtered));
       break;
   }
   result.finish();
@@ -257,8 +337,9 @@ void PointIndex::nearest(const double* q, std::size_t k, const Metric& metric,
     return;
   }
   rebuildIfDue();
+  if (metric.kind() == Metric::Kind::kPlanarArm) store_.keepArmJoints();
   KnnResult result(out, k, exclude_id, squared_bound);
-  search(q, metric, result);
+  search(q, metric, result, squared_bound < kUnbounded);
 }
 
 void PointIndex::withinRadius(const double* q, double radius, const Metric& metric,
@@ -269,8 +350,11 @@ void PointIndex::withinRadius(const double* q, double radius, const Metric& metr
     return gnat_->withinRadius(q, radius, metric, out, exclude_id);
   }
   rebuildIfDue();
+  if (metric.kind() == Metric::Kind::kPlanarArm) store_.keepArmJoints();
   RadiusResult result(out, radius * radius, exclude_id);
-  search(q, metric, result);
+  // No float pass: a neighbourhood radius holds many points, which all need their exact
+  // distance anyway.
+  search(q, metric, result, false);
 }
 
 }  // namespace fdit::nn

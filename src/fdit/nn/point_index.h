@@ -14,13 +14,23 @@
 
 namespace fdit::nn {
 
-// How a PointIndex answers queries. kAuto picks by dimension, from measurements on uniform
-// points (k = 20): a k-d tree up to kKdTreeMaxDimension (in R^12 it is ~2.4x faster than the
-// scan at N = 1e5 and level at 1e4), a linear scan above it (the tree is level in R^14 and
-// slower in R^16, where it visits most leaves; bench/knn_bench.cpp shows R^16).
-// kGnat is OMPL's GNAT (what OMPL's EIT* uses), kept for comparisons, not for speed.
+// How a PointIndex answers queries. kKdTree: a k-d tree whose nodes prune every search;
+// kScan: a linear scan of the blocks in the order the points came; kGnat: OMPL's GNAT (what
+// OMPL's EIT* uses), kept for comparisons, not for speed. kAuto keeps the k-d tree in every
+// dimension, because its leaf order puts nearby points into one block, and lets its nodes
+// prune a search only where that pays (fdit_bench_knn, uniform points, N = 1e3 to 1e5): a
+// plain search up to kKdTreeMaxDimension (in R^12 the tree is ~2.4x faster than the scan at
+// N = 1e5 and level at 1e4; in R^14 level, in R^16 slower: it visits most leaves anyway), a
+// bounded one (the float pass, below) below kTreeBoundedMinScanDimension; above, the search
+// runs through every block in leaf order, where the float pass rules far blocks out sooner
+// than the nodes' boxes do (R^8 and R^16: 1.1-1.4x faster than descending the tree, and
+// faster than the same pass over blocks in arrival order).
 enum class Structure : std::uint8_t { kAuto, kKdTree, kScan, kGnat };
 constexpr std::size_t kKdTreeMaxDimension = 12;
+constexpr std::size_t kTreeBoundedMinScanDimension = 8;
+// Bounded Euclidean and axis-weighted queries run a float pass before the exact distances
+// from this dimension on (block_kernels.h, PrefilterKernel); below it the pass saves nothing.
+constexpr std::size_t kPrefilterMinDimension = 3;
 
 const char* structureName(Structure structure);
 
@@ -47,7 +57,8 @@ class PointIndex {
   std::size_t dimension() const { return store_.dimension(); }
   std::size_t size() const { return store_.size(); }
   bool contains(Id id) const { return store_.contains(id); }
-  // The structure in use (kAuto resolved).
+  // The structure in use: kAuto keeps a k-d tree (kKdTree), whose nodes it consults where
+  // they pay (above).
   Structure structure() const { return structure_; }
 
   // Adds one point; `x` holds dimension() coordinates. Throws std::invalid_argument for
@@ -85,12 +96,15 @@ class PointIndex {
   void rebuildIfDue();
   void checkQuery(const double* q, const Metric& metric) const;
   template <class Result>
-  void search(const double* q, const Metric& metric, Result& result) const;
+  void search(const double* q, const Metric& metric, Result& result, bool filtered) const;
+  // Whether a search descends the tree (else it runs through every block in order).
+  bool descends(bool filtered) const { return filtered ? tree_bounded_ : tree_unbounded_; }
 
   PointBlocks store_;
   KdTree tree_;
   std::unique_ptr<GnatIndex> gnat_;  // answers the queries when structure_ is kGnat
   Structure structure_;
+  bool tree_unbounded_ = false, tree_bounded_ = false;  // descends() for each kind of search
   double tail_work_ = 0;  // tail points scanned by queries since the last rebuild
   // Rebuild scratch, kept to reuse its capacity.
   std::vector<double> scratch_coords_;

@@ -170,8 +170,8 @@ std::vector<ParameterRow> parameterTable(Settings& s) {
               {"kdtree", nn::Structure::kKdTree},
               {"scan", nn::Structure::kScan},
               {"gnat", nn::Structure::kGnat}},
-             "the nearest-neighbour structure: auto (k-d tree up to R^12, else scan), kdtree, "
-             "scan, gnat (OMPL's)"),
+             "the nearest-neighbour structure: auto (the k-d tree, its nodes pruning a search "
+             "where that pays), kdtree, scan, gnat (OMPL's)"),
       choice("neighbours", n.search,
              {{"knn", NeighbourSearch::kKnn}, {"elliptical", NeighbourSearch::kElliptical}},
              "FDIT*'s force-directed elliptical search or EIT*'s plain k-NN"),
@@ -247,6 +247,9 @@ std::vector<ParameterRow> parameterTable(Settings& s) {
              "pruned"),
       flag("reverse_when_forward_empty", c.reverse_when_forward_empty,
            "0: the reverse search also stops when the forward queue is empty"),
+      flag("trace_forces", n.trace_forces,
+           "traces carry the force FDIT* would feel also where the search uses none (eit, "
+           "force=0)"),
   };
   ParameterRow v =
       choice("variant", s.variant, {{"paper", Variant::kPaper}, {"reference", Variant::kReference}},

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "fdit/trace/binary_codec.h"
 #include "fdit/trace/json_codec.h"
 #include "fdit/trace/trace_reader.h"
 
@@ -45,8 +46,11 @@ struct Reading {
   std::map<std::pair<std::uint32_t, Point>, std::vector<Point>> queries;  // (batch, centre)
   Record record;
   Json canonical;
+  bool exact = false;
+  std::string encoded;  // exact: the whole record, wall-clock fields zeroed, in binary
 
-  Reading(const std::string& path, TraceDiff::Side& s) : reader(path), side(s) {
+  Reading(const std::string& path, TraceDiff::Side& s, bool whole_records)
+      : reader(path), side(s), exact(whole_records) {
     side.planner = reader.header().planner;
   }
 
@@ -71,7 +75,23 @@ struct Reading {
     }
     ++side.records;
     std::visit([&](const auto& e) { take(e); }, record.event);
+    if (exact) encodeWhole();
     return true;
+  }
+
+  void encodeWhole() {
+    Record r = record;
+    std::visit(
+        [](auto& e) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(e)>, BatchEvent> ||
+                        std::is_same_v<std::decay_t<decltype(e)>, SolutionEvent> ||
+                        std::is_same_v<std::decay_t<decltype(e)>, EndEvent>) {
+            e.wall_time = 0;
+          }
+        },
+        r.event);
+    encoded.clear();
+    appendBinary(encoded, r, EncodeOptions{});
   }
 
   void take(const BatchEvent& e) {
@@ -134,6 +154,7 @@ std::string differences(const Reading& a, const Reading& b) {
       fields += (fields.empty() ? "" : ", ") + key;
     }
   }
+  if (fields.empty()) fields = "fields beyond the decisions: steps, charges or counters";
   std::string what = typeName(a.record) + " record";
   if (const auto* qa = std::get_if<QueryEvent>(&a.record.event)) {
     const auto& qb = std::get<QueryEvent>(b.record.event);
@@ -175,9 +196,11 @@ void compareHeaders(const Header& a, const Header& b, std::vector<std::string>& 
 
 }  // namespace
 
-TraceDiff diffTraces(const std::string& path_a, const std::string& path_b) {
+TraceDiff diffTraces(const std::string& path_a, const std::string& path_b,
+                     const DiffOptions& options) {
   TraceDiff d;
-  Reading a(path_a, d.a), b(path_b, d.b);
+  d.exact = options.exact;
+  Reading a(path_a, d.a, options.exact), b(path_b, d.b, options.exact);
   compareHeaders(a.reader.header(), b.reader.header(), d.header);
   for (;;) {
     const bool more_a = a.next(), more_b = b.next();
@@ -194,7 +217,7 @@ TraceDiff diffTraces(const std::string& path_a, const std::string& path_b) {
       }
       break;
     }
-    if (!d.first && a.canonical != b.canonical) {
+    if (!d.first && (a.canonical != b.canonical || a.encoded != b.encoded)) {
       d.first = TraceDiff::Divergence{a.record.seq, batchOf(a.record), differences(a, b)};
     }
   }
@@ -239,7 +262,8 @@ std::string describeDiff(const TraceDiff& d) {
     s << "first       seq " << d.first->seq << " (batch " << d.first->batch
       << "): " << d.first->what << "\n";
   } else {
-    s << "first       none: every decision is the same (wall-clock fields aside)\n";
+    s << "first       none: every " << (d.exact ? "field of every record" : "decision")
+      << " is the same (wall-clock fields aside)\n";
   }
   char line[200];
   std::snprintf(line, sizeof line,

@@ -33,6 +33,7 @@ struct TraceDiff {
     std::string what;  // "query 12 at vertex 40: neighbours differ (only in A: 3 7; ...)"
   };
   std::optional<Divergence> first;
+  bool exact = false;  // whole records were compared (DiffOptions::exact)
 
   // Queries both traces made at the same vertex position in the same batch (the last of each).
   std::uint64_t matched_queries = 0, identical_neighbours = 0;
@@ -40,9 +41,16 @@ struct TraceDiff {
   double mean_size_a = 0, mean_size_b = 0;  // neighbours a matched query found
 };
 
+struct DiffOptions {
+  // Also every other field of every record (the steps of a query with their charges, the
+  // counters), wall-clock fields aside: what a change meant to leave a run as it was must
+  // keep, record for record.
+  bool exact = false;
+};
+
 // InputError for a file that is not a trace (as TraceReader); a truncated one is compared as
 // far as it goes.
-TraceDiff diffTraces(const std::string& a, const std::string& b);
+TraceDiff diffTraces(const std::string& a, const std::string& b, const DiffOptions& options = {});
 
 // The comparison as text, one finding a line.
 std::string describeDiff(const TraceDiff& diff);

@@ -20,8 +20,9 @@ struct CoreParams {
   // solution; it drops to 1 once a solution exists (EIT*'s rule). Infinity: effort first.
   double suboptimality_factor = std::numeric_limits<double>::infinity();
   std::uint32_t max_batches = 0;  // [max_batches] 0: no limit; else stop before batch N + 1
-  // [nn_index] the nearest-neighbour structure: auto (k-d tree up to R^12, else a scan),
-  // kdtree, scan, or gnat (OMPL's, as OMPL's EIT* uses; for comparisons).
+  // [nn_index] the nearest-neighbour structure: auto (the k-d tree, its nodes pruning a search
+  // where that pays; nn/point_index.h), kdtree, scan, or gnat (OMPL's, as OMPL's EIT* uses;
+  // for comparisons).
   nn::Structure nn_index = nn::Structure::kAuto;
   // [k_constant] k_rgg in k(q) = ceil(eta k_rgg log q): paper: e (1 + 1/n) | ompl: floor(e +
   // e/n), the integer OMPL's EIT* and the authors' code store it in.
@@ -106,6 +107,10 @@ struct NeighbourParams {
   // [k_includes_self] plain Euclidean k-NN queries count the vertex itself among their k, so
   // return k - 1 others (OMPL's GNAT holds the vertex). Charge sets are not affected.
   bool k_includes_self = false;
+  // [trace_forces] traces carry the force also where the search uses none (EIT*'s plain
+  // queries, force=0): the force FDIT* would have felt there. Off, such records have no
+  // force and no run computes one it does not use.
+  bool trace_forces = false;
 };
 
 // [variant] which reading of FDIT* the switches above start from.

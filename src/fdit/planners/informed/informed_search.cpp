@@ -55,14 +55,15 @@ const SearchCounters& InformedSearch::counters() const {
   return counters_;
 }
 
-std::uint64_t InformedSearch::segments(VertexId s, VertexId t) const {
+std::uint64_t InformedSearch::segments(double length) const {
   return std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::ceil(graph_.distance(s, t) / ctx_.segmentLength())));
+      1, static_cast<std::uint64_t>(std::ceil(length / ctx_.segmentLength())));
 }
 
-std::uint64_t InformedSearch::edgeEffort(VertexId s, VertexId t) const {
-  if (graph_.edges().isWhitelisted(s, t)) return 0;
-  const std::uint64_t full = segments(s, t), done = graph_.edges().performedChecks(s, t);
+std::uint64_t InformedSearch::edgeEffort(VertexId s, VertexId t, double length) const {
+  const EdgeMemory::Memo memo = graph_.edges().memo(s, t);
+  if (memo.whitelisted()) return 0;
+  const std::uint64_t full = segments(length), done = memo.checks;
   return full > done ? full - done : 0;
 }
 
@@ -215,8 +216,9 @@ const std::vector<VertexId>& InformedSearch::expand(VertexId v, bool reverse) {
 ForwardKeys InformedSearch::forwardKeys(VertexId s, VertexId t) const {
   const Vertex& sv = graph_.vertex(s);
   const Vertex& tv = graph_.vertex(t);
-  return {sv.cost_to_come + graph_.distance(s, t) + tv.admissible_cost_to_go,
-          addEffort(tv.estimated_effort_to_go, edgeEffort(s, t))};
+  const double length = graph_.distance(s, t);
+  return {sv.cost_to_come + length + tv.admissible_cost_to_go,
+          addEffort(tv.estimated_effort_to_go, edgeEffort(s, t, length))};
 }
 
 void InformedSearch::queueForward(VertexId s, VertexId t) {
@@ -278,9 +280,11 @@ void InformedSearch::closeVertex(VertexId v) {
 ReverseKeys InformedSearch::reverseKeys(VertexId s, VertexId t) const {
   const Vertex& sv = graph_.vertex(s);
   const Vertex& tv = graph_.vertex(t);
-  const double to_go = sv.admissible_cost_to_go + graph_.distance(t, s);
+  const double length = graph_.distance(t, s);
+  const double to_go = sv.admissible_cost_to_go + length;
   return {to_go + tv.lb_cost_to_come, to_go,
-          addEffort(addEffort(sv.estimated_effort_to_go, edgeEffort(s, t)), tv.lb_effort_to_come)};
+          addEffort(addEffort(sv.estimated_effort_to_go, edgeEffort(s, t, length)),
+                    tv.lb_effort_to_come)};
 }
 
 void InformedSearch::restartReverse() {
@@ -346,8 +350,8 @@ void InformedSearch::iterateReverse() {
   graph_.vertex(s).reverse_children.push_back(t);
   tv.admissible_cost_to_go = sv.admissible_cost_to_go + edge_cost;
   tv.estimated_cost_to_go = std::min(tv.estimated_cost_to_go, sv.estimated_cost_to_go + edge_cost);
-  tv.estimated_effort_to_go =
-      std::min(tv.estimated_effort_to_go, addEffort(sv.estimated_effort_to_go, edgeEffort(s, t)));
+  tv.estimated_effort_to_go = std::min(
+      tv.estimated_effort_to_go, addEffort(sv.estimated_effort_to_go, edgeEffort(s, t, edge_cost)));
   // Forward edges into t are keyed by t's heuristics.
   for (VertexId src : tv.forward_queue_sources)
     forward_.updateIfQueued({src, t}, forwardKeys(src, t));
@@ -459,8 +463,9 @@ void InformedSearch::updateSolution(VertexId goal) {
 
 bool InformedSearch::isValid(VertexId s, VertexId t) {
   EdgeMemory& memo = graph_.edges();
-  if (memo.isWhitelisted(s, t)) return true;
-  if (memo.isBlacklisted(s, t)) return false;
+  const EdgeMemory::Memo known = memo.memo(s, t);
+  if (known.whitelisted()) return true;
+  if (known.blacklisted()) return false;
   ++counters_.edge_checks;
   // Check from the tree side: the motion checker assumes its first state is valid.
   if (ctx_.isMotionValid(graph_.coordinates(s), graph_.coordinates(t))) {
@@ -473,13 +478,14 @@ bool InformedSearch::isValid(VertexId s, VertexId t) {
 
 bool InformedSearch::couldBeValid(VertexId s, VertexId t) {
   EdgeMemory& memo = graph_.edges();
-  if (memo.isWhitelisted(s, t)) return true;
-  if (memo.isBlacklisted(s, t)) return false;
-  const std::uint64_t full = segments(s, t);
+  const EdgeMemory::Memo known = memo.memo(s, t);
+  if (known.whitelisted()) return true;
+  if (known.blacklisted()) return false;
+  const std::uint64_t full = segments(graph_.distance(s, t));
   const std::uint64_t count = std::min<std::uint64_t>(sparse_checks_ + 1, full);
   // A sparse check as dense as the full resolution is the full check.
   if (count == full) return isValid(s, t);
-  const std::uint64_t done = memo.performedChecks(s, t);
+  const std::uint64_t done = known.checks;
   // States j / count for j = 1 .. count-1, middle first (EIT*'s order). Those a coarser level
   // already tested are skipped: levels 2m+1 contain level m's states.
   const double* a = graph_.coordinates(s);

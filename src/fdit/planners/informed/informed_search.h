@@ -56,8 +56,10 @@ class InformedSearch {
  private:
   bool closed(VertexId v) const { return graph_.vertex(v).closed_tag == reverse_tag_; }
   double suboptimality() const { return suboptimality_; }
-  std::uint64_t edgeEffort(VertexId s, VertexId t) const;
-  std::uint64_t segments(VertexId s, VertexId t) const;
+  // Checks the edge s-t of this length still needs (its length: graph distance, passed in
+  // because every caller has just computed it).
+  std::uint64_t edgeEffort(VertexId s, VertexId t, double length) const;
+  std::uint64_t segments(double length) const;
 
   void initialise();
   // k(q) and r(q) for the graph's current q, handed to the finder.

@@ -9,6 +9,12 @@
 #include "fdit/force/search_shape.h"
 
 namespace fdit::planners {
+namespace {
+
+// How many of the latest steps' sets bound the next search (squaredBoundFrom).
+constexpr std::size_t kBoundSteps = 3;
+
+}  // namespace
 
 NeighbourFinder::NeighbourFinder(SearchGraph& graph, const NeighbourParams& params,
                                  std::vector<double> goal)
@@ -20,6 +26,7 @@ NeighbourFinder::NeighbourFinder(SearchGraph& graph, const NeighbourParams& para
       base_(params.metric == BaseMetric::kPlanarArm
                 ? nn::Metric::planarArm(nullptr, graph.dimension())
                 : nn::Metric::euclidean(graph.dimension())),
+      uses_forces_(params.search == NeighbourSearch::kElliptical && params.force),
       ones_(graph.dimension(), 1.0),
       v_(graph.dimension()),
       weights_(graph.dimension()),
@@ -128,33 +135,93 @@ void NeighbourFinder::score(Step& step) const {
   }
 }
 
-void NeighbourFinder::resultant(const double* x, Step& step) {
-  if (step.has_force) return;
+void NeighbourFinder::beginQuery(const double* x) {
+  if (++query_stamp_ == 0) {  // wrapped: forget every sample's slot
+    std::fill(charge_stamp_.begin(), charge_stamp_.end(), 0);
+    query_stamp_ = 1;
+  }
+  charge_slots_ = 0;
+  if (base_.kind() == nn::Metric::Kind::kPlanarArm) {
+    query_joints_.resize(2 * n_);
+    nn::planarArmJoints(x, n_, query_joints_.data(), query_joints_.data() + n_);
+  }
+}
+
+const double* NeighbourFinder::armJoints(VertexId id) {
+  // Samples never move: a sample's joints, once walked out, serve every later query.
+  if (joints_known_.size() <= id) {
+    joints_known_.resize(graph_.sampleCount(), 0);
+    sample_joints_.resize(graph_.sampleCount() * 2 * n_);
+  }
+  double* j = sample_joints_.data() + std::size_t{id} * 2 * n_;
+  if (!joints_known_[id]) {
+    nn::planarArmJoints(graph_.coordinates(id), n_, j, j + n_);
+    joints_known_[id] = 1;
+  }
+  return j;
+}
+
+std::uint32_t NeighbourFinder::chargeSlot(const double* x, VertexId id) {
+  if (charge_stamp_.size() <= id) {
+    charge_stamp_.resize(graph_.sampleCount(), 0);
+    charge_slot_of_.resize(graph_.sampleCount(), 0);
+  }
+  if (charge_stamp_[id] == query_stamp_) return charge_slot_of_[id];
+  const std::uint32_t slot = charge_slots_++;
+  charge_stamp_[id] = query_stamp_;
+  charge_slot_of_[id] = slot;
+  if (charge_offsets_.size() < charge_slots_ * n_) {
+    charge_offsets_.resize(charge_slots_ * n_ * 2);
+    charge_terms_.resize(charge_slots_ * 2);
+    charge_memos_.resize(charge_slots_ * 4);
+  }
+  // As coulombForce computes them: the offset x_c - x and its length; with the arm's distance
+  // as the falloff, that distance as Metric::distance(x, x_c) gives it.
+  const double* p = graph_.coordinates(id);
+  double* offset = charge_offsets_.data() + std::size_t{slot} * n_;
+  double d2 = 0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    offset[i] = p[i] - x[i];
+    d2 += offset[i] * offset[i];
+  }
+  force::ChargeTerm& t = charge_terms_[slot];
+  t.distance = std::sqrt(d2);
+  t.given_falloff = base_.kind() != nn::Metric::Kind::kEuclidean;
+  if (t.given_falloff) {
+    const double* j = armJoints(id);
+    const double sum = nn::planarArmSum(query_joints_.data(), query_joints_.data() + n_, j, j + n_,
+                                        base_.inverseScales(), n_);
+    t.falloff_distance = std::sqrt(sum * sum);
+  } else {
+    t.falloff_distance = t.distance;
+  }
+  t.sign = graph_.isValidSample(id) ? 1 : -1;
+  charge_memos_[2 * slot] = -1;  // no power computed yet
+  return slot;
+}
+
+void NeighbourFinder::resultant(const double* x, Step& step, bool with_contributions) {
+  if (step.has_force && !with_contributions) return;
+  // The slots first (they may grow the arrays), then the terms that point into them.
   const std::size_t m = step.members.size();
-  positions_.resize(m * n_);
-  signs_.resize(m);
+  member_slots_.resize(m);
+  for (std::size_t i = 0; i < m; ++i) member_slots_[i] = chargeSlot(x, step.members[i].id);
+  terms_.resize(m);
   for (std::size_t i = 0; i < m; ++i) {
-    const double* p = graph_.coordinates(step.members[i].id);
-    std::copy(p, p + n_, positions_.begin() + static_cast<std::ptrdiff_t>(i * n_));
-    signs_[i] = graph_.isValidSample(step.members[i].id) ? 1 : -1;
+    const std::uint32_t slot = member_slots_[i];
+    terms_[i] = charge_terms_[slot];
+    terms_[i].offset = charge_offsets_.data() + std::size_t{slot} * n_;
+    terms_[i].power_memo = charge_memos_.data() + 2 * std::size_t{slot};
   }
   force::ForceOptions options;
   options.falloff = falloff_;
   options.goal = params_.goal_pull ? goal_.data() : nullptr;
   options.normalise = params_.normalise;
-  if (base_.kind() != nn::Metric::Kind::kEuclidean) {
-    // The falloff in the ball's distance; the vectors stay coordinate differences.
-    distances_.resize(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      distances_[i] = base_.distance(x, positions_.data() + i * n_);
-    }
-    options.distances = distances_.data();
-  }
   step.force.resize(n_);
-  contributions_.resize(m * n_);
-  const force::ChargeSet charges{n_, m, positions_.data(), signs_.data()};
-  step.coherence =
-      force::coulombForce(x, charges, options, step.force.data(), contributions_.data()).coherence;
+  if (with_contributions) contributions_.resize(m * n_);
+  step.coherence = force::coulombForceOfTerms(x, n_, terms_.data(), m, options, step.force.data(),
+                                              with_contributions ? contributions_.data() : nullptr)
+                       .coherence;
   step.has_force = true;
 }
 
@@ -215,8 +282,15 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
   out.negatives = step.negatives;
   out.positives = step.positives;
   out.phi = step.phi;
-  resultant(x, step);
-  out.resultant.assign(step.force.begin(), step.force.end());
+  // A planner that uses no force records none, unless asked (trace_forces); FDIT* records every
+  // step's (the last one's is the only force computed for the record alone).
+  const bool forces = uses_forces_ || params_.trace_forces;
+  if (forces) {
+    resultant(x, step, with_charges);
+    out.resultant.assign(step.force.begin(), step.force.end());
+  } else {
+    out.resultant.clear();
+  }
   if (!with_charges) {
     out.charges.clear();
     return;
@@ -227,11 +301,16 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
   for (std::size_t i = 0; i < step.members.size(); ++i) {
     trace::Charge& c = out.charges[i];
     c.id = step.members[i].id;
-    c.sign = signs_[i];
-    c.distance = graph_.distanceTo(c.id, x);
     c.metric_distance = step.members[i].distance();
-    c.force.assign(contributions_.begin() + static_cast<std::ptrdiff_t>(i * n_),
-                   contributions_.begin() + static_cast<std::ptrdiff_t>((i + 1) * n_));
+    const std::uint32_t slot = chargeSlot(x, c.id);
+    c.sign = charge_terms_[slot].sign;
+    c.distance = charge_terms_[slot].distance;
+    if (forces) {
+      c.force.assign(contributions_.begin() + static_cast<std::ptrdiff_t>(i * n_),
+                     contributions_.begin() + static_cast<std::ptrdiff_t>((i + 1) * n_));
+    } else {
+      c.force.clear();
+    }
   }
 }
 
@@ -302,7 +381,7 @@ NeighbourFinder::Outcome NeighbourFinder::refine(const double* x, VertexId v, bo
   while (current->phi >= params_.phi_max && taken <= params_.max_steps) {
     if (should_stop_ && should_stop_()) break;  // the time is up: keep the step reached
     // The previous set's resultant shapes the next ellipsoid.
-    resultant(x, *current);
+    resultant(x, *current, false);
     direction_.assign(current->force.begin(), current->force.end());
     Step& next = steps_[taken];
     next.metric = shape(direction_, current->coherence, recording ? &ellipsoid_ : nullptr);
@@ -312,7 +391,7 @@ NeighbourFinder::Outcome NeighbourFinder::refine(const double* x, VertexId v, bo
       next.members = seen->members;
     } else {
       gatherCharges(x, v, next.metric, with_invalid, ellipticalCount(), next.members,
-                    squaredBoundFrom(x, current->members, next.metric));
+                    squaredBoundFrom(x, taken, next.metric));
     }
     score(next);
     ++refinement_steps_;
@@ -350,16 +429,28 @@ const NeighbourFinder::Step* NeighbourFinder::followerOfSame(const Step& current
   return nullptr;
 }
 
-double NeighbourFinder::squaredBoundFrom(const double* x, const std::vector<nn::Neighbour>& members,
+double NeighbourFinder::squaredBoundFrom(const double* x, std::size_t steps,
                                          const nn::Metric& metric) {
-  // The previous set holds samples of the same pool: the k-th of their distances under the
-  // new metric bounds the new k-th from above. Only a search by count with the whole set.
+  // Every sample of the earlier steps' sets is in the same pools, and the k-th smallest of
+  // their distances under the new metric bounds the new k-th from above; the more of them,
+  // the tighter (the new set shares members with the last few), but each costs a distance:
+  // the last kBoundSteps sets measured best (instructions on RR-R4 and RR-R16: 1 step 5 %
+  // more than 3, every step 1 % more). Only a search by count with a whole set.
   const std::size_t k = ellipticalCount();
-  if (k == 0 || members.size() < k) return nn::PointIndex::kUnbounded;
-  bound_distances_.resize(members.size());
-  for (std::size_t i = 0; i < members.size(); ++i) {
-    // The kernels' order of operands (point, query): the same value bit for bit.
-    bound_distances_[i] = metric.squaredDistance(graph_.coordinates(members[i].id), x);
+  if (k == 0 || steps_[steps - 1].members.size() < k) return nn::PointIndex::kUnbounded;
+  if (seen_stamp_.size() < graph_.sampleCount()) seen_stamp_.resize(graph_.sampleCount(), 0);
+  if (++stamp_ == 0) {  // wrapped: forget every mark
+    std::fill(seen_stamp_.begin(), seen_stamp_.end(), 0);
+    stamp_ = 1;
+  }
+  bound_distances_.clear();
+  for (std::size_t s = steps > kBoundSteps ? steps - kBoundSteps : 0; s < steps; ++s) {
+    for (const auto& m : steps_[s].members) {
+      if (seen_stamp_[m.id] == stamp_) continue;
+      seen_stamp_[m.id] = stamp_;
+      // The kernels' order of operands (point, query): the same value bit for bit.
+      bound_distances_.push_back(metric.squaredDistance(graph_.coordinates(m.id), x));
+    }
   }
   std::nth_element(bound_distances_.begin(),
                    bound_distances_.begin() + static_cast<std::ptrdiff_t>(k - 1),
@@ -396,9 +487,28 @@ void NeighbourFinder::widenedNeighbours(const double* x, VertexId v, std::size_t
       static_cast<std::size_t>(std::min(wide, static_cast<double>(graph_.sampleCount())));
   Step& widened = steps_[params_.max_steps + 1];
   widened.metric = steps_[chosen].metric;
-  gatherCharges(x, v, widened.metric, with_invalid, k_wide, widened.members);
-  score(widened);
   plainQuery(x, v, k, plain_neighbours_);
+  if (!recording && widenedHoldsEveryValid(v, k_wide, with_invalid)) {
+    // Only the valid members count, and every one of the pool is among them (k^(log2 n)
+    // exceeds the pool in high dimensions): the plain neighbours in the pool, in the kept
+    // metric's order, are the answer, with no search over the pool.
+    auto& members = widened.members;
+    members.clear();
+    for (const auto& m : plain_neighbours_) {
+      if (m.id == v || !validPool().contains(m.id)) continue;
+      // The kernels' order of operands (point, query): the distances they would give.
+      members.push_back({m.id, widened.metric.squaredDistance(graph_.coordinates(m.id), x)});
+    }
+    std::sort(members.begin(), members.end(), nn::precedes);
+    keepValid(v, members, out);
+    return;
+  }
+  // Unrecorded, the counts of invalid members are not needed, and with charge_count=k_valid
+  // they do not change which valid ones are in.
+  const bool invalid_needed =
+      with_invalid && (recording || params_.charge_count == ChargeCount::kTotal);
+  gatherCharges(x, v, widened.metric, invalid_needed, k_wide, widened.members);
+  score(widened);
   plain_ids_.clear();
   for (const auto& m : plain_neighbours_) plain_ids_.push_back(m.id);
   std::sort(plain_ids_.begin(), plain_ids_.end());
@@ -418,6 +528,17 @@ void NeighbourFinder::widenedNeighbours(const double* x, VertexId v, std::size_t
   }
 }
 
+bool NeighbourFinder::widenedHoldsEveryValid(VertexId v, std::size_t k_wide, bool with_invalid) {
+  nn::PointIndex& valid = validPool();
+  std::size_t pool = valid.size() - (valid.contains(v) ? 1 : 0);
+  if (with_invalid && params_.charge_count == ChargeCount::kTotal) {
+    // The k nearest of both kinds: every valid one is in only if every sample is.
+    nn::PointIndex& invalid = graph_.invalidIndex();
+    pool += invalid.size() - (invalid.contains(v) ? 1 : 0);
+  }
+  return pool <= k_wide;
+}
+
 void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& out,
                            trace::QueryEvent* rec, bool with_charges) {
   out.clear();
@@ -434,6 +555,7 @@ void NeighbourFinder::find(VertexId v, bool elliptical, std::vector<VertexId>& o
                   Step{nn::Metric::euclidean(n_), {}, 0, 0, 0, false, {}, 0});
   }
   recorded_ = 0;
+  beginQuery(x);
 
   const bool with_invalid = elliptical && params_.invalid_charges;
   Step& first = firstStep(x, v, elliptical, with_invalid);

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "fdit/force/coulomb.h"
 #include "fdit/nn/metric.h"
 #include "fdit/nn/neighbour.h"
 #include "fdit/nn/point_index.h"
@@ -87,6 +88,8 @@ class NeighbourFinder {
   void plainFallback(const double* x, VertexId v, bool recording, std::vector<VertexId>& out);
   void widenedNeighbours(const double* x, VertexId v, std::size_t chosen, bool with_invalid,
                          bool recording, std::vector<VertexId>& out);
+  // True when the widened query of k_wide samples holds every valid sample of the pool.
+  bool widenedHoldsEveryValid(VertexId v, std::size_t k_wide, bool with_invalid);
   // Fills the next record slot from a step.
   void recordStep(const double* x, Step& step, bool with_charges);
   // Fills the next record slot with a step's counts only (the widened and fallback queries).
@@ -102,9 +105,9 @@ class NeighbourFinder {
                      double squared_bound = nn::PointIndex::kUnbounded);
   // The step after the earliest of steps 0..index-1 whose members equal `current`'s, or null.
   const Step* followerOfSame(const Step& current, std::size_t index) const;
-  // An upper bound on the k-th squared distance under `metric`, from a set of k samples.
-  double squaredBoundFrom(const double* x, const std::vector<nn::Neighbour>& members,
-                          const nn::Metric& metric);
+  // An upper bound on the k-th squared distance under `metric`, from the samples of steps
+  // 0..steps-1 (the last of them a whole set of k).
+  double squaredBoundFrom(const double* x, std::size_t steps, const nn::Metric& metric);
   // The plain Euclidean query of the graph's valid samples: `count` nearest (k_includes_self
   // counts x among them) or, count 0, every one within the radius.
   void plainQuery(const double* x, VertexId exclude, std::size_t count,
@@ -112,8 +115,15 @@ class NeighbourFinder {
   nn::PointIndex& validPool();
   void score(Step& step) const;
   static bool sameMembers(const Step& a, const Step& b);
-  // Computes the step's resultant force on x (once) and fills contributions_ for it.
-  void resultant(const double* x, Step& step);
+  // Computes the step's resultant force on x (once), and, when asked, fills contributions_
+  // (each member's share, row by row) for it.
+  void resultant(const double* x, Step& step, bool with_contributions);
+  // Starts a query at x: no charge has a slot yet.
+  void beginQuery(const double* x);
+  // A sample's slot in this query's charge terms, computed on its first use in the query.
+  std::uint32_t chargeSlot(const double* x, VertexId id);
+  // A sample's planar-arm joints (x then y), walked out once a run (metric=planar_arm).
+  const double* armJoints(VertexId id);
   nn::Metric shape(const std::vector<double>& direction, double coherence, trace::Ellipsoid* out);
   void record(const double* x, Step& step, const std::vector<double>& direction,
               const trace::Ellipsoid& ellipsoid, bool with_charges, trace::RefinementStep& out);
@@ -131,13 +141,23 @@ class NeighbourFinder {
   bool by_radius_ = false;
   std::uint64_t refinement_steps_ = 0;
   std::function<bool()> should_stop_;
+  bool uses_forces_;  // the search itself computes forces (neighbours=elliptical, force=1)
 
   // Scratch, reused across queries.
   std::vector<Step> steps_;
   std::vector<nn::Neighbour> from_valid_, from_invalid_, plain_neighbours_;
-  std::vector<double> positions_, contributions_, distances_, bound_distances_, ones_, v_, weights_,
-      direction_, shape_direction_;
-  std::vector<std::int8_t> signs_;
+  std::vector<double> contributions_, bound_distances_, ones_, v_, weights_, direction_,
+      shape_direction_;
+  // This query's charges, each computed once (chargeSlot): offsets row by row, terms, power
+  // memos; a sample's slot is valid while its stamp is the query's.
+  std::uint32_t query_stamp_ = 0, charge_slots_ = 0;
+  std::vector<std::uint32_t> charge_stamp_, charge_slot_of_, member_slots_;
+  std::vector<double> charge_offsets_, charge_memos_, query_joints_;
+  std::vector<force::ChargeTerm> charge_terms_, terms_;
+  std::vector<double> sample_joints_;
+  std::vector<std::uint8_t> joints_known_;
+  std::vector<std::uint32_t> seen_stamp_;  // per sample: == stamp_ when already counted
+  std::uint32_t stamp_ = 0;
   trace::Ellipsoid ellipsoid_;
   std::vector<trace::RefinementStep> record_pool_;
   std::size_t recorded_ = 0;  // record slots filled by the current query
