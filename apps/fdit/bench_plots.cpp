@@ -29,13 +29,7 @@ void writeBenchPlots(const std::vector<bench::BenchRun>& all, const std::string&
     }
   }
   createOutputFolder(dir);
-  std::vector<std::string> problems;
-  for (const bench::BenchRun& r : runs) {
-    if (std::find(problems.begin(), problems.end(), r.problem) == problems.end()) {
-      problems.push_back(r.problem);
-    }
-  }
-  for (const std::string& problem : problems) {
+  for (const std::string& problem : problemsOf(runs)) {
     double limit = 0;
     bool history = false, solved = false;
     std::optional<unsigned> batches;  // the runs' batch limit, when they all share one
@@ -62,8 +56,8 @@ void writeBenchPlots(const std::vector<bench::BenchRun>& all, const std::string&
     options.title = problem;
     if (same_batches && batches) options.batches = *batches;
     const viz::BenchFigure figure(viz::benchSeries(runs, problem), limit, options);
-    for (const char* ext : {".png", ".svg", ".pdf"}) {
-      const std::string path = (std::filesystem::path(dir) / ("fig6-" + problem + ext)).string();
+    for (const char* ext : kBenchPlotExtensions) {
+      const std::string path = benchPlotPath(dir, problem, ext);
       viz::writeBenchFigure(figure, path);
       std::cout << path << "\n";
     }

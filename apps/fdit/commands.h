@@ -32,4 +32,11 @@ void addBenchCommand(CLI::App& app, BenchPlotWriter plots);
 void writeBenchPlots(const std::vector<bench::BenchRun>& runs, const std::string& dir,
                      const std::vector<std::string>& rows);
 
+// The problems of some runs, in the order they first appear: one plot (and log) each.
+std::vector<std::string> problemsOf(const std::vector<bench::BenchRun>& runs);
+// The plots of one problem, DIR/fig6-PROBLEM.EXT: named by writeBenchPlots, and by bench's
+// output check before any run starts.
+std::string benchPlotPath(const std::string& dir, const std::string& problem, const char* ext);
+inline constexpr const char* kBenchPlotExtensions[] = {".png", ".svg", ".pdf"};
+
 }  // namespace fdit::cli

@@ -389,11 +389,36 @@ void writeIndex(const GalleryOptions& o, std::vector<IndexFigure> figures, Galle
   writeIndexHtml(report.index, figures, footer.str());
 }
 
+// The one output check before anything runs: no file the gallery or its jobs write (a figure,
+// a run's trace or path, the index) replaces a recipe or a scene, is a device, or is too long
+// a name.
+void checkGalleryOutputs(const GalleryOptions& o, const Recipes& all) {
+  const fs::path out(o.out);
+  std::vector<NamedFile> inputs, outputs{{"the index", (out / "index.html").string()},
+                                         {"the index", (out / "index.json").string()}};
+  for (const Recipe& r : all.recipes) {
+    inputs.push_back({"the recipe", r.file});
+    for (const RecipePanel& p : r.panels) {
+      for (const std::string& f : p.panel->files(o.out)) {
+        outputs.push_back({"panel " + p.stem + " (--out)", f});
+      }
+    }
+  }
+  for (const RunSpec& run : all.runs) {
+    inputs.push_back({"a recipe's scene", run.scene});
+    const RunFiles files = runFiles(run, (out / "traces").string());
+    outputs.push_back({"a run's trace (--out)", files.trace});
+    outputs.push_back({"a run's path (--out)", files.path});
+  }
+  refuseOutputsOverInputs(outputs, inputs);
+}
+
 }  // namespace
 
 GalleryReport runGallery(const GalleryOptions& o, std::ostream& progress) {
   const auto t0 = Clock::now();
   const Recipes all = loadRecipes(o.recipes, o.only);
+  checkGalleryOutputs(o, all);
   createOutputFolder(o.out);
   const FolderLock lock(o.out, "fdit gallery");
   GalleryPlan plan = planGallery(o, all, progress);

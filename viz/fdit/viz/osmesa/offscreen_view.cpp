@@ -1,8 +1,10 @@
 #include "fdit/viz/osmesa/offscreen_view.h"
 
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
+#include "fdit/viz/common/image_budget.h"
 #include "fdit/viz/gl/scene_renderer.h"
 #include "fdit/viz/osmesa/osmesa_surface.h"
 
@@ -42,6 +44,15 @@ ViewSize parseViewSize(const std::string& text) {
   return size;
 }
 
+void checkViewBudget(const ViewSize& size) {
+  // llvmpipe's largest framebuffer; in memory, the colour and depth buffers of the
+  // supersampled view (4 bytes a pixel each) and the image read back from them.
+  constexpr int kMaxSide = 16384;
+  constexpr std::uint64_t kBytesPerPixel = 4 + 4 + 4;
+  const double s = size.supersample;
+  checkImageBudget(size.width * s, size.height * s, kBytesPerPixel, kMaxSide);
+}
+
 OffscreenView::OffscreenView() : impl_(std::make_unique<Impl>()) {}
 OffscreenView::~OffscreenView() = default;
 
@@ -50,6 +61,7 @@ RgbImage OffscreenView::render(const DrawList& drawing, const Camera& camera,
   if (size.width < 1 || size.height < 1 || size.supersample < 1) {
     throw std::invalid_argument("3D view: size and supersampling must be positive");
   }
+  checkViewBudget(size);
   const int s = size.supersample, w = size.width * s, h = size.height * s;
   impl_->makeCurrent(w, h);
   impl_->renderer->draw(drawing, camera, w, h);

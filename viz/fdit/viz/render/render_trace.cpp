@@ -13,6 +13,7 @@
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/render/render_request.h"
 #include "fdit/viz/replay/trace_frames.h"
+#include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/slice_figure.h"
 #include "fdit/viz/slice/slice_row.h"
 #include "fdit/viz/slice/svg_canvas.h"
@@ -127,6 +128,16 @@ RenderRequest withSharedArrowScale(const SliceFrame& frame, const std::vector<st
 RenderResult renderTrace(const RenderRequest& r) {
   const ImageFormat format = imageFormatOf(r.out);  // before the trace is read
   refuseOutputsOverInputs({{"--out", r.out}}, {{"the input trace", r.trace}});
+  if (format == ImageFormat::kPng) {
+    // What one panel costs; a --row's width is known, and checked, once its steps are.
+    try {
+      checkRasterSize(r.figure.page, r.dpi);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--size " + formatNumber(r.figure.page.width) + "x" +
+                       formatNumber(r.figure.page.height) + " at --dpi " + formatNumber(r.dpi) +
+                       ": " + e.what());
+    }
+  }
   if (format == ImageFormat::kHtml && r.row) {
     throw UsageError(
         "--row draws one image; write it as .png or .svg (an .html page steps "
@@ -141,7 +152,7 @@ RenderResult renderTrace(const RenderRequest& r) {
           "--all-batches draws the state after every batch; it takes no --query, "
           "--pick, --step(s), --time, --final, --row or --all-steps");
     }
-    checkFits(r.figure, frames.scene().dimension);
+    checkFits(r.figure, frames.scene());
     std::vector<std::pair<std::string, SliceFrame>> batches;
     for (std::uint32_t b : frames.index().batchNumbers()) {
       Moment m;
