@@ -242,6 +242,7 @@ void runConvert(const ConvertOptions& o) {
 
 struct DiffOptions {
   std::string a, b;
+  bool exact = false;
   bool decisions_only = false;
 };
 
@@ -249,7 +250,7 @@ struct DiffOptions {
 // parameters, ...) and every decision — and 1 when they differ anywhere; with
 // --decisions-only, the set-up may differ (eit against fdit on one seed).
 void runDiff(const DiffOptions& o) {
-  const trace::TraceDiff d = trace::diffTraces(o.a, o.b);
+  const trace::TraceDiff d = trace::diffTraces(o.a, o.b, trace::DiffOptions{o.exact});
   std::cout << trace::describeDiff(d);
   if (d.first || (!o.decisions_only && !d.header.empty())) throw CLI::RuntimeError(1);
 }
@@ -333,6 +334,9 @@ void addTraceCommand(CLI::App& app) {
       "and every decision are the same, 1 when either differs");
   d->add_option("a", diff->a, "First trace")->required();
   d->add_option("b", diff->b, "Second trace")->required();
+  d->add_flag("--exact", diff->exact,
+              "Also every other field of every record (steps, charges, counters), wall-clock "
+              "fields aside: for a change meant to leave the run as it was");
   d->add_flag("--decisions-only", diff->decisions_only,
               "Exit 0 when every decision is the same even if the headers differ (planner, "
               "seed, parameters: e.g. eit against fdit)");
