@@ -187,8 +187,9 @@ TEST_F(Limits, TheSmallerFindings) {
        static_cast<unsigned char>(bytes[10]) << 16 | static_cast<unsigned char>(bytes[11]) << 24);
   bytes[header + 2] = '\x7f';  // the first record's length: now about 8 MB, past the file's end
   spit(file("damaged.fdtrace"), bytes);
-  expectRefused("trace validate " + file("damaged.fdtrace"),
-                "reaches past the end of the file, but record 1 follows whole at byte");
+  expectRefused(
+      "trace validate " + file("damaged.fdtrace"),
+      "reaches past the end of the file, but the next record (seq 1) follows whole at byte");
   // A cut file is still a cut file.
   spit(file("cut.fdtrace"), slurp(bin).substr(0, slurp(bin).size() - 10));
   EXPECT_EQ(fdit("trace validate " + file("cut.fdtrace")).exit_code, 1);

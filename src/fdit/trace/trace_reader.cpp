@@ -221,9 +221,9 @@ void TraceReader::checkCutFrame() {
     ++record_number_;
     fail(buf_offset_ + pos_,
          "frame length " + std::to_string(readFrameHeader(rest.data()).body_size) +
-             " reaches past the end of the file, but record " + std::to_string(next_seq_ + 1) +
-             " follows whole at byte " + std::to_string(buf_offset_ + pos_ + *next) +
-             ": the length is damaged");
+             " reaches past the end of the file, but the next record (seq " +
+             std::to_string(next_seq_ + 1) + ") follows whole at byte " +
+             std::to_string(buf_offset_ + pos_ + *next) + ": the length is damaged");
   }
 }
 
