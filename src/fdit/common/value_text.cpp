@@ -8,7 +8,6 @@
 #include <sstream>
 
 namespace fdit {
-namespace {
 
 std::string numberText(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -17,7 +16,11 @@ std::string numberText(double v) {
   return s.str();
 }
 
-}  // namespace
+std::string pointText(const std::vector<double>& x) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + numberText(x[i]);
+  return s + ")";
+}
 
 std::string shortenedInput(const std::string& text) {
   constexpr std::size_t kShown = 40;

@@ -64,6 +64,11 @@ T readChoice(const std::string& name, const std::string& text,
   throw std::invalid_argument(name + ": expected one of " + list + ", got " + quotedInput(text));
 }
 
+// A number as a message shows it, to 6 significant digits: "0.15", "1e+06", "inf".
+std::string numberText(double value);
+// A point as a message shows it: "(0.1, 0.15)", each coordinate as numberText.
+std::string pointText(const std::vector<double>& x);
+
 // The text a value is written back as; readReal(formatReal(x)) == x.
 std::string formatReal(double value);
 

@@ -8,6 +8,7 @@
 
 #include "fdit/common/content_hash.h"
 #include "fdit/common/limits.h"
+#include "fdit/common/value_text.h"
 #include "fdit/common/yaml_access.h"
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/generators.h"
@@ -16,15 +17,6 @@
 
 namespace fdit::scene {
 namespace {
-
-std::string vecStr(const std::vector<double>& v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(";
-  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-  s << ")";
-  return s.str();
-}
 
 // Unit-cube generators insist on the unit cube, so their fixed geometry means what it says.
 void requireUnitCube(const YamlAccess& y, const YAML::Node& at, const Scene& s, const char* type) {
@@ -335,12 +327,12 @@ class SceneParser {
     auto check = [&](const YAML::Node& at, const std::vector<double>& q, const char* what) {
       for (std::size_t a = 0; a < s.dimension; ++a) {
         if (q[a] < s.lower[a] || q[a] > s.upper[a]) {
-          y_.fail(at, std::string(what) + " " + vecStr(q) + " is outside the bounds along axis " +
-                          std::to_string(a));
+          y_.fail(at, std::string(what) + " " + pointText(q) +
+                          " is outside the bounds along axis " + std::to_string(a));
         }
       }
       if (!checker->isValid(q.data())) {
-        y_.fail(at, std::string(what) + " " + vecStr(q) + " is in collision" +
+        y_.fail(at, std::string(what) + " " + pointText(q) + " is in collision" +
                         robot::describeContacts(*checker, q.data()));
       }
     };

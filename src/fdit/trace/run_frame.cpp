@@ -1,29 +1,14 @@
 #include "fdit/trace/run_frame.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "fdit/common/value_text.h"
 
 namespace fdit::trace {
 namespace {
 
-std::string point(const std::vector<double>& x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(";
-  for (std::size_t i = 0; i < x.size(); ++i) s << (i ? ", " : "") << x[i];
-  s << ")";
-  return s.str();
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 std::string interval(double lo, double hi) {
-  return "[" + number(lo) + ", " + number(hi) + "]";
+  return "[" + numberText(lo) + ", " + numberText(hi) + "]";
 }
 
 double distance(const std::vector<double>& a, const std::vector<double>& b) {
@@ -74,7 +59,7 @@ std::string RunFrame::batchMismatch(const BatchEvent& b) const {
     const std::string out = centreMismatch(b.added[i].x);
     if (!out.empty()) {
       return "added[" + std::to_string(i) + "] (sample " + std::to_string(b.added[i].id) + ") " +
-             point(b.added[i].x) + " " + out + not_this_run;
+             pointText(b.added[i].x) + " " + out + not_this_run;
     }
   }
   if (b.batch != 0) return "";
@@ -89,12 +74,12 @@ std::string RunFrame::batchMismatch(const BatchEvent& b) const {
            "; it begins every run with the start and the goals";
   }
   if (start_ && start->x != *start_) {
-    return "sample 0 " + point(start->x) + " is not the start " + point(*start_) +
+    return "sample 0 " + pointText(start->x) + " is not the start " + pointText(*start_) +
            " of the embedded scene" + not_this_run;
   }
   if (goal_ && !(distance(goal->x, *goal_) <= goal_tolerance_)) {
-    return "sample 1 " + point(goal->x) + " is not within the goal tolerance " +
-           number(goal_tolerance_) + " of the embedded scene's goal " + point(*goal_) +
+    return "sample 1 " + pointText(goal->x) + " is not within the goal tolerance " +
+           numberText(goal_tolerance_) + " of the embedded scene's goal " + pointText(*goal_) +
            not_this_run;
   }
   return "";
