@@ -8,7 +8,8 @@ set(libs fdit::bench fdit::plan_protocol fdit::trace fdit::scene fdit_test_suppo
          nlohmann_json::nlohmann_json)
 if(FDIT_VIZ)
   list(APPEND sources test_render_cli.cpp test_gallery_cli.cpp test_render3d_cli.cpp
-                      test_inspect_cli.cpp test_browser_pages.cpp
+                      test_inspect_cli.cpp test_browser_pages.cpp test_outputs_cli.cpp
+                      test_limits_cli.cpp
                       test_web_inspector.cpp)
   list(APPEND libs fdit::viz_gallery fdit::viz_inspector fdit_test_support_viz)
 endif()

@@ -56,6 +56,13 @@ class CampaignInterrupted : public std::runtime_error {
 // when it holds runs of another campaign.
 CampaignOutcome runCampaign(const Campaign& campaign, const RunnerOptions& options);
 
+// The status (run_status) a run's row records, from how its process ended and whether it
+// printed a result line: exit code 2 is fdit's refusal of its input and so "failed", whatever
+// else happened; a time-out, a signal of its own ("crashed") or from outside ("killed"), any
+// other exit code or no result line ("failed").
+// `signal` 0 when it exited by itself.
+const char* runStatus(int exit_code, int signal, bool timed_out, bool has_result_line);
+
 // What one run asks `fdit plan` for (plan_protocol::planCommand makes its command line).
 plan_protocol::PlanRequest planRequest(const Campaign& campaign, const PlannedRun& run);
 

@@ -8,7 +8,6 @@
 #include <sstream>
 
 namespace fdit {
-namespace {
 
 std::string numberText(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -17,7 +16,11 @@ std::string numberText(double v) {
   return s.str();
 }
 
-}  // namespace
+std::string pointText(const std::vector<double>& x) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + numberText(x[i]);
+  return s + ")";
+}
 
 std::string shortenedInput(const std::string& text) {
   constexpr std::size_t kShown = 40;
@@ -58,7 +61,13 @@ bool RealRange::contains(double v) const {
 
 std::string RealRange::describe() const {
   std::string d;
-  if (std::isinf(hi)) {
+  if (std::isinf(lo) && std::isinf(hi)) {
+    if (lo_open && hi_open) {
+      d = "a finite number";
+    } else {
+      d = std::string("a number (or ") + (lo_open ? "inf" : hi_open ? "-inf" : "inf or -inf") + ")";
+    }
+  } else if (std::isinf(hi)) {
     d = "a number " + std::string(lo_open ? "> " : ">= ") + numberText(lo);
     if (!hi_open) d += " (or inf)";
   } else if (std::isinf(lo)) {

@@ -40,6 +40,7 @@ struct RealRange {
   static RealRange atLeast(double lo) { return {lo, kInf, false, true}; }
   static RealRange above(double lo) { return {lo, kInf, true, true}; }
   static RealRange between(double lo, double hi) { return {lo, hi}; }
+  static RealRange finite() { return {-kInf, kInf, true, true}; }
   RealRange orInfinity() const { return {lo, hi, lo_open, false, has_extra, extra}; }
   RealRange orValue(double v) const { return {lo, hi, lo_open, hi_open, true, v}; }
   bool contains(double v) const;
@@ -62,6 +63,11 @@ T readChoice(const std::string& name, const std::string& text,
   }
   throw std::invalid_argument(name + ": expected one of " + list + ", got " + quotedInput(text));
 }
+
+// A number as a message shows it, to 6 significant digits: "0.15", "1e+06", "inf".
+std::string numberText(double value);
+// A point as a message shows it: "(0.1, 0.15)", each coordinate as numberText.
+std::string pointText(const std::vector<double>& x);
 
 // The text a value is written back as; readReal(formatReal(x)) == x.
 std::string formatReal(double value);

@@ -1,5 +1,8 @@
 #include "fdit/viz/render/render_request.h"
 
+#include <algorithm>
+#include <sstream>
+
 #include "fdit/common/usage_error.h"
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/replay/trace_frames.h"
@@ -17,9 +20,29 @@ std::string panelLabel(std::size_t i) {
   return "(" + (i < 26 ? std::string(1, static_cast<char>('a' + i)) : std::to_string(i + 1)) + ")";
 }
 
+// The most a --window may magnify the run's bounds: beyond it the bounds and samples lie so
+// many pixels away that Cairo's fixed-point coordinates overflow ("invalid matrix") or its
+// dashed strokes take minutes.
+constexpr double kMaxZoom = 1e9;
+
 }  // namespace
 
-void checkFits(const FigureOptions& o, std::size_t n) {
+void checkFits(const FigureOptions& o, const scene::Scene& scene) {
+  const std::size_t n = scene.dimension;
+  if (o.window) {
+    double extent = 0;
+    for (std::size_t a = 0; a < n; ++a) extent = std::max(extent, scene.upper[a] - scene.lower[a]);
+    const double span =
+        std::min(o.window->upper.x - o.window->lower.x, o.window->upper.y - o.window->lower.y);
+    if (!(span * kMaxZoom >= extent)) {
+      std::ostringstream m;
+      m.precision(6);
+      m << "--window spans " << span << ", less than 1/" << kMaxZoom << " of the run's bounds ("
+        << extent << " along their widest axis): a plot that "
+        << "magnified draws nothing it could show; widen the window";
+      throw UsageError(m.str());
+    }
+  }
   if (o.axes && (o.axes->first >= n || o.axes->second >= n)) {
     throw UsageError("--dims " + std::to_string(o.axes->first) + "," +
                      std::to_string(o.axes->second) + " does not fit the run: it is " +
@@ -106,7 +129,7 @@ SliceFrame requestedFrame(TraceFrames& frames, const RenderRequest& r) {
   if (!r.steps.empty() && !r.row && !r.all_steps) {
     throw UsageError("--steps chooses the steps that --row or --all-steps draws; give one");
   }
-  checkFits(r.figure, frames.scene().dimension);
+  checkFits(r.figure, frames.scene());
   Moment moment;
   moment.kind = r.moment;
   moment.batch = r.batch;

@@ -57,9 +57,9 @@ struct RenderResult {
 
 class TraceFrames;
 
-// UsageError, in the command line's words, unless the figure's axes and slice point fit a run
-// of dimension `n`.
-void checkFits(const FigureOptions& options, std::size_t n);
+// UsageError, in the command line's words, unless the figure's axes and slice point fit the
+// run's scene and its --window magnifies the scene's bounds no more than a plot can draw.
+void checkFits(const FigureOptions& options, const scene::Scene& scene);
 
 // The frame the request names: its query found by the pick rule when it has one, the step
 // the chosen one when none is given, the title set. Errors as renderTrace's.
