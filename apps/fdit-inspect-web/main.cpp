@@ -51,9 +51,16 @@ void feedKeys() {
   if (!keys.empty()) page().wake();
 }
 
+void frame();
+
+// A press is drawn at once, in the key's own event, rather than at the next animation frame:
+// a step or query change then reaches the screen one animation frame sooner (the browser
+// shows a canvas drawn outside an animation frame at its next one). Releases and repeats of
+// a key still held wait for the loop, one change a frame.
 void onKey(GLFWwindow*, int key, int scancode, int action, int mods) {
   keys.push_back({key, scancode, action, mods});
   page().wake();
+  if (action == GLFW_PRESS && keys.size() == 1) frame();
 }
 void onChar(GLFWwindow* w, unsigned int c) {
   ImGui_ImplGlfw_CharCallback(w, c);
