@@ -48,7 +48,8 @@ Options:
   --seeds S       per-query and overhead: seeds 1..S (default 5; overhead 10)
   --scene NAME    scenes/NAME.yaml; repeat for several (each part has its own default list)
   --planner P     tracing: eit or fdit; repeat for both (default both)
-  --format F      tracing: discard, summary, full, zst, jsonl (repeatable; default all)
+  --format F      tracing: discard, summary, full, zst, jsonl, and full-bg, zst-bg, jsonl-bg
+                  (written on the writer's thread; repeatable; default all)
   --quick         fewer pairs and batches: a smoke test, not a measurement
   --help          this text
 )";
@@ -90,6 +91,7 @@ struct RunSpec {
   int instance = 0;
   std::string trace;  // empty: no observer; "discard": one that keeps nothing; else a file
   std::string detail = "full";
+  bool background = false;  // the trace encoded and written on the writer's thread
   bool stop_at_first_solution = false;
 };
 
@@ -132,6 +134,7 @@ Measured plan(const RunSpec& spec) {
   } else if (!spec.trace.empty()) {
     trace::TraceWriterOptions options;
     options.detail = trace::parseDetail(spec.detail);
+    options.background = spec.background;
     const trace::RunSettings run{spec.planner, planners::plannerParameters(*planner), spec.seed,
                                  limits.time, spec.batches};
     observer =
@@ -198,12 +201,16 @@ struct TraceFormatCase {
   const char* name;
   const char* detail;
   const char* extension;  // empty: the discarding observer
+  bool background = false;
 };
 constexpr TraceFormatCase kFormats[] = {{"discard", "full", ""},
                                         {"summary", "summary", ".fdtrace"},
                                         {"full", "full", ".fdtrace"},
                                         {"zst", "full", ".fdtrace.zst"},
-                                        {"jsonl", "full", ".jsonl"}};
+                                        {"jsonl", "full", ".jsonl"},
+                                        {"full-bg", "full", ".fdtrace", true},
+                                        {"zst-bg", "full", ".fdtrace.zst", true},
+                                        {"jsonl-bg", "full", ".jsonl", true}};
 
 void tracingCost(const Options& o) {
   const int pairs = pairsOr(o, 9);
@@ -217,8 +224,8 @@ void tracingCost(const Options& o) {
       batches, o.seed, pairs);
   std::printf("%-12s %-5s %-8s %-24s %-24s %-24s %10s\n", "scene", "plan", "format", "CPU",
               "thread CPU", "wall", "MiB");
-  const std::vector<std::string> formats =
-      orDefault(o.formats, {"discard", "summary", "full", "zst", "jsonl"});
+  const std::vector<std::string> formats = orDefault(
+      o.formats, {"discard", "summary", "full", "zst", "jsonl", "full-bg", "zst-bg", "jsonl-bg"});
   for (const std::string& scene : orDefault(o.scenes, {"dw-r8", "rr-r16", "corridor-2d"})) {
     for (const std::string& planner : orDefault(o.planners, {"eit", "fdit"})) {
       const RunSpec untraced = makeSpec(scene, planner, {}, batches, o.seed);
@@ -227,6 +234,7 @@ void tracingCost(const Options& o) {
         if (std::find(formats.begin(), formats.end(), f.name) == formats.end()) continue;
         RunSpec traced = untraced;
         traced.detail = f.detail;
+        traced.background = f.background;
         traced.trace = *f.extension ? (dir / (scene + "-" + planner + f.extension)).string()
                                     : std::string("discard");
         std::vector<double> cpu, thread, wall, base;

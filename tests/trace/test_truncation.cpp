@@ -141,6 +141,7 @@ TEST_F(TraceTest, TheWriterThreadWritesTheSameBytes) {
   for (const auto& ext : allExtensions()) {
     TraceWriterOptions threaded, inline_;
     threaded.flush_bytes = inline_.flush_bytes = 2048;
+    threaded.background = true;
     inline_.background = false;
     writeSynthetic("a" + ext, smallSpec(), threaded);
     writeSynthetic("b" + ext, smallSpec(), inline_);

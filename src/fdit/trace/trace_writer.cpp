@@ -6,7 +6,6 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
-#include <deque>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
@@ -162,11 +161,14 @@ class RecordEncoder {
   LargestRecord largest_;
 };
 
-// Runs a RecordEncoder on its own thread: the planner's thread only copies each record into
-// a queue. A record that asks for a flush waits until it is written, so "after onBatch
-// returns, the batch is in the file" holds as without the thread, and the frames and bytes
-// are the same (flush decisions depend on the records alone). A write error is rethrown to
-// the planner's thread at its next call.
+// Runs a RecordEncoder on its own thread: the planner's thread only copies each record into a
+// chunk, and hands the thread a whole chunk at a time (one lock and one wake-up for hundreds
+// of records; a hand-off per record cost more than encoding it). The copies go into records
+// the thread has encoded before, so once warm they allocate nothing. A record that asks for a
+// flush is handed over at once and waits until it is written, so "after onBatch returns, the
+// batch is in the file" holds as without the thread, and the frames and bytes are the same
+// (flush decisions depend on the records alone). A write error is rethrown to the planner's
+// thread at its next hand-off.
 class EncoderThread {
  public:
   explicit EncoderThread(RecordEncoder& encoder) : encoder_(encoder), thread_([this] { run(); }) {}
@@ -179,33 +181,48 @@ class EncoderThread {
     thread_.join();
   }
 
-  void push(Record&& record, bool flush_now) {
-    std::unique_lock<std::mutex> lock(m_);
-    // Bounded: a planner faster than the encoder waits rather than filling memory.
-    progress_.wait(lock, [&] { return queue_.size() < kMaxPending || error_; });
-    rethrow();
-    queue_.push_back({std::move(record), flush_now});
-    has_work_.notify_one();
-    if (flush_now) waitIdle(lock);
+  template <class E>
+  void push(std::uint64_t seq, const E& e, bool flush_now) {
+    if (filling_.size() == used_) filling_.emplace_back();
+    Item& item = filling_[used_++];
+    item.record.seq = seq;
+    if (E* held = std::get_if<E>(&item.record.event)) {
+      *held = e;  // assigning into the held vectors reuses their memory
+    } else {
+      item.record.event.template emplace<E>(e);
+    }
+    item.flush = flush_now;
+    if (flush_now || used_ >= kChunk) handOver(flush_now);
   }
 
   // Returns once every record pushed so far has been encoded (and, if it asked, written).
-  void drain() {
-    std::unique_lock<std::mutex> lock(m_);
-    waitIdle(lock);
-  }
+  void drain() { handOver(true); }
 
  private:
-  static constexpr std::size_t kMaxPending = 256;
+  static constexpr std::size_t kChunk = 256;
 
   struct Item {
     Record record;
-    bool flush;
+    bool flush = false;
   };
 
-  void waitIdle(std::unique_lock<std::mutex>& lock) {
-    progress_.wait(lock, [&] { return (queue_.empty() && busy_ == 0) || error_; });
+  // Hands the filled chunk over (waiting while the previous one is still queued) and takes
+  // back the chunk the thread encoded last, to fill again; `wait`: until all is encoded.
+  void handOver(bool wait) {
+    std::unique_lock<std::mutex> lock(m_);
+    progress_.wait(lock, [&] { return !queued_ || error_; });
     rethrow();
+    if (used_ > 0) {
+      filling_.swap(chunk_);  // chunk_ held the thread's last chunk, encoded
+      chunk_used_ = used_;
+      used_ = 0;
+      queued_ = true;
+      has_work_.notify_one();
+    }
+    if (wait) {
+      progress_.wait(lock, [&] { return (!queued_ && !busy_) || error_; });
+      rethrow();
+    }
   }
 
   void rethrow() {
@@ -215,28 +232,30 @@ class EncoderThread {
   void run() {
     std::vector<Item> work;
     for (;;) {
+      std::size_t n = 0;
       {
         std::unique_lock<std::mutex> lock(m_);
-        has_work_.wait(lock, [&] { return !queue_.empty() || stop_; });
-        if (queue_.empty()) return;  // stopping, and nothing left
-        work.assign(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
-        queue_.clear();
-        busy_ = work.size();
+        has_work_.wait(lock, [&] { return queued_ || stop_; });
+        if (!queued_) return;  // stopping, and nothing left
+        work.swap(chunk_);     // chunk_ now holds the records encoded last, for the planner
+        n = chunk_used_;
+        queued_ = false;
+        busy_ = true;
       }
-      progress_.notify_all();  // room in the queue again
+      progress_.notify_all();  // room for the next chunk
       std::exception_ptr failure;
       try {
-        for (const Item& item : work) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const Item& item = work[i];
           std::visit([&](const auto& e) { encoder_.add(item.record.seq, e, item.flush); },
                      item.record.event);
         }
       } catch (...) {
         failure = std::current_exception();
       }
-      work.clear();
       {
         std::lock_guard<std::mutex> lock(m_);
-        busy_ = 0;
+        busy_ = false;
         if (failure && !error_) error_ = failure;
       }
       progress_.notify_all();
@@ -244,11 +263,13 @@ class EncoderThread {
   }
 
   RecordEncoder& encoder_;
+  std::vector<Item> filling_;  // the planner's thread's alone
+  std::size_t used_ = 0;       // records of filling_ pushed since the last hand-off
   std::mutex m_;
   std::condition_variable has_work_, progress_;
-  std::deque<Item> queue_;
-  std::size_t busy_ = 0;  // records taken from the queue and not yet encoded
-  bool stop_ = false;
+  std::vector<Item> chunk_;  // handed over (queued_), else the one encoded last
+  std::size_t chunk_used_ = 0;
+  bool queued_ = false, busy_ = false, stop_ = false;
   std::exception_ptr error_;
   std::thread thread_;  // last: started once everything above exists
 };
@@ -289,10 +310,7 @@ void TraceWriter::add(const E& e, bool flush_now) {
   if (state_ != State::kOpen) throw std::runtime_error("trace " + path_ + " is already closed");
   const std::uint64_t seq = seq_++;
   if (worker_) {
-    Record r;
-    r.seq = seq;
-    r.event.template emplace<E>(e);
-    worker_->push(std::move(r), flush_now);
+    worker_->push(seq, e, flush_now);
   } else {
     encoder_->add(seq, e, flush_now);
   }

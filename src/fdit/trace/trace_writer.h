@@ -33,9 +33,11 @@ struct TraceWriterOptions {
   TraceDetail detail = TraceDetail::kFull;
   std::size_t flush_bytes = std::size_t(1) << 20;
   // Encode, compress and write on a thread of the writer's own, so the planner only copies
-  // each record; records that flush (batch, solution, end) still wait until they are written.
-  // Off by default: on a busy 2-core machine it measured slower than writing inline (the
-  // copy and the hand-off cost more than the overlap gains); try it where cores are free.
+  // each record (into a record the thread has finished with) and hands records over a chunk
+  // at a time; records that flush (batch, solution, end) still wait until they are written.
+  // The bytes are the same either way. Off by default: on this project's 2-core machine it
+  // measured slower than writing inline in CPU and in wall time, even with the second core
+  // free (fdit_bench_planner --only tracing; docs/results/tracing.md).
   bool background = false;
   int zstd_level = 1;  // random doubles compress little; level 1 writes fastest at ~ the same size
 };
