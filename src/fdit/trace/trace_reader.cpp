@@ -283,50 +283,61 @@ bool TraceReader::next(Record& out) {
 }
 
 void TraceReader::checkRecord(const Record& r) const {
+  // Every check tests first and builds its message only when it fails: the messages are most
+  // of the work otherwise (validate reads every record of a trace of millions).
   const std::size_t n = header_.dimension;
-  const auto need = [&](bool ok, const std::string& what) {
-    if (!ok) fail(record_offset_, what);
+  const auto need = [&](bool ok, const auto& what) {
+    if (!ok) fail(record_offset_, what());
   };
-  const std::string dim = std::to_string(n);
+  const auto dim = [n] { return std::to_string(n); };
   if (const auto* b = std::get_if<BatchEvent>(&r.event)) {
     for (std::size_t i = 0; i < b->added.size(); ++i) {
-      need(b->added[i].x.size() == n, "added[" + std::to_string(i) + "].x has " +
-                                          std::to_string(b->added[i].x.size()) +
-                                          " coordinates; the trace's dimension is " + dim);
-      need(allFinite(b->added[i].x),
-           "added[" + std::to_string(i) + "].x has a coordinate that is not a finite number");
+      const std::vector<double>& x = b->added[i].x;
+      const auto at = [i] { return "added[" + std::to_string(i) + "].x has "; };
+      need(x.size() == n, [&] {
+        return at() + std::to_string(x.size()) + " coordinates; the trace's dimension is " + dim();
+      });
+      need(allFinite(x), [&] { return at() + "a coordinate that is not a finite number"; });
     }
     const std::string mismatch = frame_.batchMismatch(*b);
-    need(mismatch.empty(), mismatch);
+    need(mismatch.empty(), [&] { return mismatch; });
   } else if (const auto* q = std::get_if<QueryEvent>(&r.event)) {
-    need(q->centre.size() == n, "centre has " + std::to_string(q->centre.size()) +
-                                    " coordinates; the trace's dimension is " + dim);
-    need(allFinite(q->centre), "centre has a coordinate that is not a finite number");
+    need(q->centre.size() == n, [&] {
+      return "centre has " + std::to_string(q->centre.size()) +
+             " coordinates; the trace's dimension is " + dim();
+    });
+    need(allFinite(q->centre),
+         [] { return "centre has a coordinate that is not a finite number"; });
     const std::string outside = frame_.centreMismatch(q->centre);
-    need(outside.empty(), "centre " + outside);
-    need(q->steps.empty() || q->chosen_step < q->steps.size(),
-         "chosen_step " + std::to_string(q->chosen_step) + " but only " +
-             std::to_string(q->steps.size()) + " steps");
+    need(outside.empty(), [&] { return "centre " + outside; });
+    need(q->steps.empty() || q->chosen_step < q->steps.size(), [&] {
+      return "chosen_step " + std::to_string(q->chosen_step) + " but only " +
+             std::to_string(q->steps.size()) + " steps";
+    });
     for (std::size_t i = 0; i < q->steps.size(); ++i) {
       const RefinementStep& s = q->steps[i];
-      const std::string at = "steps[" + std::to_string(i) + "].";
-      const std::string sizes = " must have " + dim + " values or none";
-      need(sizeIsDimOrEmpty(s.direction.size(), n), at + "direction" + sizes);
-      need(sizeIsDimOrEmpty(s.resultant.size(), n), at + "resultant" + sizes);
-      need(sizeIsDimOrEmpty(s.ellipsoid.v.size(), n), at + "ellipsoid_v" + sizes);
-      need(sizeIsDimOrEmpty(s.ellipsoid.axis_direction.size(), n),
-           at + "ellipsoid_axis_direction" + sizes);
-      need(s.ellipsoid.model == "axis" || s.ellipsoid.model == "oriented" ||
-               s.ellipsoid.model == "arm",
-           at + "ellipsoid_model is '" + s.ellipsoid.model + "'; expected axis, oriented or arm");
+      const auto at = [i] { return "steps[" + std::to_string(i) + "]."; };
+      const auto sized = [&](std::size_t size, const char* field) {
+        need(sizeIsDimOrEmpty(size, n),
+             [&] { return at() + field + " must have " + dim() + " values or none"; });
+      };
+      sized(s.direction.size(), "direction");
+      sized(s.resultant.size(), "resultant");
+      sized(s.ellipsoid.v.size(), "ellipsoid_v");
+      sized(s.ellipsoid.axis_direction.size(), "ellipsoid_axis_direction");
+      const std::string& model = s.ellipsoid.model;
+      need(model == "axis" || model == "oriented" || model == "arm", [&] {
+        return at() + "ellipsoid_model is '" + model + "'; expected axis, oriented or arm";
+      });
       need(header_.detail == "full" || s.charges.empty(),
-           at + "charges: a summary trace holds no charges");
+           [&] { return at() + "charges: a summary trace holds no charges"; });
       for (std::size_t c = 0; c < s.charges.size(); ++c) {
         const Charge& ch = s.charges[c];
-        const std::string cat = at + "charges[" + std::to_string(c) + "].";
+        const auto cat = [&] { return at() + "charges[" + std::to_string(c) + "]."; };
         need(ch.sign == 1 || ch.sign == -1,
-             cat + "sign is " + std::to_string(ch.sign) + "; expected 1 or -1");
-        need(sizeIsDimOrEmpty(ch.force.size(), n), cat + "force" + sizes);
+             [&] { return cat() + "sign is " + std::to_string(ch.sign) + "; expected 1 or -1"; });
+        need(sizeIsDimOrEmpty(ch.force.size(), n),
+             [&] { return cat() + "force must have " + dim() + " values or none"; });
       }
     }
   }
