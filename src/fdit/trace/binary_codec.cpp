@@ -66,7 +66,15 @@ class BinaryEmitter {
   template <class T>
   void put(const std::vector<T>& values) {
     varint(values.size());
-    for (const auto& v : values) put(v);
+    if constexpr (std::is_same_v<T, double> && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) {
+      // The bytes put(double) writes one by one, in one copy: most of a full trace is doubles.
+      if (!values.empty()) {
+        std::memcpy(room(values.size() * sizeof(double)), values.data(),
+                    values.size() * sizeof(double));
+      }
+    } else {
+      for (const auto& v : values) put(v);
+    }
   }
   void put(const std::string& s) {
     varint(s.size());
@@ -86,6 +94,7 @@ class BinaryEmitter {
 
  private:
   static constexpr std::size_t kMaxVarint = 10;  // 64 bits, 7 a byte
+
   static constexpr std::size_t kChunk = 1024;
 
   // `n` bytes to write at, taken as used.
@@ -230,7 +239,15 @@ class BinaryCursor {
   template <class T>
   void get(std::vector<T>& values) {
     values.resize(count(std::is_same_v<T, double> ? 8 : 1));
-    for (auto& v : values) get(v);
+    if constexpr (std::is_same_v<T, double> && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) {
+      // count() checked that the bytes are there; get(double) would read them one by one.
+      if (!values.empty()) {
+        std::memcpy(values.data(), s_.data() + pos_, values.size() * sizeof(double));
+        pos_ += values.size() * sizeof(double);
+      }
+    } else {
+      for (auto& v : values) get(v);
+    }
   }
   void get(std::vector<std::pair<std::string, std::string>>& params) {
     params.resize(count());
