@@ -28,8 +28,12 @@ const std::string& scratchFolder() {
   static const std::string dir = [] {
     const fs::path d = fs::temp_directory_path() / scratchName();
     fs::create_directories(d / "inputs");
+    // A copy, not a link to the checkout's scenes/: a link resolves to the clone's own path,
+    // whose length moves the coverage of the harnesses that open scenes (recipe, campaign),
+    // so the same commit cloned elsewhere would fuzz a different run.
     std::error_code ec;
-    fs::create_directory_symlink(fs::path(FDIT_SOURCE_DIR) / "scenes", d / "scenes", ec);
+    fs::copy(fs::path(FDIT_SOURCE_DIR) / "scenes", d / "scenes",
+             fs::copy_options::recursive | fs::copy_options::skip_existing, ec);
     // Removed at exit; a crashed run leaves it for the reproduction.
     std::atexit([] {
       std::error_code e;
