@@ -82,6 +82,10 @@ TEST_F(CampaignTest, MistakesNameTheLine) {
   EXPECT_NE(error("problems: [nowhere.yaml]\nplanners: [eit]\n").find("no scene file"),
             std::string::npos);
   EXPECT_NE(error("planners: [eit]\n").find("missing 'problems'"), std::string::npos);
+  // A tagged empty key is no name (the fuzz target's finding in fuzz/regressions/recipe).
+  EXPECT_NE(error(problems + "planners:\n  - {planner: eit, parameters: {!k: [1, 2]}}\n")
+                .find("expected a plain key in parameters, got a list of 2"),
+            std::string::npos);
   EXPECT_EQ(error(problems + "planners: [eit]\nreport: {baselines: [eik]}\n"),
             "4:22: no planner labelled 'eik' in this campaign");
   // Issue 12: a short file must not ask for a run list that fills the memory.

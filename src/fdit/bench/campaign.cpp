@@ -192,7 +192,7 @@ class CampaignReader {
       if (const YAML::Node params = node["parameters"]) {
         y_.requireMap(params, "parameters");
         for (const auto& kv : params) {
-          const std::string name = kv.first.as<std::string>();
+          const std::string name = y_.key(kv.first, "parameters");
           e.spec.parameters.emplace_back(name, y_.text(kv.second, "parameter " + name));
         }
       }

@@ -91,8 +91,7 @@ void YamlAccess::requireMap(const YAML::Node& node, const std::string& what) con
 void YamlAccess::checkKeys(const YAML::Node& map, std::initializer_list<const char*> allowed,
                            const std::string& what) const {
   for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) fail(kv.first, "expected a plain key in " + what);
-    const std::string key = kv.first.Scalar();
+    const std::string key = this->key(kv.first, what);
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (!known) {
@@ -101,6 +100,11 @@ void YamlAccess::checkKeys(const YAML::Node& map, std::initializer_list<const ch
       fail(kv.first, "unknown key " + quoted(key) + " in " + what + "; expected one of: " + list);
     }
   }
+}
+
+std::string YamlAccess::key(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, "expected a plain key in " + what + ", got " + describe(node));
+  return node.Scalar();
 }
 
 YAML::Node YamlAccess::require(const YAML::Node& map, const char* key,

@@ -30,6 +30,9 @@ class YamlAccess {
   // Rejects keys outside `allowed`, listing the allowed ones.
   void checkKeys(const YAML::Node& map, std::initializer_list<const char*> allowed,
                  const std::string& what) const;
+  // A mapping's key as text: a key that is not a plain scalar (null, tagged empty, a list or
+  // a mapping) is the user's mistake, where yaml-cpp's `as<std::string>()` would throw its own.
+  std::string key(const YAML::Node& node, const std::string& what) const;
   // `map[key]`, or an error "missing <key> in <what>" at the map.
   YAML::Node require(const YAML::Node& map, const char* key, const std::string& what) const;
 

@@ -140,8 +140,11 @@ bool connectedInPlane(const std::vector<validity::Box>& boxes, const std::vector
     }
   }
   auto cellOf = [&](const std::vector<double>& p) {
-    const int i = std::clamp(static_cast<int>(p[0] / cell), 0, n - 1);
-    const int j = std::clamp(static_cast<int>(p[1] / cell), 0, n - 1);
+    // Clamped as doubles: a start far outside the bounds (refused later, with its line) must
+    // not overflow the cast on the way there.
+    const double top = n - 1;
+    const int i = static_cast<int>(std::clamp(p[0] / cell, 0.0, top));
+    const int j = static_cast<int>(std::clamp(p[1] / cell, 0.0, top));
     return index(i, j);
   };
   const std::size_t from = cellOf(start), to = cellOf(goal);

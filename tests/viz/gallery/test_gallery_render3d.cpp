@@ -149,6 +149,8 @@ TEST_F(GalleryRender3d, RecipeMistakesAreOneMessageAtTheirLine) {
        "a.yaml:5:14: the caption's {k} is not something this panel "
        "knows"},
       {"    caption: \"{sample}\"\n", "a.yaml:5:14: the caption's {sample} is not something"},
+      {"    for_each: {!atch: [1, 2]}\n",
+       "a.yaml:5:16: expected a plain key in for_each, got a list of 2"},
   };
   for (const Case& c : cases) {
     recipe("figure: x\nrun: {scene: SHELF, batches: 1}\npanels:\n  - name: a\n" + c.panel +

@@ -69,7 +69,7 @@ RunSpec parseRun(const YamlAccess& y, const YAML::Node& node, const fs::path& re
   if (const YAML::Node sets = node["set"]) {
     y.requireMap(sets, "run.set");
     for (const auto& kv : sets) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = y.key(kv.first, "run.set");
       r.sets.emplace_back(name, y.text(kv.second, "run.set." + name));
     }
   }
@@ -152,7 +152,7 @@ class RecipeLoader {
       y.requireMap(f, "for_each");
       if (f.size() != 1) y.fail(f, "expected for_each to name one setting and its values");
       const auto kv = *f.begin();
-      each = Expansion{kv.first.as<std::string>(), {}};
+      each = Expansion{y.key(kv.first, "for_each"), {}};
       if (!kv.second.IsSequence() || kv.second.size() == 0) {
         y.fail(kv.second, "expected a list of values for for_each." + each->key);
       }
@@ -186,10 +186,10 @@ class RecipeLoader {
         source.settings.emplace_back(key, value);
       };
       if (defaults) {
-        for (const auto& kv : defaults) set(kv.first.as<std::string>(), kv.second);
+        for (const auto& kv : defaults) set(y.key(kv.first, "the panel defaults"), kv.second);
       }
       for (const auto& kv : p) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = y.key(kv.first, "a panel");
         if (std::find(std::begin(kPanelCommon), std::end(kPanelCommon), key) ==
             std::end(kPanelCommon)) {
           set(key, kv.second);
