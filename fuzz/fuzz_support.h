@@ -16,7 +16,7 @@
 
 namespace fdit::fuzz {
 
-// /tmp/fdit-fuzz-<pid>/, created on first use, with `scenes` linking to the repository's
+// /tmp/fdit-fuzz-<pid>/, created on first use, with `scenes` a copy of the repository's
 // scenes/ (recipes and campaigns name scenes as ../scenes/...).
 const std::string& scratchFolder();
 
