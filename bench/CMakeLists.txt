@@ -10,6 +10,11 @@ target_link_libraries(fdit_bench_knn PRIVATE fdit::nn fdit::force fdit::common f
 add_executable(fdit_bench_trace trace_bench.cpp)
 target_link_libraries(fdit_bench_trace PRIVATE fdit::trace fdit::common fdit_test_support fdit_warnings)
 
+# Opening a trace at a moment as users do: whole `fdit render`, `fdit inspect --screenshot`
+# and `fdit trace validate` processes, early and last query, with and without TRACE.fdidx.
+add_executable(fdit_bench_trace_open trace_open_bench.cpp)
+target_link_libraries(fdit_bench_trace_open PRIVATE fdit::trace fdit_warnings)
+
 # The planner core on its own index vs on OMPL's GNAT, the cost of tracing, the time per
 # neighbour query and FDIT*'s overhead (src/fdit/planners); `fdit_bench_planner --help`.
 add_executable(fdit_bench_planner planner_bench.cpp bench_child.cpp)

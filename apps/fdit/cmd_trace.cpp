@@ -201,7 +201,8 @@ void runInfo(const InfoOptions& o) {
 // Exit codes: 0 valid, 1 truncated (valid up to the cut), 2 damaged or inconsistent.
 void runValidate(const std::string& file) {
   TraceReader reader(file);
-  const TraceIndex index = TraceIndex::build(reader);  // decodes and replays every record
+  // Decodes and replays every record; the replay log only a drawing needs is not kept.
+  const TraceIndex index = TraceIndex::build(reader, /*keep_log=*/false);
   std::cout << traceVerdict(file, reader, index) << "\n";
   if (index.truncated()) throw CLI::RuntimeError(1);
 }

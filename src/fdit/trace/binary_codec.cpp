@@ -157,7 +157,8 @@ class BinaryCursor {
   template <class T>
   void list(const char* name, std::vector<T>& items) {
     name_ = name;
-    items.clear();
+    // Items already there are overwritten field by field (describe() sets every field), so a
+    // record decoded into the last one of its type reuses its lists' memory.
     items.resize(count());
     for (auto& item : items) describe(*this, item);
   }
@@ -267,6 +268,22 @@ class BinaryCursor {
   const char* name_ = "type";
 };
 
+// Decodes into the event `event` already holds when it is of `type` (every field is
+// overwritten, and its lists keep their memory: most of a reader's malloc/free otherwise), else
+// into a new one.
+template <std::size_t I = 0, class F>
+bool decodeEventOfType(EventType type, Event& event, F&& f) {
+  if constexpr (I < std::variant_size_v<Event>) {
+    if (static_cast<std::size_t>(type) == I + 1) {
+      f(event.index() == I ? std::get<I>(event) : event.template emplace<I>());
+      return true;
+    }
+    return decodeEventOfType<I + 1>(type, event, std::forward<F>(f));
+  } else {
+    return false;
+  }
+}
+
 EventType readType(BinaryCursor& c) {
   const unsigned char t = c.byte();
   if (t >= kEventTypeCount) throw DecodeError("unknown record type byte " + std::to_string(t));
@@ -356,7 +373,7 @@ void decodeBinary(std::string_view body, Record& out) {
   BinaryCursor c(body);
   const EventType type = readType(c);
   c.field("seq", out.seq);
-  if (!emplaceEventOfType(type, out.event, [&c](auto& e) { describe(c, e); })) {
+  if (!decodeEventOfType(type, out.event, [&c](auto& e) { describe(c, e); })) {
     throw DecodeError("a second header record");
   }
   c.finish();

@@ -4,16 +4,39 @@
 #include <stdexcept>
 
 #include "fdit/common/input_error.h"
+#include "fdit/trace/binary_codec.h"
+#include "fdit/trace/index_file.h"
 #include "fdit/trace/replay.h"
 
 namespace fdit::trace {
+namespace {
 
-TraceIndex TraceIndex::build(TraceReader& reader) {
+std::optional<double> wallTimeOf(const Event& e) {
+  if (const auto* b = std::get_if<BatchEvent>(&e)) return b->wall_time;
+  if (const auto* s = std::get_if<SolutionEvent>(&e)) return s->wall_time;
+  if (const auto* x = std::get_if<EndEvent>(&e)) return x->wall_time;
+  return std::nullopt;
+}
+
+// Reader checks keep both lists sorted: query numbers increase, batches never go back.
+template <class Entry, class Key>
+const Entry* findEntry(const std::vector<Entry>& entries, Key key, Key Entry::*field) {
+  const auto it = std::lower_bound(entries.begin(), entries.end(), key,
+                                   [field](const Entry& e, Key k) { return e.*field < k; });
+  if (it == entries.end() || (*it).*field != key) return nullptr;
+  return &*it;
+}
+
+}  // namespace
+
+TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   TraceIndex ix;
   ix.compressed_ = reader.compressed();
+  ix.has_log_ = keep_log;
   RecordKey key;
   Record record;
   ReplayState state;  // every record is checked, as `fdit trace validate` checks it
+  const EncodeOptions log_options;
   bool have_batch = false;
   std::uint32_t last_batch = 0;
   while (reader.advance(key)) {
@@ -22,8 +45,13 @@ TraceIndex TraceIndex::build(TraceReader& reader) {
     if (key.seq % kStride == 0) ix.checkpoints_.push_back(offset);
     ++ix.counts_[static_cast<int>(key.type)];
     ++ix.records_;
-    if (key.type == EventType::kQuery) ix.queries_.push_back({key.query, key.seq, offset});
+    if (key.type == EventType::kQuery) {
+      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch});
+    } else if (keep_log) {
+      appendBinary(ix.log_, record, log_options);
+    }
     if (key.type == EventType::kSolution) ix.solutions_.push_back(key.seq);
+    if (const auto t = wallTimeOf(record.event)) ix.timed_.push_back({key.seq, *t});
     if (!have_batch || key.batch != last_batch) {
       ix.batches_.push_back({key.batch, key.seq, offset});
       have_batch = true;
@@ -53,40 +81,43 @@ std::optional<RecordLocation> TraceIndex::seq(std::uint64_t seq) const {
   return locate(c * kStride, checkpoints_[c]);
 }
 
-std::optional<RecordLocation> TraceIndex::find(const TraceIndex& index,
-                                               const std::vector<Entry>& entries,
-                                               std::uint64_t key) {
-  // Reader checks keep both lists sorted: query numbers increase, batches never go back.
-  const auto it = std::lower_bound(entries.begin(), entries.end(), key,
-                                   [](const Entry& e, std::uint64_t k) { return e.key < k; });
-  if (it == entries.end() || it->key != key) return std::nullopt;
-  return index.locate(it->seq, it->offset);
-}
-
 std::optional<RecordLocation> TraceIndex::query(std::uint64_t query) const {
-  return find(*this, queries_, query);
+  const QueryEntry* e = findEntry(queries_, query, &QueryEntry::query);
+  if (!e) return std::nullopt;
+  return locate(e->seq, e->offset);
 }
 
 std::optional<RecordLocation> TraceIndex::batch(std::uint32_t batch) const {
-  return find(*this, batches_, batch);
+  const BatchEntry* e = findEntry(batches_, batch, &BatchEntry::batch);
+  if (!e) return std::nullopt;
+  return locate(e->seq, e->offset);
 }
 
 std::vector<std::uint64_t> TraceIndex::queryNumbers() const {
   std::vector<std::uint64_t> out;
   out.reserve(queries_.size());
-  for (const auto& e : queries_) out.push_back(e.key);
+  for (const auto& e : queries_) out.push_back(e.query);
   return out;
 }
 
 std::vector<std::uint32_t> TraceIndex::batchNumbers() const {
   std::vector<std::uint32_t> out;
   out.reserve(batches_.size());
-  for (const auto& e : batches_) out.push_back(static_cast<std::uint32_t>(e.key));
+  for (const auto& e : batches_) out.push_back(e.batch);
   return out;
 }
 
-IndexedTrace::IndexedTrace(const std::string& path)
-    : reader_(path), index_(TraceIndex::build(reader_)) {}
+IndexedTrace::IndexedTrace(const std::string& path, IndexCache cache) : reader_(path) {
+  if (cache == IndexCache::kBesideTrace) {
+    if (auto kept = loadIndexFile(path)) {
+      index_ = std::move(*kept);
+      from_file_ = true;
+      return;
+    }
+  }
+  index_ = TraceIndex::build(reader_);
+  if (cache == IndexCache::kBesideTrace) saveIndexFile(path, index_);
+}
 
 void IndexedTrace::seekSeq(std::uint64_t seq) {
   const auto at = index_.seq(seq);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -125,6 +126,42 @@ TEST_P(TraceFramesTest, PickRulesFindTheRefinedQuery) {
   EXPECT_EQ(pickQuery(frames.trace(), PickRule::kFirstRefined), test::kLaterQuery);
   EXPECT_EQ(pickQuery(frames.trace(), PickRule::kMostSteps), test::kLaterQuery);
   EXPECT_EQ(pickQuery(frames.trace(), PickRule::kMaxPhiDrop), test::kLaterQuery);
+}
+
+TEST_P(TraceFramesTest, FramesThroughAKeptIndexEqualFramesOfAFreshScan) {
+  // The moments a viewer jumps between, out of order, from one TraceFrames whose index was
+  // read from the file beside the trace, against a fresh scan for each moment.
+  std::filesystem::last_write_time(
+      path_, std::filesystem::file_time_type::clock::now() - std::chrono::minutes(1));
+  { TraceFrames build(path_); }
+  TraceFrames kept(path_);
+  ASSERT_TRUE(kept.trace().indexFromFile());
+  const std::vector<Moment> moments = {Moment::final(),
+                                       Moment::atQuery(test::kLaterQuery, 1),
+                                       Moment::afterBatch(0),
+                                       Moment::atTime(0.04),
+                                       Moment::atQuery(test::kKnownQuery, 0),
+                                       Moment::afterBatch(2),
+                                       Moment::atTime(0.02),
+                                       Moment::afterBatch(1),
+                                       Moment::atTime(100)};
+  const auto text = [](const SliceFrame& f) {
+    std::ostringstream o;
+    o << f.batch << " " << f.best_cost << " " << f.time.value_or(-1) << " " << f.step << " q"
+      << (f.query ? static_cast<long>(f.query->query) : -1) << "\n";
+    for (const auto& s : f.samples) {
+      o << s.id << (s.valid ? "v" : "i");
+      for (double x : s.x) o << " " << x;
+      o << "\n";
+    }
+    for (const auto& e : f.tree) o << e.parent << "-" << e.child << " ";
+    for (auto id : f.path) o << id << ">";
+    return o.str();
+  };
+  for (const Moment& m : moments) {
+    TraceFrames fresh(path_, trace::IndexCache::kMemory);
+    EXPECT_EQ(text(kept.frame(m)), text(fresh.frame(m))) << m.describe();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, TraceFramesTest,

@@ -13,9 +13,6 @@
 namespace fdit::viz {
 namespace {
 
-using trace::EventType;
-using trace::RecordKey;
-
 scene::Scene rebuildScene(const std::string& path, const trace::Header& h) {
   if (h.scene_yaml.empty()) {
     throw InputError({path},
@@ -40,17 +37,6 @@ scene::Scene rebuildScene(const std::string& path, const trace::Header& h) {
   return scene;
 }
 
-bool timed(EventType t) {
-  return t == EventType::kBatch || t == EventType::kSolution || t == EventType::kEnd;
-}
-
-double wallTimeOf(const trace::Event& e) {
-  if (const auto* b = std::get_if<trace::BatchEvent>(&e)) return b->wall_time;
-  if (const auto* s = std::get_if<trace::SolutionEvent>(&e)) return s->wall_time;
-  if (const auto* x = std::get_if<trace::EndEvent>(&e)) return x->wall_time;
-  return 0;
-}
-
 // Where a query sits in the trace, in words for "it has no query N" messages.
 std::string queryRange(const trace::TraceIndex& index) {
   const auto numbers = index.queryNumbers();
@@ -61,8 +47,11 @@ std::string queryRange(const trace::TraceIndex& index) {
 
 }  // namespace
 
-TraceFrames::TraceFrames(const std::string& path)
-    : path_(path), trace_(path), scene_(rebuildScene(path, trace_.header())) {
+TraceFrames::TraceFrames(const std::string& path, trace::IndexCache cache)
+    : path_(path),
+      trace_(path, cache),
+      checkpoints_(trace_.index(), path),
+      scene_(rebuildScene(path, trace_.header())) {
   if (trace_.index().truncated()) {
     warn(path + " is truncated after byte " + std::to_string(trace_.index().truncatedAt()) +
          (trace_.reader().compressed() ? " of the decompressed data" : "") + " (" +
@@ -80,11 +69,6 @@ void TraceFrames::warn(const std::string& message) {
   if (std::find(warnings_.begin(), warnings_.end(), message) == warnings_.end()) {
     warnings_.push_back(message);
   }
-}
-
-void TraceFrames::rewind(trace::ReplayState& state) {
-  state = trace::ReplayState();
-  if (trace_.index().records() > 0) trace_.seekSeq(0);
 }
 
 trace::QueryEvent TraceFrames::query(std::uint64_t n) {
@@ -107,32 +91,32 @@ SliceFrame TraceFrames::frame(const Moment& m) {
 }
 
 SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
-  rewind(state);
   const trace::TraceIndex& index = trace_.index();
-  trace::TraceReader& reader = trace_.reader();
   const std::string tail = index.truncated() ? " (the trace is truncated)" : "";
   switch (m.kind) {
     case Moment::Kind::kFinal: {
-      replayUntil(reader, state, [](const RecordKey&) { return false; });
+      state = checkpoints_.before(index.records());
       SliceFrame f = frameOf(state);
       f.time = clock(state);
       return f;
     }
     case Moment::Kind::kBatch: {
-      const auto batches = index.batchNumbers();
-      if (batches.empty() || m.batch > batches.back()) {
+      const auto& batches = index.batchEntries();
+      if (batches.empty() || m.batch > batches.back().batch) {
         throw UsageError(path_ + " has no batch " + std::to_string(m.batch) + "; " +
                          (batches.empty()
                               ? std::string("it has no records")
-                              : "its batches are 0.." + std::to_string(batches.back())) +
+                              : "its batches are 0.." + std::to_string(batches.back().batch)) +
                          tail);
       }
-      if (index.truncated() && m.batch == batches.back()) {
+      if (index.truncated() && m.batch == batches.back().batch) {
         warn("batch " + std::to_string(m.batch) +
              " is the last in the truncated trace; its events may be cut short");
       }
-      const std::uint32_t b = m.batch;
-      replayUntil(reader, state, [b](const RecordKey& k) { return k.batch > b; });
+      // Every record up to the first of a later batch.
+      const auto later = std::find_if(batches.begin(), batches.end(),
+                                      [&](const auto& b) { return b.batch > m.batch; });
+      state = checkpoints_.before(later == batches.end() ? index.records() : later->seq);
       SliceFrame f = frameOf(state);
       f.time = clock(state);
       return f;
@@ -142,17 +126,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
         throw UsageError("the time must be 0 or more seconds, got " + std::to_string(m.time));
       }
       // Records without a time (queries, tree changes) belong to the last timed one before.
-      RecordKey key;
-      trace::Record r;
-      while (reader.advance(key)) {
-        if (key.type == EventType::kQuery) {
-          state.applySkippedQuery(key);
-          continue;
-        }
-        reader.decode(r);
-        if (timed(key.type) && wallTimeOf(r.event) > m.time) break;
-        state.apply(r);
-      }
+      state = checkpoints_.before(checkpoints_.firstTimedAfter(m.time));
       SliceFrame f = frameOf(state);
       f.time = m.time;
       return f;
@@ -163,8 +137,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
         throw UsageError(path_ + " has no query " + std::to_string(m.query) + "; " +
                          queryRange(index) + tail);
       }
-      const std::uint64_t seq = at->seq;
-      replayUntil(reader, state, [seq](const RecordKey& k) { return k.seq >= seq; });
+      state = checkpoints_.before(at->seq);
       trace::QueryEvent q = trace_.readQuery(m.query);
       if (m.step >= q.steps.size()) {
         throw UsageError("query " + std::to_string(m.query) + " of " + path_ + " has " +

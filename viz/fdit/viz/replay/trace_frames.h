@@ -1,8 +1,9 @@
 #pragma once
 
 // A trace opened for drawing: its index, the scene rebuilt from the header, and SliceFrames at
-// any moment of the run. Reaching a moment replays the records before it (query bodies are
-// skipped, not decoded); the index lets a query be read without decoding its neighbours.
+// any moment of the run. The state at a moment comes from the index's replay log and the
+// checkpoints kept at batch starts (trace/replay_checkpoints.h): no record of the trace is
+// read for it, and only the query a moment shows is decoded, through the index.
 
 #include <cstdint>
 #include <optional>
@@ -10,13 +11,10 @@
 #include <vector>
 
 #include "fdit/scene/scene.h"
+#include "fdit/trace/replay_checkpoints.h"
 #include "fdit/trace/trace_index.h"
 #include "fdit/viz/replay/moment.h"
 #include "fdit/viz/slice/slice_frame.h"
-
-namespace fdit::trace {
-class ReplayState;
-}
 
 namespace fdit::viz {
 
@@ -24,7 +22,8 @@ class TraceFrames {
  public:
   // Opens and indexes the trace and rebuilds its embedded scene. InputError when the file is
   // not a trace or its scene cannot be rebuilt; a truncated trace opens, with a warning.
-  explicit TraceFrames(const std::string& path);
+  explicit TraceFrames(const std::string& path,
+                       trace::IndexCache cache = trace::IndexCache::kBesideTrace);
 
   const std::string& path() const { return path_; }
   const trace::Header& header() const { return trace_.header(); }
@@ -44,12 +43,12 @@ class TraceFrames {
   void warn(const std::string& message);
   // The replay's wall-clock time for a frame's caption; none for a run with a batch limit.
   std::optional<double> clock(const trace::ReplayState& state) const;
-  void rewind(trace::ReplayState& state);
   SliceFrame frameAt(const Moment& moment, trace::ReplayState& state);
   SliceFrame frameOf(const trace::ReplayState& state);
 
   std::string path_;
   trace::IndexedTrace trace_;
+  trace::ReplayCheckpoints checkpoints_;
   scene::Scene scene_;
   std::vector<std::string> warnings_;
 };

@@ -1,0 +1,86 @@
+#include "fdit/trace/replay_checkpoints.h"
+
+#include <algorithm>
+
+#include "fdit/common/input_error.h"
+#include "fdit/trace/binary_codec.h"
+#include "fdit/trace/index_file.h"
+
+namespace fdit::trace {
+
+ReplayCheckpoints::ReplayCheckpoints(const TraceIndex& index, std::string path)
+    : index_(index), path_(std::move(path)) {
+  if (!index.hasReplayLog()) {
+    throw std::logic_error("ReplayCheckpoints needs an index built with its replay log");
+  }
+  kept_.emplace(0, Kept{});
+}
+
+std::uint64_t ReplayCheckpoints::firstTimedAfter(double time) const {
+  for (const auto& t : index_.timedEntries()) {
+    if (t.wall_time > time) return t.seq;
+  }
+  return index_.records();
+}
+
+void ReplayCheckpoints::applyNext(Cursor& at, ReplayState& state, Record& scratch) const {
+  const auto& queries = index_.queryEntries();
+  if (at.query < queries.size() && queries[at.query].seq == at.seq) {
+    const auto& q = queries[at.query];
+    state.applySkippedQuery({EventType::kQuery, q.seq, q.iteration, q.batch, q.query});
+    ++at.query;
+  } else {
+    const std::string& log = index_.replayLog();
+    const auto damaged = [&] {
+      throw InputError({indexPathFor(path_)},
+                       "the index's replay log has no whole record " + std::to_string(at.seq) +
+                           " (the index is damaged; delete it to rebuild it)");
+    };
+    if (log.size() - at.log_offset < kFrameHeaderSize) damaged();
+    const FrameHeader fh = readFrameHeader(log.data() + at.log_offset);
+    if (log.size() - at.log_offset - kFrameHeaderSize < fh.body_size) damaged();
+    try {
+      decodeBinary(std::string_view(log).substr(at.log_offset + kFrameHeaderSize, fh.body_size),
+                   scratch);
+    } catch (const DecodeError&) {
+      damaged();
+    }
+    if (scratch.seq != at.seq) damaged();
+    state.apply(scratch);
+    at.log_offset += kFrameHeaderSize + fh.body_size;
+  }
+  ++at.seq;
+}
+
+ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
+  if (seq > index_.records()) {
+    throw std::out_of_range(path_ + " has no record " + std::to_string(seq));
+  }
+  auto from = std::prev(kept_.upper_bound(seq));
+  Cursor at = from->second.at;
+  ReplayState state = from->second.state;
+  // Batch starts this replay passes become checkpoints.
+  const auto& batches = index_.batchEntries();
+  auto next = std::upper_bound(
+      batches.begin(), batches.end(), at.seq,
+      [](std::uint64_t s, const TraceIndex::BatchEntry& b) { return s < b.seq; });
+  Record scratch;
+  for (;;) {
+    if (next != batches.end() && next->seq == at.seq) {
+      kept_.try_emplace(at.seq, Kept{at, state});
+      ++next;
+    }
+    if (at.seq == seq) break;
+    try {
+      applyNext(at, state, scratch);
+    } catch (const ReplayError& e) {
+      throw InputError({path_}, "record " + std::to_string(at.seq) +
+                                    " (as its index's replay log holds it) contradicts the "
+                                    "records before it: " +
+                                    e.what());
+    }
+  }
+  return state;
+}
+
+}  // namespace fdit::trace

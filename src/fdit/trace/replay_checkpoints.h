@@ -1,0 +1,54 @@
+#pragma once
+
+// The state of a run before any record of its trace, from the index alone: the replay log
+// (every record that is not a query, trace_index.h) applied in order, the queries in between
+// taken from the index's query table as a replay that skips query bodies takes them. The
+// trace's queries are never decompressed, so reaching record 60,000 costs the log's records
+// before it, not the 400 MB of queries.
+//
+// Checkpoints: the state at the start of every batch a replay has passed is kept (in memory),
+// so the next moment asked for replays from the nearest batch start before it: at most one
+// batch of log records, whatever the moment's place in the run. Each costs a copy of the
+// state (its samples and tree).
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "fdit/trace/replay.h"
+#include "fdit/trace/trace_index.h"
+
+namespace fdit::trace {
+
+class ReplayCheckpoints {
+ public:
+  // `index` (with its replay log) must outlive this; `path` names the trace in messages.
+  ReplayCheckpoints(const TraceIndex& index, std::string path);
+
+  // What replaying the trace from its start up to record `seq` (not included) builds, for
+  // 0 <= seq <= records(): the same state replayUntil makes. ReplayError when a record of the
+  // log contradicts the state (it cannot for an index built from the trace).
+  ReplayState before(std::uint64_t seq);
+  // The first record with a wall-clock time (batch, solution, end) after `time`, or records():
+  // where "the run at time t" stops.
+  std::uint64_t firstTimedAfter(double time) const;
+  std::size_t checkpoints() const { return kept_.size(); }
+
+ private:
+  struct Cursor {
+    std::uint64_t seq = 0;
+    std::size_t log_offset = 0;  // the next log record
+    std::size_t query = 0;       // the next entry of the query table
+  };
+  struct Kept {
+    Cursor at;
+    ReplayState state;
+  };
+  void applyNext(Cursor& at, ReplayState& state, Record& scratch) const;
+
+  const TraceIndex& index_;
+  std::string path_;
+  std::map<std::uint64_t, Kept> kept_;  // by seq: the state before that record
+};
+
+}  // namespace fdit::trace

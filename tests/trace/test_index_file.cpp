@@ -1,0 +1,241 @@
+// TRACE.fdidx: an index kept beside its trace is used only while it fits the trace; a stale,
+// damaged or unwritable one costs a rebuild, never a wrong answer; and the state a replay
+// from the index rebuilds equals the state a front-to-back replay builds, at any record.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include "fdit/common/rng.h"
+#include "fdit/trace/index_file.h"
+#include "fdit/trace/replay.h"
+#include "fdit/trace/replay_checkpoints.h"
+#include "fdit/trace/trace_index.h"
+#include "support/trace_fixture.h"
+
+namespace fdit::trace {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An index is written only for a trace that has settled (index_file.h): tests age theirs.
+void age(const std::string& path, int seconds = 60) {
+  fs::last_write_time(path, fs::file_time_type::clock::now() - std::chrono::seconds(seconds));
+}
+
+// Everything a replay state holds, as text: equal text, equal states.
+std::string stateText(const ReplayState& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "batch " << s.batch() << " iteration " << s.iteration() << " records " << s.records()
+    << " queries " << s.queries() << " last " << (s.lastQuery() ? *s.lastQuery() : 0) << "/"
+    << s.lastQuery().has_value() << " wall " << s.wallTime() << " alive " << s.aliveCount()
+    << " tree " << s.treeSize() << " solutions " << s.solutions().size() << " best "
+    << (s.best() ? s.best()->cost : -1) << " end " << s.end().has_value() << "\n";
+  for (const SampleState& x : s.samples()) {
+    o << x.id << " " << x.valid << x.alive << x.in_tree << " " << x.batch_added << " "
+      << x.batch_pruned << " " << x.parent << " " << x.edge_cost << " " << x.cost_to_come;
+    for (double v : x.x) o << " " << v;
+    o << "\n";
+  }
+  for (const auto& [a, b] : s.invalidEdges()) o << "invalid " << a << " " << b << "\n";
+  return o.str();
+}
+
+// The state before record `seq`, replayed from the start of the trace as readers always did.
+std::string sequentialState(const std::string& path, std::uint64_t seq) {
+  TraceReader reader(path);
+  ReplayState state;
+  replayUntil(reader, state, [seq](const RecordKey& k) { return k.seq >= seq; });
+  return stateText(state);
+}
+
+// Every query and the end state, through the index: what an open must answer the same.
+std::string answers(IndexedTrace& t) {
+  std::ostringstream o;
+  const TraceIndex& ix = t.index();
+  o << ix.records() << " " << ix.queries() << " " << ix.batches() << " " << ix.truncated() << " "
+    << ix.truncatedAt() << "\n";
+  for (std::uint64_t q : ix.queryNumbers()) {
+    Record r{ix.query(q)->seq, t.readQuery(q)};
+    o << canonical(r);
+  }
+  ReplayCheckpoints checkpoints(ix, t.reader().path());
+  o << stateText(checkpoints.before(ix.records()));
+  return o.str();
+}
+
+class IndexFile : public TraceTest, public ::testing::WithParamInterface<std::string> {
+ protected:
+  std::string writeAged(const SyntheticRunSpec& spec) {
+    TraceWriterOptions options;
+    options.flush_bytes = 2048;  // compressed: many frames
+    writeSynthetic("t" + GetParam(), spec, options);
+    const std::string path = file("t" + GetParam());
+    age(path);
+    return path;
+  }
+  static SyntheticRunSpec spec(std::uint64_t seed = 1) {
+    SyntheticRunSpec s = smallSpec();
+    s.batches = 6;
+    s.queries_per_batch = 12;
+    s.seed = seed;
+    return s;
+  }
+};
+
+TEST_P(IndexFile, IsWrittenOnceAndReadBackWithTheSameAnswers) {
+  const std::string path = writeAged(spec());
+  std::string built;
+  {
+    IndexedTrace t(path);
+    EXPECT_FALSE(t.indexFromFile());
+    built = answers(t);
+  }
+  ASSERT_TRUE(fs::exists(indexPathFor(path)));
+  IndexedTrace again(path);
+  EXPECT_TRUE(again.indexFromFile());
+  EXPECT_EQ(answers(again), built);
+  // The file holds every field: written from what it read, it is the same bytes.
+  const auto fp = fingerprintOf(path);
+  ASSERT_TRUE(fp);
+  const std::string bytes = slurp(indexPathFor(path));
+  const auto decoded = decodeIndex(bytes, *fp);
+  ASSERT_TRUE(decoded);
+  EXPECT_EQ(encodeIndex(*decoded, *fp), bytes);
+}
+
+TEST_P(IndexFile, AYoungTraceIsIndexedInMemoryOnly) {
+  writeSynthetic("t" + GetParam(), spec());
+  const std::string path = file("t" + GetParam());
+  IndexedTrace t(path);
+  EXPECT_FALSE(t.indexFromFile());
+  EXPECT_FALSE(fs::exists(indexPathFor(path)));
+  IndexedTrace memory(path, IndexCache::kMemory);
+  age(path);
+  IndexedTrace still(path, IndexCache::kMemory);
+  EXPECT_FALSE(fs::exists(indexPathFor(path)));
+}
+
+TEST_P(IndexFile, ATraceRewrittenUnderItsNameIsIndexedAgain) {
+  const std::string path = writeAged(spec(1));
+  const auto when = fs::last_write_time(path);
+  { IndexedTrace t(path); }
+  ASSERT_TRUE(fs::exists(indexPathFor(path)));
+  // Other content, the same name and the same modification time: the size or the bytes at
+  // either end tell it apart.
+  auto other = spec(2);
+  other.queries_per_batch = 13;
+  writeAged(other);
+  fs::last_write_time(path, when);
+  IndexedTrace fresh(path, IndexCache::kMemory);
+  IndexedTrace t(path);
+  EXPECT_FALSE(t.indexFromFile());
+  EXPECT_EQ(answers(t), answers(fresh));
+  EXPECT_EQ(t.index().queries(), 6u * 13u);
+  // It replaced the stale index.
+  IndexedTrace again(path);
+  EXPECT_TRUE(again.indexFromFile());
+}
+
+TEST_P(IndexFile, ADamagedIndexIsRebuiltWithTheSameAnswers) {
+  const std::string path = writeAged(spec());
+  std::string expected;
+  {
+    IndexedTrace t(path);
+    expected = answers(t);
+  }
+  const std::string good = slurp(indexPathFor(path));
+  std::vector<std::string> damaged = {"", "x", good.substr(0, 7), good.substr(0, good.size() / 2),
+                                      good + "tail", std::string(good.size(), '\0')};
+  fdit::StableRng rng(5);
+  for (int i = 0; i < 40; ++i) {  // one flipped byte anywhere: magic, format, fingerprint, body
+    std::string b = good;
+    b[rng.next() % b.size()] ^= static_cast<char>(1 + rng.next() % 255);
+    damaged.push_back(b);
+  }
+  for (std::size_t i = 0; i < damaged.size(); ++i) {
+    spit(indexPathFor(path), damaged[i]);
+    IndexedTrace t(path);
+    EXPECT_FALSE(t.indexFromFile()) << "damage " << i;
+    EXPECT_EQ(answers(t), expected) << "damage " << i;
+    EXPECT_EQ(slurp(indexPathFor(path)), good) << "damage " << i << ": rewritten";
+  }
+}
+
+TEST_P(IndexFile, ACutTraceOpensUpToItsLastWholeRecord) {
+  const std::string path = writeAged(spec());
+  const auto all = readAll(path);
+  { IndexedTrace t(path); }
+  const std::string bytes = slurp(path);
+  spit(path, bytes.substr(0, bytes.size() * 3 / 5));  // a killed run
+  bool truncated = false;
+  const auto part = readAll(path, &truncated);
+  ASSERT_TRUE(truncated);
+  IndexedTrace t(path);  // the old index is stale now
+  EXPECT_FALSE(t.indexFromFile());
+  EXPECT_TRUE(t.index().truncated());
+  EXPECT_EQ(t.index().records(), part.size());
+  age(path);
+  { IndexedTrace kept(path); }
+  IndexedTrace again(path);
+  ASSERT_TRUE(again.indexFromFile());
+  EXPECT_TRUE(again.index().truncated());
+  EXPECT_EQ(again.index().records(), part.size());
+  for (std::size_t s = 0; s < part.size(); ++s) {
+    EXPECT_EQ(canonical(again.readSeq(s)), canonical(all[s]));
+  }
+  ReplayCheckpoints checkpoints(again.index(), path);
+  EXPECT_EQ(stateText(checkpoints.before(part.size())), sequentialState(path, part.size()));
+}
+
+TEST_P(IndexFile, AnIndexThatCannotBeWrittenStaysInMemory) {
+  const std::string path = writeAged(spec());
+  fs::create_directory(indexPathFor(path));  // in the way of the file
+  IndexedTrace t(path);
+  EXPECT_FALSE(t.indexFromFile());
+  EXPECT_EQ(t.index().queries(), 72u);
+  EXPECT_TRUE(fs::is_directory(indexPathFor(path)));
+  EXPECT_EQ(entries(), 2u);  // no temporary file left behind
+}
+
+TEST_P(IndexFile, AReadOnlyFolderIsReadWithoutAnIndexFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into a read-only folder";
+  const std::string path = writeAged(spec());
+  fs::permissions(dir_, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                  fs::perm_options::remove);
+  IndexedTrace t(path);
+  EXPECT_FALSE(t.indexFromFile());
+  EXPECT_EQ(t.index().queries(), 72u);
+  EXPECT_FALSE(fs::exists(indexPathFor(path)));
+  fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
+}
+
+TEST_P(IndexFile, TheStateBeforeAnyRecordIsTheSequentialReplays) {
+  auto s = spec(3);
+  s.batches = 8;
+  const std::string path = writeAged(s);
+  { IndexedTrace t(path); }
+  IndexedTrace t(path);
+  ASSERT_TRUE(t.indexFromFile());
+  const std::uint64_t n = t.index().records();
+  ReplayCheckpoints checkpoints(t.index(), path);
+  // Random records in a random order, so that replays start from checkpoints behind and
+  // ahead of them; and both ends.
+  fdit::StableRng rng(11);
+  std::vector<std::uint64_t> seqs = {n, 0, n - 1, 1};
+  for (int i = 0; i < 60; ++i) seqs.push_back(rng.next() % (n + 1));
+  for (std::uint64_t seq : seqs) {
+    EXPECT_EQ(stateText(checkpoints.before(seq)), sequentialState(path, seq)) << "seq " << seq;
+  }
+  EXPECT_EQ(checkpoints.checkpoints(), t.index().batches());  // every batch start was passed
+  EXPECT_THROW(checkpoints.before(n + 1), std::out_of_range);
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, IndexFile, ::testing::ValuesIn(allExtensions()),
+                         extensionName);
+
+}  // namespace
+}  // namespace fdit::trace
