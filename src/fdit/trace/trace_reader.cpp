@@ -1,5 +1,6 @@
 #include "fdit/trace/trace_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -43,7 +44,7 @@ TraceReader::TraceReader(const std::string& path)
   while (buf_.size() < kBinaryMagic.size() && fill()) {
   }
   if (buf_.empty()) throw InputError({path}, "the file is empty; it is not a fdit trace");
-  const std::string_view start(buf_);
+  const std::string_view start(buf_.data(), buf_.size());
   if (start[0] == '{') {
     encoding_ = Encoding::kJsonLines;
   } else if (kBinaryMagic.substr(0, start.size()) == start.substr(0, kBinaryMagic.size())) {
@@ -122,16 +123,32 @@ RestartPoint TraceReader::restartPointFor(std::uint64_t offset) const {
   return source_->restartPointFor(offset);
 }
 
+void TraceReader::Buffer::dropFront(std::size_t n) {
+  std::memmove(bytes_.get(), bytes_.get() + n, size_ - n);
+  size_ -= n;
+}
+
+char* TraceReader::Buffer::reserveBack(std::size_t n) {
+  if (room() < n) {
+    const std::size_t capacity = std::max({2 * capacity_, size_ + n, std::size_t(1) << 18});
+    std::unique_ptr<char[]> grown(new char[capacity]);  // not zero-filled
+    if (size_ > 0) std::memcpy(grown.get(), bytes_.get(), size_);
+    bytes_ = std::move(grown);
+    capacity_ = capacity;
+  }
+  return bytes_.get() + size_;
+}
+
 bool TraceReader::fill() {
-  if (pos_ > 0) {
-    buf_.erase(0, pos_);
+  // The bytes already framed leave only when a chunk would not fit behind the rest.
+  if (pos_ > 0 && buf_.room() < kChunk) {
+    buf_.dropFront(pos_);
     buf_offset_ += pos_;
     pos_ = 0;
   }
-  const std::size_t old = buf_.size();
-  buf_.resize(old + kChunk);
-  const std::size_t n = source_->read(&buf_[old], kChunk);
-  buf_.resize(old + n);
+  char* at = buf_.reserveBack(kChunk);
+  const std::size_t n = source_->read(at, kChunk);
+  buf_.grew(n);
   return n > 0;
 }
 
@@ -216,7 +233,7 @@ void TraceReader::checkCutFrame() {
       buf_.size() - pos_ <= kFrameHeaderSize) {
     return;
   }
-  const std::string_view rest = std::string_view(buf_).substr(pos_);
+  const std::string_view rest = std::string_view(buf_.data(), buf_.size()).substr(pos_);
   if (const auto next = wholeFrameWithin(rest, next_seq_ + 1)) {
     ++record_number_;
     fail(buf_offset_ + pos_,

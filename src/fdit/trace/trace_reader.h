@@ -75,7 +75,24 @@ class TraceReader {
   RunFrame frame_;  // what the records must agree with: the header's bounds, start and goal
   Encoding encoding_ = Encoding::kJsonLines;
 
-  std::string buf_;  // decoded bytes [buf_offset_, buf_offset_ + size)
+  // Decoded bytes, grown without zero-filling and moved to the front only when the space
+  // behind them runs out (a reader pushes every decoded byte of a trace through it).
+  class Buffer {
+   public:
+    const char* data() const { return bytes_.get(); }
+    std::size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    void clear() { size_ = 0; }
+    std::size_t room() const { return capacity_ - size_; }
+    void dropFront(std::size_t n);
+    char* reserveBack(std::size_t n);  // room for n more bytes; returns where they go
+    void grew(std::size_t n) { size_ += n; }
+
+   private:
+    std::unique_ptr<char[]> bytes_;
+    std::size_t size_ = 0, capacity_ = 0;
+  };
+  Buffer buf_;  // decoded bytes [buf_offset_, buf_offset_ + size)
   std::uint64_t buf_offset_ = 0;
   std::size_t pos_ = 0;   // first byte not yet framed
   std::size_t scan_ = 0;  // JSON: bytes from pos_ already searched for '\n'
