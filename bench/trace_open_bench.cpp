@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -38,17 +39,19 @@ using Clock = std::chrono::steady_clock;
 
 struct Run {
   double wall = 0, cpu = 0;
+  double first_frame_ms = -1;  // inspect: what it reports for its first frame (the jump)
 };
 
-// Runs argv to completion with stdout and stderr to /dev/null; exits the bench if it fails
-// (except for validate's exit 1, a truncated trace).
-Run spawn(const std::vector<std::string>& argv, bool allow_exit1) {
+// Runs argv to completion with stdout to `out` and stderr to /dev/null; exits the bench if it
+// fails (except for validate's exit 1, a truncated trace).
+Run spawn(const std::vector<std::string>& argv, bool allow_exit1,
+          const std::string& out = "/dev/null") {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   const auto t0 = Clock::now();
   pid_t pid = 0;
@@ -72,6 +75,19 @@ Run spawn(const std::vector<std::string>& argv, bool allow_exit1) {
     std::exit(2);
   }
   return r;
+}
+
+// "wrote X.png (WxH): set-up N ms, first frame N ms, then X ms a frame" (fdit inspect).
+double firstFrameMs(const std::string& stdout_file) {
+  std::FILE* f = std::fopen(stdout_file.c_str(), "r");
+  if (!f) return -1;
+  char line[4096];
+  double ms = -1;
+  while (std::fgets(line, sizeof line, f)) {
+    if (const char* at = std::strstr(line, "first frame ")) ms = std::atof(at + 12);
+  }
+  std::fclose(f);
+  return ms;
 }
 
 struct Cell {
@@ -148,6 +164,7 @@ int main(int argc, char** argv) {
   }
 
   const std::string png = (fs::path(out) / "fdit-bench-open.png").string();
+  const std::string said = (fs::path(out) / "fdit-bench-open.txt").string();
   std::vector<Cell> cells;
   for (const std::uint64_t q : {early, last}) {
     for (const bool cold : {true, false}) {
@@ -168,7 +185,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!before.empty()) {
-    cells.push_back({"trace validate (before)", {before, "trace", "validate", trace}, false, true, {}});
+    cells.push_back(
+        {"trace validate (before)", {before, "trace", "validate", trace}, false, true, {}});
   }
   cells.push_back({"trace validate", {fdit, "trace", "validate", trace}, false, true, {}});
 
@@ -180,20 +198,31 @@ int main(int argc, char** argv) {
       } else if (!c.validate && !fs::exists(index_file)) {
         spawn(c.argv, false);  // writes the index: the warm run finds it
       }
-      c.runs.push_back(spawn(c.argv, c.validate));
+      c.runs.push_back(spawn(c.argv, c.validate, said));
+      c.runs.back().first_frame_ms = firstFrameMs(said);
     }
   }
   fs::remove(png);
+  fs::remove(said);
 
   std::printf("%s: %zu queries (last %llu); %d rounds, cells in rotating order\n", trace.c_str(),
               numbers.size(), static_cast<unsigned long long>(last), rounds);
-  std::printf("%-44s %9s %19s %19s %8s\n", "cell", "wall s", "[q1-q3]", "(min-max)", "CPU s");
+  std::printf("%-44s %9s %19s %19s %8s %s\n", "cell", "wall s", "[q1-q3]", "(min-max)", "CPU s",
+              "first frame ms [q1-q3]");
   for (const Cell& c : cells) {
-    std::vector<double> wall, cpu;
-    for (const Run& r : c.runs) wall.push_back(r.wall), cpu.push_back(r.cpu);
-    std::printf("%-44s %9.3f     [%.3f-%.3f]     (%.3f-%.3f) %8.3f\n", c.name.c_str(),
+    std::vector<double> wall, cpu, first;
+    for (const Run& r : c.runs) {
+      wall.push_back(r.wall), cpu.push_back(r.cpu);
+      if (r.first_frame_ms >= 0) first.push_back(r.first_frame_ms);
+    }
+    std::printf("%-44s %9.3f     [%.3f-%.3f]     (%.3f-%.3f) %8.3f", c.name.c_str(),
                 quantile(wall, 0.5), quantile(wall, 0.25), quantile(wall, 0.75), quantile(wall, 0),
                 quantile(wall, 1), quantile(cpu, 0.5));
+    if (!first.empty()) {
+      std::printf(" %.0f [%.0f-%.0f]", quantile(first, 0.5), quantile(first, 0.25),
+                  quantile(first, 0.75));
+    }
+    std::printf("\n");
   }
   return 0;
 }

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "fdit/common/input_error.h"
 #include "fdit/common/rng.h"
+#include "fdit/trace/binary_codec.h"
 #include "fdit/trace/index_file.h"
 #include "fdit/trace/replay.h"
 #include "fdit/trace/replay_checkpoints.h"
@@ -148,8 +150,12 @@ TEST_P(IndexFile, ADamagedIndexIsRebuiltWithTheSameAnswers) {
     expected = answers(t);
   }
   const std::string good = slurp(indexPathFor(path));
-  std::vector<std::string> damaged = {"", "x", good.substr(0, 7), good.substr(0, good.size() / 2),
-                                      good + "tail", std::string(good.size(), '\0')};
+  std::vector<std::string> damaged = {"",
+                                      "x",
+                                      good.substr(0, 7),
+                                      good.substr(0, good.size() / 2),
+                                      good + "tail",
+                                      std::string(good.size(), '\0')};
   fdit::StableRng rng(5);
   for (int i = 0; i < 40; ++i) {  // one flipped byte anywhere: magic, format, fingerprint, body
     std::string b = good;
@@ -213,6 +219,40 @@ TEST_P(IndexFile, AReadOnlyFolderIsReadWithoutAnIndexFile) {
   fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
 }
 
+TEST_P(IndexFile, AWrongIndexWithARightChecksumIsRefusedOrReadCleanly) {
+  // What a forged (or miscomputed) index file can do: every table entry is checked before use
+  // and every record read through it is checked as read, so the worst is a clean refusal.
+  const std::string path = writeAged(spec());
+  { IndexedTrace t(path); }
+  const std::string good = slurp(indexPathFor(path));
+  constexpr std::size_t kPreamble = 48;  // magic, format, fingerprint, body length and CRC
+  ASSERT_GT(good.size(), kPreamble);
+  fdit::StableRng rng(17);
+  int used = 0;
+  for (int i = 0; i < 150; ++i) {
+    std::string body = good.substr(kPreamble);
+    for (int flips = 1 + static_cast<int>(rng.next() % 4); flips > 0; --flips) {
+      body[rng.next() % body.size()] ^= static_cast<char>(1 + rng.next() % 255);
+    }
+    std::string file = good.substr(0, kPreamble - 4);
+    const std::uint32_t crc = frameChecksum(body);
+    for (int b = 0; b < 4; ++b) file.push_back(static_cast<char>(crc >> (8 * b)));
+    spit(indexPathFor(path), file + body);
+    try {
+      IndexedTrace t(path);
+      used += t.indexFromFile();
+      ReplayCheckpoints checkpoints(t.index(), path);
+      checkpoints.before(t.index().records());
+      for (std::uint64_t q : t.index().queryNumbers()) t.readQuery(q);
+      for (std::uint32_t b : t.index().batchNumbers()) t.seekBatch(b);
+      if (t.index().records() > 0) t.readSeq(t.index().records() - 1);
+    } catch (const InputError&) {
+    } catch (const std::out_of_range&) {
+    }
+  }
+  EXPECT_GT(used, 0);  // some changes leave a table that passes its checks
+}
+
 TEST_P(IndexFile, TheStateBeforeAnyRecordIsTheSequentialReplays) {
   auto s = spec(3);
   s.batches = 8;
@@ -230,12 +270,12 @@ TEST_P(IndexFile, TheStateBeforeAnyRecordIsTheSequentialReplays) {
   for (std::uint64_t seq : seqs) {
     EXPECT_EQ(stateText(checkpoints.before(seq)), sequentialState(path, seq)) << "seq " << seq;
   }
-  EXPECT_EQ(checkpoints.checkpoints(), t.index().batches());  // every batch start was passed
+  EXPECT_GT(checkpoints.checkpoints(), 1u);
+  EXPECT_LE(checkpoints.checkpoints(), t.index().batches());  // at batch starts only
   EXPECT_THROW(checkpoints.before(n + 1), std::out_of_range);
 }
 
-INSTANTIATE_TEST_SUITE_P(Encodings, IndexFile, ::testing::ValuesIn(allExtensions()),
-                         extensionName);
+INSTANTIATE_TEST_SUITE_P(Encodings, IndexFile, ::testing::ValuesIn(allExtensions()), extensionName);
 
 }  // namespace
 }  // namespace fdit::trace

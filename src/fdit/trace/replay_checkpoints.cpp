@@ -59,15 +59,23 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
   auto from = std::prev(kept_.upper_bound(seq));
   Cursor at = from->second.at;
   ReplayState state = from->second.state;
-  // Batch starts this replay passes become checkpoints.
+  // Batch starts this replay passes become checkpoints: the last one before `seq` (where the
+  // next moment near this one starts), and others spaced a kSpread-th of the log apart, so one
+  // replay of the whole run copies the state some kSpread times, not once a batch.
   const auto& batches = index_.batchEntries();
-  auto next = std::upper_bound(
-      batches.begin(), batches.end(), at.seq,
-      [](std::uint64_t s, const TraceIndex::BatchEntry& b) { return s < b.seq; });
+  auto next =
+      std::upper_bound(batches.begin(), batches.end(), at.seq,
+                       [](std::uint64_t s, const TraceIndex::BatchEntry& b) { return s < b.seq; });
+  const std::size_t spacing = index_.replayLog().size() / kSpread + 1;
+  std::size_t last_kept = at.log_offset;
   Record scratch;
   for (;;) {
     if (next != batches.end() && next->seq == at.seq) {
-      kept_.try_emplace(at.seq, Kept{at, state});
+      const bool last = std::next(next) == batches.end() || std::next(next)->seq > seq;
+      if (last || at.log_offset - last_kept >= spacing) {
+        kept_.try_emplace(at.seq, Kept{at, state});
+        last_kept = at.log_offset;
+      }
       ++next;
     }
     if (at.seq == seq) break;

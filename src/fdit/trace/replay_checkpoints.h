@@ -6,10 +6,11 @@
 // trace's queries are never decompressed, so reaching record 60,000 costs the log's records
 // before it, not the 400 MB of queries.
 //
-// Checkpoints: the state at the start of every batch a replay has passed is kept (in memory),
-// so the next moment asked for replays from the nearest batch start before it: at most one
-// batch of log records, whatever the moment's place in the run. Each costs a copy of the
-// state (its samples and tree).
+// Checkpoints: a replay keeps (in memory) the state at the last batch start before the record
+// asked for and at batch starts a sixteenth of the log apart, so a later moment replays from
+// the nearest checkpoint before it: one batch of the log for a moment near one asked for
+// before, at most a sixteenth of the log (plus a batch) for any other. Each checkpoint costs a
+// copy of the state (its samples and tree).
 
 #include <cstdint>
 #include <map>
@@ -22,6 +23,8 @@ namespace fdit::trace {
 
 class ReplayCheckpoints {
  public:
+  static constexpr std::size_t kSpread = 16;
+
   // `index` (with its replay log) must outlive this; `path` names the trace in messages.
   ReplayCheckpoints(const TraceIndex& index, std::string path);
 

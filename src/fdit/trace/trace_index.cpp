@@ -157,7 +157,10 @@ QueryEvent IndexedTrace::readQuery(std::uint64_t query) {
   }
   reader_.seek(*at);
   Record r;
-  if (!reader_.next(r) || !std::holds_alternative<QueryEvent>(r.event)) changed();
+  if (!reader_.next(r) || !std::holds_alternative<QueryEvent>(r.event) ||
+      std::get<QueryEvent>(r.event).query != query) {
+    changed();
+  }
   return std::get<QueryEvent>(std::move(r.event));
 }
 

@@ -17,7 +17,8 @@ std::string describeBoxWorld(const scene::Scene& scene) {
 
 TraceConfigurations::TraceConfigurations(const std::string& path) : path_(path) {
   // TraceFrames opens and indexes the trace and rebuilds its scene, with the messages every
-  // renderer gives; the replay below then runs over the whole file once.
+  // renderer gives; the run's final state then comes from the index's replay log, without
+  // reading the trace's queries.
   TraceFrames frames(path);
   header_ = frames.header();
   scene_ = frames.scene();
@@ -28,15 +29,8 @@ TraceConfigurations::TraceConfigurations(const std::string& path) : path_(path) 
                                  ", not a robot scene; render3d draws robot scenes (fdit render "
                                  "draws box worlds)");
   }
-  if (frames.index().records() == 0) return;
-  frames.trace().seekSeq(0);
-  try {
-    trace::replayUntil(frames.trace().reader(), state_,
-                       [](const trace::RecordKey&) { return false; });
-  } catch (const trace::ReplayError& e) {
-    throw InputError({path}, "record " + std::to_string(state_.records()) +
-                                 " contradicts the records before it: " + e.what());
-  }
+  trace::ReplayCheckpoints checkpoints(frames.index(), path);
+  state_ = checkpoints.before(frames.index().records());
 }
 
 std::string TraceConfigurations::cutNote() const {
