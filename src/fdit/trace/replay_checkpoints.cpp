@@ -60,19 +60,21 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
   Cursor at = from->second.at;
   ReplayState state = from->second.state;
   // Batch starts this replay passes become checkpoints: the last one before `seq` (where the
-  // next moment near this one starts), and others spaced a kSpread-th of the log apart, so one
-  // replay of the whole run copies the state some kSpread times, not once a batch.
+  // next moment near this one starts) and, from the second call on, others spaced a kSpread-th
+  // of the log apart, so one replay of the whole run copies the state some kSpread times, not
+  // once a batch, and a one-shot render (one call) copies it once.
   const auto& batches = index_.batchEntries();
   auto next =
       std::upper_bound(batches.begin(), batches.end(), at.seq,
                        [](std::uint64_t s, const TraceIndex::BatchEntry& b) { return s < b.seq; });
   const std::size_t spacing = index_.replayLog().size() / kSpread + 1;
   std::size_t last_kept = at.log_offset;
+  const bool spaced = calls_++ > 0;
   Record scratch;
   for (;;) {
     if (next != batches.end() && next->seq == at.seq) {
       const bool last = std::next(next) == batches.end() || std::next(next)->seq > seq;
-      if (last || at.log_offset - last_kept >= spacing) {
+      if (last || (spaced && at.log_offset - last_kept >= spacing)) {
         kept_.try_emplace(at.seq, Kept{at, state});
         last_kept = at.log_offset;
       }

@@ -7,10 +7,11 @@
 // before it, not the 400 MB of queries.
 //
 // Checkpoints: a replay keeps (in memory) the state at the last batch start before the record
-// asked for and at batch starts a sixteenth of the log apart, so a later moment replays from
-// the nearest checkpoint before it: one batch of the log for a moment near one asked for
-// before, at most a sixteenth of the log (plus a batch) for any other. Each checkpoint costs a
-// copy of the state (its samples and tree).
+// asked for and, from the second replay on (a viewer that jumps), at batch starts a sixteenth
+// of the log apart, so a later moment replays from the nearest checkpoint before it: one
+// batch of the log for a moment near one asked for before, at most a sixteenth of the log
+// (plus a batch) for any other. Each checkpoint costs a copy of the state (its samples and
+// tree), which a one-shot render does not pay for: it asks once.
 
 #include <cstdint>
 #include <map>
@@ -52,6 +53,7 @@ class ReplayCheckpoints {
   const TraceIndex& index_;
   std::string path_;
   std::map<std::uint64_t, Kept> kept_;  // by seq: the state before that record
+  std::uint64_t calls_ = 0;             // before() calls so far
 };
 
 }  // namespace fdit::trace
