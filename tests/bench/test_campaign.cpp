@@ -361,6 +361,35 @@ TEST_F(CampaignTest, PlainProgressLinesComeEveryPeriodWhileLongRunsGo) {
   EXPECT_EQ(done, 1) << log.str();
 }
 
+// Finding 6 end to end, with stand-ins for `fdit plan`: one that prints its result line and
+// then exits 2 (fdit's refusal of its input), and one that outlives its deadline and exits 2
+// when the runner's SIGTERM comes (what the overflowing margin made "timeout"). Both are
+// "failed", and counted.
+TEST_F(CampaignTest, ARunWhoseProgramExitsTwoIsRecordedFailed) {
+  const std::string result = plan_protocol::encodeResultLine(test::unsolvedResult());
+  const std::string refusing = write(
+      "refusing-plan.sh", "#!/bin/sh\necho '" + result + "'\necho 'fdit: refused' >&2\nexit 2\n");
+  const std::string late = write(
+      "late-plan.sh", "#!/bin/sh\ntrap 'echo \"" + result + "\"; exit 2' TERM\nsleep 20 &\nwait\n");
+  for (const std::string& fake : {refusing, late}) {
+    fs::permissions(fake, fs::perms::owner_all);
+    const auto c = bench::loadCampaignFile(
+        campaign("runs: 2\ntimeout_margin: 0.2\nproblems:\n  - {scene: " + scene("dw-r4") +
+                 ", time_limit: 0.1}\nplanners: [eit]\n"));
+    std::ostringstream log;
+    bench::RunnerOptions o;
+    o.fdit = fake;
+    o.jobs = 2;
+    o.log = &log;
+    o.progress = bench::ProgressStyle::kLines;
+    const bench::CampaignOutcome outcome = bench::runCampaign(c, o);
+    EXPECT_EQ(outcome.ran, 2u) << fake;
+    EXPECT_EQ(outcome.failed, 2u) << fake << "\n" << log.str();
+    ASSERT_EQ(outcome.runs.size(), 2u) << fake;
+    for (const bench::BenchRun& run : outcome.runs) EXPECT_EQ(run.status, "failed") << fake;
+  }
+}
+
 TEST(CampaignProgress, TheLineSaysHowFarAndHowLong) {
   EXPECT_EQ(bench::progressText(5, 20, 1, 75, 225, 10),
             "[##--------]  25 %  5/20 runs  1 failed  1:15 gone  ETA 3:45");
