@@ -10,6 +10,9 @@ find_package(CLI11 REQUIRED)
 find_package(zstd REQUIRED)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
+# urdfdom's XML reader (libtinyxml-dev, which liburdfdom-dev depends on): the robot stage reads
+# a URDF's joints with it before urdfdom does (src/fdit/robot/urdf_joint_tree.h).
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 # PNG compression (viz) and the CRC-32 of binary trace frames (src/fdit/trace).
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 if(FDIT_BUILD_TESTS)

@@ -34,6 +34,7 @@ fdit_web_library(PkgConfig::DEFLATE LIBS deflate INCLUDES ${inc})
 fdit_web_library(PkgConfig::IMGUI LIBS imgui stb INCLUDES ${inc}/imgui ${inc}/stb)
 fdit_web_library(urdfdom::urdfdom_model LIBS urdfdom_model tinyxml console_bridge
                  INCLUDES ${inc} DEFINES TIXML_USE_STL)
+fdit_web_library(PkgConfig::TINYXML LIBS tinyxml INCLUDES ${inc} DEFINES TIXML_USE_STL)
 fdit_web_library(fcl LIBS fcl ccd INCLUDES ${inc} /usr/include/eigen3)
 
 find_path(FDIT_EIGEN_INCLUDE signature_of_eigen3_matrix_library PATHS /usr/include/eigen3

@@ -14,7 +14,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libompl-dev libeigen3-dev libcairo2-dev libosmesa6-dev libimgui-dev libgtest-dev
-  libfcl-dev liburdfdom-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libzstd-dev
+  libfcl-dev liburdfdom-dev libtinyxml-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libzstd-dev
   libnanoflann-dev libdeflate-dev
   libfontconfig-dev fonts-dejavu-core libglfw3-dev libgl-dev xvfb xauth
 )

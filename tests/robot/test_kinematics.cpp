@@ -222,6 +222,38 @@ TEST(Kinematics, GeometryAndLimitsMustBeFiniteAndOfARobotsSize) {
             "joint 'j' has an origin that is not finite numbers within 10000 m");
 }
 
+// A fuzzer's find (fuzz/regressions/robot/): joints that make a loop became a cycle of
+// urdfdom's shared pointers, which leaked when urdfdom then refused the file for another
+// reason (a joint without its parent), and the links on the loop, not reached from the root,
+// were silently no body. The joints are read before urdfdom sees the file.
+TEST(Kinematics, JointsMakeATreeFromTheRoot) {
+  const std::string limit =
+      "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/>";
+  const auto joint = [&](const std::string& name, const std::string& parent,
+                         const std::string& child) {
+    return "<joint name='" + name + "' type='revolute'><parent link='" + parent +
+           "'/><child link='" + child + "'/>" + limit + "</joint>";
+  };
+  const auto robot = [](const std::string& body) {
+    return "<robot name='r'><link name='a'/><link name='b'/><link name='c'/><link name='d'/>" +
+           body + "</robot>";
+  };
+  EXPECT_EQ(urdfError(robot(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "b", "d"))),
+            "");
+  EXPECT_EQ(urdfError(robot(joint("j1", "a", "b") + joint("j2", "c", "c") + joint("j3", "b", "d"))),
+            "joint 'j2' has link 'c' as both its parent and its child");
+  EXPECT_EQ(urdfError(robot(joint("j1", "a", "b") + joint("j2", "c", "d") + joint("j3", "d", "c"))),
+            "link 'c' is on a loop of joints (through joint 'j3'); the joints of a robot make a "
+            "tree");
+  EXPECT_EQ(urdfError(robot(joint("j1", "a", "b") + joint("j2", "a", "c") + joint("j3", "b", "c") +
+                            joint("j4", "c", "d"))),
+            "link 'c' is the child of more than one joint ('j2' and 'j3')");
+  // The find itself: a loop, then a joint urdfdom refuses. The loop is the message now.
+  EXPECT_EQ(urdfError(robot(joint("j1", "b", "b") + "<joint name='j2' type='fixed'><child "
+                                                    "link='c'/></joint>")),
+            "joint 'j1' has link 'b' as both its parent and its child");
+}
+
 TEST(Kinematics, ARobotOfMoreThanAThousandShapesIsRefused) {
   std::string urdf = "<robot name='r'><link name='a'>";
   for (int i = 0; i < 1001; ++i) {

@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "fdit/common/input_error.h"
+#include "fdit/robot/urdf_joint_tree.h"
 
 namespace fdit::robot {
 namespace {
@@ -189,6 +192,11 @@ class ModelBuilder {
 
   // Depth first from the root; siblings in joint-name order so the numbering is stable.
   void walk(const urdf::Link& l, int parent_joint) {
+    // jointTreeProblem refused loops and links with two parents; this keeps the walk finite
+    // whatever urdfdom made of a file.
+    if (!walked_.insert(l.name).second) {
+      fail("link '" + l.name + "' is the child of more than one joint");
+    }
     const int index = static_cast<int>(model_links_.size());
     addLink(l, parent_joint);
     std::vector<urdf::JointSharedPtr> children = l.child_joints;
@@ -208,6 +216,7 @@ class ModelBuilder {
   }
 
   void build(const std::string& text) {
+    if (const auto problem = jointTreeProblem(text)) fail(*problem);
     ErrorCollector errors;
     try {
       model_ = urdf::parseURDF(text);
@@ -228,6 +237,7 @@ class ModelBuilder {
   std::string label_;
   urdf::ModelInterfaceSharedPtr model_;
   std::vector<Link> model_links_;
+  std::set<std::string> walked_;  // links walk() has added
   std::vector<Joint> joints_;
   std::vector<int> variables_;
   std::size_t shapes_ = 0;  // primitives so far, against kMaxShapes
