@@ -364,18 +364,19 @@ TEST_F(CampaignTest, PlainProgressLinesComeEveryPeriodWhileLongRunsGo) {
 // Finding 6 end to end, with stand-ins for `fdit plan`: one that prints its result line and
 // then exits 2 (fdit's refusal of its input), and one that outlives its deadline and exits 2
 // when the runner's SIGTERM comes (what the overflowing margin made "timeout"). Both are
-// "failed", and counted.
+// "failed", and counted. The deadline (2 s) leaves the shell time to set its trap first on a
+// loaded machine or under the sanitizers; a signal before the trap would read "timeout".
 TEST_F(CampaignTest, ARunWhoseProgramExitsTwoIsRecordedFailed) {
   const std::string result = plan_protocol::encodeResultLine(test::unsolvedResult());
   const std::string refusing = write(
       "refusing-plan.sh", "#!/bin/sh\necho '" + result + "'\necho 'fdit: refused' >&2\nexit 2\n");
-  const std::string late = write(
-      "late-plan.sh", "#!/bin/sh\ntrap 'echo \"" + result + "\"; exit 2' TERM\nsleep 20 &\nwait\n");
+  const std::string late = write("late-plan.sh", "#!/bin/sh\ntrap 'kill $!; echo \"" + result +
+                                                     "\"; exit 2' TERM\nsleep 20 &\nwait\n");
   for (const std::string& fake : {refusing, late}) {
     fs::permissions(fake, fs::perms::owner_all);
     const auto c = bench::loadCampaignFile(
-        campaign("runs: 2\ntimeout_margin: 0.2\nproblems:\n  - {scene: " + scene("dw-r4") +
-                 ", time_limit: 0.1}\nplanners: [eit]\n"));
+        campaign("runs: 2\ntimeout_margin: 1\nproblems:\n  - {scene: " + scene("dw-r4") +
+                 ", time_limit: 1}\nplanners: [eit]\n"));
     std::ostringstream log;
     bench::RunnerOptions o;
     o.fdit = fake;
