@@ -154,17 +154,19 @@ TEST(WebInspector, OpensItsTraceMovesLinksMatchesTheScreenshotAndShowsValidateLi
   EXPECT_NE(r.output.find(" 0 failed"), std::string::npos) << r.output;
   fs::remove(dir + "/big.fdtrace");
 
-  // The checker can fail: the picture of another step is not the moment's, a line that is not
-  // validate's is not taken for it.
+  // The checker can fail: the picture of another moment is not the moment's, a line that is
+  // not validate's is not taken for it. Another query, not another step: a step apart at this
+  // query changes about 1 % of the pixels, the threshold itself, so that negative passed or
+  // failed from run to run (the state check above tells the steps apart).
+  const std::uint64_t other_query = query == 0 ? 1 : 0;
   r = runCommand(in_dir +
-                 fditCommand("inspect corridor.fdtrace.zst --query " + std::to_string(query) +
-                             " --step " + std::to_string(step == 0 ? 1 : 0) +
-                             " --size 1280x800 --screenshot other-step.png"));
+                 fditCommand("inspect corridor.fdtrace.zst --query " + std::to_string(other_query) +
+                             " --size 1280x800 --screenshot other-moment.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = runCommand("python3 " +
                  quoted(std::string(FDIT_SOURCE_DIR) + "/tests/browser/check_inspector.py") +
                  " --page " + quoted(dir + "/corridor.html") + " --moment " + quoted(moment) +
-                 " --reference " + quoted(dir + "/other-step.png") + " --cut " +
+                 " --reference " + quoted(dir + "/other-moment.png") + " --cut " +
                  quoted(dir + "/cut.html") + " --cut-message 'cut.fdtrace: valid'");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL: the picture matches"), std::string::npos) << r.output;

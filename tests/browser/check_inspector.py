@@ -38,7 +38,8 @@ import png  # noqa: E402
 # The picture test: a pixel differs when a channel is off by more than PIXEL_TOLERANCE (of 255);
 # at most MAX_DIFFERING of the pixels may. The two rasterisers (Mesa's llvmpipe offscreen,
 # SwiftShader in the browser) antialias edges and text a little differently; a wrong moment,
-# layer or layout changes far more than that (a step apart changes over 3 % here).
+# layer or layout changes far more than that (another query of the test's run: about 6 %; a
+# step apart at its query only about 1 %, so the test's negative is another query).
 PIXEL_TOLERANCE = 48
 MAX_DIFFERING = 0.01
 
