@@ -32,6 +32,23 @@ class CampaignTest : public test::ScratchFolder {
     return std::string(FDIT_SOURCE_DIR) + "/scenes/" + name + ".yaml";
   }
 
+  // An executable stand-in for `fdit plan` with this shell script as its body.
+  std::string standIn(const std::string& name, const std::string& script) {
+    const std::string path = write(name, "#!/bin/sh\n" + script);
+    fs::permissions(path, fs::perms::owner_all);
+    return path;
+  }
+  // Runner options that run `fdit` with plain progress lines into `log`.
+  static bench::RunnerOptions standInOptions(const std::string& fdit, unsigned jobs,
+                                             std::ostringstream& log) {
+    bench::RunnerOptions o;
+    o.fdit = fdit;
+    o.jobs = jobs;
+    o.log = &log;
+    o.progress = bench::ProgressStyle::kLines;
+    return o;
+  }
+
   // The InputError a campaign file gives, as "line:column: message".
   std::string error(const std::string& body) {
     try {
@@ -336,17 +353,12 @@ TEST_F(CampaignTest, MergingJoinsShardsAndRejectsOverlapsAndOtherCampaigns) {
 // last one once. The runs are a stand-in for `fdit plan` that takes 0.8 s and solves nothing.
 TEST_F(CampaignTest, PlainProgressLinesComeEveryPeriodWhileLongRunsGo) {
   const std::string fake =
-      write("slow-plan.sh", "#!/bin/sh\nsleep 0.8\necho '" +
-                                plan_protocol::encodeResultLine(test::unsolvedResult()) + "'\n");
-  fs::permissions(fake, fs::perms::owner_all);
+      standIn("slow-plan.sh", "sleep 0.8\necho '" +
+                                  plan_protocol::encodeResultLine(test::unsolvedResult()) + "'\n");
   const auto c = bench::loadCampaignFile(
       campaign("runs: 2\nproblems: [" + scene("dw-r4") + "]\nplanners: [eit]\n"));
   std::ostringstream log;
-  bench::RunnerOptions o;
-  o.fdit = fake;
-  o.jobs = 1;
-  o.log = &log;
-  o.progress = bench::ProgressStyle::kLines;
+  bench::RunnerOptions o = standInOptions(fake, 1, log);
   o.line_period = 0.2;
   const bench::CampaignOutcome outcome = bench::runCampaign(c, o);
   EXPECT_EQ(outcome.ran, 2u);
@@ -368,22 +380,16 @@ TEST_F(CampaignTest, PlainProgressLinesComeEveryPeriodWhileLongRunsGo) {
 // loaded machine or under the sanitizers; a signal before the trap would read "timeout".
 TEST_F(CampaignTest, ARunWhoseProgramExitsTwoIsRecordedFailed) {
   const std::string result = plan_protocol::encodeResultLine(test::unsolvedResult());
-  const std::string refusing = write(
-      "refusing-plan.sh", "#!/bin/sh\necho '" + result + "'\necho 'fdit: refused' >&2\nexit 2\n");
-  const std::string late = write("late-plan.sh", "#!/bin/sh\ntrap 'kill $!; echo \"" + result +
-                                                     "\"; exit 2' TERM\nsleep 20 &\nwait\n");
+  const std::string refusing =
+      standIn("refusing-plan.sh", "echo '" + result + "'\necho 'fdit: refused' >&2\nexit 2\n");
+  const std::string late = standIn(
+      "late-plan.sh", "trap 'kill $!; echo \"" + result + "\"; exit 2' TERM\nsleep 20 &\nwait\n");
   for (const std::string& fake : {refusing, late}) {
-    fs::permissions(fake, fs::perms::owner_all);
     const auto c = bench::loadCampaignFile(
         campaign("runs: 2\ntimeout_margin: 1\nproblems:\n  - {scene: " + scene("dw-r4") +
                  ", time_limit: 1}\nplanners: [eit]\n"));
     std::ostringstream log;
-    bench::RunnerOptions o;
-    o.fdit = fake;
-    o.jobs = 2;
-    o.log = &log;
-    o.progress = bench::ProgressStyle::kLines;
-    const bench::CampaignOutcome outcome = bench::runCampaign(c, o);
+    const bench::CampaignOutcome outcome = bench::runCampaign(c, standInOptions(fake, 2, log));
     EXPECT_EQ(outcome.ran, 2u) << fake;
     EXPECT_EQ(outcome.failed, 2u) << fake << "\n" << log.str();
     ASSERT_EQ(outcome.runs.size(), 2u) << fake;
