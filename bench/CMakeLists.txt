@@ -39,4 +39,10 @@ if(FDIT_VIZ)
   add_executable(fdit_bench_query3d query3d_bench.cpp)
   target_link_libraries(fdit_bench_query3d PRIVATE fdit::viz_arm3d fdit::viz_osmesa
     fdit::viz_inspector_offscreen fdit::viz_replay fdit_warnings)
+
+  # The inspector's frame after a jump to a query early, midway and late in a run, in one
+  # session (viz/fdit/viz/inspector), against issue 21's 40 ms.
+  add_executable(fdit_bench_inspector_jump inspector_jump_bench.cpp)
+  target_link_libraries(fdit_bench_inspector_jump PRIVATE fdit::viz_inspector_offscreen
+    fdit_warnings)
 endif()

@@ -2,7 +2,7 @@
 # CSV export. The only stage that sees both records and scenes: a header embeds its scene.
 add_subdirectory(records)
 fdit_add_library(trace FOLDER fdit/trace
-  SOURCES binary_codec.cpp byte_source.cpp csv_export.cpp header.cpp json_codec.cpp replay.cpp
+  SOURCES binary_codec.cpp byte_source.cpp csv_export.cpp header.cpp json_codec.cpp replay.cpp sample_slots.cpp
           index_file.cpp replay_checkpoints.cpp run_frame.cpp trace_diff.cpp trace_index.cpp
           trace_reader.cpp trace_verdict.cpp
           trace_writer.cpp

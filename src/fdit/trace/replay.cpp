@@ -14,8 +14,8 @@ std::string idText(SampleId id) {
 }  // namespace
 
 const SampleState* ReplayState::sample(SampleId id) const {
-  const auto it = index_.find(id);
-  return it == index_.end() ? nullptr : &samples_[it->second];
+  const auto at = slots_.find(id);
+  return at ? &samples_[*at] : nullptr;
 }
 
 bool ReplayState::inTree(SampleId id) const {
@@ -32,11 +32,9 @@ std::vector<std::pair<SampleId, SampleId>> ReplayState::treeEdges() const {
 }
 
 SampleState& ReplayState::known(SampleId id, const char* role) {
-  const auto it = index_.find(id);
-  if (it == index_.end()) {
-    throw ReplayError(std::string(role) + " " + idText(id) + " is a sample no batch added");
-  }
-  return samples_[it->second];
+  const auto at = slots_.find(id);
+  if (!at) throw ReplayError(std::string(role) + " " + idText(id) + " is a sample no batch added");
+  return samples_[*at];
 }
 
 SampleState& ReplayState::alive(SampleId id, const char* role) {
@@ -99,14 +97,16 @@ void ReplayState::applyBatch(const BatchEvent& e) {
   }
   for (const Sample& a : e.added) {
     if (a.id == kNoSample) throw ReplayError("an added sample has the reserved id " + idText(a.id));
-    if (index_.count(a.id)) {
+    if (const auto at = slots_.find(a.id)) {
       throw ReplayError("added sample " + std::to_string(a.id) + " was already added in batch " +
-                        std::to_string(samples_[index_[a.id]].batch_added));
+                        std::to_string(samples_[*at].batch_added));
     }
-    index_.emplace(a.id, samples_.size());
+    slots_.insert(a.id, samples_.size());
     SampleState s;
     s.id = a.id;
-    s.x = a.x;
+    s.point_offset = coordinates_.size();
+    s.point_size = static_cast<std::uint32_t>(a.x.size());
+    coordinates_.insert(coordinates_.end(), a.x.begin(), a.x.end());
     s.valid = a.valid;
     s.batch_added = e.batch;
     samples_.push_back(std::move(s));

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fdit/trace/records/events.h"
+#include "fdit/trace/sample_slots.h"
 #include "fdit/trace/trace_reader.h"
 
 namespace fdit::trace {
@@ -22,9 +23,28 @@ class ReplayError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A sample's point, a view of its replay state's one array of coordinates (valid while that
+// state lives and adds no samples).
+class PointView {
+ public:
+  PointView(const double* data, std::size_t size) : data_(data), size_(size) {}
+  const double* begin() const { return data_; }
+  const double* end() const { return data_ + size_; }
+  std::size_t size() const { return size_; }
+  double operator[](std::size_t i) const { return data_[i]; }
+  std::vector<double> vector() const { return {begin(), end()}; }
+
+ private:
+  const double* data_;
+  std::size_t size_;
+};
+
+// Plain data, its point in ReplayState::point: copying a state (a checkpoint, a jump) then
+// copies arrays, with no allocation per sample.
 struct SampleState {
   SampleId id = kNoSample;
-  std::vector<double> x;
+  std::size_t point_offset = 0;  // into the state's coordinates
+  std::uint32_t point_size = 0;
   bool valid = true;
   bool alive = true;  // false once a batch pruned it
   std::uint32_t batch_added = 0;
@@ -50,6 +70,9 @@ class ReplayState {
   // Every sample ever added, in the order added (deterministic for drawing).
   const std::vector<SampleState>& samples() const { return samples_; }
   const SampleState* sample(SampleId id) const;
+  PointView point(const SampleState& s) const {
+    return {coordinates_.data() + s.point_offset, s.point_size};
+  }
   bool inTree(SampleId id) const;
   // Tree edges (parent, child) in sample order.
   std::vector<std::pair<SampleId, SampleId>> treeEdges() const;
@@ -77,7 +100,8 @@ class ReplayState {
   void applySolution(const SolutionEvent& e);
 
   std::vector<SampleState> samples_;
-  std::unordered_map<SampleId, std::size_t> index_;
+  std::vector<double> coordinates_;  // every sample's point, one after another
+  SampleSlots slots_;
   std::vector<std::pair<SampleId, SampleId>> invalid_;
   std::uint32_t batch_ = 0;
   std::uint64_t iteration_ = 0;

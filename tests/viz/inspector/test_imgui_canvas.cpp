@@ -1,7 +1,8 @@
 // ImGuiCanvas, the slice figure's backend on an ImGui draw list, drawn offscreen (OSMesa and
 // the inspector's GL 3 renderer): each Canvas call puts its colour where the call says and
 // nowhere else, including what ImGui has no primitive for (dashes, rotated ellipses, concave
-// arrows, aligned and rotated text, clips).
+// arrows, aligned and rotated text, clips), and a layer of many dots is one picture that the
+// next frame reuses.
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fdit/viz/inspector/dot_layers.h"
 #include "fdit/viz/inspector/gl3_renderer.h"
 #include "fdit/viz/inspector/imgui_canvas.h"
 #include "fdit/viz/inspector/inspector_context.h"
@@ -23,14 +25,14 @@ const Rgba kWhite{1, 1, 1}, kRed{0.9, 0.1, 0.1}, kBlue{0.1, 0.2, 0.9}, kInk{0, 0
 // Draws onto a white 300 x 200 picture through ImGuiCanvas, as the inspector's view does.
 class ImGuiCanvasTest : public ::testing::Test {
  protected:
-  RgbImage draw(const DrawFunction& f) {
+  RgbImage draw(const DrawFunction& f, DotLayers* dot_layers = nullptr) {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(300, 200);
     io.DeltaTime = 1.0f / 60;
     ImGui::NewFrame();
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     list->AddRectFilled(ImVec2(0, 0), ImVec2(300, 200), IM_COL32_WHITE);
-    ImGuiCanvas canvas(list, context_.fonts(), {0, 0});
+    ImGuiCanvas canvas(list, context_.fonts(), {0, 0}, dot_layers);
     f(canvas);
     ImGui::Render();
     renderer_.render(*ImGui::GetDrawData(), 300, 200);
@@ -154,6 +156,66 @@ TEST_F(ImGuiCanvasTest, AClipKeepsDrawingInsideItAndScopesMustNest) {
   EXPECT_TRUE(is(image, 40, 100, kWhite));
   EXPECT_TRUE(is(image, 160, 100, kWhite));
   EXPECT_TRUE(is(image, 100, 160, kWhite));
+}
+
+// A grid of 10 x 7 dots (more than a canvas draws as shapes), alternately red and blue, 20 px
+// apart; then one blue dot over the first red one, half a radius off.
+std::vector<Dot> gridOfDots() {
+  std::vector<Dot> dots;
+  for (int j = 0; j < 7; ++j) {
+    for (int i = 0; i < 10; ++i)
+      dots.push_back({{30.0 + 20 * i, 40.0 + 20 * j}, (i + j) % 2 ? kBlue : kRed});
+  }
+  dots.push_back({{33, 40}, kBlue});
+  return dots;
+}
+
+TEST_F(ImGuiCanvasTest, ALayerOfDotsIsOnePictureWithTheShapesColoursAndOrder) {
+  const std::vector<Dot> dots = gridOfDots();
+  DotLayers layers;
+  const RgbImage shapes = draw([&](Canvas& c) { c.dots(dots, 6); });
+  const RgbImage picture = draw([&](Canvas& c) { c.dots(dots, 6); }, &layers);
+  EXPECT_EQ(layers.rasterised(), 1u);
+  for (const RgbImage* image : {&shapes, &picture}) {
+    EXPECT_TRUE(is(*image, 50, 40, kBlue));   // dot (1, 0)
+    EXPECT_TRUE(is(*image, 70, 40, kRed));    // dot (2, 0)
+    EXPECT_TRUE(is(*image, 30, 60, kBlue));   // dot (0, 1)
+    EXPECT_TRUE(is(*image, 40, 40, kWhite));  // between dots
+    EXPECT_TRUE(is(*image, 30, 48, kWhite));  // 8 px below a dot of radius 6
+    EXPECT_TRUE(is(*image, 35, 40, kBlue));   // the last dot covers the first
+    EXPECT_TRUE(is(*image, 25, 40, kRed));    // ... where it reaches
+  }
+  // Pixel for pixel the picture is the shapes' anti-aliased discs, up to the edges' shading.
+  int apart = 0;
+  for (int y = 0; y < 200; ++y) {
+    for (int x = 0; x < 300; ++x)
+      apart += test::near(shapes.at(x, y), picture.at(x, y), 0.2) ? 0 : 1;
+  }
+  EXPECT_LT(apart, 100) << "of " << dots.size() << " dots";
+}
+
+TEST_F(ImGuiCanvasTest, ADotLayerIsRasterisedAgainOnlyWhenItsDotsOrClipChange) {
+  std::vector<Dot> dots = gridOfDots();
+  DotLayers layers;
+  draw([&](Canvas& c) { c.dots(dots, 6); }, &layers);
+  draw([&](Canvas& c) { c.dots(dots, 6); }, &layers);
+  EXPECT_EQ(layers.rasterised(), 1u);
+  dots[5].fill = kInk;
+  const RgbImage changed = draw([&](Canvas& c) { c.dots(dots, 6); }, &layers);
+  EXPECT_EQ(layers.rasterised(), 2u);
+  EXPECT_TRUE(is(changed, 130, 40, kInk));
+  const RgbImage clipped = draw(
+      [&](Canvas& c) {
+        c.pushClip({0, 0, 100, 200});
+        c.dots(dots, 6);
+        c.popClip();
+      },
+      &layers);
+  EXPECT_EQ(layers.rasterised(), 3u);
+  EXPECT_TRUE(is(clipped, 70, 40, kRed));
+  EXPECT_TRUE(is(clipped, 130, 40, kWhite));  // past the clip
+  draw([&](Canvas& c) { c.dots(dots, 6); }, &layers);
+  EXPECT_EQ(layers.rasterised(), 3u) << "the unclipped layer is still kept";
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TraceSolution TraceConfigurations::solution(std::size_t number) const {
   s.ids = e.path;
   for (trace::SampleId id : e.path) {
     // ReplayState accepted the solution, so every id names a sample a batch added.
-    s.path.push_back(state_.sample(id)->x);
+    s.path.push_back(state_.point(*state_.sample(id)).vector());
   }
   return s;
 }
@@ -85,7 +85,7 @@ TraceSample TraceConfigurations::sample(trace::SampleId id) const {
                                 " samples have ids 0.." + std::to_string(largest)) +
                      cutNote());
   }
-  return {s->id, s->x, s->valid, s->batch_added};
+  return {s->id, state_.point(*s).vector(), s->valid, s->batch_added};
 }
 
 }  // namespace fdit::viz

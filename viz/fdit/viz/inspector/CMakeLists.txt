@@ -7,7 +7,7 @@
 # (../gl), which links no GL library: each front end brings its own (OSMesa, libGL, WebGL2).
 # Its fonts are found through fontconfig, or in the web page, where they are embedded.
 set(sources
-  gl3_renderer.cpp imgui_canvas.cpp inspect_options.cpp inspector_context.cpp inspector_fonts.cpp
+  dot_layers.cpp dot_raster.cpp gl3_renderer.cpp imgui_canvas.cpp inspect_options.cpp inspector_context.cpp inspector_fonts.cpp
   inspector_link.cpp inspector_session.cpp inspector_state.cpp inspector_ui.cpp polygon_fill.cpp
   trace_navigator.cpp ui_dimension_panel.cpp ui_query_panel.cpp ui_run_panel.cpp
   ui_slice_view.cpp ui_text.cpp ui_timeline.cpp ui_view3d.cpp ui_view_panel.cpp)

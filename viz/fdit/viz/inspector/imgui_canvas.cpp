@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
+#include "fdit/viz/inspector/dot_layers.h"
 #include "fdit/viz/inspector/inspector_fonts.h"
 #include "fdit/viz/inspector/polygon_fill.h"
 
@@ -68,8 +70,9 @@ std::vector<std::vector<Vec2>> dashesOf(const std::vector<Vec2>& path, double da
 
 }  // namespace
 
-ImGuiCanvas::ImGuiCanvas(ImDrawList* list, const InspectorFonts& fonts, Vec2 origin)
-    : list_(list), fonts_(fonts), origin_(origin) {
+ImGuiCanvas::ImGuiCanvas(ImDrawList* list, const InspectorFonts& fonts, Vec2 origin,
+                         DotLayers* dot_layers)
+    : list_(list), fonts_(fonts), origin_(origin), dot_layers_(dot_layers) {
   if (list_ == nullptr) throw std::invalid_argument("ImGuiCanvas needs a draw list");
 }
 
@@ -192,6 +195,31 @@ void ImGuiCanvas::circle(Vec2 centre, double radius, const Style& style) {
   } else if (style.stroke) {
     stroke(ellipsePoints(centre, radius, radius, 0), true, *style.stroke);
   }
+}
+
+void ImGuiCanvas::dots(const std::vector<Dot>& dots, double radius) {
+  // A few dots cost less as shapes than as a picture to rasterise and upload.
+  constexpr std::size_t kFewest = 64;
+  if (dot_layers_ == nullptr || dots.size() < kFewest || !(radius > 0)) {
+    Canvas::dots(dots, radius);
+    return;
+  }
+  // The picture covers what the clip lets show of the dots, in the framebuffer's pixels (a
+  // window on a dense screen has more of them than ImGui has units).
+  const ImVec2 scale2 = ImGui::GetIO().DisplayFramebufferScale;
+  const DotPlacement placement{origin_, scale2.x > 0 ? static_cast<double>(scale2.x) : 1.0};
+  const ImVec2 lo = list_->GetClipRectMin(), hi = list_->GetClipRectMax();
+  const int x0 = static_cast<int>(std::floor(lo.x * placement.scale));
+  const int y0 = static_cast<int>(std::floor(lo.y * placement.scale));
+  const PixelArea clip{x0, y0, static_cast<int>(std::ceil(hi.x * placement.scale)) - x0,
+                       static_cast<int>(std::ceil(hi.y * placement.scale)) - y0};
+  const PixelArea area = intersect(clip, dotsBounds(dots, radius, placement));
+  if (area.width <= 0 || area.height <= 0) return;
+  const std::uint32_t texture = dot_layers_->texture(dots, radius, placement, area);
+  const auto unit = [&](int px) { return static_cast<float>(px / placement.scale); };
+  list_->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture)),
+                  ImVec2(unit(area.x0), unit(area.y0)),
+                  ImVec2(unit(area.x0 + area.width), unit(area.y0 + area.height)));
 }
 
 void ImGuiCanvas::ellipse(Vec2 centre, double rx, double ry, double angle, const Style& style) {

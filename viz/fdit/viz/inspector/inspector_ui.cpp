@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "fdit/viz/inspector/dot_layers.h"
 #include "fdit/viz/inspector/inspector_fonts.h"
 #include "fdit/viz/inspector/ui_parts.h"
 
@@ -64,6 +65,10 @@ InspectorLayout inspectorLayout(double width, double height, bool with_3d) {
 InspectorUi::InspectorUi(const InspectorFonts& fonts) : fonts_(fonts) {}
 InspectorUi::~InspectorUi() = default;
 
+std::uint64_t InspectorUi::dotLayersRasterised() const {
+  return dot_layers_ ? dot_layers_->rasterised() : 0;
+}
+
 std::uint64_t InspectorUi::view3dPictures() const {
   return view3d_ ? view3d_->pictures() : 0;
 }
@@ -96,7 +101,8 @@ InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& sta
   }
 
   InspectorState next = state;
-  UiFrame ui{session, state, next, fonts_, status_, session.frame(state)};
+  if (!dot_layers_) dot_layers_ = std::make_unique<DotLayers>();
+  UiFrame ui{session, state, next, fonts_, status_, session.frame(state), dot_layers_.get()};
 
   place(layout.view);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));

@@ -26,6 +26,7 @@ struct InspectorLayout {
 };
 InspectorLayout inspectorLayout(double width, double height, bool with_3d = false);
 
+class DotLayers;
 class View3d;
 
 class InspectorUi {
@@ -40,6 +41,9 @@ class InspectorUi {
   // How many times the 3D view has rasterised its picture (it reuses it while nothing of it
   // changes): for benchmarks that must know which frames did.
   std::uint64_t view3dPictures() const;
+  // How many times the slice view has rasterised a layer of sample dots (it reuses one while
+  // the dots stay the same).
+  std::uint64_t dotLayersRasterised() const;
 
   // Where the last frame drew the "copy" button of the `fdit render` line (ImGui's units;
   // empty when hidden): for a front end's tests, which press it as a user would.
@@ -52,6 +56,9 @@ class InspectorUi {
   Rect copy_button_;
   // The 3D view's GL objects, made on its first frame in the context current then.
   std::unique_ptr<View3d> view3d_;
+  // The slice view's sample dots as textures, made on its first frame in the context current
+  // then.
+  std::unique_ptr<DotLayers> dot_layers_;
 };
 
 }  // namespace fdit::viz

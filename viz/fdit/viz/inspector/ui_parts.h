@@ -14,6 +14,7 @@
 
 namespace fdit::viz {
 
+class DotLayers;
 struct InspectorFonts;
 struct Rect;
 
@@ -24,6 +25,7 @@ struct UiFrame {
   const InspectorFonts& fonts;
   std::string& status;
   const SliceFrame& frame;  // the frame `shown` asks for
+  DotLayers* dot_layers;    // the slice view's dot pictures, kept from frame to frame
   // Its figure as the view laid it out (nullptr until the view is drawn, or when it could
   // not be): which axes the slice shows when the state leaves them to the figure.
   const SliceFigure* figure = nullptr;

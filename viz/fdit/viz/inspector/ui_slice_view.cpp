@@ -96,7 +96,7 @@ void drawSliceView(UiFrame& ui, const Rect& page) {
     return;
   }
   ui.figure = figure;
-  ImGuiCanvas canvas(list, ui.fonts, origin);
+  ImGuiCanvas canvas(list, ui.fonts, origin, ui.dot_layers);
   figure->draw(canvas);
 
   // The charge the pointer is on in the table, ringed so it can be found in the view.

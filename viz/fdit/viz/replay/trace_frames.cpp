@@ -178,7 +178,7 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   std::unordered_set<trace::SampleId> alive;
   for (const trace::SampleState& s : state.samples()) {
     if (!s.alive) continue;
-    f.samples.push_back({s.id, s.x, s.valid});
+    f.samples.push_back({s.id, state.point(s).vector(), s.valid});
     alive.insert(s.id);
   }
   std::size_t dropped = 0;

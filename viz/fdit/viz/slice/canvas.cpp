@@ -21,6 +21,10 @@ std::vector<Vec2> arrowOutline(Vec2 tail, Vec2 tip, const ArrowStyle& style) {
           neck - side * head_half,  neck - side * shaft_half, tail - side * shaft_half};
 }
 
+void Canvas::dots(const std::vector<Dot>& dots, double radius) {
+  for (const Dot& d : dots) circle(d.centre, radius, Style::filled(d.fill));
+}
+
 void checkPageSize(PageSize page) {
   if (!(page.width >= 1) || !(page.height >= 1) || page.width > 1e5 || page.height > 1e5) {
     throw std::invalid_argument("page size must be between 1 and 100000 px, got " +

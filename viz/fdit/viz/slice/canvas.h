@@ -40,6 +40,12 @@ struct ArrowStyle {
   double head_width = 7;
 };
 
+// One disc of a layer of many drawn by `Canvas::dots`.
+struct Dot {
+  Vec2 centre;
+  Rgba fill;
+};
+
 enum class HAlign { kLeft, kCentre, kRight };
 enum class VAlign { kTop, kMiddle, kBaseline, kBottom };
 
@@ -65,6 +71,9 @@ class Canvas {
   virtual void polygon(const std::vector<Vec2>& points, const Style& style) = 0;
   virtual void rect(const Rect& r, const Style& style) = 0;
   virtual void circle(Vec2 centre, double radius, const Style& style) = 0;
+  // Filled discs of one radius, in order (a later one covers an earlier): a whole layer of
+  // sample dots, which a backend may draw as one picture. By default each is a `circle`.
+  virtual void dots(const std::vector<Dot>& dots, double radius);
   // `angle`: radians from the canvas x axis to the `rx` axis; positive turns clockwise on the
   // page, as y points down (the convention of SVG and Cairo).
   virtual void ellipse(Vec2 centre, double rx, double ry, double angle, const Style& style) = 0;

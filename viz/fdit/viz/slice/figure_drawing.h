@@ -21,6 +21,8 @@ void drawMeasures(Canvas& canvas, const FigurePlan& plan);
 
 // Marks shared by the plot and the legend, so a legend symbol is the mark it explains.
 void drawSampleDot(Canvas& canvas, Vec2 at, bool valid, bool faded, const FigureSizes& sizes);
+// The fill of a sample's dot (drawSampleDot's), faded for one off the slab.
+Rgba sampleDotColour(bool valid, bool faded);
 void drawChargeDot(Canvas& canvas, Vec2 at, bool valid, const FigureSizes& sizes);
 void drawStartMarker(Canvas& canvas, Vec2 at, const FigureSizes& sizes);
 void drawGoalMarker(Canvas& canvas, Vec2 at, const FigureSizes& sizes);

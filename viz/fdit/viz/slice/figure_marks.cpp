@@ -9,10 +9,13 @@ const Rgba kWhite{1, 1, 1};
 
 }  // namespace
 
-void drawSampleDot(Canvas& canvas, Vec2 at, bool valid, bool faded, const FigureSizes& sizes) {
+Rgba sampleDotColour(bool valid, bool faded) {
   const Rgba colour = valid ? palette::kValidSample : palette::kInvalidSample;
-  canvas.circle(at, sizes.sample_radius,
-                Style::filled(faded ? mix(colour, kWhite, kFade) : colour));
+  return faded ? mix(colour, kWhite, kFade) : colour;
+}
+
+void drawSampleDot(Canvas& canvas, Vec2 at, bool valid, bool faded, const FigureSizes& sizes) {
+  canvas.circle(at, sizes.sample_radius, Style::filled(sampleDotColour(valid, faded)));
 }
 
 // Larger, with a dark rim: a member of the query's charge set.

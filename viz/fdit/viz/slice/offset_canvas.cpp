@@ -27,6 +27,11 @@ void OffsetCanvas::rect(const Rect& r, const Style& style) {
 void OffsetCanvas::circle(Vec2 centre, double radius, const Style& style) {
   target_.circle(centre + offset_, radius, style);
 }
+void OffsetCanvas::dots(const std::vector<Dot>& dots, double radius) {
+  std::vector<Dot> moved = dots;
+  for (Dot& d : moved) d.centre = d.centre + offset_;
+  target_.dots(moved, radius);
+}
 void OffsetCanvas::ellipse(Vec2 centre, double rx, double ry, double angle, const Style& style) {
   target_.ellipse(centre + offset_, rx, ry, angle, style);
 }

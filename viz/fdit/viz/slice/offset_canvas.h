@@ -16,6 +16,7 @@ class OffsetCanvas final : public Canvas {
   void polygon(const std::vector<Vec2>& points, const Style& style) override;
   void rect(const Rect& r, const Style& style) override;
   void circle(Vec2 centre, double radius, const Style& style) override;
+  void dots(const std::vector<Dot>& dots, double radius) override;
   void ellipse(Vec2 centre, double rx, double ry, double angle, const Style& style) override;
   void arrow(Vec2 tail, Vec2 tip, const ArrowStyle& style) override;
   void text(Vec2 anchor, std::string_view utf8, const TextStyle& style) override;

@@ -42,14 +42,16 @@ void drawSamples(Canvas& canvas, const FigurePlan& plan, bool on_slab,
   const Layers& on = plan.options.layers;
   canvas.beginGroup(on_slab ? "samples" : "samples.faded");
   const auto& samples = plan.frame->samples;
+  std::vector<Dot> dots;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const trace::Sample& s = samples[i];
     if ((plan.on_slab[i] != 0) != on_slab || charges.count(s.id) != 0) continue;
     if (s.valid ? !on.valid_samples : !on.invalid_samples) continue;
     const Vec2 at = plan.toPixel(s.x);
     if (!visible(plan, at, plan.sizes.sample_radius)) continue;
-    drawSampleDot(canvas, at, s.valid, !on_slab, plan.sizes);
+    dots.push_back({at, sampleDotColour(s.valid, !on_slab)});
   }
+  canvas.dots(dots, plan.sizes.sample_radius);
   canvas.endGroup();
 }
 
