@@ -23,8 +23,9 @@ void addGalleryCommand(CLI::App& app) {
       ->check(wholeNumber(1, 1024));
   cmd->add_flag("--replan", o->replan, "Plan every run again, even with a cached trace");
   cmd->callback([o, cmd] {
-    o->executable = process::selfExecutable();  // fdit-draw, for the drawing children
-    o->plan_executable = planningProgram();     // fdit, for `fdit plan`
+    o->executable = process::selfExecutable();            // fdit-draw, for the drawing children
+    o->executables["render3d"] = programFor("render3d");  // fdit-draw3d, for the 3D ones
+    o->plan_executable = planningProgram();               // fdit, for `fdit plan`
     // Commands in index.html name fdit the way it was called here.
     o->program = cmd->get_parent()->get_name().empty() ? "fdit" : cmd->get_parent()->get_name();
     const auto report = viz::gallery::runGallery(*o, std::cout);

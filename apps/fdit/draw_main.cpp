@@ -1,4 +1,5 @@
-// fdit-draw: the commands that draw, started by fdit with the user's command line (programs.h).
+// fdit-draw: the commands that draw in 2D, started by fdit with the user's command line
+// (programs.h).
 #include "commands.h"
 #include "programs.h"
 
@@ -7,8 +8,6 @@ int main(int argc, char** argv) {
   return runProgram(Program::kDrawing,
                     {{"render", addRenderCommand},
                      {"gallery", addGalleryCommand},
-                     {"inspect", addInspectCommand},
-                     {"render3d", addRender3dCommand},
                      {"bench", [](CLI::App& app) { addBenchCommand(app, writeBenchPlots); }}},
                     argc, argv);
 }

@@ -18,13 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// FDIT_DRAWING_PROGRAM (apps/fdit/CMakeLists.txt): fdit-draw's file name, or undefined when the
-// build has none (-DFDIT_VIZ=OFF).
+// FDIT_DRAWING_PROGRAM and FDIT_DRAWING_3D_PROGRAM (apps/fdit/CMakeLists.txt): the file names
+// of fdit-draw and fdit-draw3d, or undefined when the build has neither (-DFDIT_VIZ=OFF).
 #ifdef FDIT_DRAWING_PROGRAM
 constexpr const char* kDrawingProgram = FDIT_DRAWING_PROGRAM;
+constexpr const char* kDrawing3dProgram = FDIT_DRAWING_3D_PROGRAM;
 #define FDIT_DRAWS_TEXT(text) text
 #else
 constexpr const char* kDrawingProgram = "";
+constexpr const char* kDrawing3dProgram = "";
 #define FDIT_DRAWS_TEXT(text) text " (not in this build: it was configured with -DFDIT_VIZ=OFF)"
 #endif
 
@@ -47,10 +49,10 @@ const std::vector<CommandText> kCommands = {
      FDIT_DRAWS_TEXT("Step through a trace in the Dear ImGui inspector: --screenshot OUT.png "
                      "draws it offscreen (no display needed); without it, the fdit-inspect "
                      "window opens"),
-     Program::kDrawing},
+     Program::kDrawing3d},
     {"render3d",
      FDIT_DRAWS_TEXT("Draw a robot run (a trace) or scene in 3D, offscreen (OSMesa), to PNG"),
-     Program::kDrawing},
+     Program::kDrawing3d},
     {"bench", "Run planners many times on scenes and print the paper's Table I statistics",
      Program::kCore},
     {"scene", "Work with scene files", Program::kCore},
@@ -77,6 +79,43 @@ fs::path besideSelf(const char* name) {
   return fs::path(process::selfExecutable()).parent_path() / name;
 }
 
+const char* fileNameOf(Program program) {
+  switch (program) {
+    case Program::kCore:
+      return "fdit";
+    case Program::kDrawing:
+      return kDrawingProgram;
+    case Program::kDrawing3d:
+      return kDrawing3dProgram;
+  }
+  return "";
+}
+
+bool isOwn(const std::vector<CommandEntry>& commands, const std::string& name) {
+  for (const CommandEntry& e : commands) {
+    if (e.name == name) return true;
+  }
+  return false;
+}
+
+// Runs this process's command line in `program` instead (execv); `what` names the command in
+// the messages.
+[[noreturn]] void handOver(Program program, const std::string& what) {
+  const std::string name = fileNameOf(program);
+  if (name.empty()) {
+    throw UsageError("fdit " + what +
+                     " draws, and this build has no drawing commands (it was configured with "
+                     "-DFDIT_VIZ=OFF)");
+  }
+  const fs::path file = besideSelf(name.c_str());
+  if (!fs::is_regular_file(file)) {
+    throw UsageError("fdit " + what + " is run by " + file.string() +
+                     ", and it is not there (build the fdit target, which makes all three)");
+  }
+  execv(file.c_str(), running.argv.data());
+  throw std::runtime_error("cannot start " + file.string() + ": " + std::strerror(errno));
+}
+
 int printError(const char* what) {
   std::cerr << "fdit: error: " << what << "\n";
   return 2;
@@ -98,19 +137,17 @@ std::string planningProgram() {
   return running.self == Program::kCore ? process::selfExecutable() : besideSelf("fdit").string();
 }
 
+std::string programFor(const std::string& command) {
+  const CommandText* c = findCommand(command);
+  if (!c) throw std::logic_error("no command '" + command + "'");
+  if (c->program == running.self) return process::selfExecutable();
+  const std::string name = fileNameOf(c->program);
+  if (name.empty()) throw UsageError("fdit " + command + " is not in this build");
+  return besideSelf(name.c_str()).string();
+}
+
 void handOverToDrawing(const std::string& what) {
-  if (*kDrawingProgram == '\0') {
-    throw UsageError("fdit " + what +
-                     " draws, and this build has no drawing commands (it was configured with "
-                     "-DFDIT_VIZ=OFF)");
-  }
-  const fs::path program = besideSelf(kDrawingProgram);
-  if (!fs::is_regular_file(program)) {
-    throw UsageError("fdit " + what + " draws, which " + program.string() +
-                     " does, and it is not there (build the fdit target, which makes both)");
-  }
-  execv(program.c_str(), running.argv.data());
-  throw std::runtime_error("cannot start " + program.string() + ": " + std::strerror(errno));
+  handOver(Program::kDrawing, what);
 }
 
 int runProgram(Program self, const std::vector<CommandEntry>& commands, int argc, char** argv) {
@@ -119,9 +156,10 @@ int runProgram(Program self, const std::vector<CommandEntry>& commands, int argc
   running.argv.push_back(nullptr);
   CLI::App app{"fdit: plan with FDIT* and its baselines, trace every decision, draw the traces"};
   try {
-    if (self == Program::kCore) {
-      const CommandText* chosen = chosenCommand(argc, argv);
-      if (chosen && chosen->program == Program::kDrawing) handOverToDrawing(chosen->name);
+    // Another program's command goes to it whole, before anything is parsed.
+    const CommandText* chosen = chosenCommand(argc, argv);
+    if (chosen && chosen->program != self && !isOwn(commands, chosen->name)) {
+      handOver(chosen->program, chosen->name);
     }
     app.set_version_flag("--version", std::string("fdit ") + FDIT_VERSION);
     app.require_subcommand(1);
@@ -133,7 +171,7 @@ int runProgram(Program self, const std::vector<CommandEntry>& commands, int argc
           own = true;
         }
       }
-      // fdit lists fdit-draw's commands too; choosing one never reaches the parser.
+      // fdit lists the drawing programs' commands too; choosing one never reaches the parser.
       if (!own && self == Program::kCore) app.add_subcommand(c.name, c.description);
     }
     app.parse(argc, argv);

@@ -1,11 +1,12 @@
 #pragma once
 
-// `fdit COMMAND` is one entry point over two programs built side by side. `fdit` runs the
+// `fdit COMMAND` is one entry point over three programs built side by side. `fdit` runs the
 // commands that draw nothing (plan, scene, trace, bench) and loads nothing of Cairo, OSMesa or
-// GL, so it starts in a few milliseconds; `fdit-draw` beside it runs the ones that draw
-// (render, render3d, inspect, gallery, and bench with --plots). fdit hands a drawing command to
-// fdit-draw by exec with its command line unchanged, so what the user sees (help, output,
-// messages, exit code) is the drawing program's own, as if one program ran.
+// GL, so it starts in a few milliseconds; `fdit-draw` beside it runs the ones that draw in 2D
+// through Cairo (render, gallery, and bench with --plots) and loads no OSMesa, GL or libLLVM;
+// `fdit-draw3d` runs the ones that need OSMesa (render3d, inspect). A program hands a command
+// that is not its own to the one that runs it by exec with the command line unchanged, so what
+// the user sees (help, output, messages, exit code) is that program's own, as if one ran.
 
 #include <functional>
 #include <string>
@@ -17,7 +18,7 @@ class App;
 
 namespace fdit::cli {
 
-enum class Program { kCore, kDrawing };
+enum class Program { kCore, kDrawing, kDrawing3d };
 
 struct CommandText {
   const char* name;
@@ -38,13 +39,18 @@ struct CommandEntry {
 };
 
 // The whole of main: registers `self`'s commands, parses, runs the chosen one and maps errors to
-// exit codes (2: usage or input, 1: an internal error, a command's own code above both). In
-// fdit a drawing command goes to fdit-draw before anything is parsed; its name is still listed
-// by --help.
+// exit codes (2: usage or input, 1: an internal error, a command's own code above both). A
+// command another program runs goes to it before anything is parsed (fdit's --help still lists
+// every name).
 int runProgram(Program self, const std::vector<CommandEntry>& commands, int argc, char** argv);
 
 // The program that plans: what bench and the gallery start for their `fdit plan` children.
 std::string planningProgram();
+
+// The file of the program that runs `command` (a name in commandTexts()), beside this one, so
+// that the gallery starts each drawing child in the right program without a hop. Throws
+// UsageError when this build has no such program (-DFDIT_VIZ=OFF).
+std::string programFor(const std::string& command);
 
 // Run this process's command line in fdit-draw instead (execv). Throws UsageError naming `what`
 // when this build has no drawing program.

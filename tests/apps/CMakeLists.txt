@@ -11,7 +11,8 @@ if(FDIT_VIZ)
                       test_inspect_cli.cpp test_browser_pages.cpp test_outputs_cli.cpp
                       test_limits_cli.cpp
                       test_web_inspector.cpp)
-  list(APPEND libs fdit::viz_gallery fdit::viz_inspector fdit_test_support_viz)
+  # OSMesa for the GL code the inspector's pieces call (the gallery no longer brings it).
+  list(APPEND libs fdit::viz_gallery fdit::viz_inspector fdit::viz_osmesa fdit_test_support_viz)
 endif()
 fdit_add_test(fdit_test_apps SOURCES ${sources} LIBS ${libs})
 add_dependencies(fdit_test_apps fdit)

@@ -116,6 +116,28 @@ TEST_F(GalleryCli, MakesEveryFileItsRecipesNameAndAnIndexWithCaptionsAndCommands
   EXPECT_NE(index.find(".fdtrace.path"), std::string::npos);
 }
 
+// The 2D panels are drawn by fdit-draw, which has no OSMesa; a 3D panel's child is fdit-draw3d.
+TEST_F(GalleryCli, A3dPanelIsDrawnBesideA2dOne) {
+  recipe("a.yaml",
+         std::string(R"(figure: mixed
+run: {scene: )") +
+             FDIT_SOURCE_DIR +
+             R"(/scenes/darko-shelf.yaml, planner: fdit, seed: 4, batches: 1, detail: summary}
+panels:
+  - name: view
+    kind: render3d
+    config: start
+    size: 160x120
+  - name: slice
+    size: 200x200
+)");
+  const auto r = gallery();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"mixed-view.png", "mixed-slice.png"}) {
+    EXPECT_GT(fs::file_size(dir_ + "/out/" + file), 0u) << file << "\n" << r.output;
+  }
+}
+
 TEST_F(GalleryCli, ThePrintedCommandsRemakeTheFiles) {
   recipe("a.yaml", withScene(kTwoRecipes[0]));
   ASSERT_EQ(gallery().exit_code, 0);

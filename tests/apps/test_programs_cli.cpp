@@ -1,8 +1,12 @@
-// `fdit COMMAND` is two programs (apps/fdit/programs.h): fdit, which draws nothing and loads
-// nothing that draws, and fdit-draw, which fdit execs for the commands that draw.
+// `fdit COMMAND` is three programs (apps/fdit/programs.h): fdit, which draws nothing and loads
+// nothing that draws, fdit-draw, which draws in 2D and loads no OSMesa or GL, and fdit-draw3d,
+// which draws with OSMesa; fdit execs the one that runs a command.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "support/run_command.h"
 
@@ -54,6 +58,61 @@ TEST(Programs, ADrawingCommandRunsInFditDrawWithTheUsersCommandLine) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_EQ(bad.output.rfind("fdit: error: ", 0), 0u) << bad.output;
   EXPECT_NE(bad.output.find("no-such.fdtrace"), std::string::npos) << bad.output;
+}
+
+// What OSMesa brings (libLLVM is most of a drawing process's start-up), and GL.
+const char* const k3dLibraries[] = {"libOSMesa", "libGL", "libLLVM", "libglapi", "libglfw"};
+
+TEST(Programs, A2dDrawingLoadsNothingOf3d) {
+  if (!kBuildDraws) GTEST_SKIP() << "this build has no drawing commands";
+  const std::string dir = testing::TempDir() + "programs-2d";
+  std::filesystem::create_directories(dir);
+  const std::string trace = dir + "/t.fdtrace";
+  const auto plan =
+      runCommand(fditCommand("plan --scene scenes/corridor-2d.yaml --planner fdit "
+                             "--batches 1 --trace '" +
+                             trace + "'"));
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  for (const std::string& args : std::vector<std::string>{
+           "render --help", "render '" + trace + "' --final --out '" + dir + "/f.png'",
+           "render '" + trace + "' --final --out '" + dir + "/f.svg'"}) {
+    const auto r = loaded(args);
+    ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("libcairo"), std::string::npos) << args << ": not handed over:\n"
+                                                            << r.output;
+    for (const char* library : k3dLibraries) {
+      EXPECT_EQ(r.output.find(library), std::string::npos) << args << " loads " << library;
+    }
+  }
+  EXPECT_GT(std::filesystem::file_size(dir + "/f.png"), 0u);
+}
+
+TEST(Programs, A3dCommandRunsWithOsmesa) {
+  if (!kBuildDraws) GTEST_SKIP() << "this build has no drawing commands";
+  for (const std::string args : {"render3d --help", "inspect --help"}) {
+    const auto r = loaded(args);
+    ASSERT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("libOSMesa"), std::string::npos) << args << ": not handed over:\n"
+                                                             << r.output;
+    EXPECT_EQ(r.output.find("libGL."), std::string::npos) << args << " loads libGL";
+    EXPECT_NE(
+        r.output.find("Usage: " + std::string(FDIT_BINARY) + " " + args.substr(0, args.find(' '))),
+        std::string::npos)
+        << r.output;
+  }
+}
+
+TEST(Programs, EachDrawingProgramHandsOnWhatIsNotItsOwn) {
+  if (!kBuildDraws) GTEST_SKIP() << "this build has no drawing commands";
+  const std::filesystem::path dir = std::filesystem::path(FDIT_BINARY).parent_path();
+  // fdit-draw started for a 3D command, fdit-draw3d for a 2D one: each reaches the other.
+  const auto to3d =
+      runCommand("LD_DEBUG=libs '" + (dir / "fdit-draw").string() + "' render3d --help");
+  ASSERT_EQ(to3d.exit_code, 0) << to3d.output;
+  EXPECT_NE(to3d.output.find("libOSMesa"), std::string::npos) << to3d.output;
+  const auto to2d = runCommand("'" + (dir / "fdit-draw3d").string() + "' render --help");
+  ASSERT_EQ(to2d.exit_code, 0) << to2d.output;
+  EXPECT_NE(to2d.output.find(" render [OPTIONS] trace"), std::string::npos) << to2d.output;
 }
 
 TEST(Programs, WithoutDrawingADrawingCommandIsOneLineAndExitCode2) {

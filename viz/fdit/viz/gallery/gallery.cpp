@@ -106,6 +106,15 @@ process::Command command(const std::string& program, std::vector<std::string> ar
   return c;
 }
 
+// The program that runs the drawing command `args`.
+const std::string& drawingProgram(const GalleryOptions& o, const std::vector<std::string>& args) {
+  if (!args.empty()) {
+    const auto it = o.executables.find(args.front());
+    if (it != o.executables.end()) return it->second;
+  }
+  return o.executable;
+}
+
 // One recipe panel, in the order of the recipes.
 struct PlannedPanel {
   std::size_t recipe;  // index into Recipes::recipes
@@ -251,7 +260,7 @@ Drawn runPlan(const GalleryOptions& o, const Recipes& all, GalleryPlan& plan, Ga
       continue;
     }
     for (std::size_t c = 0; c < drawn.commands[i].size(); ++c) {
-      process::Job job{command(o.executable, drawn.commands[i][c],
+      process::Job job{command(drawingProgram(o, drawn.commands[i][c]), drawn.commands[i][c],
                                logs / (p.stem + "-" + std::to_string(c) + ".log")),
                        {}};
       if (c > 0) job.after.push_back(jobs.size() - 1);  // a panel's commands run in order

@@ -2,11 +2,13 @@
 
 // `fdit gallery`: plans every run the recipes need (or reuses its cached trace), draws every
 // panel with the command the recipe implies, side by side, and writes DIR/index.html. Each run
-// is a child process of `plan_executable` and each drawing command one of `executable`, so the
-// command printed under a figure is the one that made it. A cached trace (DIR/traces) is
+// is a child process of `plan_executable` and each drawing command one of `executable` (or of
+// the program `executables` names for its command), so the command printed under a figure is
+// the one that made it. A cached trace (DIR/traces) is
 // reused only if it is whole and the same planning binary (by content) planned it.
 
 #include <cstddef>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -20,8 +22,11 @@ struct GalleryOptions {
   unsigned jobs = 2;              // processes at once
   bool replan = false;            // plan again even when a cached trace exists
   std::string executable;         // the program that runs the drawing commands (fdit-draw)
-  std::string plan_executable;    // the program that runs `plan` (fdit)
-  std::string program = "fdit";   // how the printed commands name it
+  // The program that runs a command (first word: "render3d") when it is not `executable`
+  // (fdit-draw3d), so that no child pays a hop from one program to another.
+  std::map<std::string, std::string> executables;
+  std::string plan_executable;   // the program that runs `plan` (fdit)
+  std::string program = "fdit";  // how the printed commands name it
 };
 
 struct GalleryReport {

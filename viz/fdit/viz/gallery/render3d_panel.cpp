@@ -9,7 +9,7 @@
 #include "fdit/viz/arm3d/camera.h"
 #include "fdit/viz/arm3d/query_view.h"
 #include "fdit/viz/arm3d/trace_configurations.h"
-#include "fdit/viz/osmesa/offscreen_view.h"
+#include "fdit/viz/gl/view_size.h"
 #include "fdit/viz/render/option_text.h"
 #include "fdit/viz/replay/query_pick.h"
 #include "fdit/viz/replay/trace_frames.h"

@@ -4,5 +4,5 @@
 # Emscripten), so the same code draws into every one of them (gl_api.h).
 fdit_add_library(viz_gl FOLDER fdit/viz/gl
   SOURCES camera.cpp draw_list.cpp gl_program.cpp render_target.cpp scene_renderer.cpp
-          unit_meshes.cpp
+          unit_meshes.cpp view_size.cpp
   PUBLIC Eigen3::Eigen fdit::viz_common)
