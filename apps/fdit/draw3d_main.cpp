@@ -6,6 +6,5 @@
 int main(int argc, char** argv) {
   using namespace fdit::cli;
   return runProgram(Program::kDrawing3d,
-                    {{"inspect", addInspectCommand}, {"render3d", addRender3dCommand}}, argc,
-                    argv);
+                    {{"inspect", addInspectCommand}, {"render3d", addRender3dCommand}}, argc, argv);
 }
