@@ -68,8 +68,8 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < targets.size(); ++k) {
       // Round r visits the targets in steps of r + 1 (mod 5): every pair of targets follows
       // each other in some round.
-      const std::size_t t = (k * static_cast<std::size_t>(r % 4 + 1) + static_cast<std::size_t>(r)) %
-                            targets.size();
+      const std::size_t t =
+          (k * static_cast<std::size_t>(r % 4 + 1) + static_cast<std::size_t>(r)) % targets.size();
       state.moment = Moment::atQuery(targets[t], chosen[t]);
       const InspectorScreenshot shot = inspector.capture(session, state, 2);
       jump[t].push_back(shot.frames_ms[0]);

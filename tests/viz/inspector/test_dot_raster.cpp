@@ -57,8 +57,8 @@ TEST(DotRaster, ALaterDotCoversAnEarlierOneAndATranslucentOneBlends) {
 TEST(DotRaster, PlacementShiftsAndScalesAndTheAreaCutsOut) {
   // Page point (10, 10) on a screen 100 px right and 50 down, at 2 device px a unit.
   const DotPlacement placement{{100, 50}, 2};
-  const RgbaPicture p = rasteriseDots({{{10, 10}, kRed}, {{500, 500}, kBlue}}, 3, placement,
-                                      {200, 100, 40, 40});
+  const RgbaPicture p =
+      rasteriseDots({{{10, 10}, kRed}, {{500, 500}, kBlue}}, 3, placement, {200, 100, 40, 40});
   EXPECT_EQ(at(p, 20, 20).a, 255);  // device (220, 120)
   EXPECT_EQ(at(p, 24, 20).a, 255);  // 4.5 px out: inside a radius of 6 device px
   EXPECT_EQ(at(p, 28, 20).a, 0);

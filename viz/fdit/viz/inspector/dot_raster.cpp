@@ -28,7 +28,8 @@ Mask makeMask(double radius, int phase_x, int phase_y) {
   m.half = static_cast<int>(std::ceil(radius + 1));
   const int side = 2 * m.half + 1;
   m.coverage.resize(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
-  const double cx = static_cast<double>(phase_x) / kPhases, cy = static_cast<double>(phase_y) / kPhases;
+  const double cx = static_cast<double>(phase_x) / kPhases,
+               cy = static_cast<double>(phase_y) / kPhases;
   for (int j = 0; j < side; ++j) {
     for (int i = 0; i < side; ++i) {
       // Pixel centres sit at half-integers; the centre pixel's corner is at (half, half).
@@ -84,9 +85,7 @@ PixelArea dotsBounds(const std::vector<Dot>& dots, double radius, const DotPlace
   }
   if (!(x0 <= x1)) return {};
   const double reach = radius * placement.scale + 1;
-  auto clampInt = [](double v) {
-    return static_cast<int>(std::clamp(v, -1e9, 1e9));
-  };
+  auto clampInt = [](double v) { return static_cast<int>(std::clamp(v, -1e9, 1e9)); };
   const int ix0 = clampInt(std::floor(x0 - reach)), iy0 = clampInt(std::floor(y0 - reach));
   const int ix1 = clampInt(std::ceil(x1 + reach)), iy1 = clampInt(std::ceil(y1 + reach));
   return {ix0, iy0, ix1 - ix0, iy1 - iy0};
@@ -106,12 +105,14 @@ RgbaPicture rasteriseDots(const std::vector<Dot>& dots, double radius,
   RgbaPicture picture;
   picture.width = area.width;
   picture.height = area.height;
-  picture.rgba.assign(static_cast<std::size_t>(area.width) * static_cast<std::size_t>(area.height) * 4, 0);
+  picture.rgba.assign(
+      static_cast<std::size_t>(area.width) * static_cast<std::size_t>(area.height) * 4, 0);
   if (area.width == 0 || area.height == 0) return picture;
 
   std::array<Mask, kPhases * kPhases> masks;
   for (int py = 0; py < kPhases; ++py) {
-    for (int px = 0; px < kPhases; ++px) masks[static_cast<std::size_t>(py * kPhases + px)] = makeMask(r, px, py);
+    for (int px = 0; px < kPhases; ++px)
+      masks[static_cast<std::size_t>(py * kPhases + px)] = makeMask(r, px, py);
   }
   const int half = masks[0].half, side = 2 * half + 1;
   const std::size_t stride = static_cast<std::size_t>(area.width) * 4;
@@ -146,7 +147,8 @@ RgbaPicture rasteriseDots(const std::vector<Dot>& dots, double radius,
         const std::uint32_t keep = 255 - a;
         // Each term rounds, so a sum can reach 256: cap it.
         auto over = [keep](std::uint32_t source, std::uint8_t below) {
-          return static_cast<std::uint8_t>(std::min<std::uint32_t>(255, source + div255(below * keep)));
+          return static_cast<std::uint8_t>(
+              std::min<std::uint32_t>(255, source + div255(below * keep)));
         };
         p[0] = over(div255(red * a), p[0]);
         p[1] = over(div255(green * a), p[1]);
