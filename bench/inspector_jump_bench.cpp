@@ -4,7 +4,9 @@
 // five queries spread over the run (the 10th, a quarter, half, three quarters, the last),
 // visited in a rotating order so that every target is reached from every other; the frame
 // after the jump (replay from the nearest kept state, the figure laid out again, the sample
-// dots rasterised) and the still frame after it are timed apart. Budget (issue 21): 40 ms a
+// dots rasterised) and the still frame after it are timed apart. Then, in a second session
+// left idle until its replay is warmed ahead (as a viewer does between frames), the first
+// visit to each target. Budget (issue 21): 40 ms a
 // frame after a jump at any query. Medians and the spread (min..max) over the rounds.
 //
 //   fdit_bench_inspector_jump TRACE [rounds]
@@ -77,6 +79,25 @@ int main(int argc, char** argv) {
       replay[t].push_back(session.lastReplayMs());
     }
   }
+  // A user who opens the run and looks for a moment before jumping: idle frames replay ahead
+  // (InspectorUi warms the checkpoints between frames), then each target is visited once.
+  InspectorSession fresh(argv[1]);
+  InspectorState at10;
+  at10.moment = Moment::atQuery(targets[0], chosen[0]);
+  int idle_frames = 0;
+  double idle_ms = 0;
+  while (!fresh.frames().warmed() && idle_frames < 2000) {
+    const InspectorScreenshot shot = inspector.capture(fresh, at10, 2);
+    idle_frames += 2;
+    for (double f : shot.frames_ms) idle_ms += f;
+  }
+  std::vector<double> first_visit(targets.size()), first_replay(targets.size());
+  for (std::size_t t : {4, 1, 3, 2}) {
+    InspectorState s;
+    s.moment = Moment::atQuery(targets[t], chosen[t]);
+    first_visit[t] = inspector.capture(fresh, s, 2).frames_ms[0];
+    first_replay[t] = fresh.lastReplayMs();
+  }
   const double load_after = loadAverage();
   std::printf("%s: %zu queries; %d rounds, 1600x1000; load %.2f -> %.2f; opening frame %.1f ms\n",
               argv[1], queries, rounds, load_before, load_after, opened_ms);
@@ -90,10 +111,18 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(targets[t]), j.median, j.lo, j.hi, p.median, p.lo,
                 p.hi, s.median, s.lo, s.hi);
   }
+  std::printf("after %d idle frames (%.0f ms in all) warmed the replay, first visits:", idle_frames,
+              idle_ms);
+  for (std::size_t t = 1; t < targets.size(); ++t) {
+    worst = std::max(worst, first_visit[t]);
+    std::printf(" query %llu %.1f ms (replay %.1f);", static_cast<unsigned long long>(targets[t]),
+                first_visit[t], first_replay[t]);
+  }
+  std::printf("\n");
   const Spread first = spread(jump.front()), last = spread(jump.back());
   std::printf("last / 10th query, frame after a jump: %.2f (%.2f..%.2f)\n",
               last.median / first.median, last.lo / first.hi, last.hi / first.lo);
-  std::printf("budget 40 ms a frame after a jump at any query: %s (worst median %.1f ms)\n",
+  std::printf("budget 40 ms a frame after a jump at any query: %s (worst: %.1f ms)\n",
               worst <= 40 ? "met" : "NOT met", worst);
   return 0;
 }

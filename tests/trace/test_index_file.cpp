@@ -275,6 +275,59 @@ TEST_P(IndexFile, TheStateBeforeAnyRecordIsTheSequentialReplays) {
   EXPECT_THROW(checkpoints.before(n + 1), std::out_of_range);
 }
 
+TEST_P(IndexFile, WarmingAheadKeepsSpacedStatesAndChangesNoAnswer) {
+  auto s = spec(5);
+  s.batches = 20;
+  const std::string path = writeAged(s);
+  { IndexedTrace t(path); }
+  IndexedTrace t(path);
+  const std::uint64_t n = t.index().records();
+  ReplayCheckpoints checkpoints(t.index(), path);
+  EXPECT_FALSE(checkpoints.warmed());
+  int calls = 0;
+  while (checkpoints.warm(std::chrono::microseconds(50))) ++calls;
+  EXPECT_TRUE(checkpoints.warmed());
+  EXPECT_FALSE(checkpoints.warm(std::chrono::seconds(1)));  // nothing left to do
+  // A sixteenth of the log apart: more than a few, fewer than one a batch.
+  EXPECT_GE(checkpoints.checkpoints(), 5u) << "after " << calls << " calls";
+  EXPECT_LE(checkpoints.checkpoints(), ReplayCheckpoints::kSpread + 2);
+  fdit::StableRng rng(13);
+  std::vector<std::uint64_t> seqs = {n, 0, n - 1};
+  for (int i = 0; i < 30; ++i) seqs.push_back(rng.next() % (n + 1));
+  for (std::uint64_t seq : seqs) {
+    EXPECT_EQ(stateText(checkpoints.before(seq)), sequentialState(path, seq)) << "seq " << seq;
+  }
+}
+
+TEST_P(IndexFile, ScrubbingThroughEveryBatchKeepsABoundedNumberOfStates) {
+  auto s = spec(9);
+  s.batches = 40;
+  const std::string path = writeAged(s);
+  IndexedTrace t(path);
+  ReplayCheckpoints checkpoints(t.index(), path);
+  const auto& batches = t.index().batchEntries();
+  for (const auto& b : batches) checkpoints.before(b.seq + 1);
+  EXPECT_LE(checkpoints.checkpoints(), ReplayCheckpoints::kSpread + ReplayCheckpoints::kNear + 2);
+  fdit::StableRng rng(3);
+  for (int i = 0; i < 10; ++i) {
+    const std::uint64_t seq = batches[rng.next() % batches.size()].seq + 1;
+    EXPECT_EQ(stateText(checkpoints.before(seq)), sequentialState(path, seq)) << "seq " << seq;
+  }
+}
+
+TEST_P(IndexFile, AStateCopiedIntoAnotherIsTheSameAsANewOne) {
+  const std::string path = writeAged(spec(7));
+  IndexedTrace t(path);
+  const std::uint64_t n = t.index().records();
+  ReplayCheckpoints checkpoints(t.index(), path);
+  ReplayState reused;
+  // From a later state to an earlier one and back: the reused arrays hold no leftovers.
+  for (std::uint64_t seq : {n, n / 3, std::uint64_t{0}, n / 2, n}) {
+    checkpoints.before(seq, reused);
+    EXPECT_EQ(stateText(reused), sequentialState(path, seq)) << "seq " << seq;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Encodings, IndexFile, ::testing::ValuesIn(allExtensions()), extensionName);
 
 }  // namespace

@@ -13,7 +13,7 @@ ReplayCheckpoints::ReplayCheckpoints(const TraceIndex& index, std::string path)
   if (!index.hasReplayLog()) {
     throw std::logic_error("ReplayCheckpoints needs an index built with its replay log");
   }
-  kept_.emplace(0, Kept{});
+  kept_.emplace(0, Kept{{}, {}, true});
 }
 
 std::uint64_t ReplayCheckpoints::firstTimedAfter(double time) const {
@@ -52,13 +52,35 @@ void ReplayCheckpoints::applyNext(Cursor& at, ReplayState& state, Record& scratc
   ++at.seq;
 }
 
+void ReplayCheckpoints::keep(const Cursor& at, const ReplayState& state, bool spaced) {
+  const auto there = kept_.find(at.seq);
+  if (there != kept_.end()) {  // no copy: a moment near one seen before passes one kept
+    there->second.spaced = there->second.spaced || spaced;
+    return;
+  }
+  kept_.emplace(at.seq, Kept{at, state, spaced});
+  if (spaced) return;
+  near_.push_back(at.seq);
+  while (near_.size() > kNear) {
+    const auto old = kept_.find(near_.front());
+    if (old != kept_.end() && !old->second.spaced && old->first != 0) kept_.erase(old);
+    near_.pop_front();
+  }
+}
+
 ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
+  ReplayState state;
+  before(seq, state);
+  return state;
+}
+
+void ReplayCheckpoints::before(std::uint64_t seq, ReplayState& state) {
   if (seq > index_.records()) {
     throw std::out_of_range(path_ + " has no record " + std::to_string(seq));
   }
   auto from = std::prev(kept_.upper_bound(seq));
   Cursor at = from->second.at;
-  ReplayState state = from->second.state;
+  state = from->second.state;
   // Batch starts this replay passes become checkpoints: the last one before `seq` (where the
   // next moment near this one starts) and, from the second call on, others spaced a kSpread-th
   // of the log apart, so one replay of the whole run copies the state some kSpread times, not
@@ -75,7 +97,7 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
     if (next != batches.end() && next->seq == at.seq) {
       const bool last = std::next(next) == batches.end() || std::next(next)->seq > seq;
       if (last || (spaced && at.log_offset - last_kept >= spacing)) {
-        kept_.try_emplace(at.seq, Kept{at, state});
+        keep(at, state, spaced && at.log_offset - last_kept >= spacing);
         last_kept = at.log_offset;
       }
       ++next;
@@ -90,7 +112,33 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
                                     e.what());
     }
   }
-  return state;
+}
+
+bool ReplayCheckpoints::warm(std::chrono::steady_clock::duration budget) {
+  Warming& w = warming_;
+  if (w.done) return false;
+  const auto until = std::chrono::steady_clock::now() + budget;
+  const auto& batches = index_.batchEntries();
+  const std::size_t spacing = index_.replayLog().size() / kSpread + 1;
+  Record scratch;
+  try {
+    while (w.at.seq < index_.records()) {
+      if (w.next_batch < batches.size() && batches[w.next_batch].seq == w.at.seq) {
+        if (w.at.log_offset - w.last_kept >= spacing) {
+          keep(w.at, w.state, true);
+          w.last_kept = w.at.log_offset;
+        }
+        ++w.next_batch;
+      }
+      applyNext(w.at, w.state, scratch);
+      if (w.at.seq % 64 == 0 && std::chrono::steady_clock::now() >= until) return true;
+    }
+  } catch (const std::exception&) {
+    // Left for the jump that reaches the record, which says what is wrong with it.
+  }
+  w.done = true;
+  w.state = ReplayState();
+  return false;
 }
 
 }  // namespace fdit::trace

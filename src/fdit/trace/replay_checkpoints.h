@@ -11,9 +11,13 @@
 // of the log apart, so a later moment replays from the nearest checkpoint before it: one
 // batch of the log for a moment near one asked for before, at most a sixteenth of the log
 // (plus a batch) for any other. Each checkpoint costs a copy of the state (its samples and
-// tree), which a one-shot render does not pay for: it asks once.
+// tree), which a one-shot render does not pay for: it asks once. A viewer also warms them
+// between frames (warm()), so its first jump anywhere starts near one; and of the checkpoints
+// kept only for being near a moment asked for, the newest kNear stay.
 
+#include <chrono>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <string>
 
@@ -25,6 +29,8 @@ namespace fdit::trace {
 class ReplayCheckpoints {
  public:
   static constexpr std::size_t kSpread = 16;
+  // Checkpoints kept only for being near a moment asked for: the newest this many stay.
+  static constexpr std::size_t kNear = 8;
 
   // `index` (with its replay log) must outlive this; `path` names the trace in messages.
   ReplayCheckpoints(const TraceIndex& index, std::string path);
@@ -33,10 +39,20 @@ class ReplayCheckpoints {
   // 0 <= seq <= records(): the same state replayUntil makes. ReplayError when a record of the
   // log contradicts the state (it cannot for an index built from the trace).
   ReplayState before(std::uint64_t seq);
+  // The same into `state`, reusing its memory: a viewer that jumps about copies a checkpoint
+  // into arrays it already has instead of faulting in fresh pages for each.
+  void before(std::uint64_t seq, ReplayState& state);
   // The first record with a wall-clock time (batch, solution, end) after `time`, or records():
   // where "the run at time t" stops.
   std::uint64_t firstTimedAfter(double time) const;
   std::size_t checkpoints() const { return kept_.size(); }
+
+  // Replays the log ahead of any request for about `budget`, keeping checkpoints a
+  // kSpread-th of the log apart, so that a viewer's first jump anywhere already has one near:
+  // a viewer calls it between frames. True while there is more to warm. Never throws: a log
+  // that contradicts itself stops the warm-up, and the jump that reaches it reports it.
+  bool warm(std::chrono::steady_clock::duration budget);
+  bool warmed() const { return warming_.done; }
 
  private:
   struct Cursor {
@@ -47,13 +63,26 @@ class ReplayCheckpoints {
   struct Kept {
     Cursor at;
     ReplayState state;
+    bool spaced = false;  // one of the kSpread-th apart ones, never let go
   };
+  // Keeps the state at `at` (a batch start) unless one is kept there already; a checkpoint
+  // kept only for being near a moment asked for is let go once kNear newer ones are kept, so
+  // a viewer scrubbing through every batch holds some kSpread + kNear states, not one a batch.
+  void keep(const Cursor& at, const ReplayState& state, bool spaced);
   void applyNext(Cursor& at, ReplayState& state, Record& scratch) const;
 
   const TraceIndex& index_;
   std::string path_;
   std::map<std::uint64_t, Kept> kept_;  // by seq: the state before that record
   std::uint64_t calls_ = 0;             // before() calls so far
+  std::deque<std::uint64_t> near_;      // seqs of the checkpoints kept for being near, oldest first
+  struct Warming {
+    Cursor at;
+    ReplayState state;
+    std::size_t next_batch = 0;  // the first batch entry not passed yet
+    std::size_t last_kept = 0;   // log offset of the last checkpoint it kept
+    bool done = false;
+  } warming_;
 };
 
 }  // namespace fdit::trace

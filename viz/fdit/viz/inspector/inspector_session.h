@@ -43,6 +43,8 @@ class InspectorSession {
   const SliceFigure& figure(const InspectorState& state, PageSize page);
   // How long the last frame() that replayed took, ms (what a step through the trace costs).
   double lastReplayMs() const { return replay_ms_; }
+  // How many times frame() has replayed a moment so far.
+  std::uint64_t replays() const { return frame_generation_; }
 
   // The `fdit render` request (and so the command line) that writes the figure the state
   // shows, at `page`, to `out`.

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -75,6 +76,7 @@ std::uint64_t InspectorUi::view3dPictures() const {
 
 InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& state) {
   ImGuiIO& io = ImGui::GetIO();
+  const std::uint64_t replays_before = session.replays();
   const bool with_3d = state.view3d && session.frames().scene().robot != nullptr;
   const InspectorLayout layout = inspectorLayout(io.DisplaySize.x, io.DisplaySize.y, with_3d);
 
@@ -140,6 +142,9 @@ InspectorLayout InspectorUi::draw(InspectorSession& session, InspectorState& sta
   copy_button_ = ui.copy_button;
 
   adopt(next);
+  // A frame that replayed nothing has time to spare: replay ahead, so that the first jump to
+  // any part of the run starts near a kept state (a few ms a frame until the log is done).
+  if (session.replays() == replays_before) session.frames().warm(std::chrono::milliseconds(4));
   return layout;
 }
 

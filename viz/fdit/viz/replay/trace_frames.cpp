@@ -81,7 +81,7 @@ trace::QueryEvent TraceFrames::query(std::uint64_t n) {
 }
 
 SliceFrame TraceFrames::frame(const Moment& m) {
-  trace::ReplayState state;
+  trace::ReplayState& state = replayed_;
   try {
     return frameAt(m, state);
   } catch (const trace::ReplayError& e) {
@@ -95,7 +95,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
   const std::string tail = index.truncated() ? " (the trace is truncated)" : "";
   switch (m.kind) {
     case Moment::Kind::kFinal: {
-      state = checkpoints_.before(index.records());
+      checkpoints_.before(index.records(), state);
       SliceFrame f = frameOf(state);
       f.time = clock(state);
       return f;
@@ -116,7 +116,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
       // Every record up to the first of a later batch.
       const auto later = std::find_if(batches.begin(), batches.end(),
                                       [&](const auto& b) { return b.batch > m.batch; });
-      state = checkpoints_.before(later == batches.end() ? index.records() : later->seq);
+      checkpoints_.before(later == batches.end() ? index.records() : later->seq, state);
       SliceFrame f = frameOf(state);
       f.time = clock(state);
       return f;
@@ -126,7 +126,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
         throw UsageError("the time must be 0 or more seconds, got " + std::to_string(m.time));
       }
       // Records without a time (queries, tree changes) belong to the last timed one before.
-      state = checkpoints_.before(checkpoints_.firstTimedAfter(m.time));
+      checkpoints_.before(checkpoints_.firstTimedAfter(m.time), state);
       SliceFrame f = frameOf(state);
       f.time = m.time;
       return f;
@@ -137,7 +137,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
         throw UsageError(path_ + " has no query " + std::to_string(m.query) + "; " +
                          queryRange(index) + tail);
       }
-      state = checkpoints_.before(at->seq);
+      checkpoints_.before(at->seq, state);
       trace::QueryEvent q = trace_.readQuery(m.query);
       if (m.step >= q.steps.size()) {
         throw UsageError("query " + std::to_string(m.query) + " of " + path_ + " has " +
@@ -175,15 +175,18 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   }
   f.batch = state.batch();
 
-  std::unordered_set<trace::SampleId> alive;
+  // The state's own table answers "alive?" with no set built per frame.
+  const auto alive = [&state](trace::SampleId id) {
+    const trace::SampleState* s = state.sample(id);
+    return s != nullptr && s->alive;
+  };
+  f.samples.reserve(state.aliveCount());
   for (const trace::SampleState& s : state.samples()) {
-    if (!s.alive) continue;
-    f.samples.push_back({s.id, state.point(s).vector(), s.valid});
-    alive.insert(s.id);
+    if (s.alive) f.samples.push_back({s.id, state.point(s).vector(), s.valid});
   }
   std::size_t dropped = 0;
   for (const auto& [parent, child] : state.treeEdges()) {
-    if (alive.count(parent) == 0) {
+    if (!alive(parent)) {
       ++dropped;
       continue;
     }
@@ -194,8 +197,7 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
          " tree edges hang from pruned samples; they are left out of the figure");
   }
   if (const auto& best = state.best()) {
-    const bool whole = std::all_of(best->path.begin(), best->path.end(),
-                                   [&alive](trace::SampleId id) { return alive.count(id) != 0; });
+    const bool whole = std::all_of(best->path.begin(), best->path.end(), alive);
     if (whole) {
       f.path = best->path;
     } else {

@@ -5,6 +5,7 @@
 // checkpoints kept at batch starts (trace/replay_checkpoints.h): no record of the trace is
 // read for it, and only the query a moment shows is decoded, through the index.
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,6 +39,10 @@ class TraceFrames {
   SliceFrame frame(const Moment& moment);
   // Query N as recorded (UsageError when there is none).
   trace::QueryEvent query(std::uint64_t n);
+  // Replays ahead for about `budget` so that later frames anywhere start near a kept state
+  // (ReplayCheckpoints::warm); true while there is more to do.
+  bool warm(std::chrono::steady_clock::duration budget) { return checkpoints_.warm(budget); }
+  bool warmed() const { return checkpoints_.warmed(); }
 
  private:
   void warn(const std::string& message);
@@ -49,6 +54,8 @@ class TraceFrames {
   std::string path_;
   trace::IndexedTrace trace_;
   trace::ReplayCheckpoints checkpoints_;
+  // The state frame() replays into, kept so that the next frame reuses its memory.
+  trace::ReplayState replayed_;
   scene::Scene scene_;
   std::vector<std::string> warnings_;
 };
