@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "fdit/common/input_error.h"
@@ -273,6 +274,41 @@ TEST_P(IndexFile, TheStateBeforeAnyRecordIsTheSequentialReplays) {
   EXPECT_GT(checkpoints.checkpoints(), 1u);
   EXPECT_LE(checkpoints.checkpoints(), t.index().batches());  // at batch starts only
   EXPECT_THROW(checkpoints.before(n + 1), std::out_of_range);
+}
+
+// A caller that asks for one moment keeps no checkpoint, and gets the same state.
+TEST_P(IndexFile, AReplayThatKeepsNothingBuildsTheSameState) {
+  const std::string path = writeAged(spec(4));
+  IndexedTrace t(path);
+  const std::uint64_t n = t.index().records();
+  for (std::uint64_t seq : {n, n / 2, std::uint64_t{0}, n - 1}) {
+    ReplayCheckpoints none(t.index(), path, ReplayCheckpoints::Keep::kNone);
+    EXPECT_EQ(stateText(none.before(seq)), sequentialState(path, seq)) << "seq " << seq;
+    EXPECT_EQ(stateText(none.before(seq)), sequentialState(path, seq)) << "again, seq " << seq;
+    EXPECT_EQ(none.checkpoints(), 1u);  // the start only
+  }
+}
+
+// An index read from its file uses the log where the file's bytes lie; the log stays whole
+// in a copy of the index after the trace that read it is gone.
+TEST_P(IndexFile, ALoadedIndexKeepsTheBuiltReplayLog) {
+  const std::string path = writeAged(spec(5));
+  std::string built;
+  {
+    IndexedTrace t(path);
+    ASSERT_FALSE(t.indexFromFile());
+    built = std::string(t.index().replayLog());
+  }
+  ASSERT_FALSE(built.empty());
+  std::optional<TraceIndex> copy;
+  {
+    IndexedTrace t(path);
+    ASSERT_TRUE(t.indexFromFile());
+    copy = t.index();
+  }
+  EXPECT_EQ(std::string(copy->replayLog()), built);
+  ReplayCheckpoints checkpoints(*copy, path);
+  EXPECT_EQ(stateText(checkpoints.before(copy->records())), sequentialState(path, copy->records()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, IndexFile, ::testing::ValuesIn(allExtensions()), extensionName);

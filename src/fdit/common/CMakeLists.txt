@@ -1,5 +1,6 @@
 fdit_add_library(common FOLDER fdit/common
-  SOURCES command_path.cpp content_hash.cpp folder_lock.cpp input_error.cpp input_file.cpp
+  SOURCES command_path.cpp content_hash.cpp folder_lock.cpp fresh_buffer.cpp input_error.cpp
+          input_file.cpp
           json_fields.cpp json_parse.cpp limits.cpp output_file.cpp rng.cpp signal_note.cpp
           value_text.cpp yaml_access.cpp
   PUBLIC yaml-cpp nlohmann_json::nlohmann_json)

@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <memory>
 #include <type_traits>
 
+#include "fdit/common/fresh_buffer.h"
 #include "fdit/common/limits.h"
 #include "fdit/trace/binary_codec.h"
 
@@ -131,18 +133,37 @@ bool readAt(int fd, std::uint64_t offset, std::string& out, std::size_t n) {
   return true;
 }
 
+// A file's bytes in a buffer that is neither zeroed first nor faulted in page by page
+// (fresh_buffer.h): a 10 MB index is read once, and its replay log is then used where it
+// lies (IndexTables::get).
+struct FileBytes {
+  FreshBuffer buffer;
+  std::string_view view() const {
+    return {reinterpret_cast<const char*>(buffer.data()), buffer.size()};
+  }
+};
+
 // The whole of a regular file of at most `max` bytes (a FIFO or a device in the index's place
 // is not read: it could block or never end).
-std::optional<std::string> slurpRegularFile(const std::string& path, std::uint64_t max) {
+std::shared_ptr<const FileBytes> slurpRegularFile(const std::string& path, std::uint64_t max) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
+  if (fd < 0) return nullptr;
   struct stat st;
-  std::optional<std::string> bytes;
-  std::string s;
+  std::shared_ptr<FileBytes> bytes;
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= 0 &&
-      static_cast<std::uint64_t>(st.st_size) <= max &&
-      readAt(fd, 0, s, static_cast<std::size_t>(st.st_size))) {
-    bytes = std::move(s);
+      static_cast<std::uint64_t>(st.st_size) <= max) {
+    auto b = std::make_shared<FileBytes>();
+    b->buffer = FreshBuffer(static_cast<std::size_t>(st.st_size));
+    const std::size_t size = b->buffer.size();
+    std::size_t got = 0;
+    bool ok = true;
+    while (ok && got < size) {
+      const ssize_t r = ::pread(fd, b->buffer.data() + got, size - got, static_cast<off_t>(got));
+      if (r < 0 && errno == EINTR) continue;
+      ok = r > 0;
+      if (ok) got += static_cast<std::size_t>(r);
+    }
+    if (ok) bytes = std::move(b);
   }
   ::close(fd);
   return bytes;
@@ -177,7 +198,8 @@ struct IndexTables {
     o.raw(ix.log_);
   }
 
-  static std::optional<TraceIndex> get(In& in) {
+  // `owner` holds the bytes `in` reads: the log is left in them. Without one it is copied.
+  static std::optional<TraceIndex> get(In& in, std::shared_ptr<const void> owner) {
     TraceIndex ix;
     ix.compressed_ = in.u8() != 0;
     ix.truncated_ = in.u8() != 0;
@@ -200,7 +222,15 @@ struct IndexTables {
     for (auto& t : ix.timed_) t.seq = in.u64(), t.wall_time = in.f64();
     ix.solutions_.resize(in.count(8));
     for (std::uint64_t& s : ix.solutions_) s = in.u64();
-    ix.log_ = std::string(in.bytes(in.count(1)));
+    const std::string_view log = in.bytes(in.count(1));
+    if (owner) {
+      ix.log_ = log;
+      ix.log_owner_ = std::move(owner);
+    } else {
+      auto copy = std::make_shared<std::string>(log);
+      ix.log_ = *copy;
+      ix.log_owner_ = std::move(copy);
+    }
     if (!in.ok() || !in.atEnd() || !consistent(ix)) return std::nullopt;
     return ix;
   }
@@ -276,7 +306,10 @@ std::string encodeIndex(const TraceIndex& index, const TraceFingerprint& of) {
   return file;
 }
 
-std::optional<TraceIndex> decodeIndex(std::string_view bytes, const TraceFingerprint& expected) {
+namespace {
+
+std::optional<TraceIndex> decodeIndexIn(std::string_view bytes, const TraceFingerprint& expected,
+                                        std::shared_ptr<const void> owner) {
   if (bytes.size() < kPreambleSize || bytes.substr(0, kIndexMagic.size()) != kIndexMagic) {
     return std::nullopt;
   }
@@ -289,7 +322,13 @@ std::optional<TraceIndex> decodeIndex(std::string_view bytes, const TraceFingerp
   const std::string_view body = in.bytes(size);
   if (frameChecksum(body) != crc) return std::nullopt;
   In tables(body);
-  return IndexTables::get(tables);
+  return IndexTables::get(tables, std::move(owner));
+}
+
+}  // namespace
+
+std::optional<TraceIndex> decodeIndex(std::string_view bytes, const TraceFingerprint& expected) {
+  return decodeIndexIn(bytes, expected, nullptr);
 }
 
 std::optional<TraceIndex> loadIndexFile(const std::string& trace_path) {
@@ -302,7 +341,7 @@ std::optional<TraceIndex> loadIndexFile(const std::string& trace_path) {
                                 : (std::uint64_t(64) << 20) + ratio * fp->size;
   const auto bytes = slurpRegularFile(indexPathFor(trace_path), max);
   if (!bytes) return std::nullopt;
-  auto index = decodeIndex(*bytes, *fp);
+  auto index = decodeIndexIn(bytes->view(), *fp, bytes);
   if (index && !index->hasReplayLog()) return std::nullopt;  // IndexedTrace keeps it
   return index;
 }

@@ -49,6 +49,12 @@ class ReplayState {
 
   // Every sample ever added, in the order added (deterministic for drawing).
   const std::vector<SampleState>& samples() const { return samples_; }
+  // The samples moved out, for a caller done with the state (a frame drawn once takes their
+  // coordinates instead of copying each); the state is left without samples.
+  std::vector<SampleState> releaseSamples() {
+    index_.clear();
+    return std::move(samples_);
+  }
   const SampleState* sample(SampleId id) const;
   bool inTree(SampleId id) const;
   // Tree edges (parent, child) in sample order.

@@ -8,8 +8,8 @@
 
 namespace fdit::trace {
 
-ReplayCheckpoints::ReplayCheckpoints(const TraceIndex& index, std::string path)
-    : index_(index), path_(std::move(path)) {
+ReplayCheckpoints::ReplayCheckpoints(const TraceIndex& index, std::string path, Keep keep)
+    : index_(index), path_(std::move(path)), keep_(keep) {
   if (!index.hasReplayLog()) {
     throw std::logic_error("ReplayCheckpoints needs an index built with its replay log");
   }
@@ -30,7 +30,7 @@ void ReplayCheckpoints::applyNext(Cursor& at, ReplayState& state, Record& scratc
     state.applySkippedQuery({EventType::kQuery, q.seq, q.iteration, q.batch, q.query});
     ++at.query;
   } else {
-    const std::string& log = index_.replayLog();
+    const std::string_view log = index_.replayLog();
     const auto damaged = [&] {
       throw InputError({indexPathFor(path_)},
                        "the index's replay log has no whole record " + std::to_string(at.seq) +
@@ -40,8 +40,7 @@ void ReplayCheckpoints::applyNext(Cursor& at, ReplayState& state, Record& scratc
     const FrameHeader fh = readFrameHeader(log.data() + at.log_offset);
     if (log.size() - at.log_offset - kFrameHeaderSize < fh.body_size) damaged();
     try {
-      decodeBinary(std::string_view(log).substr(at.log_offset + kFrameHeaderSize, fh.body_size),
-                   scratch);
+      decodeBinary(log.substr(at.log_offset + kFrameHeaderSize, fh.body_size), scratch);
     } catch (const DecodeError&) {
       damaged();
     }
@@ -62,7 +61,7 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
   // Batch starts this replay passes become checkpoints: the last one before `seq` (where the
   // next moment near this one starts) and, from the second call on, others spaced a kSpread-th
   // of the log apart, so one replay of the whole run copies the state some kSpread times, not
-  // once a batch, and a one-shot render (one call) copies it once.
+  // once a batch, and a one-shot render (one call) copies it once (Keep::kNone: never).
   const auto& batches = index_.batchEntries();
   auto next =
       std::upper_bound(batches.begin(), batches.end(), at.seq,
@@ -72,7 +71,7 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
   const bool spaced = calls_++ > 0;
   Record scratch;
   for (;;) {
-    if (next != batches.end() && next->seq == at.seq) {
+    if (keep_ == Keep::kCheckpoints && next != batches.end() && next->seq == at.seq) {
       const bool last = std::next(next) == batches.end() || std::next(next)->seq > seq;
       if (last || (spaced && at.log_offset - last_kept >= spacing)) {
         kept_.try_emplace(at.seq, Kept{at, state});

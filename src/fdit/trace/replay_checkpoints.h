@@ -26,8 +26,13 @@ class ReplayCheckpoints {
  public:
   static constexpr std::size_t kSpread = 16;
 
+  // Whether a replay keeps checkpoints for the replays after it. A caller that asks for one
+  // moment only (`fdit render` of one frame) says kNone and saves the copy of the whole state
+  // at the last batch start, which on a 170-batch rr-r16 trace is a tenth of the render.
+  enum class Keep { kCheckpoints, kNone };
+
   // `index` (with its replay log) must outlive this; `path` names the trace in messages.
-  ReplayCheckpoints(const TraceIndex& index, std::string path);
+  ReplayCheckpoints(const TraceIndex& index, std::string path, Keep keep = Keep::kCheckpoints);
 
   // What replaying the trace from its start up to record `seq` (not included) builds, for
   // 0 <= seq <= records(): the same state replayUntil makes. ReplayError when a record of the
@@ -52,6 +57,7 @@ class ReplayCheckpoints {
 
   const TraceIndex& index_;
   std::string path_;
+  Keep keep_;
   std::map<std::uint64_t, Kept> kept_;  // by seq: the state before that record
   std::uint64_t calls_ = 0;             // before() calls so far
 };

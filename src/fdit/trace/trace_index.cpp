@@ -39,6 +39,7 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   const EncodeOptions log_options;
   bool have_batch = false;
   std::uint32_t last_batch = 0;
+  auto log = std::make_shared<std::string>();
   while (reader.advance(key)) {
     const std::uint64_t offset = reader.location().offset;
     decodeChecked(reader, state, record);
@@ -48,7 +49,7 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
     if (key.type == EventType::kQuery) {
       ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch});
     } else if (keep_log) {
-      appendBinary(ix.log_, record, log_options);
+      appendBinary(*log, record, log_options);
     }
     if (key.type == EventType::kSolution) ix.solutions_.push_back(key.seq);
     if (const auto t = wallTimeOf(record.event)) ix.timed_.push_back({key.seq, *t});
@@ -61,6 +62,8 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   ix.truncated_ = reader.truncated();
   ix.truncated_at_ = reader.truncatedAt();
   ix.frames_ = reader.frames();
+  ix.log_ = *log;
+  ix.log_owner_ = std::move(log);
   return ix;
 }
 

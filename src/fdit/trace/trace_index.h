@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fdit/trace/trace_reader.h"
@@ -72,8 +73,8 @@ class TraceIndex {
   const std::vector<BatchEntry>& batchEntries() const { return batches_; }
   const std::vector<TimedEntry>& timedEntries() const { return timed_; }
   // Every record that is not a query, in order, as binary frames (binary_codec.h); empty when
-  // built without it.
-  const std::string& replayLog() const { return log_; }
+  // built without it. Copies of an index share it.
+  std::string_view replayLog() const { return log_; }
   bool hasReplayLog() const { return has_log_; }
 
  private:
@@ -93,7 +94,10 @@ class TraceIndex {
   bool truncated_ = false;
   std::uint64_t truncated_at_ = 0;
   bool has_log_ = false;
-  std::string log_;
+  // The log's bytes and what keeps them: the string a scan built, or the whole .fdidx file as
+  // it was read (index_file.cpp), whose tail the log is, so a loaded index copies no log.
+  std::shared_ptr<const void> log_owner_;
+  std::string_view log_;
 };
 
 // Where IndexedTrace keeps the index it builds.

@@ -7,11 +7,16 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
+#include <utility>
+#include <vector>
 
+#include "fdit/viz/slice/cairo_output.h"
 #include "fdit/viz/slice/plane_to_pixel.h"
 #include "fdit/viz/slice/slice_figure.h"
 #include "support/known_frames.h"
 #include "support/png_pixels.h"
+#include "support/read_file.h"
 
 namespace fdit::viz {
 namespace {
@@ -46,6 +51,24 @@ class KnownCorridorPng : public ::testing::Test {
     return PngPixels(path);
   }
 };
+
+// writePngFile turns Cairo's surface into the PNG's scanlines in place (cairo_output.cpp): its
+// bytes are those of the RGB copy rasterise makes, written by writePng, at any width (odd
+// ones leave rows that do not end on a pixel word) and DPI.
+TEST_F(KnownCorridorPng, AFileWrittenInPlaceIsTheRasterisedImagesPng) {
+  const FigureOptions options;
+  const SliceFigure figure(frame, options);
+  for (const auto& [page, dpi] : std::vector<std::pair<PageSize, double>>{
+           {figure.page(), 96}, {{301, 257}, 96}, {{199, 77}, 150}, {{16, 16}, 10}}) {
+    const auto draw = [&figure](Canvas& c) { figure.draw(c); };
+    const std::string path = outputPath("in-place.png");
+    writePngFile(path, page, dpi, draw);
+    std::ostringstream expected;
+    writePng(expected, rasterise(page, dpi, draw));
+    EXPECT_EQ(fdit::slurp(path), expected.str())
+        << page.width << "x" << page.height << " at " << dpi;
+  }
+}
 
 TEST_F(KnownCorridorPng, ShowsWallsSamplesStartGoalPathAndResultantWhereTheFrameSays) {
   const FigureOptions options;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "fdit/common/fresh_buffer.h"
+
 namespace fdit::viz {
 namespace {
 
@@ -42,26 +44,50 @@ void chunk(std::ostream& out, const char type[4], const std::uint8_t* data, std:
 }  // namespace
 
 void writePngRgb(std::ostream& out, int width, int height, double dpi, const RgbRowSource& rows) {
+  const std::size_t row_bytes = 3 * static_cast<std::size_t>(width > 0 ? width : 0);
+  writePngRows(out, width, height, dpi,
+               [&](int y, std::uint8_t* to) { std::memcpy(to, rows(y), row_bytes); });
+}
+
+namespace {
+
+void checkPngSize(int width, int height, double dpi) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("PNG size must be positive, got " + std::to_string(width) + "x" +
                                 std::to_string(height));
   }
   if (!(dpi > 0)) throw std::invalid_argument("PNG DPI must be positive");
+}
 
-  // The scanlines, each led by its filter type (0: none).
+}  // namespace
+
+void writePngRows(std::ostream& out, int width, int height, double dpi, const RgbRowWriter& rows) {
+  checkPngSize(width, height, dpi);
+  // The scanlines, each led by its filter type (0: none); every byte is written below, so the
+  // buffer is not zeroed first (fresh_buffer.h).
   const std::size_t stride = 1 + 3 * static_cast<std::size_t>(width);
-  std::vector<std::uint8_t> raw(stride * static_cast<std::size_t>(height));
+  FreshBuffer raw(stride * static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
     std::uint8_t* line = raw.data() + stride * static_cast<std::size_t>(y);
     line[0] = 0;
-    std::memcpy(line + 1, rows(y), stride - 1);
+    rows(y, line + 1);
   }
+  writePngScanlines(out, width, height, dpi, raw.data());
+}
+
+void writePngScanlines(std::ostream& out, int width, int height, double dpi,
+                       const std::uint8_t* scanlines) {
+  checkPngSize(width, height, dpi);
+  const std::size_t raw_size =
+      (1 + 3 * static_cast<std::size_t>(width)) * static_cast<std::size_t>(height);
   Compressor compressor(libdeflate_alloc_compressor(kCompressionLevel),
                         &libdeflate_free_compressor);
   if (!compressor) throw std::runtime_error("PNG encoding failed: out of memory");
-  std::vector<std::uint8_t> data(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
+  // Not zeroed: only the compressed bytes (a tenth of the bound, for a figure) are touched.
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), raw_size);
+  const std::unique_ptr<std::uint8_t[]> data(new std::uint8_t[bound]);
   const std::size_t size =
-      libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), data.data(), data.size());
+      libdeflate_zlib_compress(compressor.get(), scanlines, raw_size, data.get(), bound);
   if (size == 0) throw std::runtime_error("PNG encoding failed: the compressor gave up");
 
   static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -78,7 +104,7 @@ void writePngRgb(std::ostream& out, int width, int height, double dpi, const Rgb
   putU32(phys, per_metre);
   phys.push_back(1);  // unit: metre
   chunk(out, "pHYs", phys.data(), phys.size());
-  chunk(out, "IDAT", data.data(), size);
+  chunk(out, "IDAT", data.get(), size);
   chunk(out, "IEND", nullptr, 0);
   if (!out) throw std::runtime_error("PNG encoding failed: the output stream refused the bytes");
 }

@@ -143,7 +143,10 @@ RenderResult renderTrace(const RenderRequest& r) {
         "--row draws one image; write it as .png or .svg (an .html page steps "
         "through --all-steps instead)");
   }
-  TraceFrames frames(r.trace);
+  // Every request but --all-batches draws one moment: no replay checkpoints to keep.
+  TraceFrames frames(r.trace, trace::IndexCache::kBesideTrace,
+                     r.all_batches ? trace::ReplayCheckpoints::Keep::kCheckpoints
+                                   : trace::ReplayCheckpoints::Keep::kNone);
   RenderResult result;
   if (r.all_batches) {
     if (r.moment != Moment::Kind::kBatch || r.row || r.all_steps || r.step || !r.steps.empty() ||

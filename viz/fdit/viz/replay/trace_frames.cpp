@@ -47,10 +47,11 @@ std::string queryRange(const trace::TraceIndex& index) {
 
 }  // namespace
 
-TraceFrames::TraceFrames(const std::string& path, trace::IndexCache cache)
+TraceFrames::TraceFrames(const std::string& path, trace::IndexCache cache,
+                         trace::ReplayCheckpoints::Keep keep)
     : path_(path),
       trace_(path, cache),
-      checkpoints_(trace_.index(), path),
+      checkpoints_(trace_.index(), path, keep),
       scene_(rebuildScene(path, trace_.header())) {
   if (trace_.index().truncated()) {
     warn(path + " is truncated after byte " + std::to_string(trace_.index().truncatedAt()) +
@@ -158,7 +159,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
   return {};
 }
 
-SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
+SliceFrame TraceFrames::frameOf(trace::ReplayState& state) {
   SliceFrame f;
   f.lower = scene_.lower;
   f.upper = scene_.upper;
@@ -175,14 +176,18 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   }
   f.batch = state.batch();
 
+  const auto edges = state.treeEdges();  // before the samples leave the state
+  std::vector<trace::SampleState> samples = state.releaseSamples();
   std::unordered_set<trace::SampleId> alive;
-  for (const trace::SampleState& s : state.samples()) {
+  alive.reserve(samples.size());
+  f.samples.reserve(state.aliveCount());
+  for (trace::SampleState& s : samples) {
     if (!s.alive) continue;
-    f.samples.push_back({s.id, s.x, s.valid});
+    f.samples.push_back({s.id, std::move(s.x), s.valid});
     alive.insert(s.id);
   }
   std::size_t dropped = 0;
-  for (const auto& [parent, child] : state.treeEdges()) {
+  for (const auto& [parent, child] : edges) {
     if (alive.count(parent) == 0) {
       ++dropped;
       continue;

@@ -22,8 +22,10 @@ class TraceFrames {
  public:
   // Opens and indexes the trace and rebuilds its embedded scene. InputError when the file is
   // not a trace or its scene cannot be rebuilt; a truncated trace opens, with a warning.
-  explicit TraceFrames(const std::string& path,
-                       trace::IndexCache cache = trace::IndexCache::kBesideTrace);
+  // `keep`: kNone for a caller that draws one moment (trace/replay_checkpoints.h).
+  explicit TraceFrames(
+      const std::string& path, trace::IndexCache cache = trace::IndexCache::kBesideTrace,
+      trace::ReplayCheckpoints::Keep keep = trace::ReplayCheckpoints::Keep::kCheckpoints);
 
   const std::string& path() const { return path_; }
   const trace::Header& header() const { return trace_.header(); }
@@ -44,7 +46,8 @@ class TraceFrames {
   // The replay's wall-clock time for a frame's caption; none for a run with a batch limit.
   std::optional<double> clock(const trace::ReplayState& state) const;
   SliceFrame frameAt(const Moment& moment, trace::ReplayState& state);
-  SliceFrame frameOf(const trace::ReplayState& state);
+  // Takes the state's samples (moves their coordinates into the frame).
+  SliceFrame frameOf(trace::ReplayState& state);
 
   std::string path_;
   trace::IndexedTrace trace_;
