@@ -159,7 +159,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
   return {};
 }
 
-SliceFrame TraceFrames::frameOf(trace::ReplayState& state) {
+SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   SliceFrame f;
   f.lower = scene_.lower;
   f.upper = scene_.upper;
@@ -176,18 +176,16 @@ SliceFrame TraceFrames::frameOf(trace::ReplayState& state) {
   }
   f.batch = state.batch();
 
-  const auto edges = state.treeEdges();  // before the samples leave the state
-  std::vector<trace::SampleState> samples = state.releaseSamples();
   std::unordered_set<trace::SampleId> alive;
-  alive.reserve(samples.size());
+  alive.reserve(state.aliveCount());
   f.samples.reserve(state.aliveCount());
-  for (trace::SampleState& s : samples) {
+  for (const trace::SampleState& s : state.samples()) {
     if (!s.alive) continue;
-    f.samples.push_back({s.id, std::move(s.x), s.valid});
+    f.samples.push_back({s.id, state.point(s).vector(), s.valid});
     alive.insert(s.id);
   }
   std::size_t dropped = 0;
-  for (const auto& [parent, child] : edges) {
+  for (const auto& [parent, child] : state.treeEdges()) {
     if (alive.count(parent) == 0) {
       ++dropped;
       continue;

@@ -46,8 +46,7 @@ class TraceFrames {
   // The replay's wall-clock time for a frame's caption; none for a run with a batch limit.
   std::optional<double> clock(const trace::ReplayState& state) const;
   SliceFrame frameAt(const Moment& moment, trace::ReplayState& state);
-  // Takes the state's samples (moves their coordinates into the frame).
-  SliceFrame frameOf(trace::ReplayState& state);
+  SliceFrame frameOf(const trace::ReplayState& state);
 
   std::string path_;
   trace::IndexedTrace trace_;
