@@ -66,6 +66,13 @@ class ReplayState {
   void apply(const Record& record);
   // A query record read only as far as its key (replayUntil skips query bodies).
   void applySkippedQuery(const RecordKey& key);
+  // Room for `samples` samples and `coordinates` coordinates, a hint from a caller that knows
+  // how much a replay will add (ReplayCheckpoints: at most what its log holds), so the arrays
+  // are not regrown and copied onto fresh pages as they fill.
+  void reserve(std::size_t samples, std::size_t coordinates) {
+    samples_.reserve(samples);
+    coordinates_.reserve(coordinates);
+  }
 
   // Every sample ever added, in the order added (deterministic for drawing).
   const std::vector<SampleState>& samples() const { return samples_; }

@@ -58,6 +58,12 @@ ReplayState ReplayCheckpoints::before(std::uint64_t seq) {
   auto from = std::prev(kept_.upper_bound(seq));
   Cursor at = from->second.at;
   ReplayState state = from->second.state;
+  if (at.log_offset == 0) {
+    // From the start: every coordinate the log adds takes 8 of its bytes and every sample at
+    // least 16 (an id and a point of 1 or more), so this is room enough, reserved not touched.
+    const std::size_t log = index_.replayLog().size();
+    state.reserve(log / 16, log / 8);
+  }
   // Batch starts this replay passes become checkpoints: the last one before `seq` (where the
   // next moment near this one starts) and, from the second call on, others spaced a kSpread-th
   // of the log apart, so one replay of the whole run copies the state some kSpread times, not
