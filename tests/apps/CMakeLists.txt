@@ -10,7 +10,7 @@ if(FDIT_VIZ)
   list(APPEND sources test_render_cli.cpp test_gallery_cli.cpp test_render3d_cli.cpp
                       test_inspect_cli.cpp test_browser_pages.cpp test_outputs_cli.cpp
                       test_limits_cli.cpp
-                      test_web_inspector.cpp)
+                      test_web_inspector.cpp test_pick_index.cpp)
   # OSMesa for the GL code the inspector's pieces call (the gallery no longer brings it).
   list(APPEND libs fdit::viz_gallery fdit::viz_inspector fdit::viz_osmesa fdit_test_support_viz)
 endif()

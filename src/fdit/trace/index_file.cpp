@@ -25,7 +25,7 @@ constexpr std::string_view kIndexMagic{
     "FDI\r\n\x1a\n",
     8};
 // Bumped whenever what an index holds or how it is laid out changes: an older file is rebuilt.
-constexpr std::uint32_t kIndexFormat = 1;
+constexpr std::uint32_t kIndexFormat = 2;  // 2: each query's steps and Phi drop
 constexpr std::size_t kEdgeBytes = 64 * 1024;
 constexpr std::size_t kPreambleSize = 8 + 4 + (8 + 8 + 4 + 4) + 8 + 4;
 
@@ -187,6 +187,7 @@ struct IndexTables {
     o.u64(ix.queries_.size());
     for (const auto& q : ix.queries_) {
       o.u64(q.query), o.u64(q.seq), o.u64(q.offset), o.u64(q.iteration), o.u32(q.batch);
+      o.u32(q.steps), o.f64(q.phi_drop);
     }
     o.u64(ix.batches_.size());
     for (const auto& b : ix.batches_) o.u32(b.batch), o.u64(b.seq), o.u64(b.offset);
@@ -211,10 +212,11 @@ struct IndexTables {
     for (RestartPoint& p : ix.frames_) p.file_offset = in.u64(), p.decoded_offset = in.u64();
     ix.checkpoints_.resize(in.count(8));
     for (std::uint64_t& c : ix.checkpoints_) c = in.u64();
-    ix.queries_.resize(in.count(36));
+    ix.queries_.resize(in.count(48));
     for (auto& q : ix.queries_) {
       q.query = in.u64(), q.seq = in.u64(), q.offset = in.u64(), q.iteration = in.u64();
       q.batch = in.u32();
+      q.steps = in.u32(), q.phi_drop = in.f64();
     }
     ix.batches_.resize(in.count(20));
     for (auto& b : ix.batches_) b.batch = in.u32(), b.seq = in.u64(), b.offset = in.u64();

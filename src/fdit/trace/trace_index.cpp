@@ -47,7 +47,12 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
     ++ix.counts_[static_cast<int>(key.type)];
     ++ix.records_;
     if (key.type == EventType::kQuery) {
-      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch});
+      const auto& q = std::get<QueryEvent>(record.event);
+      // decodeChecked has checked chosen_step against the steps.
+      const double drop =
+          q.steps.size() < 2 ? 0.0 : q.steps.front().phi - q.steps[q.chosen_step].phi;
+      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch,
+                             static_cast<std::uint32_t>(q.steps.size()), drop});
     } else if (keep_log) {
       appendBinary(*log, record, log_options);
     }

@@ -27,13 +27,16 @@ class TraceIndex {
  public:
   static constexpr std::uint64_t kStride = 32;  // records between two checkpoints
 
-  // A query record's place and the key fields a replay needs when it skips the query.
+  // A query record's place, the key fields a replay needs when it skips the query, and what
+  // `fdit render --pick` scores it by (viz/replay/query_pick.h), so a pick reads no query.
   struct QueryEntry {
     std::uint64_t query = 0;
     std::uint64_t seq = 0;
     std::uint64_t offset = 0;
     std::uint64_t iteration = 0;
     std::uint32_t batch = 0;
+    std::uint32_t steps = 0;  // refinement steps
+    double phi_drop = 0;      // Phi at the first step minus at the chosen one (0: < 2 steps)
   };
   // Where a batch's first record is.
   struct BatchEntry {

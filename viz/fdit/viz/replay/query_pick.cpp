@@ -36,38 +36,69 @@ std::string pickRuleNames() {
   return names;
 }
 
-std::optional<double> pickScore(PickRule rule, const trace::QueryEvent& q) {
-  if (q.steps.size() < 2) return std::nullopt;  // every rule wants a refined query
+namespace {
+
+// `drop`: Phi at the first step minus at the chosen one, read only for a refined query.
+std::optional<double> score(PickRule rule, std::size_t steps, double drop) {
+  if (steps < 2) return std::nullopt;  // every rule wants a refined query
   switch (rule) {
     case PickRule::kFirstRefined:
       return 0.0;  // all equal: the first wins
     case PickRule::kMostSteps:
-      return static_cast<double>(q.steps.size());
+      return static_cast<double>(steps);
     case PickRule::kMaxPhiDrop:
-      return q.steps.front().phi - q.steps[q.chosen_step].phi;
+      return drop;
   }
   return std::nullopt;
 }
 
-std::optional<std::uint64_t> pickQuery(trace::IndexedTrace& trace, PickRule rule) {
+// Keeps the best query seen so far; true once the rule needs no more.
+struct Best {
+  PickRule rule;
+  std::optional<std::uint64_t> query;
+  double score = 0;
+  bool offer(std::uint64_t number, std::optional<double> s) {
+    if (s && (!query || *s > score)) {
+      query = number;
+      score = *s;
+      return rule == PickRule::kFirstRefined;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+std::optional<double> pickScore(PickRule rule, const trace::QueryEvent& q) {
+  if (q.steps.size() < 2) return std::nullopt;
+  return score(rule, q.steps.size(), q.steps.front().phi - q.steps[q.chosen_step].phi);
+}
+
+std::optional<double> pickScore(PickRule rule, const trace::TraceIndex::QueryEntry& q) {
+  return score(rule, q.steps, q.phi_drop);
+}
+
+std::optional<std::uint64_t> pickQuery(const trace::IndexedTrace& trace, PickRule rule) {
+  Best best{rule, std::nullopt, 0};
+  for (const auto& q : trace.index().queryEntries()) {  // in file order, as a scan meets them
+    if (best.offer(q.query, pickScore(rule, q))) break;
+  }
+  return best.query;
+}
+
+std::optional<std::uint64_t> pickQueryByScan(trace::IndexedTrace& trace, PickRule rule) {
   if (trace.index().queries() == 0) return std::nullopt;
   trace.seekSeq(0);
   trace::TraceReader& reader = trace.reader();
   trace::RecordKey key;
   trace::Record record;
-  std::optional<std::uint64_t> best;
-  double best_score = 0;
+  Best best{rule, std::nullopt, 0};
   while (reader.advance(key)) {
     if (key.type != trace::EventType::kQuery) continue;
     reader.decode(record);
-    const auto score = pickScore(rule, std::get<trace::QueryEvent>(record.event));
-    if (score && (!best || *score > best_score)) {
-      best = key.query;
-      best_score = *score;
-      if (rule == PickRule::kFirstRefined) break;
-    }
+    if (best.offer(key.query, pickScore(rule, std::get<trace::QueryEvent>(record.event)))) break;
   }
-  return best;
+  return best.query;
 }
 
 }  // namespace fdit::viz

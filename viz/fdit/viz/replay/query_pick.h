@@ -24,11 +24,16 @@ const char* pickRuleName(PickRule rule);
 // The names, comma-separated, for help texts and messages.
 std::string pickRuleNames();
 
-// How a rule scores one query; higher is better, nullopt when the rule cannot pick it.
+// How a rule scores one query; higher is better, nullopt when the rule cannot pick it. The
+// index's entry of a query scores it the same (it keeps the steps and the Phi drop).
 std::optional<double> pickScore(PickRule rule, const trace::QueryEvent& query);
+std::optional<double> pickScore(PickRule rule, const trace::TraceIndex::QueryEntry& query);
 
-// Reads every query of the trace (from its first record) and returns the number of the best
-// one under the rule (the first of equals), or nullopt when none qualifies.
-std::optional<std::uint64_t> pickQuery(trace::IndexedTrace& trace, PickRule rule);
+// The number of the best query of the trace under the rule (the first of equals), or nullopt
+// when none qualifies, from the index's query table: no query is read.
+std::optional<std::uint64_t> pickQuery(const trace::IndexedTrace& trace, PickRule rule);
+// The same by reading every query of the trace from its first record: what the index's
+// answer is tested against.
+std::optional<std::uint64_t> pickQueryByScan(trace::IndexedTrace& trace, PickRule rule);
 
 }  // namespace fdit::viz
