@@ -3,8 +3,8 @@
 add_subdirectory(records)
 fdit_add_library(trace FOLDER fdit/trace
   SOURCES binary_codec.cpp byte_source.cpp csv_export.cpp header.cpp json_codec.cpp replay.cpp
-          index_file.cpp replay_checkpoints.cpp run_frame.cpp trace_diff.cpp trace_index.cpp
-          trace_reader.cpp trace_verdict.cpp
+          index_file.cpp index_temp_files.cpp replay_checkpoints.cpp run_frame.cpp trace_diff.cpp
+          trace_index.cpp trace_reader.cpp trace_verdict.cpp
           trace_writer.cpp
   PUBLIC fdit::trace_records fdit::scene
   PRIVATE fdit::common zstd::libzstd_shared PkgConfig::DEFLATE nlohmann_json::nlohmann_json

@@ -13,6 +13,7 @@
 
 #include "fdit/common/limits.h"
 #include "fdit/trace/binary_codec.h"
+#include "fdit/trace/index_temp_files.h"
 
 namespace fdit::trace {
 
@@ -148,7 +149,24 @@ std::optional<std::string> slurpRegularFile(const std::string& path, std::uint64
   return bytes;
 }
 
+bool writeAll(int fd, const char* data, std::size_t n) {
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, data + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    done += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+IndexWriteHook write_hook = nullptr;
+
 }  // namespace
+
+void setIndexWriteHookForTesting(IndexWriteHook hook) {
+  write_hook = hook;
+}
 
 // Every field of a TraceIndex, in the order the file holds them.
 struct IndexTables {
@@ -315,17 +333,15 @@ bool saveIndexFile(const std::string& trace_path, const TraceIndex& index) {
   if (nanoseconds(now) - fp->mtime_ns < std::int64_t(kSettleSeconds) * 1000000000) return false;
   const std::string bytes = encodeIndex(index, *fp);
   const std::string target = indexPathFor(trace_path);
-  const std::string temp = target + ".tmp-" + std::to_string(::getpid());
+  removeStaleIndexTemps(target, nanoseconds(now));
+  const std::string temp = indexTempPathFor(target);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) return false;
-  std::size_t done = 0;
-  bool ok = true;
-  while (ok && done < bytes.size()) {
-    const ssize_t w = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    ok = w > 0;
-    if (ok) done += static_cast<std::size_t>(w);
-  }
+  // In two halves only so that a test can stop a writer between them (the hook).
+  const std::size_t half = bytes.size() / 2;
+  bool ok = writeAll(fd, bytes.data(), half);
+  if (ok && write_hook) write_hook();
+  ok = ok && writeAll(fd, bytes.data() + half, bytes.size() - half);
   ok = ::close(fd) == 0 && ok;
   if (!ok || ::rename(temp.c_str(), target.c_str()) != 0) {
     ::unlink(temp.c_str());

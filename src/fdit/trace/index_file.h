@@ -14,6 +14,8 @@
 // (git's "racily clean" index entries are the same problem). The write goes to a temporary
 // file renamed over TRACE.fdidx, so readers never see half an index, and any failure (a
 // read-only folder, a full disk) leaves the index in memory only: a read never fails for it.
+// A writer killed before its rename leaves only its temporary file, which a later write
+// removes once it is stale (index_temp_files.h).
 
 #include <cstdint>
 #include <optional>
@@ -53,5 +55,10 @@ std::optional<TraceIndex> loadIndexFile(const std::string& trace_path);
 // Writes the .fdidx file if the trace has settled (see above); true when written. Never throws
 // for a file that cannot be written.
 bool saveIndexFile(const std::string& trace_path, const TraceIndex& index);
+
+// For tests: called by saveIndexFile when half of the index's bytes are in its temporary file
+// and before the rest (a test's child kills itself there: an interrupted write). nullptr: none.
+using IndexWriteHook = void (*)();
+void setIndexWriteHookForTesting(IndexWriteHook hook);
 
 }  // namespace fdit::trace
