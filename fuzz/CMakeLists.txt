@@ -45,6 +45,9 @@ fdit_add_fuzzer(robot fuzz_robot.cpp fdit::scene)
 fdit_add_fuzzer(trace fuzz_trace.cpp fdit::trace)
 fdit_add_fuzzer(trace_zstd fuzz_trace.cpp fdit::trace zstd::libzstd_shared)
 target_compile_definitions(fuzz_trace_zstd PRIVATE FDIT_FUZZ_COMPRESS)
+fdit_add_fuzzer(index fuzz_index.cpp fdit::trace)
+# Its traces (fuzz/index-traces/) are read from the checkout.
+target_compile_definitions(fuzz_index PRIVATE FDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fdit_add_fuzzer(campaign fuzz_campaign.cpp fdit::bench)
 if(FDIT_VIZ)  # gallery recipes belong to the drawing side
   fdit_add_fuzzer(recipe fuzz_recipe.cpp fdit::viz_gallery)

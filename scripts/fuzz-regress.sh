@@ -3,7 +3,9 @@
 # the commit alone. For every target (default: all), libFuzzer (build-fuzz/,
 # scripts/sanitized-build.sh) first runs each input of the committed corpus (fuzz/corpus/TARGET)
 # and every past finding (fuzz/regressions/TARGET) once, then makes FDIT_FUZZ_RUNS executions in
-# all (default 20000) of mutations from the fixed seed FDIT_FUZZ_SEED (default 1), starting from
+# all (default 20000; index a quarter of it: each of its inputs opens a trace and rebuilds its
+# index, about 250 a second, so a full share would take 80 s of the step's two minutes) of
+# mutations from the fixed seed FDIT_FUZZ_SEED (default 1), starting from
 # a scratch copy of the corpus, so the repository's files are never written. Open-ended fuzzing
 # is scripts/fuzz.sh.
 #
@@ -20,7 +22,7 @@
 # the step, its input saved in build-fuzz/crashes/ and its log in build-fuzz/regress/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-all=(scene robot trace trace_zstd recipe campaign)
+all=(scene robot trace trace_zstd index recipe campaign)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 runs=${FDIT_FUZZ_RUNS:-20000}
@@ -58,12 +60,14 @@ for t in "${targets[@]}"; do
   inputs=$(find "fuzz/corpus/$shared" -type f | wc -l)
   log=build-fuzz/regress/$t.log
   status=0
-  "${fixed[@]}" "build-fuzz/fuzz/fuzz_$t" -seed="$seed" -runs="$runs" -reload=0 -timeout=30 \
+  t_runs=$runs
+  [ "$t" = index ] && t_runs=$((runs / 4))
+  "${fixed[@]}" "build-fuzz/fuzz/fuzz_$t" -seed="$seed" -runs="$t_runs" -reload=0 -timeout=30 \
     -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="build-fuzz/crashes/$t-" "${dirs[@]}" \
     >"$log" 2>&1 || status=$?
   done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -n 1 || true)
-  if [ "$runs" -gt 0 ]; then
+  if [ "$t_runs" -gt 0 ]; then
     summary="seed $seed, $(sed -E 's/^#([0-9]+)[[:space:]]+DONE[[:space:]]+cov: ([0-9]+) ft: ([0-9]+) corp: ([0-9]+).*/\1 runs: cov \2, ft \3, corpus \4/' <<<"$done_line")"
   else
     summary="no mutations"  # replayed only: its coverage counts vary with the addresses

@@ -5,7 +5,7 @@
 # most --chunk seconds each (default 1200), each chunk a process of its own that goes on from
 # the corpus the last one left; FDIT_FUZZ_LOCK names a command each chunk runs under (a
 # machine's lock for heavy work, e.g. FDIT_FUZZ_LOCK=heavy). TARGET: scene, robot, trace,
-# trace_zstd, recipe or campaign (fuzz/README.md says what each reads).
+# trace_zstd, index, recipe or campaign (fuzz/README.md says what each reads).
 #
 # It starts from the committed corpus (fuzz/corpus/TARGET), the past findings
 # (fuzz/regressions/TARGET) and the shipped files; what it finds new goes to
@@ -16,7 +16,7 @@
 # executions); --runs prints the total over the chunks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage="usage: scripts/fuzz.sh scene|robot|trace|trace_zstd|recipe|campaign SECONDS|--runs N|--merge [--chunk SECONDS] [libFuzzer options]"
+usage="usage: scripts/fuzz.sh scene|robot|trace|trace_zstd|index|recipe|campaign SECONDS|--runs N|--merge [--chunk SECONDS] [libFuzzer options]"
 if [ $# -lt 2 ]; then
   echo "$usage" >&2
   exit 2
@@ -24,8 +24,8 @@ fi
 target=${1#fuzz_}
 shift
 case "$target" in
-  scene | robot | trace | trace_zstd | recipe | campaign) ;;
-  *) echo "scripts/fuzz.sh: no fuzz target '$target' (scene, robot, trace, trace_zstd, recipe, campaign)" >&2; exit 2 ;;
+  scene | robot | trace | trace_zstd | index | recipe | campaign) ;;
+  *) echo "scripts/fuzz.sh: no fuzz target '$target' (scene, robot, trace, trace_zstd, index, recipe, campaign)" >&2; exit 2 ;;
 esac
 seconds=0 runs=0 chunk=1200 merge=0
 case "$1" in
@@ -83,6 +83,21 @@ case "$target" in
   robot) sed 's#urdf: darko/#urdf: scenes/darko/#' scenes/darko-shelf.yaml >"$seeds/darko-shelf.yaml" ;;
   recipe) cp gallery/*.yaml "$seeds"/ ;;
   campaign) cp bench/*.yaml "$seeds"/ ;;
+  index)
+    # The index files of the harness's three traces as this checkout's fdit writes them: the
+    # traces dated as the harness dates its copies (fuzz_index.cpp), so their fingerprints fit.
+    if [ ! -x build/fdit ]; then bash scripts/build.sh >/dev/null; fi
+    work=build-fuzz/seeds/index-traces
+    rm -rf "$work"
+    mkdir -p "$work"
+    for f in fuzz/index-traces/corridor.*; do
+      [ "${f%.sh}" = "$f" ] || continue
+      cp "$f" "$work/"
+      touch -d @1577836800 "$work/${f##*/}"
+      build/fdit trace query "$work/${f##*/}" --query 0 >/dev/null
+      cp "$work/${f##*/}.fdidx" "$seeds/"
+    done
+    ;;
   trace | trace_zstd)
     # Small real traces, planned now by this checkout's fdit (built in build/ if missing).
     if [ ! -x build/fdit ]; then bash scripts/build.sh >/dev/null; fi

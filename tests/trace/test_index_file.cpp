@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include "fdit/common/input_error.h"
@@ -251,6 +252,53 @@ TEST_P(IndexFile, AWrongIndexWithARightChecksumIsRefusedOrReadCleanly) {
     }
   }
   EXPECT_GT(used, 0);  // some changes leave a table that passes its checks
+}
+
+// The index file `good` with its body changed by `change` and its CRC made right again.
+std::string forge(const std::string& good, const std::function<void(std::string&)>& change) {
+  constexpr std::size_t kPreamble = 48;
+  std::string body = good.substr(kPreamble);
+  change(body);
+  std::string file = good.substr(0, kPreamble - 4);
+  const std::uint32_t crc = frameChecksum(body);
+  for (int b = 0; b < 4; ++b) file.push_back(static_cast<char>(crc >> (8 * b)));
+  return file + body;
+}
+
+std::string littleEndian(std::uint64_t v, int bytes) {
+  std::string s;
+  for (int b = 0; b < bytes; ++b) s.push_back(static_cast<char>(v >> (8 * b)));
+  return s;
+}
+
+TEST_P(IndexFile, AForgedBatchTableCannotStartABatchAtAnothersRecord) {
+  // fuzz_index's first finding (regressions/index/batch-renumbered-in-a-forged-table): the last
+  // batch's entry renamed to a batch the trace does not have passes every table check, and
+  // seekBatch went to its record as the start of that batch.
+  const std::string path = writeAged(spec());
+  { IndexedTrace t(path); }
+  const std::string good = slurp(indexPathFor(path));
+  std::uint32_t forged_batch = 0;
+  {
+    IndexedTrace t(path);
+    const auto& e = t.index().batchEntries().back();
+    const std::string entry =
+        littleEndian(e.batch, 4) + littleEndian(e.seq, 8) + littleEndian(e.offset, 8);
+    forged_batch = e.batch + 1000;
+    spit(indexPathFor(path), forge(good, [&](std::string& body) {
+           const std::size_t at = body.find(entry);
+           ASSERT_NE(at, std::string::npos);
+           body.replace(at, 4, littleEndian(forged_batch, 4));
+         }));
+  }
+  IndexedTrace t(path);
+  ASSERT_TRUE(t.indexFromFile());  // its tables pass their checks
+  ASSERT_EQ(t.index().batchNumbers().back(), forged_batch);
+  EXPECT_THROW(t.seekBatch(forged_batch), InputError);
+  EXPECT_NO_THROW(t.seekBatch(t.index().batchNumbers().front()));
+  Record r;
+  ASSERT_TRUE(t.reader().next(r));  // the seek goes back to the record it checked
+  EXPECT_EQ(r.seq, t.index().batchEntries().front().seq);
 }
 
 TEST_P(IndexFile, TheStateBeforeAnyRecordIsTheSequentialReplays) {

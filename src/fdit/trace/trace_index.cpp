@@ -139,6 +139,12 @@ void IndexedTrace::changed() const {
 void IndexedTrace::seekBatch(std::uint32_t batch) {
   const auto at = index_.batch(batch);
   if (!at) throw std::out_of_range(reader_.path() + " has no batch " + std::to_string(batch));
+  // The record there must be of that batch: an index file with a right CRC and a wrong batch
+  // table (a forged one: fuzz_index) would otherwise start the batch at another's record. The
+  // key is read, not the record, and the reader then goes back to it.
+  reader_.seek(*at);
+  RecordKey key;
+  if (!reader_.advance(key) || key.batch != batch) changed();
   reader_.seek(*at);
 }
 
