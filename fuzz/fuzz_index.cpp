@@ -90,7 +90,7 @@ std::string stateText(const ReplayState& s) {
   for (const SampleState& x : s.samples()) {
     o << x.id << " " << x.valid << x.alive << x.in_tree << " " << x.batch_added << " "
       << x.batch_pruned << " " << x.parent << " " << x.edge_cost << " " << x.cost_to_come;
-    for (double v : x.x) o << " " << v;
+    for (double v : s.point(x)) o << " " << v;
     o << "\n";
   }
   for (const auto& [a, b] : s.invalidEdges()) o << "invalid " << a << " " << b << "\n";
