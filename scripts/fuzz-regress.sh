@@ -60,9 +60,12 @@ for t in "${targets[@]}"; do
   inputs=$(find "fuzz/corpus/$shared" -type f | wc -l)
   log=build-fuzz/regress/$t.log
   status=0
-  t_runs=$runs
-  [ "$t" = index ] && t_runs=$((runs / 4))
-  "${fixed[@]}" "build-fuzz/fuzz/fuzz_$t" -seed="$seed" -runs="$t_runs" -reload=0 -timeout=30 \
+  t_runs=$runs extra=()
+  # index: a quarter of the runs (see above), and no comparison tracing: an index write compares
+  # the clock with the trace's time and formats the PID, values that differ every run, and
+  # libFuzzer's comparison dictionary would feed them into the mutations.
+  [ "$t" = index ] && t_runs=$((runs / 4)) extra=(-use_cmp=0)
+  "${fixed[@]}" "build-fuzz/fuzz/fuzz_$t" -seed="$seed" -runs="$t_runs" "${extra[@]}" -reload=0 -timeout=30 \
     -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="build-fuzz/crashes/$t-" "${dirs[@]}" \
     >"$log" 2>&1 || status=$?
