@@ -19,19 +19,21 @@ TEST(PickIndex, EveryRulePicksWhatAScanOfEveryQueryPicks) {
   std::filesystem::create_directories(dir);
   int refined = 0;
   for (const auto& [scene, planner, seed] :
-       std::initializer_list<std::tuple<const char*, const char*, int>>{
-           {"corridor-2d", "fdit", 1}, {"corridor-2d", "fdit", 2}, {"corridor-2d", "fdit", 3}, {"corridor-2d", "eit", 3},
-           {"dw-r4", "fdit", 1}, {"rr-r4", "fdit", 2}}) {
-    const std::string trace = dir + "/" + scene + "-" + planner + "-" + std::to_string(seed) +
-                              ".fdtrace";
-    const auto plan = runCommand(fditCommand("plan --scene scenes/" + std::string(scene) +
-                                             ".yaml --planner " + planner + " --seed " +
-                                             std::to_string(seed) + " --batches 3 --trace '" +
-                                             trace + "'"));
+       std::initializer_list<std::tuple<const char*, const char*, int>>{{"corridor-2d", "fdit", 1},
+                                                                        {"corridor-2d", "fdit", 2},
+                                                                        {"corridor-2d", "fdit", 3},
+                                                                        {"corridor-2d", "eit", 3},
+                                                                        {"dw-r4", "fdit", 1},
+                                                                        {"rr-r4", "fdit", 2}}) {
+    const std::string trace =
+        dir + "/" + scene + "-" + planner + "-" + std::to_string(seed) + ".fdtrace";
+    const auto plan = runCommand(
+        fditCommand("plan --scene scenes/" + std::string(scene) + ".yaml --planner " + planner +
+                    " --seed " + std::to_string(seed) + " --batches 3 --trace '" + trace + "'"));
     ASSERT_EQ(plan.exit_code, 0) << plan.output;
     trace::IndexedTrace t(trace, trace::IndexCache::kMemory);
-    for (viz::PickRule rule : {viz::PickRule::kFirstRefined, viz::PickRule::kMostSteps,
-                               viz::PickRule::kMaxPhiDrop}) {
+    for (viz::PickRule rule :
+         {viz::PickRule::kFirstRefined, viz::PickRule::kMostSteps, viz::PickRule::kMaxPhiDrop}) {
       const auto by_index = viz::pickQuery(t, rule);
       EXPECT_EQ(by_index, viz::pickQueryByScan(t, rule)) << trace << " " << viz::pickRuleName(rule);
       refined += by_index.has_value();
