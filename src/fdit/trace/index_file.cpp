@@ -9,10 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <memory>
 #include <type_traits>
 
+#include "fdit/common/fresh_buffer.h"
 #include "fdit/common/limits.h"
 #include "fdit/trace/binary_codec.h"
+#include "fdit/trace/index_temp_files.h"
 
 namespace fdit::trace {
 
@@ -23,7 +26,7 @@ constexpr std::string_view kIndexMagic{
     "FDI\r\n\x1a\n",
     8};
 // Bumped whenever what an index holds or how it is laid out changes: an older file is rebuilt.
-constexpr std::uint32_t kIndexFormat = 1;
+constexpr std::uint32_t kIndexFormat = 2;  // 2: each query's steps and Phi drop
 constexpr std::size_t kEdgeBytes = 64 * 1024;
 constexpr std::size_t kPreambleSize = 8 + 4 + (8 + 8 + 4 + 4) + 8 + 4;
 
@@ -131,24 +134,60 @@ bool readAt(int fd, std::uint64_t offset, std::string& out, std::size_t n) {
   return true;
 }
 
+// A file's bytes in a buffer that is neither zeroed first nor faulted in page by page
+// (fresh_buffer.h): a 10 MB index is read once, and its replay log is then used where it
+// lies (IndexTables::get).
+struct FileBytes {
+  FreshBuffer buffer;
+  std::string_view view() const {
+    return {reinterpret_cast<const char*>(buffer.data()), buffer.size()};
+  }
+};
+
 // The whole of a regular file of at most `max` bytes (a FIFO or a device in the index's place
 // is not read: it could block or never end).
-std::optional<std::string> slurpRegularFile(const std::string& path, std::uint64_t max) {
+std::shared_ptr<const FileBytes> slurpRegularFile(const std::string& path, std::uint64_t max) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
+  if (fd < 0) return nullptr;
   struct stat st;
-  std::optional<std::string> bytes;
-  std::string s;
+  std::shared_ptr<FileBytes> bytes;
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= 0 &&
-      static_cast<std::uint64_t>(st.st_size) <= max &&
-      readAt(fd, 0, s, static_cast<std::size_t>(st.st_size))) {
-    bytes = std::move(s);
+      static_cast<std::uint64_t>(st.st_size) <= max) {
+    auto b = std::make_shared<FileBytes>();
+    b->buffer = FreshBuffer(static_cast<std::size_t>(st.st_size));
+    const std::size_t size = b->buffer.size();
+    std::size_t got = 0;
+    bool ok = true;
+    while (ok && got < size) {
+      const ssize_t r = ::pread(fd, b->buffer.data() + got, size - got, static_cast<off_t>(got));
+      if (r < 0 && errno == EINTR) continue;
+      ok = r > 0;
+      if (ok) got += static_cast<std::size_t>(r);
+    }
+    if (ok) bytes = std::move(b);
   }
   ::close(fd);
   return bytes;
 }
 
+bool writeAll(int fd, const char* data, std::size_t n) {
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, data + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    done += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+IndexWriteHook write_hook = nullptr;
+
 }  // namespace
+
+void setIndexWriteHookForTesting(IndexWriteHook hook) {
+  write_hook = hook;
+}
 
 // Every field of a TraceIndex, in the order the file holds them.
 struct IndexTables {
@@ -166,6 +205,7 @@ struct IndexTables {
     o.u64(ix.queries_.size());
     for (const auto& q : ix.queries_) {
       o.u64(q.query), o.u64(q.seq), o.u64(q.offset), o.u64(q.iteration), o.u32(q.batch);
+      o.u32(q.steps), o.f64(q.phi_drop);
     }
     o.u64(ix.batches_.size());
     for (const auto& b : ix.batches_) o.u32(b.batch), o.u64(b.seq), o.u64(b.offset);
@@ -177,7 +217,8 @@ struct IndexTables {
     o.raw(ix.log_);
   }
 
-  static std::optional<TraceIndex> get(In& in) {
+  // `owner` holds the bytes `in` reads: the log is left in them. Without one it is copied.
+  static std::optional<TraceIndex> get(In& in, std::shared_ptr<const void> owner) {
     TraceIndex ix;
     ix.compressed_ = in.u8() != 0;
     ix.truncated_ = in.u8() != 0;
@@ -189,10 +230,11 @@ struct IndexTables {
     for (RestartPoint& p : ix.frames_) p.file_offset = in.u64(), p.decoded_offset = in.u64();
     ix.checkpoints_.resize(in.count(8));
     for (std::uint64_t& c : ix.checkpoints_) c = in.u64();
-    ix.queries_.resize(in.count(36));
+    ix.queries_.resize(in.count(48));
     for (auto& q : ix.queries_) {
       q.query = in.u64(), q.seq = in.u64(), q.offset = in.u64(), q.iteration = in.u64();
       q.batch = in.u32();
+      q.steps = in.u32(), q.phi_drop = in.f64();
     }
     ix.batches_.resize(in.count(20));
     for (auto& b : ix.batches_) b.batch = in.u32(), b.seq = in.u64(), b.offset = in.u64();
@@ -200,7 +242,15 @@ struct IndexTables {
     for (auto& t : ix.timed_) t.seq = in.u64(), t.wall_time = in.f64();
     ix.solutions_.resize(in.count(8));
     for (std::uint64_t& s : ix.solutions_) s = in.u64();
-    ix.log_ = std::string(in.bytes(in.count(1)));
+    const std::string_view log = in.bytes(in.count(1));
+    if (owner) {
+      ix.log_ = log;
+      ix.log_owner_ = std::move(owner);
+    } else {
+      auto copy = std::make_shared<std::string>(log);
+      ix.log_ = *copy;
+      ix.log_owner_ = std::move(copy);
+    }
     if (!in.ok() || !in.atEnd() || !consistent(ix)) return std::nullopt;
     return ix;
   }
@@ -276,7 +326,10 @@ std::string encodeIndex(const TraceIndex& index, const TraceFingerprint& of) {
   return file;
 }
 
-std::optional<TraceIndex> decodeIndex(std::string_view bytes, const TraceFingerprint& expected) {
+namespace {
+
+std::optional<TraceIndex> decodeIndexIn(std::string_view bytes, const TraceFingerprint& expected,
+                                        std::shared_ptr<const void> owner) {
   if (bytes.size() < kPreambleSize || bytes.substr(0, kIndexMagic.size()) != kIndexMagic) {
     return std::nullopt;
   }
@@ -289,7 +342,13 @@ std::optional<TraceIndex> decodeIndex(std::string_view bytes, const TraceFingerp
   const std::string_view body = in.bytes(size);
   if (frameChecksum(body) != crc) return std::nullopt;
   In tables(body);
-  return IndexTables::get(tables);
+  return IndexTables::get(tables, std::move(owner));
+}
+
+}  // namespace
+
+std::optional<TraceIndex> decodeIndex(std::string_view bytes, const TraceFingerprint& expected) {
+  return decodeIndexIn(bytes, expected, nullptr);
 }
 
 std::optional<TraceIndex> loadIndexFile(const std::string& trace_path) {
@@ -302,7 +361,7 @@ std::optional<TraceIndex> loadIndexFile(const std::string& trace_path) {
                                 : (std::uint64_t(64) << 20) + ratio * fp->size;
   const auto bytes = slurpRegularFile(indexPathFor(trace_path), max);
   if (!bytes) return std::nullopt;
-  auto index = decodeIndex(*bytes, *fp);
+  auto index = decodeIndexIn(bytes->view(), *fp, bytes);
   if (index && !index->hasReplayLog()) return std::nullopt;  // IndexedTrace keeps it
   return index;
 }
@@ -315,17 +374,15 @@ bool saveIndexFile(const std::string& trace_path, const TraceIndex& index) {
   if (nanoseconds(now) - fp->mtime_ns < std::int64_t(kSettleSeconds) * 1000000000) return false;
   const std::string bytes = encodeIndex(index, *fp);
   const std::string target = indexPathFor(trace_path);
-  const std::string temp = target + ".tmp-" + std::to_string(::getpid());
+  removeStaleIndexTemps(target, nanoseconds(now));
+  const std::string temp = indexTempPathFor(target);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) return false;
-  std::size_t done = 0;
-  bool ok = true;
-  while (ok && done < bytes.size()) {
-    const ssize_t w = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    ok = w > 0;
-    if (ok) done += static_cast<std::size_t>(w);
-  }
+  // In two halves only so that a test can stop a writer between them (the hook).
+  const std::size_t half = bytes.size() / 2;
+  bool ok = writeAll(fd, bytes.data(), half);
+  if (ok && write_hook) write_hook();
+  ok = ok && writeAll(fd, bytes.data() + half, bytes.size() - half);
   ok = ::close(fd) == 0 && ok;
   if (!ok || ::rename(temp.c_str(), target.c_str()) != 0) {
     ::unlink(temp.c_str());

@@ -39,6 +39,7 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   const EncodeOptions log_options;
   bool have_batch = false;
   std::uint32_t last_batch = 0;
+  auto log = std::make_shared<std::string>();
   while (reader.advance(key)) {
     const std::uint64_t offset = reader.location().offset;
     decodeChecked(reader, state, record);
@@ -46,9 +47,14 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
     ++ix.counts_[static_cast<int>(key.type)];
     ++ix.records_;
     if (key.type == EventType::kQuery) {
-      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch});
+      const auto& q = std::get<QueryEvent>(record.event);
+      // decodeChecked has checked chosen_step against the steps.
+      const double drop =
+          q.steps.size() < 2 ? 0.0 : q.steps.front().phi - q.steps[q.chosen_step].phi;
+      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch,
+                             static_cast<std::uint32_t>(q.steps.size()), drop});
     } else if (keep_log) {
-      appendBinary(ix.log_, record, log_options);
+      appendBinary(*log, record, log_options);
     }
     if (key.type == EventType::kSolution) ix.solutions_.push_back(key.seq);
     if (const auto t = wallTimeOf(record.event)) ix.timed_.push_back({key.seq, *t});
@@ -61,6 +67,8 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   ix.truncated_ = reader.truncated();
   ix.truncated_at_ = reader.truncatedAt();
   ix.frames_ = reader.frames();
+  ix.log_ = *log;
+  ix.log_owner_ = std::move(log);
   return ix;
 }
 
@@ -139,6 +147,12 @@ void IndexedTrace::changed() const {
 void IndexedTrace::seekBatch(std::uint32_t batch) {
   const auto at = index_.batch(batch);
   if (!at) throw std::out_of_range(reader_.path() + " has no batch " + std::to_string(batch));
+  // The record there must be of that batch: an index file with a right CRC and a wrong batch
+  // table (a forged one: fuzz_index) would otherwise start the batch at another's record. The
+  // key is read, not the record, and the reader then goes back to it.
+  reader_.seek(*at);
+  RecordKey key;
+  if (!reader_.advance(key) || key.batch != batch) changed();
   reader_.seek(*at);
 }
 

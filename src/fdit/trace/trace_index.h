@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fdit/trace/trace_reader.h"
@@ -26,13 +27,16 @@ class TraceIndex {
  public:
   static constexpr std::uint64_t kStride = 32;  // records between two checkpoints
 
-  // A query record's place and the key fields a replay needs when it skips the query.
+  // A query record's place, the key fields a replay needs when it skips the query, and what
+  // `fdit render --pick` scores it by (viz/replay/query_pick.h), so a pick reads no query.
   struct QueryEntry {
     std::uint64_t query = 0;
     std::uint64_t seq = 0;
     std::uint64_t offset = 0;
     std::uint64_t iteration = 0;
     std::uint32_t batch = 0;
+    std::uint32_t steps = 0;  // refinement steps
+    double phi_drop = 0;      // Phi at the first step minus at the chosen one (0: < 2 steps)
   };
   // Where a batch's first record is.
   struct BatchEntry {
@@ -72,8 +76,8 @@ class TraceIndex {
   const std::vector<BatchEntry>& batchEntries() const { return batches_; }
   const std::vector<TimedEntry>& timedEntries() const { return timed_; }
   // Every record that is not a query, in order, as binary frames (binary_codec.h); empty when
-  // built without it.
-  const std::string& replayLog() const { return log_; }
+  // built without it. Copies of an index share it.
+  std::string_view replayLog() const { return log_; }
   bool hasReplayLog() const { return has_log_; }
 
  private:
@@ -93,7 +97,10 @@ class TraceIndex {
   bool truncated_ = false;
   std::uint64_t truncated_at_ = 0;
   bool has_log_ = false;
-  std::string log_;
+  // The log's bytes and what keeps them: the string a scan built, or the whole .fdidx file as
+  // it was read (index_file.cpp), whose tail the log is, so a loaded index copies no log.
+  std::shared_ptr<const void> log_owner_;
+  std::string_view log_;
 };
 
 // Where IndexedTrace keeps the index it builds.

@@ -47,10 +47,11 @@ std::string queryRange(const trace::TraceIndex& index) {
 
 }  // namespace
 
-TraceFrames::TraceFrames(const std::string& path, trace::IndexCache cache)
+TraceFrames::TraceFrames(const std::string& path, trace::IndexCache cache,
+                         trace::ReplayCheckpoints::Keep keep)
     : path_(path),
       trace_(path, cache),
-      checkpoints_(trace_.index(), path),
+      checkpoints_(trace_.index(), path, keep),
       scene_(rebuildScene(path, trace_.header())) {
   if (trace_.index().truncated()) {
     warn(path + " is truncated after byte " + std::to_string(trace_.index().truncatedAt()) +

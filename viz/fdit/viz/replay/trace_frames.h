@@ -23,8 +23,10 @@ class TraceFrames {
  public:
   // Opens and indexes the trace and rebuilds its embedded scene. InputError when the file is
   // not a trace or its scene cannot be rebuilt; a truncated trace opens, with a warning.
-  explicit TraceFrames(const std::string& path,
-                       trace::IndexCache cache = trace::IndexCache::kBesideTrace);
+  // `keep`: kNone for a caller that draws one moment (trace/replay_checkpoints.h).
+  explicit TraceFrames(
+      const std::string& path, trace::IndexCache cache = trace::IndexCache::kBesideTrace,
+      trace::ReplayCheckpoints::Keep keep = trace::ReplayCheckpoints::Keep::kCheckpoints);
 
   const std::string& path() const { return path_; }
   const trace::Header& header() const { return trace_.header(); }
