@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
@@ -176,17 +175,18 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   }
   f.batch = state.batch();
 
-  std::unordered_set<trace::SampleId> alive;
-  alive.reserve(state.aliveCount());
+  // Whether a sample is drawn, from the state's own id table (no set of 70,000 ids to build).
+  const auto alive = [&state](trace::SampleId id) {
+    const trace::SampleState* s = state.sample(id);
+    return s != nullptr && s->alive;
+  };
   f.samples.reserve(state.aliveCount());
   for (const trace::SampleState& s : state.samples()) {
-    if (!s.alive) continue;
-    f.samples.push_back({s.id, state.point(s).vector(), s.valid});
-    alive.insert(s.id);
+    if (s.alive) f.samples.push_back({s.id, state.point(s).vector(), s.valid});
   }
   std::size_t dropped = 0;
   for (const auto& [parent, child] : state.treeEdges()) {
-    if (alive.count(parent) == 0) {
+    if (!alive(parent)) {
       ++dropped;
       continue;
     }
@@ -198,7 +198,7 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   }
   if (const auto& best = state.best()) {
     const bool whole = std::all_of(best->path.begin(), best->path.end(),
-                                   [&alive](trace::SampleId id) { return alive.count(id) != 0; });
+                                   [&alive](trace::SampleId id) { return alive(id); });
     if (whole) {
       f.path = best->path;
     } else {

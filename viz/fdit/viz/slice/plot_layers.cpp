@@ -43,6 +43,7 @@ void drawSamples(Canvas& canvas, const FigurePlan& plan, bool on_slab,
   canvas.beginGroup(on_slab ? "samples" : "samples.faded");
   const auto& samples = plan.frame->samples;
   std::vector<Dot> dots;
+  dots.reserve(samples.size());  // at most one a sample: no regrowth onto fresh pages
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const trace::Sample& s = samples[i];
     if ((plan.on_slab[i] != 0) != on_slab || charges.count(s.id) != 0) continue;
