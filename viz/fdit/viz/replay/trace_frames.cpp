@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
@@ -82,7 +81,7 @@ trace::QueryEvent TraceFrames::query(std::uint64_t n) {
 }
 
 SliceFrame TraceFrames::frame(const Moment& m) {
-  trace::ReplayState& state = replayed_;
+  trace::ReplayState state;
   try {
     return frameAt(m, state);
   } catch (const trace::ReplayError& e) {
@@ -96,7 +95,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
   const std::string tail = index.truncated() ? " (the trace is truncated)" : "";
   switch (m.kind) {
     case Moment::Kind::kFinal: {
-      checkpoints_.before(index.records(), state);
+      state = checkpoints_.before(index.records());
       SliceFrame f = frameOf(state);
       f.time = clock(state);
       return f;
@@ -117,7 +116,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
       // Every record up to the first of a later batch.
       const auto later = std::find_if(batches.begin(), batches.end(),
                                       [&](const auto& b) { return b.batch > m.batch; });
-      checkpoints_.before(later == batches.end() ? index.records() : later->seq, state);
+      state = checkpoints_.before(later == batches.end() ? index.records() : later->seq);
       SliceFrame f = frameOf(state);
       f.time = clock(state);
       return f;
@@ -127,7 +126,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
         throw UsageError("the time must be 0 or more seconds, got " + std::to_string(m.time));
       }
       // Records without a time (queries, tree changes) belong to the last timed one before.
-      checkpoints_.before(checkpoints_.firstTimedAfter(m.time), state);
+      state = checkpoints_.before(checkpoints_.firstTimedAfter(m.time));
       SliceFrame f = frameOf(state);
       f.time = m.time;
       return f;
@@ -138,7 +137,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
         throw UsageError(path_ + " has no query " + std::to_string(m.query) + "; " +
                          queryRange(index) + tail);
       }
-      checkpoints_.before(at->seq, state);
+      state = checkpoints_.before(at->seq);
       trace::QueryEvent q = trace_.readQuery(m.query);
       if (m.step >= q.steps.size()) {
         throw UsageError("query " + std::to_string(m.query) + " of " + path_ + " has " +
@@ -176,7 +175,7 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   }
   f.batch = state.batch();
 
-  // The state's own table answers "alive?" with no set built per frame.
+  // Whether a sample is drawn, from the state's own id table (no set of 70,000 ids to build).
   const auto alive = [&state](trace::SampleId id) {
     const trace::SampleState* s = state.sample(id);
     return s != nullptr && s->alive;
@@ -198,7 +197,8 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
          " tree edges hang from pruned samples; they are left out of the figure");
   }
   if (const auto& best = state.best()) {
-    const bool whole = std::all_of(best->path.begin(), best->path.end(), alive);
+    const bool whole = std::all_of(best->path.begin(), best->path.end(),
+                                   [&alive](trace::SampleId id) { return alive(id); });
     if (whole) {
       f.path = best->path;
     } else {
