@@ -15,28 +15,17 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "fdit/viz/inspector/offscreen_inspector.h"
+#include "median_range.h"
 
 namespace {
 
-struct Spread {
-  double median = 0, lo = 0, hi = 0;
-};
-Spread spread(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v.front(), v.back()};
-}
-
-double loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  double load = -1;
-  in >> load;
-  return load;
-}
+using fdit::bench_programs::loadAverage;
+using fdit::bench_programs::MedianRange;
+using fdit::bench_programs::medianRange;
 
 }  // namespace
 
@@ -105,7 +94,8 @@ int main(int argc, char** argv) {
               "still frame, ms");
   double worst = 0;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    const Spread j = spread(jump[t]), p = spread(replay[t]), s = spread(still[t]);
+    const MedianRange j = medianRange(jump[t]), p = medianRange(replay[t]),
+                      s = medianRange(still[t]);
     worst = std::max(worst, j.median);
     std::printf("%-10llu %6.1f (%6.1f..%6.1f)       %6.1f (%6.1f..%6.1f)   %6.1f (%6.1f..%6.1f)\n",
                 static_cast<unsigned long long>(targets[t]), j.median, j.lo, j.hi, p.median, p.lo,
@@ -119,7 +109,7 @@ int main(int argc, char** argv) {
                 first_visit[t], first_replay[t]);
   }
   std::printf("\n");
-  const Spread first = spread(jump.front()), last = spread(jump.back());
+  const MedianRange first = medianRange(jump.front()), last = medianRange(jump.back());
   std::printf("last / 10th query, frame after a jump: %.2f (%.2f..%.2f)\n",
               last.median / first.median, last.lo / first.hi, last.hi / first.lo);
   std::printf("budget 40 ms a frame after a jump at any query: %s (worst: %.1f ms)\n",

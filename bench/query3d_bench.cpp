@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,28 +28,18 @@
 #include "fdit/viz/osmesa/offscreen_view.h"
 #include "fdit/viz/replay/query_pick.h"
 #include "fdit/viz/replay/trace_frames.h"
+#include "median_range.h"
 
 namespace {
+
+using fdit::bench_programs::loadAverage;
+using fdit::bench_programs::MedianRange;
+using fdit::bench_programs::medianRange;
 
 using Clock = std::chrono::steady_clock;
 
 double ms(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-struct Spread {
-  double median = 0, lo = 0, hi = 0;
-};
-Spread spread(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v.front(), v.back()};
-}
-
-double loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  double load = -1;
-  in >> load;
-  return load;
 }
 
 }  // namespace
@@ -164,7 +153,7 @@ int main(int argc, char** argv) {
   // After the rest: a new context, once gone, leaves none current for the inspector's.
   for (int i = 0; i < repeats; ++i) coldFrame();
   const double load_after = loadAverage();
-  const Spread sa = spread(a), sb = spread(b), sc = spread(c);
+  const MedianRange sa = medianRange(a), sb = medianRange(b), sc = medianRange(c);
   std::printf("query %llu of %s (%zu steps), %d repeats, interleaved; load %.2f -> %.2f\n",
               static_cast<unsigned long long>(*q), argv[1], query.steps.size(), repeats,
               load_before, load_after);
@@ -174,10 +163,10 @@ int main(int argc, char** argv) {
       sa.median, sa.lo, sa.hi, sa.hi <= 200 ? "met (every frame)" : "NOT met by every frame");
   std::printf("  stages, median (min..max) ms:");
   for (int s = 0; s < kStages; ++s) {
-    const Spread st = spread(stage_ms[s]);
+    const MedianRange st = medianRange(stage_ms[s]);
     std::printf(" %s %.1f (%.1f..%.1f)", stage_names[s], st.median, st.lo, st.hi);
   }
-  const Spread sk = spread(cold);
+  const MedianRange sk = medianRange(cold);
   std::printf(
       "\n  in a new OSMesa context (as each render3d process): median %.1f ms (%.1f..%.1f)\n",
       sk.median, sk.lo, sk.hi);
