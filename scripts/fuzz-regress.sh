@@ -3,8 +3,8 @@
 # the commit alone. For every target (default: all), libFuzzer (build-fuzz/,
 # scripts/sanitized-build.sh) first runs each input of the committed corpus (fuzz/corpus/TARGET)
 # and every past finding (fuzz/regressions/TARGET) once, then makes FDIT_FUZZ_RUNS executions in
-# all (default 20000; index a quarter of it: each of its inputs opens a trace and rebuilds its
-# index, about 250 a second, so a full share would take 80 s of the step's two minutes) of
+# all (default 20000; index an eighth of it: each of its inputs opens a trace and rebuilds its
+# index, 140-250 a second, so a full share would take 2 min on its own) of
 # mutations from the fixed seed FDIT_FUZZ_SEED (default 1), starting from
 # a scratch copy of the corpus, so the repository's files are never written. Open-ended fuzzing
 # is scripts/fuzz.sh.
@@ -61,10 +61,10 @@ for t in "${targets[@]}"; do
   log=build-fuzz/regress/$t.log
   status=0
   t_runs=$runs extra=()
-  # index: a quarter of the runs (see above), and no comparison tracing: an index write compares
+  # index: an eighth of the runs (see above), and no comparison tracing: an index write compares
   # the clock with the trace's time and formats the PID, values that differ every run, and
   # libFuzzer's comparison dictionary would feed them into the mutations.
-  [ "$t" = index ] && t_runs=$((runs / 4)) extra=(-use_cmp=0)
+  [ "$t" = index ] && t_runs=$((runs / 8)) extra=(-use_cmp=0)
   "${fixed[@]}" "build-fuzz/fuzz/fuzz_$t" -seed="$seed" -runs="$t_runs" "${extra[@]}" -reload=0 -timeout=30 \
     -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="build-fuzz/crashes/$t-" "${dirs[@]}" \
