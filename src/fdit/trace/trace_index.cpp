@@ -39,6 +39,7 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   const EncodeOptions log_options;
   bool have_batch = false;
   std::uint32_t last_batch = 0;
+  auto log = std::make_shared<std::string>();
   while (reader.advance(key)) {
     const std::uint64_t offset = reader.location().offset;
     decodeChecked(reader, state, record);
@@ -46,9 +47,14 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
     ++ix.counts_[static_cast<int>(key.type)];
     ++ix.records_;
     if (key.type == EventType::kQuery) {
-      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch});
+      const auto& q = std::get<QueryEvent>(record.event);
+      // decodeChecked has checked chosen_step against the steps.
+      const double drop =
+          q.steps.size() < 2 ? 0.0 : q.steps.front().phi - q.steps[q.chosen_step].phi;
+      ix.queries_.push_back({key.query, key.seq, offset, key.iteration, key.batch,
+                             static_cast<std::uint32_t>(q.steps.size()), drop});
     } else if (keep_log) {
-      appendBinary(ix.log_, record, log_options);
+      appendBinary(*log, record, log_options);
     }
     if (key.type == EventType::kSolution) ix.solutions_.push_back(key.seq);
     if (const auto t = wallTimeOf(record.event)) ix.timed_.push_back({key.seq, *t});
@@ -61,6 +67,8 @@ TraceIndex TraceIndex::build(TraceReader& reader, bool keep_log) {
   ix.truncated_ = reader.truncated();
   ix.truncated_at_ = reader.truncatedAt();
   ix.frames_ = reader.frames();
+  ix.log_ = *log;
+  ix.log_owner_ = std::move(log);
   return ix;
 }
 
