@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,9 +20,36 @@ const char* const kCommands[] = {"plan",     "render", "gallery", "inspect",
 const char* const kDrawingLibraries[] = {"libcairo",      "libOSMesa", "libGL",   "libLLVM",
                                          "libfontconfig", "libglfw",   "libglapi"};
 
-// What the dynamic loader reports loading (glibc's LD_DEBUG=libs), with the command's output.
+// The loader's lines ("  PID:\tmessage") of processes that are not fdit's programs dropped: a
+// sanitized build's leak check starts llvm-symbolizer (which loads libLLVM) to match its
+// suppressions, and the shell runs beside; neither is what the command loads.
+std::string linesOfFditPrograms(const std::string& output) {
+  std::vector<std::string> lines;
+  std::set<std::string> others;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    const auto colon = line.find(":\t");
+    const auto program = line.find("initialize program: ");
+    if (colon == std::string::npos || program == std::string::npos) continue;
+    const std::string name = std::filesystem::path(line.substr(program + 20)).filename().string();
+    if (name.rfind("fdit", 0) != 0) others.insert(line.substr(0, colon));
+  }
+  std::string kept;
+  for (const std::string& line : lines) {
+    const auto colon = line.find(":\t");
+    if (colon != std::string::npos && others.count(line.substr(0, colon))) continue;
+    kept += line + "\n";
+  }
+  return kept;
+}
+
+// What the dynamic loader reports fdit's programs loading (glibc's LD_DEBUG=libs), with the
+// command's output.
 CommandResult loaded(const std::string& args) {
-  return runCommand("LD_DEBUG=libs " + fditCommand(args));
+  CommandResult r = runCommand("LD_DEBUG=libs " + fditCommand(args));
+  r.output = linesOfFditPrograms(r.output);
+  return r;
 }
 
 TEST(Programs, HelpListsEveryCommand) {
