@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "fdit/viz/gl/gl_api.h"
+#include "fdit/viz/gl/texture_parameters.h"
 
 namespace fdit::viz {
 namespace {
@@ -76,10 +76,7 @@ std::uint32_t DotLayers::texture(const std::vector<Dot>& dots, double radius,
     glGenTextures(1, &name);
   }
   glBindTexture(GL_TEXTURE_2D, name);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  setSmoothClampedTexture();
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, picture.width, picture.height, 0, GL_RGBA,
