@@ -39,7 +39,10 @@ struct TraceWriterOptions {
   // measured slower than writing inline in CPU and in wall time, even with the second core
   // free (fdit_bench_planner --only tracing; docs/results/tracing.md).
   bool background = false;
-  int zstd_level = 1;  // random doubles compress little; level 1 writes fastest at ~ the same size
+  // Random doubles compress little: zstd's first fast level (-1) packs a full 8-D FDIT* trace
+  // about twice as fast as level 1 for 3 % more bytes, and unpacks it about three times as
+  // fast (`zstd -b`, docs/results/tracing.md).
+  int zstd_level = -1;
 };
 
 // The longest record a writer wrote, measured as a reader measures it against

@@ -1,0 +1,94 @@
+#include "fdit/scene/obstacles_yaml.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <string_view>
+
+#include <yaml-cpp/yaml.h>
+
+namespace fdit::scene {
+namespace {
+
+// Labels the emitter is known to write as they are: a letter first, then letters, digits,
+// single inner spaces, '_', '-' or '.'; none of the words YAML reads as null or a boolean
+// (the emitter may quote those). Anything else goes the emitter's way.
+bool isPlainLabel(const std::string& label) {
+  if (label.empty() || !std::isalpha(static_cast<unsigned char>(label.front())) ||
+      label.back() == ' ') {
+    return false;
+  }
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(label[i]);
+    const bool allowed = std::isalnum(c) || c == '_' || c == '-' || c == '.' ||
+                         (c == ' ' && label[i - 1] != ' ');
+    if (!allowed || c >= 0x80) return false;
+  }
+  std::string lower(label);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (std::string_view word :
+       {"null", "y", "n", "yes", "no", "true", "false", "on", "off", "nan", "inf"}) {
+    if (lower == word) return false;
+  }
+  return true;
+}
+
+// As a stream at precision 17 writes it (printf's %.17g), which is what the emitter's
+// SetDoublePrecision(17) gives for a finite double.
+void appendDouble(double x, std::string& out) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof text, x, std::chars_format::general, 17);
+  out.append(text, r.ptr);
+}
+
+void appendFlowList(const std::vector<double>& values, std::string& out) {
+  out += '[';
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ", ";
+    appendDouble(values[i], out);
+  }
+  out += ']';
+}
+
+}  // namespace
+
+bool appendPlainObstaclesYaml(const std::vector<validity::Box>& obstacles, std::string& out) {
+  for (const validity::Box& b : obstacles) {
+    if (!isPlainLabel(b.label) || b.lower.empty() || b.upper.empty()) return false;
+    for (const auto* side : {&b.lower, &b.upper}) {
+      for (const double x : *side) {
+        if (!std::isfinite(x)) return false;  // the emitter writes .inf / .nan
+      }
+    }
+  }
+  out += "obstacles:";
+  for (const validity::Box& b : obstacles) {
+    out += "\n  - {label: ";
+    out += b.label;
+    out += ", lower: ";
+    appendFlowList(b.lower, out);
+    out += ", upper: ";
+    appendFlowList(b.upper, out);
+    out += '}';
+  }
+  return true;
+}
+
+std::string emittedObstaclesYaml(const std::vector<validity::Box>& obstacles) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const validity::Box& b : obstacles) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "label" << YAML::Value << b.label;
+    out << YAML::Key << "lower" << YAML::Value << YAML::Flow << b.lower;
+    out << YAML::Key << "upper" << YAML::Value << YAML::Flow << b.upper;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return out.c_str();
+}
+
+}  // namespace fdit::scene
