@@ -79,10 +79,14 @@ double anyFiniteDouble(std::mt19937_64& rng) {
       } while (!std::isfinite(x));
       return x;
     }
-    case 1: return std::uniform_real_distribution<double>(-1, 1)(rng);
-    case 2: return static_cast<double>(static_cast<std::int64_t>(rng() % 2001) - 1000);
-    case 3: return std::ldexp(static_cast<double>(rng() % 1000), -1074);  // subnormal
-    case 4: return rng() % 2 ? -0.0 : 0.0;
+    case 1:
+      return std::uniform_real_distribution<double>(-1, 1)(rng);
+    case 2:
+      return static_cast<double>(static_cast<std::int64_t>(rng() % 2001) - 1000);
+    case 3:
+      return std::ldexp(static_cast<double>(rng() % 1000), -1074);  // subnormal
+    case 4:
+      return rng() % 2 ? -0.0 : 0.0;
     default:
       return rng() % 2 ? std::numeric_limits<double>::max() : -std::numeric_limits<double>::min();
   }

@@ -1,12 +1,12 @@
 #include "fdit/scene/obstacles_yaml.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string_view>
-
-#include <yaml-cpp/yaml.h>
 
 namespace fdit::scene {
 namespace {
@@ -21,8 +21,8 @@ bool isPlainLabel(const std::string& label) {
   }
   for (std::size_t i = 0; i < label.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(label[i]);
-    const bool allowed = std::isalnum(c) || c == '_' || c == '-' || c == '.' ||
-                         (c == ' ' && label[i - 1] != ' ');
+    const bool allowed =
+        std::isalnum(c) || c == '_' || c == '-' || c == '.' || (c == ' ' && label[i - 1] != ' ');
     if (!allowed || c >= 0x80) return false;
   }
   std::string lower(label);

@@ -13,6 +13,25 @@ namespace {
 
 // ---- encoding -------------------------------------------------------------------------------
 
+// Writes v at p, 7 bits a byte, low first; returns the end.
+char* putVarintAt(char* p, std::uint64_t v) {
+  while (v >= 0x80) {
+    *p++ = static_cast<char>((v & 0x7F) | 0x80);
+    v >>= 7;
+  }
+  *p++ = static_cast<char>(v);
+  return p;
+}
+
+// Writes x's bits at p, little-endian whatever the machine (the compiler makes this one store
+// on x86); returns the end.
+char* putDoubleAt(char* p, double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<char>((bits >> (8 * i)) & 0xFF);
+  return p + 8;
+}
+
 // Writes through a raw pointer into `out`, grown a chunk at a time and cut to the bytes used
 // by finish(): appending byte by byte to the string (a capacity check and a terminator each)
 // cost a quarter of a full trace's writing time.
@@ -28,6 +47,7 @@ class BinaryEmitter {
   void list(const char*, const std::vector<T>& items) {
     if constexpr (std::is_same_v<T, Charge>) {
       if (!charges_) return varint(0);
+      return putCharges(items);
     }
     varint(items.size());
     for (const auto& item : items) describe(*this, item);
@@ -38,14 +58,8 @@ class BinaryEmitter {
   }
 
   void varint(std::uint64_t v) {
-    char* p = room(kMaxVarint);
-    std::size_t n = 0;
-    while (v >= 0x80) {
-      p[n++] = static_cast<char>((v & 0x7F) | 0x80);
-      v >>= 7;
-    }
-    p[n++] = static_cast<char>(v);
-    used_ -= kMaxVarint - n;
+    char* const p = room(kMaxVarint);
+    used_ -= kMaxVarint - static_cast<std::size_t>(putVarintAt(p, v) - p);
   }
   void put(std::uint64_t v) { varint(v); }
   void put(std::uint32_t v) { varint(v); }
@@ -56,13 +70,7 @@ class BinaryEmitter {
   void put(std::int8_t v) { *room(1) = static_cast<char>(v); }
   void put(bool b) { *room(1) = static_cast<char>(b ? 1 : 0); }
   void put(TreeEvent::Kind k) { *room(1) = static_cast<char>(k); }
-  void put(double x) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    char* p = room(8);
-    // Little-endian whatever the machine; the compiler makes this one store on x86.
-    for (int i = 0; i < 8; ++i) p[i] = static_cast<char>((bits >> (8 * i)) & 0xFF);
-  }
+  void put(double x) { putDoubleAt(room(8), x); }
   template <class T>
   void put(const std::vector<T>& values) {
     varint(values.size());
@@ -87,6 +95,33 @@ class BinaryEmitter {
       put(name);
       put(value);
     }
+  }
+
+  // describe(Charge)'s fields, in its order and encoding, with the room for the whole list
+  // taken once: charges are most of a full trace's records, and checking for room field by
+  // field was most of their encoding.
+  void putCharges(const std::vector<Charge>& charges) {
+    varint(charges.size());
+    static_assert(sizeof(SampleId) <= 4 && sizeof(double) == 8);
+    constexpr std::size_t kFixed = 5 + 1 + 8 + 8 + kMaxVarint;  // all but the force's doubles
+    std::size_t most = 0;
+    for (const Charge& c : charges) most += kFixed + 8 * c.force.size();
+    char* const start = room(most);
+    char* p = start;
+    for (const Charge& c : charges) {
+      p = putVarintAt(p, c.id);
+      *p++ = static_cast<char>(c.sign);
+      p = putDoubleAt(p, c.distance);
+      p = putDoubleAt(p, c.metric_distance);
+      p = putVarintAt(p, c.force.size());
+      if constexpr (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) {
+        if (!c.force.empty()) std::memcpy(p, c.force.data(), 8 * c.force.size());
+        p += 8 * c.force.size();
+      } else {
+        for (const double f : c.force) p = putDoubleAt(p, f);
+      }
+    }
+    used_ -= most - static_cast<std::size_t>(p - start);
   }
 
   // Cuts `out` to what was written; call once, after the last put.

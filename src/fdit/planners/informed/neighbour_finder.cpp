@@ -295,22 +295,26 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
     out.charges.clear();
     return;
   }
+  // resultant() has just looked up the members' slots; without forces, look them up here.
+  const std::size_t m = step.members.size();
+  if (!forces) {
+    member_slots_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) member_slots_[i] = chargeSlot(x, step.members[i].id);
+  }
   // Resized, not cleared: the charges kept keep their force vectors' memory (clearing freed
   // one vector per charge per step, and allocating it again was most of a record's cost).
-  out.charges.resize(step.members.size());
-  for (std::size_t i = 0; i < step.members.size(); ++i) {
+  out.charges.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
     trace::Charge& c = out.charges[i];
     c.id = step.members[i].id;
     c.metric_distance = step.members[i].distance();
-    const std::uint32_t slot = chargeSlot(x, c.id);
-    c.sign = charge_terms_[slot].sign;
-    c.distance = charge_terms_[slot].distance;
-    if (forces) {
-      c.force.assign(contributions_.begin() + static_cast<std::ptrdiff_t>(i * n_),
-                     contributions_.begin() + static_cast<std::ptrdiff_t>((i + 1) * n_));
-    } else {
-      c.force.clear();
-    }
+    const force::ChargeTerm& term = charge_terms_[member_slots_[i]];
+    c.sign = term.sign;
+    c.distance = term.distance;
+    // A row of n doubles for nearly every charge of a full trace: a resize that keeps the
+    // size and a copy the compiler inlines (assign's call was a third of filling a charge).
+    c.force.resize(forces ? n_ : 0);
+    if (forces) std::copy_n(contributions_.data() + i * n_, n_, c.force.data());
   }
 }
 
