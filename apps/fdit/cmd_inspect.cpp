@@ -53,7 +53,8 @@ void runInspect(const InspectOptions& o) {
   }
   refuseOutputsOverInputs({{"--screenshot", o.screenshot}}, {{"the input trace", o.trace}});
   const PageSize size = inspectSize(o);
-  InspectorSession session(o.trace);
+  // One moment is shown and the process ends: no checkpoints for jumps that never come.
+  InspectorSession session(o.trace, trace::ReplayCheckpoints::Keep::kNone);
   InspectorState state = initialState(o, session);
   OffscreenInspector inspector(static_cast<int>(size.width), static_cast<int>(size.height));
   const InspectorScreenshot shot = inspector.capture(session, state, o.frames > 0 ? o.frames : 3);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "fdit/common/usage_error.h"
+#include "fdit/viz/inspector/inspect_options.h"
 #include "fdit/viz/inspector/inspector_session.h"
 #include "fdit/viz/inspector/trace_navigator.h"
 #include "support/known_trace.h"
@@ -163,6 +164,32 @@ TEST_F(KnownTraceMoves, TheSessionsFrameFollowsTheStateAndRefusesAStepPastTheQue
   EXPECT_EQ(session_->frame(s).step, 1u);
   s.moment.step = 2;
   EXPECT_THROW(session_->frame(s), UsageError);
+}
+
+TEST_F(KnownTraceMoves, TheMomentAskedForIsReplayedOnceForTheFirstFrame) {
+  InspectOptions o;
+  o.trace = path_;
+  o.query = kLaterQuery;  // two steps, chosen 1: the state shows the chosen one
+  const InspectorState start = initialState(o, *session_);
+  EXPECT_EQ(session_->replays(), 1u);  // the check's replay, handed to the session
+  EXPECT_TRUE(isQuery(start, kLaterQuery, 1));
+  const SliceFrame& shown = session_->frame(start);
+  EXPECT_EQ(session_->replays(), 1u) << "the first frame replayed the moment again";
+  const SliceFrame replayed = session_->frames().frame(start.moment);
+  ASSERT_TRUE(shown.query);
+  EXPECT_EQ(shown.query->query, kLaterQuery);
+  EXPECT_EQ(shown.step, 1u);
+  EXPECT_EQ(shown.batch, replayed.batch);
+  ASSERT_EQ(shown.samples.size(), replayed.samples.size());
+  for (std::size_t i = 0; i < shown.samples.size(); ++i) {
+    EXPECT_EQ(shown.samples[i].id, replayed.samples[i].id);
+  }
+  EXPECT_EQ(shown.tree.size(), replayed.tree.size());
+  // Another moment replays as before.
+  InspectorState other = start;
+  nav().toBatch(other, 0);
+  session_->frame(other);
+  EXPECT_EQ(session_->replays(), 2u);
 }
 
 // A real FDIT* run on the corridor.

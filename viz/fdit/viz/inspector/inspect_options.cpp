@@ -1,5 +1,6 @@
 #include "fdit/viz/inspector/inspect_options.h"
 
+#include <chrono>
 #include <stdexcept>
 
 #include "fdit/common/usage_error.h"
@@ -39,7 +40,10 @@ InspectorState initialState(const InspectOptions& o, InspectorSession& session) 
   if (!o.pick.empty()) r.pick = parsedOption("--pick", o.pick, parsePickRule);
   r.step = o.step;
   r.figure = figureOptions(state, {1200, 1200});
-  const SliceFrame frame = requestedFrame(session.frames(), r);
+  const auto t0 = std::chrono::steady_clock::now();
+  SliceFrame frame = requestedFrame(session.frames(), r);
+  const double replay_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   switch (r.moment) {
     case Moment::Kind::kQuery:
       state.moment = Moment::atQuery(frame.query->query, frame.step);
@@ -50,6 +54,8 @@ InspectorState initialState(const InspectOptions& o, InspectorSession& session) 
     default:
       state.moment = Moment::final();
   }
+  session.show(state.moment, std::move(frame),
+               replay_ms);  // the first frame shows it, not replays it
   return state;
 }
 

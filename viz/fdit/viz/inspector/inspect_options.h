@@ -29,7 +29,8 @@ struct InspectOptions {
 
 // The state the options ask for, checked against the trace: UsageError naming the option for
 // a bad value and for a moment the trace does not have (no such query, step or batch, axes
-// outside its dimension), as `fdit render` words them.
+// outside its dimension), as `fdit render` words them. The frame replayed to check the moment
+// becomes the session's (InspectorSession::show), so the first frame does not replay it again.
 InspectorState initialState(const InspectOptions& options, InspectorSession& session);
 // The window or screenshot size: UsageError unless WIDTHxHEIGHT, each 320..8192.
 PageSize inspectSize(const InspectOptions& options);

@@ -58,8 +58,11 @@ bool InspectorSession::FigureKey::operator==(const FigureKey& o) const {
          a.font_scale == b.font_scale && formatLayers(a.layers) == formatLayers(b.layers);
 }
 
-InspectorSession::InspectorSession(const std::string& trace_path)
-    : frames_(trace_path), navigator_(frames_), run_(summarise(frames_.trace())) {}
+InspectorSession::InspectorSession(const std::string& trace_path,
+                                   trace::ReplayCheckpoints::Keep keep)
+    : frames_(trace_path, trace::IndexCache::kBesideTrace, keep),
+      navigator_(frames_),
+      run_(summarise(frames_.trace())) {}
 
 InspectorSession::~InspectorSession() = default;
 
@@ -81,6 +84,14 @@ const SliceFrame& InspectorSession::frame(const InspectorState& state) {
   }
   if (m.kind == Moment::Kind::kQuery) frame_.step = m.step;
   return frame_;
+}
+
+void InspectorSession::show(const Moment& m, SliceFrame frame, double replay_ms) {
+  replay_ms_ = replay_ms;
+  figure_.reset();  // it points into frame_
+  frame_ = std::move(frame);
+  frame_moment_ = m;
+  ++frame_generation_;
 }
 
 const SliceFigure& InspectorSession::figure(const InspectorState& state, PageSize page) {

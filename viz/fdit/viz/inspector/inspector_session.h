@@ -28,8 +28,11 @@ struct RunSummary {
 
 class InspectorSession {
  public:
-  // InputError when the file is not a trace or its scene cannot be rebuilt.
-  explicit InspectorSession(const std::string& trace_path);
+  // InputError when the file is not a trace or its scene cannot be rebuilt. `keep`: kNone for
+  // a caller that shows one moment (a screenshot), which then pays for no checkpoints.
+  explicit InspectorSession(
+      const std::string& trace_path,
+      trace::ReplayCheckpoints::Keep keep = trace::ReplayCheckpoints::Keep::kCheckpoints);
   ~InspectorSession();
 
   TraceFrames& frames() { return frames_; }
@@ -39,6 +42,11 @@ class InspectorSession {
 
   // The frame the state shows. UsageError for a moment the trace does not have.
   const SliceFrame& frame(const InspectorState& state);
+  // Takes `frame`, replayed elsewhere for moment `m` (initialState replays the moment the
+  // command line asks for, to check it), as the frame of `m`: the first frame() for `m` then
+  // replays nothing, where it would replay the same moment a second time. `replay_ms`: what
+  // that replay took, for lastReplayMs().
+  void show(const Moment& m, SliceFrame frame, double replay_ms);
   // Its figure on a page of `page` px.
   const SliceFigure& figure(const InspectorState& state, PageSize page);
   // How long the last frame() that replayed took, ms (what a step through the trace costs).
