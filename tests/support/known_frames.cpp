@@ -10,10 +10,10 @@ namespace fdit::viz::test {
 namespace {
 
 void add(SliceFrame& f, trace::SampleId id, std::vector<double> x, bool valid) {
-  f.samples.push_back({id, std::move(x), valid});
+  f.addSample(id, x, valid);
 }
 
-const std::vector<double>& at(const SliceFrame& f, trace::SampleId id) {
+trace::PointView at(const SliceFrame& f, trace::SampleId id) {
   for (const auto& s : f.samples) {
     if (s.id == id) return s.x;
   }

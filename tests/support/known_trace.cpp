@@ -15,15 +15,23 @@
 namespace fdit::viz::test {
 namespace {
 
-double distance(const std::vector<double>& a, const std::vector<double>& b) {
+double distance(trace::PointView a, trace::PointView b) {
   return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
 
-const std::vector<double>& at(const SliceFrame& f, trace::SampleId id) {
+trace::PointView at(const SliceFrame& f, trace::SampleId id) {
   for (const auto& s : f.samples) {
     if (s.id == id) return s.x;
   }
   throw std::logic_error("no sample " + std::to_string(id));
+}
+
+// A frame's samples as a batch records them.
+std::vector<trace::Sample> recorded(std::vector<FrameSample>::const_iterator first,
+                                    std::vector<FrameSample>::const_iterator last) {
+  std::vector<trace::Sample> out;
+  for (; first != last; ++first) out.push_back({first->id, first->x.vector(), first->valid});
+  return out;
 }
 
 }  // namespace
@@ -45,14 +53,14 @@ std::uint64_t writeKnownTrace(const std::string& path, std::uint32_t batch_limit
   trace::TraceWriter w(path, trace::makeHeader(scene, {"fdit", {}, 1, 1.0, batch_limit}));
 
   trace::BatchEvent b0;
-  b0.added = {f.samples[0], f.samples[1]};
+  b0.added = recorded(f.samples.begin(), f.samples.begin() + 2);
   w.onBatch(b0);
   trace::BatchEvent b1;
   b1.iteration = 1;
   b1.batch = 1;
   b1.k = f.query->k;
   b1.wall_time = 0.01;
-  b1.added.assign(f.samples.begin() + 2, f.samples.end());
+  b1.added = recorded(f.samples.begin() + 2, f.samples.end());
   w.onBatch(b1);
 
   trace::QueryEvent q = *f.query;
@@ -95,13 +103,13 @@ std::uint64_t writeKnownTrace(const std::string& path, std::uint32_t batch_limit
   w.onBatch(b2);
 
   // Query 6 at vertex 23 (in the corridor): a ball of its four nearest, then an ellipse.
-  f.query->centre = at(f, 23);
+  f.query->centre = at(f, 23).vector();
   trace::QueryEvent later;
   later.iteration = 6;
   later.batch = 2;
   later.query = kLaterQuery;
   later.vertex = 23;
-  later.centre = at(f, 23);
+  later.centre = at(f, 23).vector();
   later.k = 3;
   later.elliptical = true;
   for (std::uint32_t step = 0; step < 2; ++step) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "fdit/trace/point_view.h"
 #include "fdit/trace/records/events.h"
 #include "fdit/trace/sample_slots.h"
 #include "fdit/trace/trace_reader.h"
@@ -21,22 +22,6 @@ namespace fdit::trace {
 class ReplayError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// A sample's point, a view of its replay state's one array of coordinates (valid while that
-// state lives and adds no samples).
-class PointView {
- public:
-  PointView(const double* data, std::size_t size) : data_(data), size_(size) {}
-  const double* begin() const { return data_; }
-  const double* end() const { return data_ + size_; }
-  std::size_t size() const { return size_; }
-  double operator[](std::size_t i) const { return data_[i]; }
-  std::vector<double> vector() const { return {begin(), end()}; }
-
- private:
-  const double* data_;
-  std::size_t size_;
 };
 
 // Plain data, its point in ReplayState::point: copying a state (a checkpoint, a jump) then
@@ -77,8 +62,16 @@ class ReplayState {
   // Every sample ever added, in the order added (deterministic for drawing).
   const std::vector<SampleState>& samples() const { return samples_; }
   const SampleState* sample(SampleId id) const;
+  // Valid while the state lives and adds no samples.
   PointView point(const SampleState& s) const {
     return {coordinates_.data() + s.point_offset, s.point_size};
+  }
+  // Hands over the array every sample's point lies in (point_offset into it), leaving the state
+  // without one: for a caller done with the state, which keeps the points without copying them.
+  std::vector<double> releaseCoordinates() {
+    std::vector<double> all = std::move(coordinates_);
+    coordinates_.clear();
+    return all;
   }
   bool inTree(SampleId id) const;
   // Tree edges (parent, child) in sample order.

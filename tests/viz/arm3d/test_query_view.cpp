@@ -92,7 +92,7 @@ TEST_F(QueryView3d, EveryChargeSitsAtItsToolPointSizedOnTheLogScale) {
   ASSERT_EQ(view.charge_tools.size(), step.charges.size());
   double smallest = 1e9, largest = 0;
   for (std::size_t i = 0; i < step.charges.size(); ++i) {
-    for (const trace::Sample& s : frame.samples) {
+    for (const viz::FrameSample& s : frame.samples) {
       if (s.id == step.charges[i].id) {
         EXPECT_TRUE(view.charge_tools[i].isApprox(viz::endEffector(checker, s.x.data())));
       }

@@ -63,7 +63,7 @@ void addEllipse(Marks& m, const SliceFigure& f, const std::optional<PlaneEllipse
 Marks marksOf(const SliceFigure& f, const SliceFrame& frame) {
   Marks m;
   std::map<trace::SampleId, Vec2> at;
-  for (const trace::Sample& s : frame.samples) {
+  for (const FrameSample& s : frame.samples) {
     at[s.id] = f.toPixel(s.x);
     m.points.push_back(at[s.id]);
   }
@@ -167,7 +167,7 @@ TEST_F(HeadlessInspector, TheViewShowsWallsAndSamplesWhereTheTraceHasThem) {
   int valid = 0, invalid = 0;
   std::vector<trace::SampleId> charges;
   for (const trace::Charge& c : frame.currentStep()->charges) charges.push_back(c.id);
-  for (const trace::Sample& s : frame.samples) {
+  for (const FrameSample& s : frame.samples) {
     if (s.id <= 1 || std::count(charges.begin(), charges.end(), s.id) != 0) continue;
     const Vec2 p = figure_->toPixel(s.x);
     if (!inPlot(p) || marks.clearance(p, &p) < 12) continue;

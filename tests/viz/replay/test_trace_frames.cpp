@@ -10,10 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include "fdit/common/input_error.h"
 #include "fdit/common/usage_error.h"
+#include "fdit/trace/replay.h"
 #include "fdit/viz/replay/query_pick.h"
 #include "fdit/viz/replay/trace_frames.h"
 #include "support/known_frames.h"
@@ -25,7 +27,7 @@ namespace {
 
 bool holds(const SliceFrame& f, trace::SampleId id) {
   return std::any_of(f.samples.begin(), f.samples.end(),
-                     [id](const trace::Sample& s) { return s.id == id; });
+                     [id](const FrameSample& s) { return s.id == id; });
 }
 
 template <class E>
@@ -161,6 +163,43 @@ TEST_P(TraceFramesTest, FramesThroughAKeptIndexEqualFramesOfAFreshScan) {
   for (const Moment& m : moments) {
     TraceFrames fresh(path_, trace::IndexCache::kMemory);
     EXPECT_EQ(text(kept.frame(m)), text(fresh.frame(m))) << m.describe();
+  }
+}
+
+TEST_P(TraceFramesTest, SamplesViewTheRecordedPointsAndOutliveTheReplay) {
+  // The frame's samples view one array the replay handed over; against a replay of every
+  // record that copies each point (replayUntil), they hold the same points, in the same order,
+  // and a copy of the frame keeps them after the TraceFrames and the first frame are gone.
+  std::optional<SliceFrame> copy;
+  for (const Moment& m : {Moment::afterBatch(1), Moment::final()}) {
+    trace::IndexedTrace t(path_, trace::IndexCache::kMemory);
+    trace::ReplayState copied;
+    const std::uint64_t stop =
+        m.kind == Moment::Kind::kFinal ? t.index().records() : t.index().batchEntries()[2].seq;
+    trace::TraceReader reader(path_);  // from its first record, as readers always did
+    trace::replayUntil(reader, copied, [stop](const trace::RecordKey& k) { return k.seq >= stop; });
+    std::vector<std::pair<trace::SampleId, std::vector<double>>> expected;
+    for (const trace::SampleState& s : copied.samples()) {
+      if (s.alive) expected.emplace_back(s.id, copied.point(s).vector());
+    }
+    {
+      TraceFrames frames(path_);
+      const SliceFrame f = frames.frame(m);
+      ASSERT_EQ(f.samples.size(), expected.size()) << m.describe();
+      ASSERT_TRUE(f.points);
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(f.samples[i].id, expected[i].first);
+        EXPECT_EQ(f.samples[i].x.vector(), expected[i].second) << "sample " << expected[i].first;
+        EXPECT_GE(f.samples[i].x.data(), f.points->data());
+        EXPECT_LE(f.samples[i].x.end(), f.points->data() + f.points->size());
+      }
+      copy = f;
+    }
+    ASSERT_EQ(copy->samples.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(copy->samples[i].x.vector(), expected[i].second) << "sample " << expected[i].first;
+    }
+    EXPECT_NO_THROW(validateFrame(*copy));
   }
 }
 

@@ -26,10 +26,38 @@ TEST(SliceFrame, AGoodFrameLaysOut) {
 
 TEST(SliceFrame, NamesTheSampleWithTheWrongDimension) {
   SliceFrame f = test::knownCorridor();
-  f.samples[3].x.push_back(0.5);
+  const std::vector<double> x = f.samples[3].x.vector();
+  f.samples.erase(f.samples.begin() + 3);
+  f.addSample(20, {x[0], x[1], 0.5});
   const std::string message = complaint(f);
   EXPECT_NE(message.find("sample 20"), std::string::npos) << message;
   EXPECT_NE(message.find("3 coordinates, expected 2"), std::string::npos) << message;
+}
+
+TEST(SliceFrame, AddingASampleToACopyLeavesTheOriginalsPointsAsTheyWere) {
+  const SliceFrame original = test::knownCorridor();
+  SliceFrame copy = original;
+  ASSERT_EQ(copy.points, original.points);  // shared, not copied
+  const std::vector<double> before = *original.points;
+  copy.addSample(99, {0.25, 0.75}, false);
+  EXPECT_NE(copy.points, original.points);
+  EXPECT_EQ(*original.points, before);
+  EXPECT_EQ(original.samples.size() + 1, copy.samples.size());
+  for (std::size_t i = 0; i < original.samples.size(); ++i) {
+    EXPECT_EQ(copy.samples[i].x.vector(), original.samples[i].x.vector());
+    EXPECT_NE(copy.samples[i].x.data(), original.samples[i].x.data());  // follows its points
+  }
+  EXPECT_EQ(copy.samples.back().x.vector(), (std::vector<double>{0.25, 0.75}));
+  EXPECT_EQ(complaint(copy), "");
+  EXPECT_EQ(complaint(original), "");
+}
+
+TEST(SliceFrame, NamesASampleWhosePointLiesOutsideTheFramesPoints) {
+  SliceFrame f = test::knownCorridor();
+  const std::vector<double> elsewhere{0.5, 0.5};
+  f.samples[2].x = trace::PointView(elsewhere);
+  const std::string message = complaint(f);
+  EXPECT_NE(message.find("lies outside the frame's points"), std::string::npos) << message;
 }
 
 TEST(SliceFrame, NamesAnIdTheSamplesLack) {

@@ -132,9 +132,9 @@ QueryView buildQueryView(const scene::Scene& scene, const SliceFrame& frame,
                                 " coordinates for a " + std::to_string(n) + "-joint robot");
   }
   const robot::RobotChecker checker = scene::makeRobotChecker(scene);
-  std::unordered_map<trace::SampleId, const trace::Sample*> by_id;
-  for (const trace::Sample& s : frame.samples) by_id[s.id] = &s;
-  auto sampleOf = [&](trace::SampleId id) -> const trace::Sample& {
+  std::unordered_map<trace::SampleId, const FrameSample*> by_id;
+  for (const FrameSample& s : frame.samples) by_id[s.id] = &s;
+  auto sampleOf = [&](trace::SampleId id) -> const FrameSample& {
     const auto it = by_id.find(id);
     if (it == by_id.end()) {
       throw std::invalid_argument("sample " + std::to_string(id) + " of the query is not live");
@@ -177,7 +177,7 @@ QueryView buildQueryView(const scene::Scene& scene, const SliceFrame& frame,
     for (const trace::Charge& c : step->charges) {
       if (options.ghosts == ChargeGhosts::kInvalid && c.sign > 0) continue;
       const Rgba tint = c.sign > 0 ? palette::kValidSample : palette::kInvalidSample;
-      spec.ghost_robots.push_back({sampleOf(c.id).x, tint, c.sign < 0});
+      spec.ghost_robots.push_back({sampleOf(c.id).x.vector(), tint, c.sign < 0});
     }
   }
   view.figure = buildArmFigure(scene, spec);
@@ -218,7 +218,7 @@ QueryView buildQueryView(const scene::Scene& scene, const SliceFrame& frame,
   if (options.samples) {
     std::unordered_set<trace::SampleId> charges;
     for (const trace::Charge& c : step->charges) charges.insert(c.id);
-    for (const trace::Sample& s : frame.samples) {
+    for (const FrameSample& s : frame.samples) {
       if (charges.count(s.id) != 0 || s.id == query.vertex) continue;
       drawing.addSphere(endEffector(checker, s.x.data()), dot,
                         s.valid ? palette::kValidSample : palette::kInvalidSample, 0,

@@ -93,7 +93,7 @@ class SlicePanel final : public Panel {
     TraceFrames frames(run.trace);
     const SliceFrame f = requestedFrame(frames, r);
     std::size_t invalid = 0;
-    for (const trace::Sample& s : f.samples) invalid += s.valid ? 0 : 1;
+    for (const FrameSample& s : f.samples) invalid += s.valid ? 0 : 1;
     std::map<std::string, std::string> v = {
         {"batch", std::to_string(f.batch)},
         {"samples", std::to_string(f.samples.size())},

@@ -137,7 +137,7 @@ void drawQueryPanel(UiFrame& ui) {
   }
   if (!f.query) {
     std::size_t invalid = 0;
-    for (const trace::Sample& x : f.samples) invalid += x.valid ? 0 : 1;
+    for (const FrameSample& x : f.samples) invalid += x.valid ? 0 : 1;
     if (ImGui::BeginTable("state", 2, ImGuiTableFlags_SizingFixedFit)) {
       tableRow("samples", std::to_string(f.samples.size()) + " live (" + std::to_string(invalid) +
                               " invalid)");

@@ -14,8 +14,8 @@ ImVec2 screen(Vec2 origin, Vec2 page_px) {
   return {static_cast<float>(origin.x + page_px.x), static_cast<float>(origin.y + page_px.y)};
 }
 
-const trace::Sample* sampleById(const SliceFrame& frame, trace::SampleId id) {
-  for (const trace::Sample& s : frame.samples) {
+const FrameSample* sampleById(const SliceFrame& frame, trace::SampleId id) {
+  for (const FrameSample& s : frame.samples) {
     if (s.id == id) return &s;
   }
   return nullptr;
@@ -51,9 +51,9 @@ void pointerReadout(const UiFrame& ui, const SliceFigure& figure, Vec2 origin) {
   if (!ImGui::IsWindowHovered() || !figure.plot().contains(at)) return;
   const Vec2 plane = figure.transform().toPlane(at);
   const Slice& slice = figure.slice();
-  const trace::Sample* nearest = nullptr;
+  const FrameSample* nearest = nullptr;
   double best = 8;  // px
-  for (const trace::Sample& s : ui.frame.samples) {
+  for (const FrameSample& s : ui.frame.samples) {
     const double d = (figure.toPixel(s.x) - at).length();
     if (d < best) {
       best = d;
@@ -68,7 +68,7 @@ void pointerReadout(const UiFrame& ui, const SliceFigure& figure, Vec2 origin) {
     ImGui::Separator();
     ImGui::Text("sample %u, %s", nearest->id,
                 nearest->valid ? "valid (+)" : "invalid (\xE2\x88\x92)");
-    ImGui::TextUnformatted(vectorText(nearest->x, 8).c_str());
+    ImGui::TextUnformatted(vectorText(nearest->x.vector(), 8).c_str());
     if (const trace::RefinementStep* step = ui.frame.currentStep()) {
       for (const trace::Charge& c : step->charges) {
         if (c.id != nearest->id) continue;

@@ -59,7 +59,7 @@ std::string frameLabel(const SliceFrame& f, const std::string& head) {
            std::to_string(s->positives) + kDot + "\u03A6 = " + format("%.2f", s->phi);
   }
   std::size_t invalid = 0;
-  for (const trace::Sample& x : f.samples) invalid += x.valid ? 0 : 1;
+  for (const FrameSample& x : f.samples) invalid += x.valid ? 0 : 1;
   return head + kDot + std::to_string(f.samples.size()) + " samples (" + std::to_string(invalid) +
          " invalid)" + kDot + std::to_string(f.tree.size()) + " tree edges" + kDot +
          (std::isfinite(f.best_cost) ? "best cost " + format("%.4g", f.best_cost)

@@ -158,7 +158,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
   return {};
 }
 
-SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
+SliceFrame TraceFrames::frameOf(trace::ReplayState& state) {
   SliceFrame f;
   f.lower = scene_.lower;
   f.upper = scene_.upper;
@@ -180,9 +180,13 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
     const trace::SampleState* s = state.sample(id);
     return s != nullptr && s->alive;
   };
+  // The points stay where the replay put them: the frame takes the state's array whole
+  // (pruned samples' points too, which no sample views) instead of a copy of each live one.
+  f.points = std::make_shared<std::vector<double>>(state.releaseCoordinates());
+  const double* points = f.points->data();
   f.samples.reserve(state.aliveCount());
   for (const trace::SampleState& s : state.samples()) {
-    if (s.alive) f.samples.push_back({s.id, state.point(s).vector(), s.valid});
+    if (s.alive) f.samples.push_back({s.id, {points + s.point_offset, s.point_size}, s.valid});
   }
   std::size_t dropped = 0;
   for (const auto& [parent, child] : state.treeEdges()) {

@@ -51,13 +51,12 @@ class TraceFrames {
   // The replay's wall-clock time for a frame's caption; none for a run with a batch limit.
   std::optional<double> clock(const trace::ReplayState& state) const;
   SliceFrame frameAt(const Moment& moment, trace::ReplayState& state);
-  SliceFrame frameOf(const trace::ReplayState& state);
+  // Takes the state's coordinates (the frame's samples view them): `state` is done with.
+  SliceFrame frameOf(trace::ReplayState& state);
 
   std::string path_;
   trace::IndexedTrace trace_;
   trace::ReplayCheckpoints checkpoints_;
-  // The state frame() replays into, kept so that the next frame reuses its memory.
-  trace::ReplayState replayed_;
   scene::Scene scene_;
   std::vector<std::string> warnings_;
 };

@@ -88,7 +88,7 @@ FigureSizes sizesFor(double font, const Rect& plot) {
 
 }  // namespace
 
-const std::vector<double>& FigurePlan::coordinates(trace::SampleId id) const {
+trace::PointView FigurePlan::coordinates(trace::SampleId id) const {
   return frame->samples[sample_index.at(id)].x;
 }
 

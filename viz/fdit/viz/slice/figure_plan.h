@@ -87,8 +87,9 @@ struct FigurePlan {
   std::vector<LegendItem> legend_items;
   std::vector<std::string> caption_lines;
 
-  const std::vector<double>& coordinates(trace::SampleId id) const;
-  Vec2 toPixel(const std::vector<double>& q) const { return transform(slice.project(q)); }
+  trace::PointView coordinates(trace::SampleId id) const;
+  Vec2 toPixel(trace::PointView q) const { return transform(slice.project(q)); }
+  Vec2 toPixel(const std::vector<double>& q) const { return toPixel(trace::PointView(q)); }
   // The frame's name for an axis, or "x" and the index as subscript digits.
   std::string axisName(std::size_t axis) const;
   bool hasBars() const { return bars.height > 0; }

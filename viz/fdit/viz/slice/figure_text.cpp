@@ -68,10 +68,10 @@ std::vector<LegendItem> legendContents(const FigurePlan& plan) {
   using Symbol = LegendItem::Symbol;
   const SliceFrame& f = *plan.frame;
   const Layers& on = plan.options.layers;
-  const bool any_valid = std::any_of(f.samples.begin(), f.samples.end(),
-                                     [](const trace::Sample& s) { return s.valid; });
+  const bool any_valid =
+      std::any_of(f.samples.begin(), f.samples.end(), [](const FrameSample& s) { return s.valid; });
   const bool any_invalid = std::any_of(f.samples.begin(), f.samples.end(),
-                                       [](const trace::Sample& s) { return !s.valid; });
+                                       [](const FrameSample& s) { return !s.valid; });
   const bool any_charge_arrow =
       std::any_of(plan.charge_arrows.begin(), plan.charge_arrows.end(),
                   [](const std::optional<ArrowPlacement>& a) { return a.has_value(); });

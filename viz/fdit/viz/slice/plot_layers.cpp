@@ -45,7 +45,7 @@ void drawSamples(Canvas& canvas, const FigurePlan& plan, bool on_slab,
   std::vector<Dot> dots;
   dots.reserve(samples.size());  // at most one a sample: no regrowth onto fresh pages
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const trace::Sample& s = samples[i];
+    const FrameSample& s = samples[i];
     if ((plan.on_slab[i] != 0) != on_slab || charges.count(s.id) != 0) continue;
     if (s.valid ? !on.valid_samples : !on.invalid_samples) continue;
     const Vec2 at = plan.toPixel(s.x);

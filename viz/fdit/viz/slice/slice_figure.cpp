@@ -36,7 +36,7 @@ const Slice& SliceFigure::slice() const {
 const PlaneToPixel& SliceFigure::transform() const {
   return plan_->transform;
 }
-Vec2 SliceFigure::toPixel(const std::vector<double>& point) const {
+Vec2 SliceFigure::toPixel(trace::PointView point) const {
   return plan_->toPixel(point);
 }
 const Rect& SliceFigure::plot() const {

@@ -42,7 +42,8 @@ class SliceFigure {
   // Where things are, in the canvas's px: for tests, and for a live view mapping the mouse.
   const Slice& slice() const;
   const PlaneToPixel& transform() const;
-  Vec2 toPixel(const std::vector<double>& point) const;
+  Vec2 toPixel(trace::PointView point) const;
+  Vec2 toPixel(const std::vector<double>& point) const { return toPixel(trace::PointView(point)); }
   const Rect& plot() const;
   // The cross-section of the shown step's ellipsoid, in plane coordinates.
   std::optional<PlaneEllipse> searchSection() const;

@@ -13,7 +13,9 @@ namespace {
   throw std::invalid_argument("slice frame: " + message);
 }
 
-void requirePoint(const std::vector<double>& x, std::size_t n, const std::string& what) {
+// A vector or a PointView.
+template <class Point>
+void requirePoint(const Point& x, std::size_t n, const std::string& what) {
   if (x.size() != n) {
     fail(what + " has " + std::to_string(x.size()) + " coordinates, expected " + std::to_string(n) +
          " (the frame's dimension)");
@@ -33,6 +35,24 @@ void requireOrdered(const std::vector<double>& lower, const std::vector<double>&
 }
 
 }  // namespace
+
+void SliceFrame::addSample(trace::SampleId id, const std::vector<double>& x, bool valid) {
+  const std::size_t used = points ? points->size() : 0;
+  if (!points || points.use_count() > 1 || used + x.size() > points->capacity()) {
+    auto fresh = std::make_shared<std::vector<double>>();
+    fresh->reserve(std::max<std::size_t>(2 * (used + x.size()), 64));
+    if (points) fresh->assign(points->begin(), points->end());
+    for (FrameSample& s : samples) {
+      if (points && s.x.data() >= points->data() && s.x.end() <= points->data() + used) {
+        s.x = {fresh->data() + (s.x.data() - points->data()), s.x.size()};
+      }
+    }
+    points = std::move(fresh);
+  }
+  const std::size_t offset = points->size();
+  points->insert(points->end(), x.begin(), x.end());
+  samples.push_back({id, {points->data() + offset, x.size()}, valid});
+}
 
 std::string stepName(std::size_t step, std::size_t count) {
   return "step " + std::to_string(step) + " of 0\u2013" + std::to_string(count > 0 ? count - 1 : 0);
@@ -69,7 +89,7 @@ std::vector<std::string> momentCaption(const SliceFrame& f) {
                     "\u03A6 = " + format("%.2f", step->phi));
   } else {
     const auto invalid = std::count_if(f.samples.begin(), f.samples.end(),
-                                       [](const trace::Sample& s) { return !s.valid; });
+                                       [](const FrameSample& s) { return !s.valid; });
     lines.push_back("batch " + std::to_string(f.batch) + when + dot +
                     std::to_string(f.samples.size()) + " samples (" + std::to_string(invalid) +
                     " invalid)" + dot + std::to_string(f.tree.size()) + " tree edges");
@@ -102,8 +122,15 @@ void validateFrame(const SliceFrame& f) {
   }
 
   std::unordered_set<trace::SampleId> ids;
+  const double* first = f.points ? f.points->data() : nullptr;
+  const double* last = f.points ? first + f.points->size() : nullptr;
   for (std::size_t s = 0; s < f.samples.size(); ++s) {
-    requirePoint(f.samples[s].x, n, "sample " + std::to_string(f.samples[s].id));
+    const trace::PointView& x = f.samples[s].x;
+    if (x.size() > 0 && !(first && x.begin() >= first && x.end() <= last)) {
+      fail("sample " + std::to_string(f.samples[s].id) +
+           "'s point lies outside the frame's points");
+    }
+    requirePoint(x, n, "sample " + std::to_string(f.samples[s].id));
     if (!ids.insert(f.samples[s].id).second) {
       fail("sample id " + std::to_string(f.samples[s].id) + " appears twice");
     }

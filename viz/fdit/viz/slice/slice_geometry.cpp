@@ -29,7 +29,7 @@ void requireLength(const std::vector<double>& v, std::size_t n, const std::strin
 
 }  // namespace
 
-double Slice::offPlane(const std::vector<double>& q) const {
+double Slice::offPlane(trace::PointView q) const {
   double off = 0;
   for (std::size_t k = 0; k < through.size(); ++k) {
     if (k == axis_x || k == axis_y) continue;

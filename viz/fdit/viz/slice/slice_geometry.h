@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "fdit/trace/point_view.h"
 #include "fdit/trace/records/events.h"
 #include "fdit/viz/slice/vec2.h"
 
@@ -25,10 +26,13 @@ struct Slice {
 
   std::size_t dimension() const { return through.size(); }
   // The point's (or vector's) two in-plane coordinates.
-  Vec2 project(const std::vector<double>& q) const { return {q[axis_x], q[axis_y]}; }
+  Vec2 project(trace::PointView q) const { return {q[axis_x], q[axis_y]}; }
+  Vec2 project(const std::vector<double>& q) const { return project(trace::PointView(q)); }
   // Largest distance from `through` along the axes the plane does not span (0 in R^2).
-  double offPlane(const std::vector<double>& q) const;
-  bool onSlab(const std::vector<double>& q) const { return offPlane(q) <= slab_half_width; }
+  double offPlane(trace::PointView q) const;
+  double offPlane(const std::vector<double>& q) const { return offPlane(trace::PointView(q)); }
+  bool onSlab(trace::PointView q) const { return offPlane(q) <= slab_half_width; }
+  bool onSlab(const std::vector<double>& q) const { return onSlab(trace::PointView(q)); }
 };
 
 // Throws std::invalid_argument naming the problem: equal or out-of-range axes, an empty
