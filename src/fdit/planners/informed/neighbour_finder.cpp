@@ -161,6 +161,16 @@ const double* NeighbourFinder::armJoints(VertexId id) {
   return j;
 }
 
+double NeighbourFinder::offsetLength(const double* p, const double* x, double* offset) const {
+  double d2 = 0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double o = p[i] - x[i];
+    if (offset) offset[i] = o;
+    d2 += o * o;
+  }
+  return std::sqrt(d2);
+}
+
 std::uint32_t NeighbourFinder::chargeSlot(const double* x, VertexId id) {
   if (charge_stamp_.size() <= id) {
     charge_stamp_.resize(graph_.sampleCount(), 0);
@@ -177,15 +187,9 @@ std::uint32_t NeighbourFinder::chargeSlot(const double* x, VertexId id) {
   }
   // As coulombForce computes them: the offset x_c - x and its length; with the arm's distance
   // as the falloff, that distance as Metric::distance(x, x_c) gives it.
-  const double* p = graph_.coordinates(id);
   double* offset = charge_offsets_.data() + std::size_t{slot} * n_;
-  double d2 = 0;
-  for (std::size_t i = 0; i < n_; ++i) {
-    offset[i] = p[i] - x[i];
-    d2 += offset[i] * offset[i];
-  }
   force::ChargeTerm& t = charge_terms_[slot];
-  t.distance = std::sqrt(d2);
+  t.distance = offsetLength(graph_.coordinates(id), x, offset);
   t.given_falloff = base_.kind() != nn::Metric::Kind::kEuclidean;
   if (t.given_falloff) {
     const double* j = armJoints(id);
@@ -295,26 +299,30 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
     out.charges.clear();
     return;
   }
-  // resultant() has just looked up the members' slots; without forces, look them up here.
-  const std::size_t m = step.members.size();
-  if (!forces) {
-    member_slots_.resize(m);
-    for (std::size_t i = 0; i < m; ++i) member_slots_[i] = chargeSlot(x, step.members[i].id);
-  }
   // Resized, not cleared: the charges kept keep their force vectors' memory (clearing freed
   // one vector per charge per step, and allocating it again was most of a record's cost).
+  const std::size_t m = step.members.size();
   out.charges.resize(m);
   for (std::size_t i = 0; i < m; ++i) {
     trace::Charge& c = out.charges[i];
     c.id = step.members[i].id;
     c.metric_distance = step.members[i].distance();
-    const force::ChargeTerm& term = charge_terms_[member_slots_[i]];
-    c.sign = term.sign;
-    c.distance = term.distance;
-    // A row of n doubles for nearly every charge of a full trace: a resize that keeps the
-    // size and a copy the compiler inlines (assign's call was a third of filling a charge).
-    c.force.resize(forces ? n_ : 0);
-    if (forces) std::copy_n(contributions_.data() + i * n_, n_, c.force.data());
+    if (forces) {
+      // resultant() has just looked the members' charge terms up.
+      const force::ChargeTerm& term = charge_terms_[member_slots_[i]];
+      c.sign = term.sign;
+      c.distance = term.distance;
+      // A row of n doubles for nearly every charge of a full trace: a resize that keeps the
+      // size and a copy the compiler inlines (assign's call was a third of filling a charge).
+      c.force.resize(n_);
+      std::copy_n(contributions_.data() + i * n_, n_, c.force.data());
+    } else {
+      // The same values without a charge term, which a search that uses no force never needs
+      // (making them was three quarters of filling an eit record).
+      c.sign = graph_.isValidSample(c.id) ? 1 : -1;
+      c.distance = offsetLength(graph_.coordinates(c.id), x, nullptr);
+      c.force.clear();
+    }
   }
 }
 

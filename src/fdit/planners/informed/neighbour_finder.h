@@ -120,6 +120,9 @@ class NeighbourFinder {
   void resultant(const double* x, Step& step, bool with_contributions);
   // Starts a query at x: no charge has a slot yet.
   void beginQuery(const double* x);
+  // |p - x|, summed axis by axis as the charge terms need it (the record's distance is the
+  // same value with or without a term); writes p - x to `offset` when it is not null.
+  double offsetLength(const double* p, const double* x, double* offset) const;
   // A sample's slot in this query's charge terms, computed on its first use in the query.
   std::uint32_t chargeSlot(const double* x, VertexId id);
   // A sample's planar-arm joints (x then y), walked out once a run (metric=planar_arm).
