@@ -11,49 +11,22 @@
 #include <random>
 
 #include "fdit/robot/robot_checker.h"
-#include "fdit/scene/obstacles_yaml.h"
 #include "fdit/scene/robot_section.h"
 #include "fdit/scene/scene_file.h"
+#include "fdit/scene/scene_yaml_parts.h"
 
 namespace fdit {
 namespace {
 
 // The scene as one emitter writes it, every key in one map: what sceneToYaml wrote before its
-// obstacles were written by hand.
+// parts were emitted one by one and its obstacles written by hand.
 std::string oneEmitterYaml(const scene::Scene& s) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  if (!s.name.empty()) out << YAML::Key << "name" << YAML::Value << s.name;
-  if (!s.description.empty()) out << YAML::Key << "description" << YAML::Value << s.description;
-  out << YAML::Key << "dimension" << YAML::Value << s.dimension;
-  out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "lower" << YAML::Value << YAML::Flow << s.lower;
-  out << YAML::Key << "upper" << YAML::Value << YAML::Flow << s.upper;
-  out << YAML::EndMap;
-  out << YAML::Key << "start" << YAML::Value << YAML::Flow << s.start;
-  out << YAML::Key << "goal" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "state" << YAML::Value << YAML::Flow << s.goal;
-  out << YAML::Key << "tolerance" << YAML::Value << s.goal_tolerance;
-  out << YAML::EndMap;
-  out << YAML::Key << "resolution" << YAML::Value << s.resolution;
-  out << YAML::Key << "motion_check" << YAML::Value
-      << (s.motion_check == scene::MotionCheck::kExact ? "exact" : "discrete");
-  out << YAML::Key << "time_limit" << YAML::Value << s.time_limit;
-  if (!s.obstacles.empty()) {
-    out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-    for (const validity::Box& b : s.obstacles) {
-      out << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "label" << YAML::Value << b.label;
-      out << YAML::Key << "lower" << YAML::Value << YAML::Flow << b.lower;
-      out << YAML::Key << "upper" << YAML::Value << YAML::Flow << b.upper;
-      out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
-  }
-  if (s.robot) scene::writeRobotSection(out, *s.robot);
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  return scene::emittedMap([&](YAML::Emitter& out) {
+           scene::writeSceneHead(out, s);
+           if (!s.obstacles.empty()) scene::writeObstaclesEntry(out, s.obstacles);
+           if (s.robot) scene::writeRobotSection(out, *s.robot);
+         }) +
+         "\n";
 }
 
 TEST(SceneYaml, EveryShippedSceneIsWhatOneEmitterWrites) {

@@ -12,9 +12,9 @@
 #include "fdit/common/yaml_access.h"
 #include "fdit/robot/robot_checker.h"
 #include "fdit/scene/generators.h"
-#include "fdit/scene/obstacles_yaml.h"
 #include "fdit/scene/robot_section.h"
 #include "fdit/scene/scene_checkers.h"
+#include "fdit/scene/scene_yaml_parts.h"
 
 namespace fdit::scene {
 namespace {
@@ -361,44 +361,10 @@ Scene loadSceneFile(const std::string& path, const SceneLoadOptions& options) {
   return s;
 }
 
-namespace {
-
-// One top-level block map's text (no final newline), written by yaml-cpp: the parts of an
-// expanded scene are such maps, one after the other.
-template <class WriteEntries>
-std::string emittedMap(WriteEntries&& write_entries) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  write_entries(out);
-  out << YAML::EndMap;
-  return out.c_str();
-}
-
-}  // namespace
-
 std::string sceneToYaml(const Scene& s) {
-  // Three maps in a row are the one map with all their keys, in the bytes one emitter would
-  // write (tests/scene/test_scene_yaml.cpp): the obstacles between them are written by hand
+  // Three maps in a row (scene_yaml_parts.h): the obstacles between them are written by hand
   // when they can be, since emitting their doubles was most of the cost.
-  std::string text = emittedMap([&](YAML::Emitter& out) {
-    if (!s.name.empty()) out << YAML::Key << "name" << YAML::Value << s.name;
-    if (!s.description.empty()) out << YAML::Key << "description" << YAML::Value << s.description;
-    out << YAML::Key << "dimension" << YAML::Value << s.dimension;
-    out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "lower" << YAML::Value << YAML::Flow << s.lower;
-    out << YAML::Key << "upper" << YAML::Value << YAML::Flow << s.upper;
-    out << YAML::EndMap;
-    out << YAML::Key << "start" << YAML::Value << YAML::Flow << s.start;
-    out << YAML::Key << "goal" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "state" << YAML::Value << YAML::Flow << s.goal;
-    out << YAML::Key << "tolerance" << YAML::Value << s.goal_tolerance;
-    out << YAML::EndMap;
-    out << YAML::Key << "resolution" << YAML::Value << s.resolution;
-    out << YAML::Key << "motion_check" << YAML::Value
-        << (s.motion_check == MotionCheck::kExact ? "exact" : "discrete");
-    out << YAML::Key << "time_limit" << YAML::Value << s.time_limit;
-  });
+  std::string text = emittedMap([&](YAML::Emitter& out) { writeSceneHead(out, s); });
   if (!s.obstacles.empty()) {
     text += '\n';
     if (!appendPlainObstaclesYaml(s.obstacles, text)) text += emittedObstaclesYaml(s.obstacles);

@@ -1,4 +1,4 @@
-#include "fdit/scene/obstacles_yaml.h"
+#include "fdit/scene/scene_yaml_parts.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -76,10 +76,27 @@ bool appendPlainObstaclesYaml(const std::vector<validity::Box>& obstacles, std::
   return true;
 }
 
-std::string emittedObstaclesYaml(const std::vector<validity::Box>& obstacles) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+void writeSceneHead(YAML::Emitter& out, const Scene& s) {
+  if (!s.name.empty()) out << YAML::Key << "name" << YAML::Value << s.name;
+  if (!s.description.empty()) out << YAML::Key << "description" << YAML::Value << s.description;
+  out << YAML::Key << "dimension" << YAML::Value << s.dimension;
+  out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "lower" << YAML::Value << YAML::Flow << s.lower;
+  out << YAML::Key << "upper" << YAML::Value << YAML::Flow << s.upper;
+  out << YAML::EndMap;
+  out << YAML::Key << "start" << YAML::Value << YAML::Flow << s.start;
+  out << YAML::Key << "goal" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "state" << YAML::Value << YAML::Flow << s.goal;
+  out << YAML::Key << "tolerance" << YAML::Value << s.goal_tolerance;
+  out << YAML::EndMap;
+  out << YAML::Key << "resolution" << YAML::Value << s.resolution;
+  out << YAML::Key << "motion_check" << YAML::Value
+      << (s.motion_check == MotionCheck::kExact ? "exact" : "discrete");
+  out << YAML::Key << "time_limit" << YAML::Value << s.time_limit;
+}
+
+void writeObstaclesEntry(YAML::Emitter& out, const std::vector<validity::Box>& obstacles) {
+  out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const validity::Box& b : obstacles) {
     out << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "label" << YAML::Value << b.label;
@@ -87,8 +104,20 @@ std::string emittedObstaclesYaml(const std::vector<validity::Box>& obstacles) {
     out << YAML::Key << "upper" << YAML::Value << YAML::Flow << b.upper;
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+}
+
+std::string emittedMap(const std::function<void(YAML::Emitter&)>& write_entries) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  write_entries(out);
+  out << YAML::EndMap;
   return out.c_str();
+}
+
+std::string emittedObstaclesYaml(const std::vector<validity::Box>& obstacles) {
+  return emittedMap([&](YAML::Emitter& out) { writeObstaclesEntry(out, obstacles); });
 }
 
 }  // namespace fdit::scene
