@@ -571,6 +571,7 @@ void InformedSearch::improveApproximation() {
     }
   }
   const double unit = ctx_.segmentLength();
+  if (observer_) event.added.reserve(pending_valid_.size());
   for (std::size_t i = 0; i < pending_valid_.size(); ++i) {
     const double* x = &pending_coords_[i * n];
     const bool valid = pending_valid_[i] != 0;
