@@ -6,8 +6,8 @@
 // after the jump (replay from the nearest kept state, the figure laid out again, the sample
 // dots rasterised) and the still frame after it are timed apart. Then, in a second session
 // left idle until its replay is warmed ahead (as a viewer does between frames), the first
-// visit to each target. Budget (issue 21): 40 ms a
-// frame after a jump at any query. Medians and the spread (min..max) over the rounds.
+// visit to each target, in several such sessions. Budget (issue 21): 40 ms a frame after a
+// jump at any query. Medians and the spread (min..max) over the rounds.
 //
 //   fdit_bench_inspector_jump TRACE [rounds]
 
@@ -69,23 +69,32 @@ int main(int argc, char** argv) {
     }
   }
   // A user who opens the run and looks for a moment before jumping: idle frames replay ahead
-  // (InspectorUi warms the checkpoints between frames), then each target is visited once.
-  InspectorSession fresh(argv[1]);
-  InspectorState at10;
-  at10.moment = Moment::atQuery(targets[0], chosen[0]);
+  // (InspectorUi warms the checkpoints between frames), then each target is visited once. One
+  // visit a session is all there is of a first visit, so several fresh sessions give the spread.
+  const int fresh_rounds = std::max(3, rounds / 2);
+  std::vector<std::vector<double>> first_visit(targets.size()), first_replay(targets.size());
   int idle_frames = 0;
   double idle_ms = 0;
-  while (!fresh.frames().warmed() && idle_frames < 2000) {
-    const InspectorScreenshot shot = inspector.capture(fresh, at10, 2);
-    idle_frames += 2;
-    for (double f : shot.frames_ms) idle_ms += f;
-  }
-  std::vector<double> first_visit(targets.size()), first_replay(targets.size());
-  for (std::size_t t : {4, 1, 3, 2}) {
-    InspectorState s;
-    s.moment = Moment::atQuery(targets[t], chosen[t]);
-    first_visit[t] = inspector.capture(fresh, s, 2).frames_ms[0];
-    first_replay[t] = fresh.lastReplayMs();
+  for (int r = 0; r < fresh_rounds; ++r) {
+    InspectorSession fresh(argv[1]);
+    InspectorState at10;
+    at10.moment = Moment::atQuery(targets[0], chosen[0]);
+    idle_frames = 0;
+    idle_ms = 0;
+    while (!fresh.frames().warmed() && idle_frames < 2000) {
+      const InspectorScreenshot shot = inspector.capture(fresh, at10, 2);
+      idle_frames += 2;
+      for (double f : shot.frames_ms) idle_ms += f;
+    }
+    // The last query first in every other round, as Ctrl+End would reach it.
+    const std::vector<std::size_t> order =
+        r % 2 == 0 ? std::vector<std::size_t>{4, 1, 3, 2} : std::vector<std::size_t>{2, 3, 1, 4};
+    for (std::size_t t : order) {
+      InspectorState s;
+      s.moment = Moment::atQuery(targets[t], chosen[t]);
+      first_visit[t].push_back(inspector.capture(fresh, s, 2).frames_ms[0]);
+      first_replay[t].push_back(fresh.lastReplayMs());
+    }
   }
   const double load_after = loadAverage();
   std::printf("%s: %zu queries; %d rounds, 1600x1000; load %.2f -> %.2f; opening frame %.1f ms\n",
@@ -101,18 +110,21 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(targets[t]), j.median, j.lo, j.hi, p.median, p.lo,
                 p.hi, s.median, s.lo, s.hi);
   }
-  std::printf("after %d idle frames (%.0f ms in all) warmed the replay, first visits:", idle_frames,
-              idle_ms);
+  std::printf(
+      "first visits in %d fresh sessions, each after %d idle frames (%.0f ms in all) warmed the "
+      "replay:\n",
+      fresh_rounds, idle_frames, idle_ms);
   for (std::size_t t = 1; t < targets.size(); ++t) {
-    worst = std::max(worst, first_visit[t]);
-    std::printf(" query %llu %.1f ms (replay %.1f);", static_cast<unsigned long long>(targets[t]),
-                first_visit[t], first_replay[t]);
+    const MedianRange v = medianRange(first_visit[t]), p = medianRange(first_replay[t]);
+    worst = std::max(worst, v.median);
+    std::printf("%-10llu %6.1f (%6.1f..%6.1f)       %6.1f (%6.1f..%6.1f)\n",
+                static_cast<unsigned long long>(targets[t]), v.median, v.lo, v.hi, p.median, p.lo,
+                p.hi);
   }
-  std::printf("\n");
   const MedianRange first = medianRange(jump.front()), last = medianRange(jump.back());
   std::printf("last / 10th query, frame after a jump: %.2f (%.2f..%.2f)\n",
               last.median / first.median, last.lo / first.hi, last.hi / first.lo);
-  std::printf("budget 40 ms a frame after a jump at any query: %s (worst: %.1f ms)\n",
+  std::printf("budget 40 ms a frame after a jump at any query: %s (worst median: %.1f ms)\n",
               worst <= 40 ? "met" : "NOT met", worst);
   return 0;
 }

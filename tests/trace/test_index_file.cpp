@@ -377,6 +377,50 @@ TEST_P(IndexFile, AStateCopiedIntoAnotherIsTheSameAsANewOne) {
   }
 }
 
+// A viewer hands each moment's state back once it has drawn it (TraceFrames): a jump after
+// warming, then stepping on query by query and scrubbing every batch, keeps a bounded set of
+// checkpoints, answers as a sequential replay does, and the next moment after one handed back
+// replays from it (so it replays only the records in between).
+TEST_P(IndexFile, MomentsHandedBackAreCheckpointsAndStayBounded) {
+  auto s = spec(6);
+  s.batches = 40;
+  const std::string path = writeAged(s);
+  IndexedTrace t(path);
+  const std::uint64_t n = t.index().records();
+  ReplayCheckpoints checkpoints(t.index(), path);
+  while (checkpoints.warm(std::chrono::seconds(1))) {
+  }
+  const std::size_t warmed = checkpoints.checkpoints();
+  ReplayState end = checkpoints.before(n - 1);
+  EXPECT_EQ(stateText(end), sequentialState(path, n - 1));
+  checkpoints.keepMoment(std::move(end));
+  EXPECT_EQ(checkpoints.checkpoints(), warmed + 1);  // the first visit kept no copy beside it
+  ReplayState next = checkpoints.before(n);          // from the moment handed back: one record on
+  EXPECT_EQ(stateText(next), sequentialState(path, n));
+  ReplayState unrelated = checkpoints.before(n / 2);
+  checkpoints.keepMoment(std::move(next));  // not the last before()'s state: ignored
+  EXPECT_EQ(checkpoints.checkpoints(), warmed + 1);
+  checkpoints.keepMoment(std::move(unrelated));
+  EXPECT_EQ(checkpoints.checkpoints(), warmed + 2);
+  for (const auto& b : t.index().batchEntries()) {
+    ReplayState at = checkpoints.before(b.seq + 1);
+    checkpoints.keepMoment(std::move(at));
+    EXPECT_LE(checkpoints.checkpoints(), warmed + ReplayCheckpoints::kNear);
+  }
+  fdit::StableRng rng(5);
+  for (int i = 0; i < 20; ++i) {
+    const std::uint64_t seq = rng.next() % (n + 1);
+    ReplayState at = checkpoints.before(seq);
+    EXPECT_EQ(stateText(at), sequentialState(path, seq)) << "seq " << seq;
+    checkpoints.keepMoment(std::move(at));
+  }
+  EXPECT_LE(checkpoints.checkpoints(), warmed + ReplayCheckpoints::kNear + 1);
+  // Kept for Keep::kNone: nothing.
+  ReplayCheckpoints none(t.index(), path, ReplayCheckpoints::Keep::kNone);
+  none.keepMoment(none.before(n));
+  EXPECT_EQ(none.checkpoints(), 1u);
+}
+
 // A caller that asks for one moment keeps no checkpoint, and gets the same state.
 TEST_P(IndexFile, AReplayThatKeepsNothingBuildsTheSameState) {
   const std::string path = writeAged(spec(4));

@@ -1,5 +1,7 @@
 // ReplayState rebuilds what a renderer draws, and refuses events that contradict it.
 
+#include <cmath>
+
 #include "fdit/trace/replay.h"
 #include "fdit/trace/trace_index.h"
 #include "support/trace_fixture.h"
@@ -71,6 +73,48 @@ TEST(Replay, KeepsSamplesTreeAndBestSolution) {
   EXPECT_EQ(s.aliveCount(), 3u);
   EXPECT_DOUBLE_EQ(s.wallTime(), 0.1);
   EXPECT_EQ(s.records(), 10u);
+}
+
+std::vector<double> pointOf(const ReplayState& s, SampleId id) {
+  return s.point(*s.sample(id)).vector();
+}
+
+// Copies of a state share its points (a checkpoint costs its samples, not their points); a copy
+// that adds the points the others hold next shares those too, one that adds others gets an
+// array of its own, and no state's points ever change under it.
+TEST(Replay, CopiesShareThePointsAndNoneSeesAnothersChange) {
+  ReplayState base;
+  base.reserve(8, 64);  // room to add in place
+  base.apply(rec(0, batch(0, {}, {{0, {0, 0}, true}, {1, {1, 1}, true}})));
+  const double* const before = base.points()->data();
+  ReplayState ahead = base;
+  EXPECT_EQ(ahead.points(), base.points());  // shared, not copied
+  ahead.apply(rec(1, batch(1, {}, {{2, {0.25, 0.5}, true}})));
+  EXPECT_EQ(ahead.points(), base.points()) << "the furthest state adds in place";
+  // Another copy of base replays the same record: it shares the point ahead added.
+  ReplayState same = base;
+  same.apply(rec(1, batch(1, {}, {{2, {0.25, 0.5}, true}})));
+  EXPECT_EQ(same.points(), base.points());
+  EXPECT_EQ(pointOf(same, 2), (std::vector<double>{0.25, 0.5}));
+  // A copy that adds another point there (bitwise: -0 is not 0) gets its own array.
+  ReplayState other = base;
+  other.apply(rec(1, batch(1, {}, {{7, {-0.0, 0.5}, false}})));
+  EXPECT_NE(other.points(), base.points());
+  EXPECT_TRUE(std::signbit(pointOf(other, 7)[0]));
+  EXPECT_EQ(pointOf(other, 0), (std::vector<double>{0, 0}));
+  EXPECT_EQ(pointOf(ahead, 2), (std::vector<double>{0.25, 0.5}));
+  EXPECT_EQ(pointOf(same, 2), (std::vector<double>{0.25, 0.5}));
+  EXPECT_EQ(base.points()->data(), before) << "a shared array is never regrown";
+  EXPECT_EQ(pointOf(base, 1), (std::vector<double>{1, 1}));
+  // Many more points than the array has room for: the adding state moves, the others stay.
+  const std::vector<double> base_points(base.points()->begin(), base.points()->begin() + 4);
+  for (SampleId id = 10; id < 2000; ++id) {
+    ahead.apply(rec(id, batch(2, {}, {{id, {0.001 * id, 0.5}, true}})));
+  }
+  EXPECT_EQ(pointOf(ahead, 1999), (std::vector<double>{1.999, 0.5}));
+  EXPECT_EQ(pointOf(ahead, 2), (std::vector<double>{0.25, 0.5}));
+  EXPECT_EQ(std::vector<double>(base.points()->begin(), base.points()->begin() + 4), base_points);
+  EXPECT_EQ(pointOf(same, 2), (std::vector<double>{0.25, 0.5}));
 }
 
 TEST(Replay, RefusesEventsThatContradictTheState) {

@@ -1,5 +1,7 @@
 #include "fdit/trace/replay.h"
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "fdit/common/input_error.h"
@@ -12,6 +14,43 @@ std::string idText(SampleId id) {
 }
 
 }  // namespace
+
+void ReplayState::reserve(std::size_t samples, std::size_t coordinates) {
+  samples_.reserve(samples);
+  if (!coordinates_) {
+    coordinates_ = std::make_shared<std::vector<double>>();
+    coordinate_count_ = 0;
+  }
+  if (coordinates_.use_count() == 1) coordinates_->reserve(coordinates);
+}
+
+std::size_t ReplayState::addPoint(const std::vector<double>& x) {
+  const std::size_t at = coordinate_count_, n = x.size();
+  if (!coordinates_) coordinates_ = std::make_shared<std::vector<double>>();
+  std::vector<double>& all = *coordinates_;
+  const bool shared = coordinates_.use_count() > 1;
+  if (all.size() > at) {
+    // Another state added past this one's points: the same point there is shared (bitwise, so
+    // -0 and NaN are kept as recorded), a different one means an array of this state's own.
+    if (all.size() - at >= n &&
+        (n == 0 || std::memcmp(all.data() + at, x.data(), n * sizeof(double)) == 0)) {
+      coordinate_count_ += n;
+      return at;
+    }
+    if (!shared) {
+      all.resize(at);
+    }
+  }
+  if (coordinates_.use_count() > 1 && (all.size() > at || all.size() + n > all.capacity())) {
+    auto own = std::make_shared<std::vector<double>>();
+    own->reserve(std::max(all.capacity(), 2 * (at + n)));
+    own->assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(at));
+    coordinates_ = std::move(own);
+  }
+  coordinates_->insert(coordinates_->end(), x.begin(), x.end());
+  coordinate_count_ += n;
+  return at;
+}
 
 const SampleState* ReplayState::sample(SampleId id) const {
   const auto at = slots_.find(id);
@@ -104,9 +143,8 @@ void ReplayState::applyBatch(const BatchEvent& e) {
     slots_.insert(a.id, samples_.size());
     SampleState s;
     s.id = a.id;
-    s.point_offset = coordinates_.size();
+    s.point_offset = addPoint(a.x);
     s.point_size = static_cast<std::uint32_t>(a.x.size());
-    coordinates_.insert(coordinates_.end(), a.x.begin(), a.x.end());
     s.valid = a.valid;
     s.batch_added = e.batch;
     samples_.push_back(std::move(s));

@@ -6,6 +6,7 @@
 // pruned one) throws ReplayError, which is how `fdit trace validate` checks a trace's logic.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <unordered_map>
@@ -25,7 +26,7 @@ class ReplayError : public std::runtime_error {
 };
 
 // Plain data, its point in ReplayState::point: copying a state (a checkpoint, a jump) then
-// copies arrays, with no allocation per sample.
+// copies arrays, with no allocation per sample, and shares the points (ReplayState::points).
 struct SampleState {
   SampleId id = kNoSample;
   std::size_t point_offset = 0;  // into the state's coordinates
@@ -54,25 +55,19 @@ class ReplayState {
   // Room for `samples` samples and `coordinates` coordinates, a hint from a caller that knows
   // how much a replay will add (ReplayCheckpoints: at most what its log holds), so the arrays
   // are not regrown and copied onto fresh pages as they fill.
-  void reserve(std::size_t samples, std::size_t coordinates) {
-    samples_.reserve(samples);
-    coordinates_.reserve(coordinates);
-  }
+  void reserve(std::size_t samples, std::size_t coordinates);
 
   // Every sample ever added, in the order added (deterministic for drawing).
   const std::vector<SampleState>& samples() const { return samples_; }
   const SampleState* sample(SampleId id) const;
-  // Valid while the state lives and adds no samples.
+  // Valid while points() lives (a state holds it).
   PointView point(const SampleState& s) const {
-    return {coordinates_.data() + s.point_offset, s.point_size};
+    return {coordinates_->data() + s.point_offset, s.point_size};
   }
-  // Hands over the array every sample's point lies in (point_offset into it), leaving the state
-  // without one: for a caller done with the state, which keeps the points without copying them.
-  std::vector<double> releaseCoordinates() {
-    std::vector<double> all = std::move(coordinates_);
-    coordinates_.clear();
-    return all;
-  }
+  // The array every sample's point lies in (point_offset into it; null before the first
+  // sample), for a caller that keeps the points without copying them (a frame): held by
+  // someone else, it is never regrown or written below what its holders see.
+  const std::shared_ptr<std::vector<double>>& points() const { return coordinates_; }
   bool inTree(SampleId id) const;
   // Tree edges (parent, child) in sample order.
   std::vector<std::pair<SampleId, SampleId>> treeEdges() const;
@@ -100,7 +95,18 @@ class ReplayState {
   void applySolution(const SolutionEvent& e);
 
   std::vector<SampleState> samples_;
-  std::vector<double> coordinates_;  // every sample's point, one after another
+  // Appends a sample's point to the shared array (below).
+  std::size_t addPoint(const std::vector<double>& x);
+
+  // Every sample's point, one after another: the first `coordinate_count_` of the array are
+  // this state's. Copies of a state (checkpoints, the state a jump starts from) share the
+  // array, so a copy costs the samples, not their points. A state adds a point in place when
+  // it is the array's furthest (one past it has added) and the array need not regrow while
+  // others hold it; when another state has added past it, it shares the points already there
+  // if they are the same (a replay of the same log from a checkpoint always finds them so);
+  // otherwise it copies its part to an array of its own.
+  std::shared_ptr<std::vector<double>> coordinates_;
+  std::size_t coordinate_count_ = 0;
   SampleSlots slots_;
   std::vector<std::pair<SampleId, SampleId>> invalid_;
   std::uint32_t batch_ = 0;

@@ -58,7 +58,14 @@ void ReplayCheckpoints::keep(const Cursor& at, const ReplayState& state, bool sp
     return;
   }
   kept_.emplace(at.seq, Kept{at, state, spaced});
-  if (spaced) return;
+}
+
+void ReplayCheckpoints::keepMoment(ReplayState&& state) {
+  if (keep_ == Keep::kNone || !reached_ || state.records() != reached_->seq) return;
+  const Cursor at = *reached_;
+  reached_.reset();
+  if (kept_.count(at.seq) != 0) return;  // replayed from a checkpoint at the moment itself
+  kept_.emplace(at.seq, Kept{at, std::move(state), false});
   near_.push_back(at.seq);
   while (near_.size() > kNear) {
     const auto old = kept_.find(near_.front());
@@ -79,17 +86,19 @@ void ReplayCheckpoints::before(std::uint64_t seq, ReplayState& state) {
   }
   auto from = std::prev(kept_.upper_bound(seq));
   Cursor at = from->second.at;
+  // Every coordinate the log adds takes 8 of its bytes and every sample at least 16 (an id and
+  // a point of 1 or more), so this is room enough for the rest of the log, reserved not
+  // touched: the checkpoint's samples are copied into it and the replay's are added without
+  // regrowing the array onto fresh pages (which, at the end of a big run, costs more than the
+  // replay). The points are shared with the checkpoint, so only a replay from the start
+  // reserves room for them.
+  const std::size_t rest = index_.replayLog().size() - at.log_offset;
+  state.reserve(from->second.state.samples().size() + rest / 16, at.log_offset == 0 ? rest / 8 : 0);
   state = from->second.state;
-  if (at.log_offset == 0) {
-    // From the start: every coordinate the log adds takes 8 of its bytes and every sample at
-    // least 16 (an id and a point of 1 or more), so this is room enough, reserved not touched.
-    const std::size_t log = index_.replayLog().size();
-    state.reserve(log / 16, log / 8);
-  }
-  // Batch starts this replay passes become checkpoints: the last one before `seq` (where the
-  // next moment near this one starts) and, from the second call on, others spaced a kSpread-th
-  // of the log apart, so one replay of the whole run copies the state some kSpread times, not
-  // once a batch, and a one-shot render (one call) copies it once (Keep::kNone: never).
+  // From the second call on, batch starts this replay passes a kSpread-th of the log apart
+  // become checkpoints, so one replay of the whole run copies the state some kSpread times, not
+  // once a batch; a one-shot render (one call, or Keep::kNone) copies it never. The moment
+  // asked for becomes one when its caller hands the state back (keepMoment), without a copy.
   const auto& batches = index_.batchEntries();
   auto next =
       std::upper_bound(batches.begin(), batches.end(), at.seq,
@@ -100,14 +109,16 @@ void ReplayCheckpoints::before(std::uint64_t seq, ReplayState& state) {
   Record scratch;
   for (;;) {
     if (keep_ == Keep::kCheckpoints && next != batches.end() && next->seq == at.seq) {
-      const bool last = std::next(next) == batches.end() || std::next(next)->seq > seq;
-      if (last || (spaced && at.log_offset - last_kept >= spacing)) {
-        keep(at, state, spaced && at.log_offset - last_kept >= spacing);
+      if (spaced && at.log_offset - last_kept >= spacing) {
+        keep(at, state, true);
         last_kept = at.log_offset;
       }
       ++next;
     }
-    if (at.seq == seq) break;
+    if (at.seq == seq) {
+      reached_ = at;
+      break;
+    }
     try {
       applyNext(at, state, scratch);
     } catch (const ReplayError& e) {
@@ -126,6 +137,10 @@ bool ReplayCheckpoints::warm(std::chrono::steady_clock::duration budget) {
   const auto& batches = index_.batchEntries();
   const std::size_t spacing = index_.replayLog().size() / kSpread + 1;
   Record scratch;
+  if (w.at.seq == 0) {  // room for the whole log, as before() reserves it (not touched)
+    const std::size_t log = index_.replayLog().size();
+    w.state.reserve(log / 16, log / 8);
+  }
   try {
     while (w.at.seq < index_.records()) {
       if (w.next_batch < batches.size() && batches[w.next_batch].seq == w.at.seq) {

@@ -6,19 +6,21 @@
 // trace's queries are never decompressed, so reaching record 60,000 costs the log's records
 // before it, not the 400 MB of queries.
 //
-// Checkpoints: a replay keeps (in memory) the state at the last batch start before the record
-// asked for and, from the second replay on (a viewer that jumps), at batch starts a sixteenth
-// of the log apart, so a later moment replays from the nearest checkpoint before it: one
-// batch of the log for a moment near one asked for before, at most a sixteenth of the log
-// (plus a batch) for any other. Each checkpoint costs a copy of the state (its samples and
-// tree), which a one-shot render does not pay for: it asks once. A viewer also warms them
-// between frames (warm()), so its first jump anywhere starts near one; and of the checkpoints
-// kept only for being near a moment asked for, the newest kNear stay.
+// Checkpoints: from the second replay on (a viewer that jumps), a replay keeps (in memory) the
+// state at batch starts a sixteenth of the log apart, and a caller done with the state of a
+// moment it asked for hands it back (keepMoment), so a later moment replays from the nearest
+// checkpoint before it: a few records for the next query or batch after one shown, at most a
+// sixteenth of the log (plus a batch) for any other. A spaced checkpoint costs a copy of the
+// state's samples and tree (the points are shared, ReplayState), which a one-shot render does
+// not pay for: it asks once; a moment handed back costs none. A viewer also warms them between
+// frames (warm()), so its first jump anywhere starts near one; and of the moments handed back,
+// the newest kNear stay.
 
 #include <chrono>
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "fdit/trace/replay.h"
@@ -29,12 +31,11 @@ namespace fdit::trace {
 class ReplayCheckpoints {
  public:
   static constexpr std::size_t kSpread = 16;
-  // Checkpoints kept only for being near a moment asked for: the newest this many stay.
+  // Moments handed back (keepMoment): the newest this many stay.
   static constexpr std::size_t kNear = 8;
 
   // Whether a replay keeps checkpoints for the replays after it. A caller that asks for one
-  // moment only (`fdit render` of one frame) says kNone and saves the copy of the whole state
-  // at the last batch start, which on a 170-batch rr-r16 trace is a tenth of the render.
+  // moment only (`fdit render` of one frame) says kNone: none is kept.
   enum class Keep { kCheckpoints, kNone };
 
   // `index` (with its replay log) must outlive this; `path` names the trace in messages.
@@ -47,6 +48,10 @@ class ReplayCheckpoints {
   // The same into `state`, reusing its memory: a viewer that jumps about copies a checkpoint
   // into arrays it already has instead of faulting in fresh pages for each.
   void before(std::uint64_t seq, ReplayState& state);
+  // Takes back the state the last before() built, once its caller is done with it, as the
+  // checkpoint at that record: the next query or batch after that moment replays from there,
+  // and keeping it costs no copy. Ignored under Keep::kNone and for any other state.
+  void keepMoment(ReplayState&& state);
   // The first record with a wall-clock time (batch, solution, end) after `time`, or records():
   // where "the run at time t" stops.
   std::uint64_t firstTimedAfter(double time) const;
@@ -70,9 +75,7 @@ class ReplayCheckpoints {
     ReplayState state;
     bool spaced = false;  // one of the kSpread-th apart ones, never let go
   };
-  // Keeps the state at `at` (a batch start) unless one is kept there already; a checkpoint
-  // kept only for being near a moment asked for is let go once kNear newer ones are kept, so
-  // a viewer scrubbing through every batch holds some kSpread + kNear states, not one a batch.
+  // Keeps a copy of the state at `at` (a batch start) unless one is kept there already.
   void keep(const Cursor& at, const ReplayState& state, bool spaced);
   void applyNext(Cursor& at, ReplayState& state, Record& scratch) const;
 
@@ -81,7 +84,11 @@ class ReplayCheckpoints {
   Keep keep_;
   std::map<std::uint64_t, Kept> kept_;  // by seq: the state before that record
   std::uint64_t calls_ = 0;             // before() calls so far
-  std::deque<std::uint64_t> near_;      // seqs of the checkpoints kept for being near, oldest first
+  // Seqs of the moments handed back, oldest first: one is let go once kNear newer ones are
+  // kept, so a viewer scrubbing through every batch holds some kSpread + kNear states, not one
+  // a batch.
+  std::deque<std::uint64_t> near_;
+  std::optional<Cursor> reached_;  // where the last before() stopped
   struct Warming {
     Cursor at;
     ReplayState state;

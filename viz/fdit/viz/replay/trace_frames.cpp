@@ -83,7 +83,11 @@ trace::QueryEvent TraceFrames::query(std::uint64_t n) {
 SliceFrame TraceFrames::frame(const Moment& m) {
   trace::ReplayState state;
   try {
-    return frameAt(m, state);
+    SliceFrame f = frameAt(m, state);
+    // The frame shares the state's points and copied the rest: the state becomes the
+    // checkpoint at this moment, so the next query or batch replays from here, uncopied.
+    checkpoints_.keepMoment(std::move(state));
+    return f;
   } catch (const trace::ReplayError& e) {
     throw InputError({path_}, "record " + std::to_string(state.records()) +
                                   " contradicts the records before it: " + e.what());
@@ -158,7 +162,7 @@ SliceFrame TraceFrames::frameAt(const Moment& m, trace::ReplayState& state) {
   return {};
 }
 
-SliceFrame TraceFrames::frameOf(trace::ReplayState& state) {
+SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   SliceFrame f;
   f.lower = scene_.lower;
   f.upper = scene_.upper;
@@ -180,13 +184,12 @@ SliceFrame TraceFrames::frameOf(trace::ReplayState& state) {
     const trace::SampleState* s = state.sample(id);
     return s != nullptr && s->alive;
   };
-  // The points stay where the replay put them: the frame takes the state's array whole
-  // (pruned samples' points too, which no sample views) instead of a copy of each live one.
-  f.points = std::make_shared<std::vector<double>>(state.releaseCoordinates());
-  const double* points = f.points->data();
+  // The points stay where the replay put them: the frame shares the state's array (pruned
+  // samples' points too, which no sample views) instead of copying each live one.
+  f.points = state.points();
   f.samples.reserve(state.aliveCount());
   for (const trace::SampleState& s : state.samples()) {
-    if (s.alive) f.samples.push_back({s.id, {points + s.point_offset, s.point_size}, s.valid});
+    if (s.alive) f.samples.push_back({s.id, state.point(s), s.valid});
   }
   std::size_t dropped = 0;
   for (const auto& [parent, child] : state.treeEdges()) {

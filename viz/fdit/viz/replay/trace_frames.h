@@ -51,8 +51,8 @@ class TraceFrames {
   // The replay's wall-clock time for a frame's caption; none for a run with a batch limit.
   std::optional<double> clock(const trace::ReplayState& state) const;
   SliceFrame frameAt(const Moment& moment, trace::ReplayState& state);
-  // Takes the state's coordinates (the frame's samples view them): `state` is done with.
-  SliceFrame frameOf(trace::ReplayState& state);
+  // The frame's samples view the state's points (shared, not copied).
+  SliceFrame frameOf(const trace::ReplayState& state);
 
   std::string path_;
   trace::IndexedTrace trace_;
