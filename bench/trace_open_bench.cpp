@@ -3,7 +3,8 @@
 // rotating order so that load drifts hit every cell alike. Cells: `fdit render --query N` and
 // `fdit inspect --query N --screenshot` at an early and the last query, each cold (no
 // TRACE.fdidx: the process scans the trace and writes the index) and warm (the index is there);
-// and `fdit trace validate`, for each program given (an older build beside this one: A/B).
+// and `fdit trace validate`; each for this build and, with --before, an older one (A/B, the
+// pairs interleaved, with the after/before ratio of their medians).
 //
 //   fdit_bench_trace_open --trace T [--fdit build/fdit] [--before OLD/fdit] [--rounds 9]
 //                         [--early 10] [--no-inspect] [--out DIR]
@@ -29,6 +30,7 @@
 
 #include "fdit/trace/index_file.h"
 #include "fdit/trace/trace_index.h"
+#include "median_range.h"
 
 extern char** environ;
 
@@ -166,29 +168,34 @@ int main(int argc, char** argv) {
   const std::string png = (fs::path(out) / "fdit-bench-open.png").string();
   const std::string said = (fs::path(out) / "fdit-bench-open.txt").string();
   std::vector<Cell> cells;
+  // Each cell for this build and, given --before, for the older one: the pair runs in the same
+  // rotating order, so a before/after ratio is of runs under the same load.
+  std::vector<std::pair<std::string, std::string>> programs{{fdit, ""}};
+  if (!before.empty()) programs.push_back({before, " (before)"});
   for (const std::uint64_t q : {early, last}) {
     for (const bool cold : {true, false}) {
       const std::string when = std::string(cold ? "cold" : "warm");
-      cells.push_back({"render --query " + std::to_string(q) + " " + when,
-                       {fdit, "render", trace, "--query", std::to_string(q), "--out", png},
-                       cold,
-                       false,
-                       {}});
-      if (inspect) {
-        cells.push_back(
-            {"inspect --query " + std::to_string(q) + " --screenshot " + when,
-             {fdit, "inspect", trace, "--query", std::to_string(q), "--screenshot", png},
-             cold,
-             false,
-             {}});
+      for (const auto& [program, tag] : programs) {
+        cells.push_back({"render --query " + std::to_string(q) + " " + when + tag,
+                         {program, "render", trace, "--query", std::to_string(q), "--out", png},
+                         cold,
+                         false,
+                         {}});
+        if (inspect) {
+          cells.push_back(
+              {"inspect --query " + std::to_string(q) + " --screenshot " + when + tag,
+               {program, "inspect", trace, "--query", std::to_string(q), "--screenshot", png},
+               cold,
+               false,
+               {}});
+        }
       }
     }
   }
-  if (!before.empty()) {
+  for (const auto& [program, tag] : programs) {
     cells.push_back(
-        {"trace validate (before)", {before, "trace", "validate", trace}, false, true, {}});
+        {"trace validate" + tag, {program, "trace", "validate", trace}, false, true, {}});
   }
-  cells.push_back({"trace validate", {fdit, "trace", "validate", trace}, false, true, {}});
 
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t k = 0; k < cells.size(); ++k) {
@@ -224,5 +231,38 @@ int main(int argc, char** argv) {
     }
     std::printf("\n");
   }
+  // Ratios of runs of the same round (one run each a round), median (min..max).
+  const auto ratio = [&](const std::string& a, const std::string& b, const char* what) {
+    const Cell *x = nullptr, *y = nullptr;
+    for (const Cell& c : cells) {
+      if (c.name == a) x = &c;
+      if (c.name == b) y = &c;
+    }
+    if (!x || !y || x->runs.size() != y->runs.size() || x->runs.empty()) return;
+    std::vector<double> r;
+    for (std::size_t i = 0; i < x->runs.size(); ++i) r.push_back(x->runs[i].wall / y->runs[i].wall);
+    std::printf("%-64s %.3f (%.3f..%.3f)\n", what, quantile(r, 0.5), quantile(r, 0),
+                quantile(r, 1));
+  };
+  std::printf("wall-time ratios of the same round, median (min..max):\n");
+  const std::string q_early = std::to_string(early), q_last = std::to_string(last);
+  for (const std::string& tag : {std::string(""), std::string(" (before)")}) {
+    if (!inspect || (!tag.empty() && before.empty())) continue;
+    ratio("inspect --query " + q_last + " --screenshot warm" + tag,
+          "inspect --query " + q_early + " --screenshot warm" + tag,
+          ("inspect warm, query " + q_last + " / query " + q_early + tag).c_str());
+  }
+  if (!before.empty()) {
+    for (const Cell& c : cells) {
+      const std::string tag = " (before)";
+      if (c.name.size() < tag.size() ||
+          c.name.compare(c.name.size() - tag.size(), tag.size(), tag) != 0) {
+        continue;
+      }
+      const std::string after = c.name.substr(0, c.name.size() - tag.size());
+      ratio(after, c.name, (after + ": after / before").c_str());
+    }
+  }
+  std::printf("load (1-minute average) at the end: %.2f\n", fdit::bench_programs::loadAverage());
   return 0;
 }
