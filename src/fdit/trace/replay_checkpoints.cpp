@@ -91,10 +91,11 @@ void ReplayCheckpoints::before(std::uint64_t seq, ReplayState& state) {
   // touched: the checkpoint's samples are copied into it and the replay's are added without
   // regrowing the array onto fresh pages (which, at the end of a big run, costs more than the
   // replay). The points are shared with the checkpoint, so only a replay from the start
-  // reserves room for them.
+  // reserves room for them, after the copy (which takes the checkpoint's array, none there).
   const std::size_t rest = index_.replayLog().size() - at.log_offset;
-  state.reserve(from->second.state.samples().size() + rest / 16, at.log_offset == 0 ? rest / 8 : 0);
+  state.reserve(from->second.state.samples().size() + rest / 16, 0);
   state = from->second.state;
+  if (at.log_offset == 0) state.reserve(0, rest / 8);
   // From the second call on, batch starts this replay passes a kSpread-th of the log apart
   // become checkpoints, so one replay of the whole run copies the state some kSpread times, not
   // once a batch; a one-shot render (one call, or Keep::kNone) copies it never. The moment
