@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -80,6 +82,19 @@ TEST(SceneYaml, HandWrittenObstaclesAreTheEmittersForAnyDoubles) {
     std::string text;
     ASSERT_TRUE(scene::appendPlainObstaclesYaml(boxes, text));
     ASSERT_EQ(text, scene::emittedObstaclesYaml(boxes)) << "round " << round;
+  }
+}
+
+// The browser build writes the doubles with printf's %.17g (its C++ library has no
+// floating-point to_chars): the same text.
+TEST(SceneYaml, PrintfsSeventeenDigitsAreToCharsOnes) {
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = anyFiniteDouble(rng);
+    char a[32], b[32];
+    const auto r = std::to_chars(a, a + sizeof a, x, std::chars_format::general, 17);
+    const int n = std::snprintf(b, sizeof b, "%.17g", x);
+    ASSERT_EQ(std::string(a, r.ptr), std::string(b, static_cast<std::size_t>(n))) << x;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <string_view>
 
 namespace fdit::scene {
@@ -39,8 +40,12 @@ bool isPlainLabel(const std::string& label) {
 // SetDoublePrecision(17) gives for a finite double.
 void appendDouble(double x, std::string& out) {
   char text[32];
+#if __cpp_lib_to_chars >= 201611L
   const auto r = std::to_chars(text, text + sizeof text, x, std::chars_format::general, 17);
   out.append(text, r.ptr);
+#else  // the browser build's C++ library has no floating-point to_chars
+  out.append(text, static_cast<std::size_t>(std::snprintf(text, sizeof text, "%.17g", x)));
+#endif
 }
 
 void appendFlowList(const std::vector<double>& values, std::string& out) {
