@@ -324,6 +324,41 @@ TEST(PointIndex, BoundedQueriesEqualTheUnboundedOnesCutAtTheBound) {
   }
 }
 
+// Above R^12 an unbounded k-NN runs the float pass once it holds k points. Far from the origin
+// (coordinates near 1e4, spread 1e-3) a float copy is off by about as much as two points differ,
+// so a threshold without the rounding allowance would rule true neighbours out; near-duplicate
+// clusters and lattice ties put many points right at the k-th distance.
+TEST(PointIndex, UnboundedHighDimensionalQueriesStayExactFarFromTheOrigin) {
+  for (const std::size_t n : {13u, 16u, 24u}) {
+    for (const Structure structure : {Structure::kAuto, Structure::kScan}) {
+      StableRng rng(900 + n);
+      PointIndex index(n, structure);
+      BruteForce reference;
+      std::vector<double> centre(n);
+      for (auto& c : centre) c = 1e4 + rng.uniform(-1, 1);
+      for (Id id = 0; id < 2500; ++id) {
+        std::vector<double> x = randomPoint(rng, n);
+        for (std::size_t i = 0; i < n; ++i) x[i] = centre[i] + 1e-3 * x[i];
+        index.add(id, x.data());
+        reference.add(id, x);
+        if (id == 1200) index.rebuild();  // a tree and a tail
+      }
+      std::vector<Neighbour> out;
+      for (int query = 0; query < 120; ++query) {
+        std::string label;
+        const Metric metric = randomMetric(rng, n, label);
+        std::vector<double> q = randomPoint(rng, n);
+        for (std::size_t i = 0; i < n; ++i) q[i] = centre[i] + 1e-3 * q[i];
+        const std::size_t k = 1 + rng.next() % 40;
+        SCOPED_TRACE("R" + std::to_string(n) + " " + structureName(structure) + " query " +
+                     std::to_string(query) + " " + label);
+        index.nearest(q.data(), k, metric, out);
+        ASSERT_TRUE(sameResults(out, reference.nearest(q.data(), k, metric)));
+      }
+    }
+  }
+}
+
 TEST(PointIndex, CoincidentPointsAreOrderedById) {
   for (const Structure structure : {Structure::kKdTree, Structure::kScan}) {
     PointIndex index(3, structure);

@@ -176,9 +176,11 @@ void scanAll(const PointBlocks& store, const KdTree& tree, const Kernel& kernel,
   for (; b < store.usedBlocks(); ++b) scanner.scanBlock(b);
 }
 
-// `filtered`: run the float pass first where the metric has one. Only a search that starts
-// from a finite bound asks for it: without one the first blocks are scanned unpruned anyway,
-// and a plain k-NN pays for the pass more than it saves (docs/design.md, reading 10).
+// `filtered`: run the float pass first where the metric has one. A search that starts from a
+// finite bound asks for it, and an unbounded one that runs through every block in high
+// dimensions (PointIndex::nearest, kUnboundedPrefilterMinDimension); elsewhere the first blocks
+// are scanned unpruned anyway and a plain k-NN pays for the pass more than it saves
+// (docs/design.md, reading 10).
 template <Metric::Kind K, class Result>
 void searchWith(const PointBlocks& store, const KdTree& tree, const Metric& metric, const double* q,
                 Result& result, bool filtered, bool descend) {
@@ -339,7 +341,9 @@ void PointIndex::nearest(const double* q, std::size_t k, const Metric& metric,
   rebuildIfDue();
   if (metric.kind() == Metric::Kind::kPlanarArm) store_.keepArmJoints();
   KnnResult result(out, k, exclude_id, squared_bound);
-  search(q, metric, result, squared_bound < kUnbounded);
+  search(q, metric, result,
+         squared_bound < kUnbounded ||
+             (!tree_unbounded_ && dimension() >= kUnboundedPrefilterMinDimension));
 }
 
 void PointIndex::withinRadius(const double* q, double radius, const Metric& metric,

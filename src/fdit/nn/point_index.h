@@ -31,6 +31,12 @@ constexpr std::size_t kTreeBoundedMinScanDimension = 8;
 // Bounded Euclidean and axis-weighted queries run a float pass before the exact distances
 // from this dimension on (block_kernels.h, PrefilterKernel); below it the pass saves nothing.
 constexpr std::size_t kPrefilterMinDimension = 3;
+// An unbounded k-NN runs the float pass too from this dimension on, where it goes through every
+// block anyway: once it holds k points its bound is finite and the pass rules blocks out
+// (`fdit plan --batches 30 --seed 1`, CPU a run, 9 interleaved pairs: eit 18-21 % less on DW-R16
+// and RR-R16, fdit 5-8 %). Where the tree prunes a plain search (up to kKdTreeMaxDimension),
+// scanning with the pass instead measured 4-13 % slower in R^8 and level in R^4.
+constexpr std::size_t kUnboundedPrefilterMinDimension = kKdTreeMaxDimension + 1;
 
 const char* structureName(Structure structure);
 
