@@ -1,5 +1,5 @@
 fdit_add_library(common FOLDER fdit/common
-  SOURCES command_path.cpp content_hash.cpp folder_lock.cpp fresh_buffer.cpp input_error.cpp
+  SOURCES command_path.cpp content_hash.cpp folder_lock.cpp fresh_buffer.cpp input_error.cpp populate_pages.cpp
           input_file.cpp
           json_fields.cpp json_parse.cpp limits.cpp output_file.cpp rng.cpp signal_note.cpp
           value_text.cpp yaml_access.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fdit/common/input_error.h"
+#include "fdit/common/populate_pages.h"
 
 namespace fdit::trace {
 namespace {
@@ -133,6 +134,14 @@ void ReplayState::applyBatch(const BatchEvent& e) {
       s.parent = kNoSample;
       --tree_size_;
     }
+  }
+  // The room the added samples and their points fill, put in place in one call each rather
+  // than a page fault every 4 KiB (at a big run's end a replay fills some 3,000 fresh pages).
+  std::size_t coordinates = 0;
+  for (const Sample& a : e.added) coordinates += a.x.size();
+  populateRoom(samples_, e.added.size());
+  if (coordinates_ && coordinates_->size() == coordinate_count_) {
+    populateRoom(*coordinates_, coordinates);
   }
   for (const Sample& a : e.added) {
     if (a.id == kNoSample) throw ReplayError("an added sample has the reserved id " + idText(a.id));

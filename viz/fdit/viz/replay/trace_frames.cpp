@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fdit/common/input_error.h"
+#include "fdit/common/populate_pages.h"
 #include "fdit/common/usage_error.h"
 #include "fdit/robot/robot_task.h"
 #include "fdit/scene/scene_file.h"
@@ -188,6 +189,7 @@ SliceFrame TraceFrames::frameOf(const trace::ReplayState& state) {
   // samples' points too, which no sample views) instead of copying each live one.
   f.points = state.points();
   f.samples.reserve(state.aliveCount());
+  populateRoom(f.samples, state.aliveCount());  // one call, not a page fault every 4 KiB
   for (const trace::SampleState& s : state.samples()) {
     if (s.alive) f.samples.push_back({s.id, state.point(s), s.valid});
   }
