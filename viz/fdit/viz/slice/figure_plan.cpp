@@ -88,8 +88,14 @@ FigureSizes sizesFor(double font, const Rect& plot) {
 
 }  // namespace
 
+std::size_t FigurePlan::sampleAt(trace::SampleId id) const {
+  const auto at = sample_index.find(id);
+  if (!at) throw std::out_of_range("the frame has no sample " + std::to_string(id));
+  return *at;
+}
+
 trace::PointView FigurePlan::coordinates(trace::SampleId id) const {
-  return frame->samples[sample_index.at(id)].x;
+  return frame->samples[sampleAt(id)].x;
 }
 
 std::string FigurePlan::axisName(std::size_t axis) const {
@@ -107,7 +113,10 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   FigurePlan plan;
   plan.frame = &frame;
   plan.options = options;
-  for (std::size_t i = 0; i < frame.samples.size(); ++i) plan.sample_index[frame.samples[i].id] = i;
+  // validateFrame has checked that no id appears twice.
+  for (std::size_t i = 0; i < frame.samples.size(); ++i) {
+    plan.sample_index.insert(frame.samples[i].id, i);
+  }
 
   plan.step = frame.currentStep();
   if (plan.step != nullptr && drawsAsEllipsoid(plan.step->ellipsoid)) {
@@ -189,6 +198,8 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options) {
   plan.charge_arrows.clear();
   plan.resultant.reset();
   placeArrows(plan);
+  if (options.off_slab == OffSlab::kFade) plan.faded_dots = sampleDots(plan, false);
+  plan.slab_dots = sampleDots(plan, true);
   return plan;
 }
 

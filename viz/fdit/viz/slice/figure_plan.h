@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "fdit/trace/sample_slots.h"
 #include "fdit/viz/slice/canvas.h"
 #include "fdit/viz/slice/figure_options.h"
 #include "fdit/viz/slice/legend_flow.h"
@@ -70,8 +70,10 @@ struct FigurePlan {
   Rect page, plot, legend, caption, bars;  // a switched-off block has zero height
   double pad = 0;                          // the page's margin, px
 
-  std::unordered_map<trace::SampleId, std::size_t> sample_index;  // id -> frame->samples
-  std::vector<char> on_slab;                                      // per frame->samples
+  trace::SampleSlots sample_index;  // id -> frame->samples (a flat table: no node per sample)
+  std::vector<char> on_slab;        // per frame->samples
+  // Where sample `id` is in frame->samples; std::out_of_range for an id the frame lacks.
+  std::size_t sampleAt(trace::SampleId id) const;
 
   const trace::RefinementStep* step = nullptr;  // the query's shown step, if any
   std::optional<Ellipsoid> search;              // that step's ellipsoid
@@ -86,6 +88,10 @@ struct FigurePlan {
   // a row of figures draws one legend for all from these).
   std::vector<LegendItem> legend_items;
   std::vector<std::string> caption_lines;
+  // The sample dots off the slab (empty unless faded ones are drawn) and on it, in drawing
+  // order. Planned once: a live view draws the same figure every frame, and a run's end has
+  // tens of thousands of samples to place.
+  std::vector<Dot> faded_dots, slab_dots;
 
   trace::PointView coordinates(trace::SampleId id) const;
   Vec2 toPixel(trace::PointView q) const { return transform(slice.project(q)); }
@@ -103,6 +109,9 @@ FigurePlan planFigure(const SliceFrame& frame, const FigureOptions& options);
 std::vector<std::string> captionLines(const FigurePlan& plan);
 std::vector<LegendItem> legendContents(const FigurePlan& plan);
 int flowLegend(std::vector<LegendItem>& items, double left, double width, double top, double font);
+// plot_layers.cpp: the dots of the samples off the slab (`on_slab` false) or on it, without
+// the shown step's charges, each where it lands if it shows in the plot.
+std::vector<Dot> sampleDots(const FigurePlan& plan, bool on_slab);
 // arrow_placement.cpp: the step's charge and resultant arrows (and the scale's description).
 void placeArrows(FigurePlan& plan);
 

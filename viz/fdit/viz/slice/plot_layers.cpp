@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "fdit/common/populate_pages.h"
 #include "fdit/viz/slice/figure_drawing.h"
 
 namespace fdit::viz {
@@ -36,23 +37,10 @@ void drawObstacles(Canvas& canvas, const FigurePlan& plan) {
   canvas.endGroup();
 }
 
-// Samples of one kind: off the slab (faded) or on it, skipping the charge set.
-void drawSamples(Canvas& canvas, const FigurePlan& plan, bool on_slab,
-                 const std::unordered_set<trace::SampleId>& charges) {
-  const Layers& on = plan.options.layers;
+// The planned dots of one kind of sample: off the slab (faded) or on it.
+void drawSamples(Canvas& canvas, const FigurePlan& plan, bool on_slab) {
   canvas.beginGroup(on_slab ? "samples" : "samples.faded");
-  const auto& samples = plan.frame->samples;
-  std::vector<Dot> dots;
-  dots.reserve(samples.size());  // at most one a sample: no regrowth onto fresh pages
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const FrameSample& s = samples[i];
-    if ((plan.on_slab[i] != 0) != on_slab || charges.count(s.id) != 0) continue;
-    if (s.valid ? !on.valid_samples : !on.invalid_samples) continue;
-    const Vec2 at = plan.toPixel(s.x);
-    if (!visible(plan, at, plan.sizes.sample_radius)) continue;
-    dots.push_back({at, sampleDotColour(s.valid, !on_slab)});
-  }
-  canvas.dots(dots, plan.sizes.sample_radius);
+  canvas.dots(on_slab ? plan.slab_dots : plan.faded_dots, plan.sizes.sample_radius);
   canvas.endGroup();
 }
 
@@ -61,7 +49,7 @@ void drawTree(Canvas& canvas, const FigurePlan& plan, bool on_slab) {
   const Rgba colour = on_slab ? palette::kTree : mix(palette::kTree, kWhite, kFade + 0.1);
   std::vector<Vec2> ends;
   for (const TreeEdge& e : plan.frame->tree) {
-    const std::size_t a = plan.sample_index.at(e.parent), b = plan.sample_index.at(e.child);
+    const std::size_t a = plan.sampleAt(e.parent), b = plan.sampleAt(e.child);
     if ((plan.on_slab[a] != 0 && plan.on_slab[b] != 0) != on_slab) continue;
     ends.push_back(plan.toPixel(plan.frame->samples[a].x));
     ends.push_back(plan.toPixel(plan.frame->samples[b].x));
@@ -110,6 +98,32 @@ void drawQuery(Canvas& canvas, const FigurePlan& plan) {
 
 }  // namespace
 
+std::vector<Dot> sampleDots(const FigurePlan& plan, bool on_slab) {
+  // The charge set is drawn on its own, over everything (drawQuery).
+  std::unordered_set<trace::SampleId> charges;
+  if (plan.step != nullptr) {
+    for (const trace::Charge& c : plan.step->charges) charges.insert(c.id);
+  }
+  const Layers& on = plan.options.layers;
+  const auto& samples = plan.frame->samples;
+  // Room for every sample of the kind, put in place in one call: no regrowth, and no page
+  // fault every 4 KiB (a big run's end has some 3 MB of dots).
+  std::size_t kind = 0;
+  for (const char c : plan.on_slab) kind += (c != 0) == on_slab ? 1 : 0;
+  std::vector<Dot> dots;
+  dots.reserve(kind);
+  populateRoom(dots, kind);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const FrameSample& s = samples[i];
+    if ((plan.on_slab[i] != 0) != on_slab || charges.count(s.id) != 0) continue;
+    if (s.valid ? !on.valid_samples : !on.invalid_samples) continue;
+    const Vec2 at = plan.toPixel(s.x);
+    if (!visible(plan, at, plan.sizes.sample_radius)) continue;
+    dots.push_back({at, sampleDotColour(s.valid, !on_slab)});
+  }
+  return dots;
+}
+
 void drawPlot(Canvas& canvas, const FigurePlan& plan) {
   const SliceFrame& f = *plan.frame;
   const Layers& on = plan.options.layers;
@@ -132,12 +146,8 @@ void drawPlot(Canvas& canvas, const FigurePlan& plan) {
     canvas.endGroup();
   }
 
-  std::unordered_set<trace::SampleId> charges;
-  if (plan.step != nullptr) {
-    for (const trace::Charge& c : plan.step->charges) charges.insert(c.id);
-  }
   const bool fade = plan.options.off_slab == OffSlab::kFade;
-  if (fade) drawSamples(canvas, plan, false, charges);
+  if (fade) drawSamples(canvas, plan, false);
   if (on.tree) {
     if (fade) drawTree(canvas, plan, false);
     drawTree(canvas, plan, true);
@@ -149,7 +159,7 @@ void drawPlot(Canvas& canvas, const FigurePlan& plan) {
     canvas.polyline(points, {palette::kPath, plan.sizes.path_width});
     canvas.endGroup();
   }
-  drawSamples(canvas, plan, true, charges);
+  drawSamples(canvas, plan, true);
   if (plan.step != nullptr) drawQuery(canvas, plan);
 
   if (on.start_goal) {

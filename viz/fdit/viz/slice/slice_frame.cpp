@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <unordered_set>
+#include <string>
+#include <type_traits>
+
+#include "fdit/trace/sample_slots.h"
 
 namespace fdit::viz {
 namespace {
@@ -13,15 +16,26 @@ namespace {
   throw std::invalid_argument("slice frame: " + message);
 }
 
+// What a check names, built only when the check fails (a frame at a big run's end has some
+// 70,000 samples and tree edges to check): a text, or a function that makes one.
+template <class What>
+std::string nameOf(const What& what) {
+  if constexpr (std::is_invocable_v<const What&>) {
+    return what();
+  } else {
+    return std::string(what);
+  }
+}
+
 // A vector or a PointView.
-template <class Point>
-void requirePoint(const Point& x, std::size_t n, const std::string& what) {
+template <class Point, class What>
+void requirePoint(const Point& x, std::size_t n, const What& what) {
   if (x.size() != n) {
-    fail(what + " has " + std::to_string(x.size()) + " coordinates, expected " + std::to_string(n) +
-         " (the frame's dimension)");
+    fail(nameOf(what) + " has " + std::to_string(x.size()) + " coordinates, expected " +
+         std::to_string(n) + " (the frame's dimension)");
   }
   for (double c : x) {
-    if (!std::isfinite(c)) fail(what + " has a coordinate that is not a finite number");
+    if (!std::isfinite(c)) fail(nameOf(what) + " has a coordinate that is not a finite number");
   }
 }
 
@@ -121,31 +135,34 @@ void validateFrame(const SliceFrame& f) {
          std::to_string(n));
   }
 
-  std::unordered_set<trace::SampleId> ids;
+  // The samples' ids, in a flat table (no node per sample to allocate).
+  trace::SampleSlots ids;
   const double* first = f.points ? f.points->data() : nullptr;
   const double* last = f.points ? first + f.points->size() : nullptr;
   for (std::size_t s = 0; s < f.samples.size(); ++s) {
     const trace::PointView& x = f.samples[s].x;
+    const auto sample = [&] { return "sample " + std::to_string(f.samples[s].id); };
     if (x.size() > 0 && !(first && x.begin() >= first && x.end() <= last)) {
-      fail("sample " + std::to_string(f.samples[s].id) +
-           "'s point lies outside the frame's points");
+      fail(sample() + "'s point lies outside the frame's points");
     }
-    requirePoint(x, n, "sample " + std::to_string(f.samples[s].id));
-    if (!ids.insert(f.samples[s].id).second) {
+    requirePoint(x, n, sample);
+    if (ids.find(f.samples[s].id))
       fail("sample id " + std::to_string(f.samples[s].id) + " appears twice");
-    }
+    ids.insert(f.samples[s].id, s);
   }
-  auto requireId = [&ids](trace::SampleId id, const std::string& where) {
-    if (ids.count(id) == 0) {
-      fail(where + " names sample " + std::to_string(id) + ", which the frame's samples lack");
+  auto requireId = [&ids](trace::SampleId id, const auto& where) {
+    if (!ids.find(id)) {
+      fail(nameOf(where) + " names sample " + std::to_string(id) +
+           ", which the frame's samples lack");
     }
   };
   for (std::size_t e = 0; e < f.tree.size(); ++e) {
-    requireId(f.tree[e].parent, "tree edge " + std::to_string(e));
-    requireId(f.tree[e].child, "tree edge " + std::to_string(e));
+    const auto edge = [e] { return "tree edge " + std::to_string(e); };
+    requireId(f.tree[e].parent, edge);
+    requireId(f.tree[e].child, edge);
   }
   for (std::size_t i = 0; i < f.path.size(); ++i)
-    requireId(f.path[i], "path entry " + std::to_string(i));
+    requireId(f.path[i], [i] { return "path entry " + std::to_string(i); });
   if (!(f.best_cost > 0)) fail("best_cost must be positive (infinite while unsolved)");
 
   if (!f.query) return;
@@ -163,7 +180,7 @@ void validateFrame(const SliceFrame& f) {
     if (!step.resultant.empty()) requirePoint(step.resultant, n, where + "resultant");
     for (std::size_t c = 0; c < step.charges.size(); ++c) {
       const trace::Charge& charge = step.charges[c];
-      const std::string what = where + "charge " + std::to_string(c);
+      const std::string what = where + "charge " + std::to_string(c);  // a step's few charges
       requireId(charge.id, what);
       if (!charge.force.empty()) requirePoint(charge.force, n, what + "'s force");
       if (charge.sign != 1 && charge.sign != -1)
