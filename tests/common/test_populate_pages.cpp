@@ -36,12 +36,11 @@ class FreshPages : public ::testing::Test {
 #ifndef MADV_POPULATE_WRITE
     GTEST_SKIP() << "no MADV_POPULATE_WRITE in this system's headers";
 #else
-    map_ = static_cast<unsigned char*>(
-        mmap(nullptr, kPages * pageSize(), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
-             -1, 0));
+    map_ = static_cast<unsigned char*>(mmap(nullptr, kPages * pageSize(), PROT_READ | PROT_WRITE,
+                                            MAP_PRIVATE | MAP_ANONYMOUS, -1, 0));
     ASSERT_NE(map_, MAP_FAILED);
-    void* probe = mmap(nullptr, pageSize(), PROT_READ | PROT_WRITE,
-                       MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    void* probe =
+        mmap(nullptr, pageSize(), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     ASSERT_NE(probe, MAP_FAILED);
     const bool works = madvise(probe, pageSize(), MADV_POPULATE_WRITE) == 0;
     munmap(probe, pageSize());
