@@ -192,7 +192,10 @@ void benchProblem(const Options& opt, const Problem& p, std::vector<std::string>
   PointIndex tree = makeIndex(p, Structure::kKdTree);
   const double build_ms = 1e3 * (threadSeconds() - build_start);
   PointIndex scan = makeIndex(p, Structure::kScan);
-  const Structure chosen = PointIndex(n).structure();
+  // nn_index=auto is a k-d tree whose nodes prune only where that pays (point_index.h): not the
+  // same searches as an explicit kKdTree, so it is measured on an index of its own.
+  PointIndex automatic = makeIndex(p, Structure::kAuto);
+  const Structure chosen = automatic.structure();
   std::vector<Neighbour> out;
   std::vector<Metric> weighted, oriented;
   for (std::size_t q = 0; q < queries; ++q) {
@@ -227,16 +230,26 @@ void benchProblem(const Options& opt, const Problem& p, std::vector<std::string>
          [&](std::size_t q) { return tree.nearest(p.query(q), k, euclidean, out), idSum(out); }},
         {"scan-euclid",
          [&](std::size_t q) { return scan.nearest(p.query(q), k, euclidean, out), idSum(out); }},
+        {"auto-ellipse",
+         [&](std::size_t q) {
+           return automatic.nearest(p.query(q), k, weighted[q], out), idSum(out);
+         }},
+        {"auto-euclid",
+         [&](std::size_t q) {
+           return automatic.nearest(p.query(q), k, euclidean, out), idSum(out);
+         }},
     };
     runRoundRobin(m, queries);
     const double te = m[0].perQueryMicros(), se = m[1].perQueryMicros();
-    const double tu = m[2].perQueryMicros(), su = m[3].perQueryMicros();
-    const double auto_e = chosen == Structure::kKdTree ? te : se;
-    const double auto_u = chosen == Structure::kKdTree ? tu : su;
-    std::snprintf(row, sizeof row,
-                  "R^%-3zu %7zu  %-7s  %9.1f %9.1f %9.1f  %9.2fx  %11.2fx  %14.2fx    %s", n,
-                  p.count, fdit::nn::structureName(chosen), te, se, tu, se / te, se / auto_e,
-                  auto_e / auto_u, agree(m, 0, 1));
+    const double tu = m[2].perQueryMicros();
+    const double auto_e = m[4].perQueryMicros(), auto_u = m[5].perQueryMicros();
+    std::snprintf(
+        row, sizeof row, "R^%-3zu %7zu  %-7s  %9.1f %9.1f %9.1f  %9.2fx  %11.2fx  %14.2fx    %s", n,
+        p.count, fdit::nn::structureName(chosen), te, se, tu, se / te, se / auto_e, auto_e / auto_u,
+        std::string(agree(m, 0, 1)) == "yes" && std::string(agree(m, 0, 4)) == "yes" &&
+                std::string(agree(m, 2, 5)) == "yes"
+            ? "yes"
+            : "NO");
     ellipse_rows.push_back(row);
   }
 
@@ -281,8 +294,7 @@ void benchProblem(const Options& opt, const Problem& p, std::vector<std::string>
     std::vector<Method> m = {
         {"ours",
          [&](std::size_t q) {
-           PointIndex& ours = chosen == Structure::kKdTree ? tree : scan;
-           return ours.nearest(p.query(q), k, euclidean, out), idSum(out);
+           return automatic.nearest(p.query(q), k, euclidean, out), idSum(out);
          }},
         {"gnat",
          [&](std::size_t q) {
@@ -500,7 +512,7 @@ int main(int argc, char** argv) {
     printHeader("Elliptical (axis-weighted, v from random forces, v_min 0.1) k-NN",
                 "dim        N  auto       tree us   scan us  tree-E us  scan/tree  scan/auto  "
                 "auto-ell/auto-E  "
-                "tree=scan");
+                "tree=scan=auto");
     for (const auto& r : ellipse) std::printf("%s\n", r.c_str());
     printHeader(
         "Euclidean k-NN: ours (auto) vs OMPL GNAT vs linear scan; nanoflann for reference",
