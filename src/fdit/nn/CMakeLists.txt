@@ -1,4 +1,4 @@
-set(FDIT_NN_SOURCES gnat_index.cpp kd_tree.cpp metric.cpp point_blocks.cpp point_index.cpp prefilter.cpp)
+set(FDIT_NN_SOURCES gnat_index.cpp kd_tree.cpp metric.cpp point_blocks.cpp point_index.cpp prefilter.cpp result_sort.cpp)
 fdit_add_library(nn FOLDER fdit/nn SOURCES ${FDIT_NN_SOURCES} PRIVATE fdit::common fdit_ompl)
 # The index is exact against Metric::squaredDistance only if both evaluate the same
 # operations; a fused multiply-add on one side and not the other (-march with FMA) breaks that.

@@ -8,6 +8,7 @@
 
 #include "fdit/common/infinity.h"
 #include "fdit/nn/block_kernels.h"
+#include "fdit/nn/result_sort.h"
 
 namespace fdit::nn {
 namespace {
@@ -75,8 +76,9 @@ class KnnResult {
 
 class RadiusResult {
  public:
-  RadiusResult(std::vector<Neighbour>& out, double squared_radius, Id exclude)
-      : out_(out), squared_radius_(squared_radius), exclude_(exclude) {
+  RadiusResult(std::vector<Neighbour>& out, std::vector<Neighbour>& scratch, double squared_radius,
+               Id exclude)
+      : out_(out), scratch_(scratch), squared_radius_(squared_radius), exclude_(exclude) {
     out_.clear();
   }
 
@@ -84,10 +86,12 @@ class RadiusResult {
   void offer(double squared_distance, Id id) {
     if (id != exclude_) out_.push_back({id, squared_distance});
   }
-  void finish() { std::sort(out_.begin(), out_.end(), precedes); }
+  // A radius of the reverse search holds hundreds of points: radix-sorted (result_sort.h).
+  void finish() { sortResult(out_, scratch_); }
 
  private:
   std::vector<Neighbour>& out_;
+  std::vector<Neighbour>& scratch_;
   double squared_radius_;
   Id exclude_;
 };
@@ -355,7 +359,7 @@ void PointIndex::withinRadius(const double* q, double radius, const Metric& metr
   }
   rebuildIfDue();
   if (metric.kind() == Metric::Kind::kPlanarArm) store_.keepArmJoints();
-  RadiusResult result(out, radius * radius, exclude_id);
+  RadiusResult result(out, scratch_neighbours_, radius * radius, exclude_id);
   // No float pass: a neighbourhood radius holds many points, which all need their exact
   // distance anyway.
   search(q, metric, result, false);

@@ -116,6 +116,7 @@ class PointIndex {
   std::vector<double> scratch_coords_;
   std::vector<Id> scratch_ids_;
   std::vector<std::uint32_t> scratch_order_;
+  std::vector<Neighbour> scratch_neighbours_;  // the radius sort's working memory
 };
 
 }  // namespace fdit::nn
