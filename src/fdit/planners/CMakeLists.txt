@@ -3,7 +3,7 @@
 # tests/flow fails if a planner source can include one of their headers.
 set(sources
   baselines.cpp force_informed_trees.cpp parameter_table.cpp registry.cpp
-  informed/forward_queue.cpp informed/informed_search.cpp informed/neighbour_finder.cpp
+  informed/edge_memory.cpp informed/forward_queue.cpp informed/informed_search.cpp informed/neighbour_finder.cpp
   informed/reverse_queue.cpp informed/search_graph.cpp)
 if(FDIT_HAVE_OMPL_EIT)
   list(APPEND sources ompl_eit.cpp)

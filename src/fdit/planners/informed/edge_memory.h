@@ -1,7 +1,7 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "fdit/planners/informed/vertex.h"
@@ -12,7 +12,11 @@ namespace fdit::planners {
 // invalid (blacklisted), or how many sparse reverse-search checks found nothing yet.
 //
 // The search asks about every edge it queues, most of which nothing is known of yet; a vertex
-// with no remembered edge at all answers "unknown" without a hash lookup.
+// with no remembered edge at all answers "unknown" without a lookup. The rest go to an
+// open-addressing table (linear probing, a power-of-two size, a multiplicative hash): the
+// reference planner asks about hundreds of edges a query, and std::unordered_map's division by
+// a prime and node chase were most of InformedSearch::edgeEffort's time. Nothing iterates the
+// table, so its layout decides nothing.
 class EdgeMemory {
   enum Status : std::int8_t { kUnknown = 0, kWhite = 1, kBlack = -1 };
 
@@ -27,12 +31,14 @@ class EdgeMemory {
   // Everything known of the edge, in one lookup.
   Memo memo(VertexId a, VertexId b) const {
     if (!touched(a) || !touched(b)) return {};
-    const auto it = memo_.find(key(a, b));
-    return it == memo_.end() ? Memo{} : it->second;
+    const std::size_t slot = find(key(a, b));
+    return slot == kAbsent ? Memo{} : slots_[slot].memo;
   }
   bool isWhitelisted(VertexId a, VertexId b) const { return memo(a, b).whitelisted(); }
   bool isBlacklisted(VertexId a, VertexId b) const { return memo(a, b).blacklisted(); }
   std::uint64_t performedChecks(VertexId a, VertexId b) const { return memo(a, b).checks; }
+  // False when no edge of `v` is remembered: then none of its edges is white, black or checked.
+  bool knowsAnyEdgeOf(VertexId v) const { return touched(v); }
 
   void whitelist(VertexId a, VertexId b) { entry(a, b).status = kWhite; }
   void blacklist(VertexId a, VertexId b) { entry(a, b).status = kBlack; }
@@ -40,25 +46,52 @@ class EdgeMemory {
     entry(a, b).checks = checks;
   }
   // The vertices stay marked: the mark only says "look it up".
-  void forget(VertexId a, VertexId b) { memo_.erase(key(a, b)); }
+  void forget(VertexId a, VertexId b);
   void clear() {
-    memo_.clear();
+    slots_.clear();
+    used_ = 0;
     touched_.clear();
   }
+  std::size_t size() const { return used_; }
 
  private:
+  // Never a key: key() of two vertex ids below kNoVertex.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  static constexpr std::size_t kAbsent = ~std::size_t{0};
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    Memo memo;
+  };
+
   bool touched(VertexId v) const { return v < touched_.size() && touched_[v]; }
   Memo& entry(VertexId a, VertexId b) {
     const VertexId hi = a < b ? b : a;
     if (touched_.size() <= hi) touched_.resize(std::size_t{hi} + 1, 0);
     touched_[a] = touched_[b] = 1;
-    return memo_[key(a, b)];
+    return insert(key(a, b));
   }
   static std::uint64_t key(VertexId a, VertexId b) {
     const std::uint64_t lo = a < b ? a : b, hi = a < b ? b : a;
     return (hi << 32) | lo;
   }
-  std::unordered_map<std::uint64_t, Memo> memo_;
+  std::size_t home(std::uint64_t k) const {
+    // Fibonacci hashing: the top bits of the product, which every bit of the key moves.
+    return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> shift_);
+  }
+  std::size_t find(std::uint64_t k) const {
+    if (slots_.empty()) return kAbsent;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t s = home(k);; s = (s + 1) & mask) {
+      if (slots_[s].key == k) return s;
+      if (slots_[s].key == kEmpty) return kAbsent;
+    }
+  }
+  Memo& insert(std::uint64_t k);
+  void grow();
+
+  std::vector<Slot> slots_;  // empty, or a power of two of them, at most 1/2 used
+  std::size_t used_ = 0;
+  unsigned shift_ = 64;                // 64 - log2(slots_.size())
   std::vector<std::uint8_t> touched_;  // per vertex: 1 once any of its edges was remembered
 };
 
