@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "fdit/common/rng.h"
 #include "fdit/planners/informed/edge_memory.h"
@@ -63,6 +64,14 @@ TEST(EdgeMemory, AgreesWithAMapUnderRandomOperations) {
     ASSERT_EQ(memo.whitelisted(), expected.status == 1) << "op " << op;
     ASSERT_EQ(memo.blacklisted(), expected.status == -1) << "op " << op;
     ASSERT_EQ(memory.size(), model.size()) << "op " << op;
+    if (op % 97 == 0) {  // the per-vertex black flags against the model, now and then
+      std::vector<bool> black(300, false);
+      for (const auto& [pair, known] : model) {
+        if (known.status == -1) black[pair.first] = black[pair.second] = true;
+      }
+      for (VertexId v = 0; v < 300; ++v)
+        ASSERT_EQ(memory.hasBlacklistedEdge(v), black[v]) << "vertex " << v << ", op " << op;
+    }
   }
   // Every remembered edge, and a clear() forgets them all.
   for (const auto& [k, known] : model) {

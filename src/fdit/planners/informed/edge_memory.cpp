@@ -31,9 +31,25 @@ void EdgeMemory::grow() {
   }
 }
 
+void EdgeMemory::setStatus(VertexId a, VertexId b, Status status) {
+  Memo& m = entry(a, b);
+  if (m.status == status) return;
+  if (m.status == kBlack) countBlack(a, b, -1);
+  if (status == kBlack) countBlack(a, b, +1);
+  m.status = status;
+}
+
+void EdgeMemory::countBlack(VertexId a, VertexId b, int change) {
+  const VertexId hi = a < b ? b : a;
+  if (blacklisted_.size() <= hi) blacklisted_.resize(std::size_t{hi} + 1, 0);
+  blacklisted_[a] += static_cast<std::uint32_t>(change);
+  if (b != a) blacklisted_[b] += static_cast<std::uint32_t>(change);
+}
+
 void EdgeMemory::forget(VertexId a, VertexId b) {
   std::size_t hole = find(key(a, b));
   if (hole == kAbsent) return;
+  if (slots_[hole].memo.blacklisted()) countBlack(a, b, -1);
   // Backward-shift deletion: every later member of the probe run that may sit in the hole
   // moves into it, so that lookups never need tombstones.
   const std::size_t mask = slots_.size() - 1;

@@ -39,9 +39,12 @@ class EdgeMemory {
   std::uint64_t performedChecks(VertexId a, VertexId b) const { return memo(a, b).checks; }
   // False when no edge of `v` is remembered: then none of its edges is white, black or checked.
   bool knowsAnyEdgeOf(VertexId v) const { return touched(v); }
+  // False when none of v's edges is blacklisted (most vertices: invalid edges are few), which
+  // spares a caller that asks about many of v's edges a lookup each.
+  bool hasBlacklistedEdge(VertexId v) const { return v < blacklisted_.size() && blacklisted_[v]; }
 
-  void whitelist(VertexId a, VertexId b) { entry(a, b).status = kWhite; }
-  void blacklist(VertexId a, VertexId b) { entry(a, b).status = kBlack; }
+  void whitelist(VertexId a, VertexId b) { setStatus(a, b, kWhite); }
+  void blacklist(VertexId a, VertexId b) { setStatus(a, b, kBlack); }
   void setPerformedChecks(VertexId a, VertexId b, std::uint64_t checks) {
     entry(a, b).checks = checks;
   }
@@ -51,6 +54,7 @@ class EdgeMemory {
     slots_.clear();
     used_ = 0;
     touched_.clear();
+    blacklisted_.clear();
   }
   std::size_t size() const { return used_; }
 
@@ -87,12 +91,16 @@ class EdgeMemory {
     }
   }
   Memo& insert(std::uint64_t k);
+  void setStatus(VertexId a, VertexId b, Status status);
+  // Counts the edges of both ends that turn black (+1) or stop being black (-1).
+  void countBlack(VertexId a, VertexId b, int change);
   void grow();
 
   std::vector<Slot> slots_;  // empty, or a power of two of them, at most 1/2 used
   std::size_t used_ = 0;
-  unsigned shift_ = 64;                // 64 - log2(slots_.size())
-  std::vector<std::uint8_t> touched_;  // per vertex: 1 once any of its edges was remembered
+  unsigned shift_ = 64;                     // 64 - log2(slots_.size())
+  std::vector<std::uint8_t> touched_;       // per vertex: 1 once any of its edges was remembered
+  std::vector<std::uint32_t> blacklisted_;  // per vertex: how many of its edges are black
 };
 
 }  // namespace fdit::planners

@@ -329,15 +329,15 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
 void NeighbourFinder::keepValid(VertexId v, const std::vector<nn::Neighbour>& members,
                                 std::vector<VertexId>& out) {
   const bool v_goal = graph_.vertex(v).goal;
-  // Mostly nothing is known of v's edges yet: then no member's edge can be blacklisted, and
-  // the hundreds of members of a radius query need no lookup each.
+  // Mostly none of v's edges is blacklisted: then the hundreds of members of a radius query
+  // need no lookup each.
   const EdgeMemory& edges = graph_.edges();
-  const bool v_known = edges.knowsAnyEdgeOf(v);
+  const bool v_black = edges.hasBlacklistedEdge(v);
   for (const auto& m : members) {
     // Charges from the pool of every drawn sample may have left the graph.
     if (!graph_.isValidSample(m.id) || !graph_.isAlive(m.id)) continue;
     if (v_goal && graph_.vertex(m.id).goal) continue;
-    if (v_known && edges.isBlacklisted(v, m.id)) continue;
+    if (v_black && edges.isBlacklisted(v, m.id)) continue;
     out.push_back(m.id);
   }
 }
