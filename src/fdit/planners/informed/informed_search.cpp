@@ -278,13 +278,25 @@ void InformedSearch::closeVertex(VertexId v) {
 // Reverse search
 
 ReverseKeys InformedSearch::reverseKeys(VertexId s, VertexId t) const {
+  double length = 0;
+  ReverseKeys keys = reverseCosts(s, t, length);
+  addReverseEffort(s, t, length, keys);
+  return keys;
+}
+
+ReverseKeys InformedSearch::reverseCosts(VertexId s, VertexId t, double& length) const {
   const Vertex& sv = graph_.vertex(s);
   const Vertex& tv = graph_.vertex(t);
-  const double length = graph_.distance(t, s);
+  length = graph_.distance(t, s);
   const double to_go = sv.admissible_cost_to_go + length;
-  return {to_go + tv.lb_cost_to_come, to_go,
-          addEffort(addEffort(sv.estimated_effort_to_go, edgeEffort(s, t, length)),
-                    tv.lb_effort_to_come)};
+  return {to_go + tv.lb_cost_to_come, to_go, kInfiniteEffort};
+}
+
+void InformedSearch::addReverseEffort(VertexId s, VertexId t, double length,
+                                      ReverseKeys& keys) const {
+  keys.effort =
+      addEffort(addEffort(graph_.vertex(s).estimated_effort_to_go, edgeEffort(s, t, length)),
+                graph_.vertex(t).lb_effort_to_come);
 }
 
 void InformedSearch::restartReverse() {
@@ -320,11 +332,13 @@ void InformedSearch::iterateReverse() {
     bool any = false;
     for (VertexId u : expand(t, true)) {
       if (u == s) continue;
-      const ReverseKeys k = reverseKeys(t, u);
+      double length = 0;
+      ReverseKeys k = reverseCosts(t, u, length);
       if (filter_by_solution && std::isfinite(solution_cost_) &&
           !(k.solution_cost <= solution_cost_)) {
         continue;
       }
+      addReverseEffort(t, u, length, k);
       reverse_.insertOrUpdate({t, u}, k);
       any = true;
     }

@@ -79,6 +79,10 @@ class InformedSearch {
 
   ForwardKeys forwardKeys(VertexId s, VertexId t) const;
   ReverseKeys reverseKeys(VertexId s, VertexId t) const;
+  // reverseKeys() in two halves: the costs (and the edge's length), then the effort, which
+  // needs the edge's memory; a candidate the solution cost rules out never pays that lookup.
+  ReverseKeys reverseCosts(VertexId s, VertexId t, double& length) const;
+  void addReverseEffort(VertexId s, VertexId t, double length, ReverseKeys& keys) const;
   void queueForward(VertexId s, VertexId t);
   Edge popForward();
   void clearForwardQueue();
