@@ -121,4 +121,11 @@ SliceFrame knownSlab() {
   return f;
 }
 
+FigureOptions knownSlabOptions() {
+  FigureOptions options;
+  options.through = std::vector<double>{0.5, 0.5, 0.5};
+  options.slab_half_width = 0.05;
+  return options;
+}
+
 }  // namespace fdit::viz::test

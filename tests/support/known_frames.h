@@ -2,6 +2,7 @@
 
 // Small hand-built frames whose every position the tests know.
 
+#include "fdit/viz/slice/figure_options.h"
 #include "fdit/viz/slice/slice_frame.h"
 
 namespace fdit::viz::test {
@@ -22,6 +23,8 @@ SliceFrame knownOrientedQuery(double angle);
 // R^3, slice (0, 1) through z = 0.5 with slab 0.05: sample 3 at (0.3, 0.3, 0.52) is on it,
 // sample 4 at (0.7, 0.7, 0.9) is off it (both valid), sample 5 at (0.7, 0.3, 0.1) invalid, off.
 SliceFrame knownSlab();
+// knownSlab's slice: through (0.5, 0.5, 0.5), slab half-width 0.05.
+FigureOptions knownSlabOptions();
 
 // Recomputes a step's charges' forces and resultant (Coulomb, distances over the nearest) and
 // counts, from the samples they name.

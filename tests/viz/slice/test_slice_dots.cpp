@@ -61,9 +61,7 @@ const std::vector<Dot>& layer(const DotRecorder& r, const std::string& group) {
 
 TEST(SliceDots, OffTheSlabFadedOnItWholeInSampleOrderTheSameOnEveryDraw) {
   const SliceFrame frame = test::knownSlab();
-  FigureOptions options;
-  options.through = std::vector<double>{0.5, 0.5, 0.5};
-  options.slab_half_width = 0.05;
+  FigureOptions options = test::knownSlabOptions();
   const SliceFigure figure(frame, options);
   DotRecorder first, second;
   figure.draw(first);

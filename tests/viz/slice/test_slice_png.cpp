@@ -147,9 +147,7 @@ TEST_F(KnownCorridorPng, LayersSwitchOffOneByOne) {
 
 TEST(SlabPng, FadesOrHidesSamplesOffTheSlab) {
   const SliceFrame frame = test::knownSlab();
-  FigureOptions options;
-  options.through = std::vector<double>{0.5, 0.5, 0.5};
-  options.slab_half_width = 0.05;
+  FigureOptions options = test::knownSlabOptions();
   const SliceFigure figure(frame, options);
   const std::string faded = outputPath("slab-faded.png");
   writeSlicePng(frame, options, faded);
