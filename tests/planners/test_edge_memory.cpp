@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -65,12 +66,19 @@ TEST(EdgeMemory, AgreesWithAMapUnderRandomOperations) {
     ASSERT_EQ(memo.blacklisted(), expected.status == -1) << "op " << op;
     ASSERT_EQ(memory.size(), model.size()) << "op " << op;
     if (op % 97 == 0) {  // the per-vertex black flags against the model, now and then
-      std::vector<bool> black(300, false);
+      std::vector<std::vector<VertexId>> partners(300);
       for (const auto& [pair, known] : model) {
-        if (known.status == -1) black[pair.first] = black[pair.second] = true;
+        if (known.status != -1) continue;
+        partners[pair.first].push_back(pair.second);
+        if (pair.second != pair.first) partners[pair.second].push_back(pair.first);
       }
-      for (VertexId v = 0; v < 300; ++v)
-        ASSERT_EQ(memory.hasBlacklistedEdge(v), black[v]) << "vertex " << v << ", op " << op;
+      for (VertexId v = 0; v < 300; ++v) {
+        std::vector<VertexId> listed = memory.blacklistedPartners(v);
+        std::sort(listed.begin(), listed.end());
+        std::sort(partners[v].begin(), partners[v].end());
+        ASSERT_EQ(listed, partners[v]) << "vertex " << v << ", op " << op;
+        ASSERT_EQ(memory.hasBlacklistedEdge(v), !partners[v].empty()) << "vertex " << v;
+      }
     }
   }
   // Every remembered edge, and a clear() forgets them all.

@@ -1,5 +1,6 @@
 #include "fdit/planners/informed/edge_memory.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace fdit::planners {
@@ -31,25 +32,34 @@ void EdgeMemory::grow() {
   }
 }
 
+const std::vector<VertexId> EdgeMemory::kNoPartners;
+
 void EdgeMemory::setStatus(VertexId a, VertexId b, Status status) {
   Memo& m = entry(a, b);
   if (m.status == status) return;
-  if (m.status == kBlack) countBlack(a, b, -1);
-  if (status == kBlack) countBlack(a, b, +1);
+  if (m.status == kBlack || status == kBlack) markBlack(a, b, status == kBlack);
   m.status = status;
 }
 
-void EdgeMemory::countBlack(VertexId a, VertexId b, int change) {
+void EdgeMemory::markBlack(VertexId a, VertexId b, bool black) {
   const VertexId hi = a < b ? b : a;
-  if (blacklisted_.size() <= hi) blacklisted_.resize(std::size_t{hi} + 1, 0);
-  blacklisted_[a] += static_cast<std::uint32_t>(change);
-  if (b != a) blacklisted_[b] += static_cast<std::uint32_t>(change);
+  if (black_partners_.size() <= hi) black_partners_.resize(std::size_t{hi} + 1);
+  auto note = [&](VertexId at, VertexId partner) {
+    auto& list = black_partners_[at];
+    if (black) {
+      list.push_back(partner);
+    } else {
+      list.erase(std::find(list.begin(), list.end(), partner));
+    }
+  };
+  note(a, b);
+  if (b != a) note(b, a);
 }
 
 void EdgeMemory::forget(VertexId a, VertexId b) {
   std::size_t hole = find(key(a, b));
   if (hole == kAbsent) return;
-  if (slots_[hole].memo.blacklisted()) countBlack(a, b, -1);
+  if (slots_[hole].memo.blacklisted()) markBlack(a, b, false);
   // Backward-shift deletion: every later member of the probe run that may sit in the hole
   // moves into it, so that lookups never need tombstones.
   const std::size_t mask = slots_.size() - 1;

@@ -41,7 +41,12 @@ class EdgeMemory {
   bool knowsAnyEdgeOf(VertexId v) const { return touched(v); }
   // False when none of v's edges is blacklisted (most vertices: invalid edges are few), which
   // spares a caller that asks about many of v's edges a lookup each.
-  bool hasBlacklistedEdge(VertexId v) const { return v < blacklisted_.size() && blacklisted_[v]; }
+  bool hasBlacklistedEdge(VertexId v) const { return !blacklistedPartners(v).empty(); }
+  // The other ends of v's blacklisted edges, in no particular order (none of the search's
+  // decisions depends on it): a handful for the few vertices that have any.
+  const std::vector<VertexId>& blacklistedPartners(VertexId v) const {
+    return v < black_partners_.size() ? black_partners_[v] : kNoPartners;
+  }
 
   void whitelist(VertexId a, VertexId b) { setStatus(a, b, kWhite); }
   void blacklist(VertexId a, VertexId b) { setStatus(a, b, kBlack); }
@@ -54,7 +59,7 @@ class EdgeMemory {
     slots_.clear();
     used_ = 0;
     touched_.clear();
-    blacklisted_.clear();
+    black_partners_.clear();
   }
   std::size_t size() const { return used_; }
 
@@ -92,15 +97,16 @@ class EdgeMemory {
   }
   Memo& insert(std::uint64_t k);
   void setStatus(VertexId a, VertexId b, Status status);
-  // Counts the edges of both ends that turn black (+1) or stop being black (-1).
-  void countBlack(VertexId a, VertexId b, int change);
+  // Notes at both ends that their edge turns black (true) or stops being black (false).
+  void markBlack(VertexId a, VertexId b, bool black);
+  static const std::vector<VertexId> kNoPartners;
   void grow();
 
   std::vector<Slot> slots_;  // empty, or a power of two of them, at most 1/2 used
   std::size_t used_ = 0;
-  unsigned shift_ = 64;                     // 64 - log2(slots_.size())
-  std::vector<std::uint8_t> touched_;       // per vertex: 1 once any of its edges was remembered
-  std::vector<std::uint32_t> blacklisted_;  // per vertex: how many of its edges are black
+  unsigned shift_ = 64;                // 64 - log2(slots_.size())
+  std::vector<std::uint8_t> touched_;  // per vertex: 1 once any of its edges was remembered
+  std::vector<std::vector<VertexId>> black_partners_;  // per vertex: blacklistedPartners()
 };
 
 }  // namespace fdit::planners

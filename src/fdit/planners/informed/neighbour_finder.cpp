@@ -13,6 +13,9 @@ namespace {
 
 // How many of the latest steps' sets bound the next search (squaredBoundFrom).
 constexpr std::size_t kBoundSteps = 3;
+// Up to this many blacklisted partners, keepValid scans the list for each member; beyond, a
+// lookup each is cheaper.
+constexpr std::size_t kFewBlackPartners = 16;
 
 }  // namespace
 
@@ -329,15 +332,22 @@ void NeighbourFinder::record(const double* x, Step& step, const std::vector<doub
 void NeighbourFinder::keepValid(VertexId v, const std::vector<nn::Neighbour>& members,
                                 std::vector<VertexId>& out) {
   const bool v_goal = graph_.vertex(v).goal;
-  // Mostly none of v's edges is blacklisted: then the hundreds of members of a radius query
-  // need no lookup each.
+  // Mostly none of v's edges is blacklisted, and the few vertices that have any have a
+  // handful: the hundreds of members of a radius query are checked against that list, not
+  // looked up in the edge memory one by one.
   const EdgeMemory& edges = graph_.edges();
-  const bool v_black = edges.hasBlacklistedEdge(v);
+  const std::vector<VertexId>& black = edges.blacklistedPartners(v);
+  const bool few_black = black.size() <= kFewBlackPartners;
   for (const auto& m : members) {
     // Charges from the pool of every drawn sample may have left the graph.
     if (!graph_.isValidSample(m.id) || !graph_.isAlive(m.id)) continue;
     if (v_goal && graph_.vertex(m.id).goal) continue;
-    if (v_black && edges.isBlacklisted(v, m.id)) continue;
+    if (!black.empty()) {
+      const bool blacklisted = few_black
+                                   ? std::find(black.begin(), black.end(), m.id) != black.end()
+                                   : edges.isBlacklisted(v, m.id);
+      if (blacklisted) continue;
+    }
     out.push_back(m.id);
   }
 }
