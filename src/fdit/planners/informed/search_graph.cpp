@@ -109,15 +109,4 @@ void SearchGraph::detachForwardSubtree(VertexId id, PruneResult& result) {
   }
 }
 
-double SearchGraph::distance(VertexId a, VertexId b) const {
-  return distanceTo(a, coordinates(b));
-}
-
-double SearchGraph::distanceTo(VertexId a, const double* x) const {
-  const double* p = coordinates(a);
-  double d2 = 0;
-  for (std::size_t i = 0; i < dimension_; ++i) d2 += (p[i] - x[i]) * (p[i] - x[i]);
-  return std::sqrt(d2);
-}
-
 }  // namespace fdit::planners

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -65,8 +66,15 @@ class SearchGraph {
   // tree; their subtrees leave the tree with them.
   PruneResult prune(double solution_cost);
 
-  double distance(VertexId a, VertexId b) const;
-  double distanceTo(VertexId a, const double* x) const;
+  // Inline: the reverse search takes one for each of the hundreds of members of a radius
+  // query, and a call each kept the independent sums from overlapping.
+  double distance(VertexId a, VertexId b) const { return distanceTo(a, coordinates(b)); }
+  double distanceTo(VertexId a, const double* x) const {
+    const double* p = coordinates(a);
+    double d2 = 0;
+    for (std::size_t i = 0; i < dimension_; ++i) d2 += (p[i] - x[i]) * (p[i] - x[i]);
+    return std::sqrt(d2);
+  }
 
  private:
   void detachForwardSubtree(VertexId id, PruneResult& result);
