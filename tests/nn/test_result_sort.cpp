@@ -13,7 +13,7 @@
 namespace fdit::nn {
 namespace {
 
-// The radix sort must give exactly std::sort's sequence with `precedes`: ids and distance bits.
+// sortResult must give exactly std::sort's sequence with `precedes`: ids and distance bits.
 void expectSortedLikeStdSort(std::vector<Neighbour> input) {
   std::vector<Neighbour> expected = input;
   std::sort(expected.begin(), expected.end(), precedes);

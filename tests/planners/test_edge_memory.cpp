@@ -77,18 +77,16 @@ TEST(EdgeMemory, AgreesWithAMapUnderRandomOperations) {
         std::sort(listed.begin(), listed.end());
         std::sort(partners[v].begin(), partners[v].end());
         ASSERT_EQ(listed, partners[v]) << "vertex " << v << ", op " << op;
-        ASSERT_EQ(memory.hasBlacklistedEdge(v), !partners[v].empty()) << "vertex " << v;
       }
     }
   }
   // Every remembered edge, and a clear() forgets them all.
   for (const auto& [k, known] : model) {
     ASSERT_EQ(memory.performedChecks(k.first, k.second), known.checks);
-    ASSERT_TRUE(memory.knowsAnyEdgeOf(k.first));
   }
   memory.clear();
   EXPECT_EQ(memory.size(), 0u);
-  EXPECT_FALSE(memory.knowsAnyEdgeOf(0));
+  for (VertexId v = 0; v < 300; ++v) EXPECT_TRUE(memory.blacklistedPartners(v).empty());
   EXPECT_FALSE(memory.isBlacklisted(model.begin()->first.first, model.begin()->first.second));
 }
 

@@ -86,7 +86,7 @@ class RadiusResult {
   void offer(double squared_distance, Id id) {
     if (id != exclude_) out_.push_back({id, squared_distance});
   }
-  // A radius of the reverse search holds hundreds of points: radix-sorted (result_sort.h).
+  // A radius of the reverse search holds hundreds of points: bucket-sorted (result_sort.h).
   void finish() { sortResult(out_, scratch_); }
 
  private:

@@ -37,13 +37,9 @@ class EdgeMemory {
   bool isWhitelisted(VertexId a, VertexId b) const { return memo(a, b).whitelisted(); }
   bool isBlacklisted(VertexId a, VertexId b) const { return memo(a, b).blacklisted(); }
   std::uint64_t performedChecks(VertexId a, VertexId b) const { return memo(a, b).checks; }
-  // False when no edge of `v` is remembered: then none of its edges is white, black or checked.
-  bool knowsAnyEdgeOf(VertexId v) const { return touched(v); }
-  // False when none of v's edges is blacklisted (most vertices: invalid edges are few), which
-  // spares a caller that asks about many of v's edges a lookup each.
-  bool hasBlacklistedEdge(VertexId v) const { return !blacklistedPartners(v).empty(); }
   // The other ends of v's blacklisted edges, in no particular order (none of the search's
-  // decisions depends on it): a handful for the few vertices that have any.
+  // decisions depends on it): a handful for the few vertices that have any, so that a caller
+  // asking about many of v's edges checks the list instead of looking each one up.
   const std::vector<VertexId>& blacklistedPartners(VertexId v) const {
     return v < black_partners_.size() ? black_partners_[v] : kNoPartners;
   }
